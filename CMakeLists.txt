@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(s2d VERSION 0.1.0 LANGUAGES CXX)
+
+# s2d: Sketch-to-Design (Xie et al.), a part-assembly modeler driven by sketches.
+# Every dependency is a Debian 12 package; see README.md for why each one is here.
+
+option(S2D_WERROR "Treat compiler warnings as errors" OFF)
+option(S2D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(S2D_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(S2D_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(S2D_DATASETS_DIR "${CMAKE_SOURCE_DIR}/../shared/datasets" CACHE PATH
+    "Real labeled data sets used by some tests (skipped when absent); never needed at run time")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+find_package(Vulkan REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(OpenMP REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(CLI11 CONFIG QUIET)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_program(SPIRV_VAL spirv-val REQUIRED)
+
+include(cmake/S2DWarnings.cmake)
+include(cmake/S2DShaders.cmake)
+
+if(S2D_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(shaders)
+add_subdirectory(engine)
+add_subdirectory(ui)
+
+if(S2D_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(S2D_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,23 @@
+# The engine: everything the CLI, the studio and the tests share. No window system here.
+add_library(s2d_engine STATIC
+  gpu/check.cpp
+  gpu/validation.cpp
+  gpu/context.cpp
+  gpu/buffer.cpp
+  gpu/image.cpp
+  gpu/pipeline.cpp
+  gpu/timer.cpp
+  geometry/mesh.cpp
+  geometry/mesh_io.cpp
+  geometry/curvature.cpp
+  geometry/primitives.cpp
+  contours/view_sphere.cpp
+  contours/contour_mesh.cpp
+  contours/contour_cpu.cpp
+  contours/contour_renderer.cpp
+  image/png.cpp
+)
+target_include_directories(s2d_engine PUBLIC "${CMAKE_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/shaders")
+target_link_libraries(s2d_engine PUBLIC Vulkan::Vulkan s2d_shaders OpenMP::OpenMP_CXX PkgConfig::STB)
+target_compile_definitions(s2d_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+s2d_set_warnings(s2d_engine)

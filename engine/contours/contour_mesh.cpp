@@ -1,0 +1,55 @@
+#include "engine/contours/contour_mesh.h"
+
+#include <stdexcept>
+
+namespace s2d::contours {
+
+ContourMesh prepare_contour_mesh(const geometry::Mesh& mesh) {
+    return prepare_contour_mesh(mesh, geometry::estimate_curvature(mesh));
+}
+
+ContourMesh prepare_contour_mesh(const geometry::Mesh& mesh, const geometry::Curvature& c) {
+    if (mesh.faces.empty()) throw std::invalid_argument("cannot draw the contours of a mesh without faces");
+    ContourMesh out;
+    out.vertices.resize(mesh.positions.size());
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        gpu_layout::ContourVertex& v = out.vertices[i];
+        v.position_k1 = glm::vec4(mesh.positions[i], c.k1[i]);
+        v.normal_k2 = glm::vec4(c.normals[i], c.k2[i]);
+        v.dir1 = glm::vec4(c.dir1[i], 0.0f);
+        v.dcurv = c.dcurv[i];
+    }
+    out.indices.reserve(mesh.faces.size() * 3);
+    for (const glm::uvec3& f : mesh.faces) out.indices.insert(out.indices.end(), {f.x, f.y, f.z});
+    for (const glm::uvec2& e : geometry::boundary_edges(mesh)) out.boundary.insert(out.boundary.end(), {e.x, e.y});
+    out.center = geometry::bounds(mesh).center();
+    out.radius = geometry::bounding_radius(mesh, out.center);
+    if (!(out.radius > 0.0f)) out.radius = 1.0f;
+    out.feature_size = geometry::feature_size(mesh);
+    if (!(out.feature_size > 0.0f)) out.feature_size = out.radius * 0.01f;
+    out.closed = out.boundary.empty();
+    return out;
+}
+
+ContourSetup contour_setup(const ContourMesh& mesh, const ContourParams& params) {
+    ContourSetup s;
+    float half_extent = mesh.radius * (1.0f + params.margin);
+    s.center_radius = glm::vec4(mesh.center, half_extent);
+    // Depth is 0.5 - 0.5 * d / half_extent, so a distance d toward the camera is d / (2 half_extent).
+    s.depth_offset = params.depth_offset * mesh.feature_size / (2.0f * half_extent);
+    s.sc_threshold = params.sc_threshold / (mesh.feature_size * mesh.feature_size);
+    s.cull_back_faces = params.cull == CullMode::Back || (params.cull == CullMode::Automatic && mesh.closed);
+    return s;
+}
+
+gpu_layout::ContourView to_gpu(const ViewFrame& frame) {
+    return {glm::vec4(frame.toward_camera, 0.0f), glm::vec4(frame.right, 0.0f), glm::vec4(frame.up, 0.0f)};
+}
+
+size_t LineImages::line_pixels(int i) const {
+    size_t n = 0;
+    for (uint8_t p : view(i)) n += p != 0;
+    return n;
+}
+
+}  // namespace s2d::contours

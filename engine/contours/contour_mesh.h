@@ -1,0 +1,47 @@
+#pragma once
+// A mesh made ready for contour rendering: its vertices with their differential geometry in
+// the GPU layout, its faces, its open borders, and the normalisation every view shares.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/contours/contour_params.h"
+#include "engine/contours/view_sphere.h"
+#include "engine/geometry/curvature.h"
+#include "engine/geometry/mesh.h"
+#include "engine/gpu/layouts.h"
+
+namespace s2d::contours {
+
+struct ContourMesh {
+    std::vector<gpu_layout::ContourVertex> vertices;  // #V
+    std::vector<uint32_t> indices;                    // #F by 3
+    std::vector<uint32_t> boundary;                   // #B by 2, open-border edges
+    glm::vec3 center{0.0f};                           // centre of the bounding box
+    float radius = 1.0f;                              // bounding radius about `center`
+    float feature_size = 1.0f;                        // median edge length
+    bool closed = false;
+
+    uint32_t vertex_count() const { return uint32_t(vertices.size()); }
+    uint32_t face_count() const { return uint32_t(indices.size() / 3); }
+    uint32_t boundary_count() const { return uint32_t(boundary.size() / 2); }
+};
+
+// Computes curvature (Rusinkiewicz 2004) and packs everything. Throws on an empty mesh.
+ContourMesh prepare_contour_mesh(const geometry::Mesh& mesh);
+ContourMesh prepare_contour_mesh(const geometry::Mesh& mesh, const geometry::Curvature& curvature);
+
+// What every view of one mesh shares: where the image is, how far lines move forward, and
+// the suggestive-contour threshold in object units.
+struct ContourSetup {
+    glm::vec4 center_radius;  // xyz centre, w: object-space half extent of the image
+    float depth_offset;       // in [0,1] depth units
+    float sc_threshold;       // object units (1/length^2)
+    bool cull_back_faces;
+};
+ContourSetup contour_setup(const ContourMesh& mesh, const ContourParams& params);
+
+// The GPU layout of a view frame.
+gpu_layout::ContourView to_gpu(const ViewFrame& frame);
+
+}  // namespace s2d::contours

@@ -1,0 +1,50 @@
+#pragma once
+// Parameters of the line drawings (silhouettes and suggestive contours) of a mesh, and the
+// images they are drawn into. Shared by the GPU renderer and its CPU reference.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace s2d::contours {
+
+enum class CullMode {
+    Automatic,  // back faces culled for closed meshes, where they can never occlude
+    Back,
+    None,
+};
+
+struct ContourParams {
+    int image_size = 320;           // square images, the paper's 320 x 320
+    float line_width_px = 1.5f;     // drawn line width in pixels
+    // Suggestive contours are kept where D_w kr > sc_threshold / feature_size^2 (dimensionless;
+    // 0.01 is the default of DeCarlo and Rusinkiewicz's rtsc).
+    float sc_threshold = 0.01f;
+    // Lines are moved toward the camera by this many feature sizes before the depth test, so a
+    // line lying on the surface is not hidden by the surface itself.
+    float depth_offset = 1.5f;
+    float margin = 0.05f;           // image half extent = bounding radius * (1 + margin)
+    bool silhouettes = true;
+    bool suggestive = true;
+    bool boundaries = true;         // open borders of meshes (parts cut out of a model)
+    CullMode cull = CullMode::Automatic;
+};
+
+// Line images of one mesh: `views` layers of size x size bytes, 255 on a line, 0 elsewhere.
+struct LineImages {
+    int size = 0;
+    int views = 0;
+    std::vector<uint8_t> pixels;  // views by size by size, row 0 at the top
+
+    std::span<const uint8_t> view(int i) const {
+        return {pixels.data() + size_t(i) * size_t(size) * size_t(size), size_t(size) * size_t(size)};
+    }
+    std::span<uint8_t> view(int i) {
+        return {pixels.data() + size_t(i) * size_t(size) * size_t(size), size_t(size) * size_t(size)};
+    }
+    // Number of line pixels in view i.
+    size_t line_pixels(int i) const;
+};
+
+}  // namespace s2d::contours

@@ -1,0 +1,253 @@
+#include "engine/contours/contour_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "engine/gpu/check.h"
+
+namespace s2d::contours {
+namespace {
+
+constexpr VkFormat kColorFormat = VK_FORMAT_R8_UNORM;
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr uint32_t kPushSize = sizeof(gpu_layout::ContourPush);
+
+uint32_t groups(uint32_t n, uint32_t size) { return (n + size - 1) / size; }
+
+}  // namespace
+
+ContourRenderer::ContourRenderer(gpu::Context& context, const ContourParams& params)
+    : context_(context), params_(params), timer_(context, 8) {
+    if (params.image_size < 8 || params.image_size > 4096)
+        throw std::invalid_argument("contour image size must be within 8..4096, is " + std::to_string(params.image_size));
+    perview_ = gpu::create_compute_pipeline(context, "contour_perview.comp", kPushSize);
+    segments_ = gpu::create_compute_pipeline(context, "contour_segments.comp", kPushSize);
+    finish_ = gpu::create_compute_pipeline(context, "contour_finish.comp", kPushSize);
+
+    gpu::GraphicsPipelineDesc depth;
+    depth.vertex_module = "contour_depth.vert";
+    depth.color_format = kColorFormat;
+    depth.depth_format = kDepthFormat;
+    depth.color_write = false;
+    depth.depth_test = true;
+    depth.depth_write = true;
+    depth.depth_compare = VK_COMPARE_OP_LESS;
+    depth.dynamic_cull = true;
+    depth.push_size = kPushSize;
+    depth_ = gpu::create_graphics_pipeline(context, depth);
+
+    gpu::GraphicsPipelineDesc lines;
+    lines.vertex_module = "contour_lines.vert";
+    lines.fragment_module = "contour_lines.frag";
+    lines.color_format = kColorFormat;
+    lines.depth_format = kDepthFormat;
+    lines.depth_test = true;
+    lines.depth_write = false;
+    lines.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    lines.push_size = kPushSize;
+    lines_ = gpu::create_graphics_pipeline(context, lines);
+
+    counter_buffer_ = gpu::Buffer(context, sizeof(gpu_layout::ContourCounters), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
+                                  gpu::MemoryKind::DeviceLocal);
+    counter_readback_ = gpu::Buffer(context, sizeof(gpu_layout::ContourCounters), 0, gpu::MemoryKind::Readback);
+}
+
+void ContourRenderer::ensure_targets(int views) {
+    if (views <= target_views_) return;
+    const uint32_t size = uint32_t(params_.image_size);
+    color_ = gpu::Image(context_, {kColorFormat, size, size, uint32_t(views),
+                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    depth_image_ = gpu::Image(context_, {kDepthFormat, size, size, uint32_t(views), VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
+    pixel_readback_ = gpu::Buffer(context_, VkDeviceSize(size) * size * uint32_t(views), 0, gpu::MemoryKind::Readback);
+    target_views_ = views;
+}
+
+void ContourRenderer::ensure_buffer(gpu::Buffer& buffer, VkDeviceSize size, VkBufferUsageFlags usage, gpu::MemoryKind kind) {
+    size = std::max<VkDeviceSize>(size, 16);
+    if (buffer.handle() != VK_NULL_HANDLE && buffer.size() >= size) return;
+    // Grow with headroom so a stream of similar meshes does not reallocate every time.
+    buffer = gpu::Buffer(context_, size + size / 4, usage, kind);
+}
+
+LineImages ContourRenderer::render(const ContourMesh& mesh, const std::vector<ViewFrame>& views) {
+    if (views.empty()) throw std::invalid_argument("no views to render");
+    const int n_views = int(views.size());
+    ensure_targets(n_views);
+
+    ensure_buffer(vertex_buffer_, mesh.vertices.size() * sizeof(gpu_layout::ContourVertex), 0, gpu::MemoryKind::Upload);
+    ensure_buffer(index_buffer_, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, gpu::MemoryKind::Upload);
+    ensure_buffer(boundary_buffer_, mesh.boundary.size() * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
+    ensure_buffer(view_buffer_, views.size() * sizeof(gpu_layout::ContourView), 0, gpu::MemoryKind::Upload);
+    ensure_buffer(perview_buffer_, VkDeviceSize(mesh.vertices.size()) * views.size() * sizeof(gpu_layout::ContourPerView), 0,
+                  gpu::MemoryKind::DeviceLocal);
+    std::memcpy(vertex_buffer_.mapped(), mesh.vertices.data(), mesh.vertices.size() * sizeof(gpu_layout::ContourVertex));
+    std::memcpy(index_buffer_.mapped(), mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
+    if (!mesh.boundary.empty()) std::memcpy(boundary_buffer_.mapped(), mesh.boundary.data(), mesh.boundary.size() * sizeof(uint32_t));
+    auto* gpu_views = static_cast<gpu_layout::ContourView*>(view_buffer_.mapped());
+    for (size_t i = 0; i < views.size(); ++i) gpu_views[i] = to_gpu(views[i]);
+
+    // A first guess at the segment count: silhouettes grow like sqrt(#F) per view.
+    uint32_t capacity = uint32_t(n_views) * (uint32_t(16.0 * std::sqrt(double(mesh.face_count()))) + mesh.boundary_count()) + 1024;
+    LineImages out;
+    uint32_t emitted = 0;
+    timings_ = {};
+    for (int attempt = 1; attempt <= 2; ++attempt) {
+        timings_.attempts = attempt;
+        if (try_render(mesh, n_views, capacity, out, emitted)) return out;
+        capacity = emitted + emitted / 8 + 1024;
+    }
+    throw std::runtime_error("contour segment buffer overflowed twice");
+}
+
+bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t capacity, LineImages& out, uint32_t& emitted) {
+    const uint32_t size = uint32_t(params_.image_size);
+    const uint32_t views = uint32_t(n_views);
+    ensure_buffer(segment_buffer_, VkDeviceSize(capacity) * sizeof(gpu_layout::ContourSegment), 0, gpu::MemoryKind::DeviceLocal);
+
+    ContourSetup setup = contour_setup(mesh, params_);
+    gpu_layout::ContourPush push{};
+    push.vertices = vertex_buffer_.address();
+    push.views = view_buffer_.address();
+    push.perview = perview_buffer_.address();
+    push.faces = index_buffer_.address();
+    push.boundary = boundary_buffer_.address();
+    push.segments = segment_buffer_.address();
+    push.counters = counter_buffer_.address();
+    push.unused = 0;
+    push.center_radius = setup.center_radius;
+    push.vertex_count = mesh.vertex_count();
+    push.face_count = mesh.face_count();
+    push.boundary_count = mesh.boundary_count();
+    push.view_count = views;
+    push.sc_threshold = setup.sc_threshold;
+    push.line_half_width_px = 0.5f * params_.line_width_px;
+    push.depth_offset = setup.depth_offset;
+    push.image_size = size;
+    push.draw_silhouettes = params_.silhouettes;
+    push.draw_suggestive = params_.suggestive;
+    push.draw_boundaries = params_.boundaries;
+
+    context_.submit_and_wait([&](VkCommandBuffer cmd) {
+        timer_.reset(cmd);
+        gpu_layout::ContourCounters init{};
+        init.capacity = capacity;
+        vkCmdUpdateBuffer(cmd, counter_buffer_.handle(), 0, sizeof(init), &init);
+        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        timer_.stamp(cmd, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT);
+
+        auto dispatch = [&](const gpu::Pipeline& p, uint32_t x, uint32_t y) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline.get());
+            vkCmdPushConstants(cmd, p.layout.get(), VK_SHADER_STAGE_ALL, 0, kPushSize, &push);
+            vkCmdDispatch(cmd, x, y, 1);
+        };
+        auto compute_to_compute = [&] {
+            gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        };
+        dispatch(perview_, groups(mesh.vertex_count(), 64), views);
+        compute_to_compute();
+        timer_.stamp(cmd, 1, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+        dispatch(segments_, groups(mesh.face_count() + mesh.boundary_count(), 64), views);
+        compute_to_compute();
+        dispatch(finish_, 1, 1);
+        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                                VK_PIPELINE_STAGE_2_COPY_BIT,
+                            VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                                VK_ACCESS_2_TRANSFER_READ_BIT);
+        timer_.stamp(cmd, 2, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+
+        gpu::image_barrier(cmd, color_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+        gpu::image_barrier(cmd, depth_image_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+
+        VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        color.imageView = color_.view();
+        color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        depth.imageView = depth_image_.view();
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        depth.clearValue.depthStencil = {1.0f, 0};
+        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        rendering.renderArea = {{0, 0}, {size, size}};
+        rendering.layerCount = views;
+        rendering.colorAttachmentCount = 1;
+        rendering.pColorAttachments = &color;
+        rendering.pDepthAttachment = &depth;
+        vkCmdBeginRendering(cmd, &rendering);
+        VkViewport viewport{0.0f, 0.0f, float(size), float(size), 0.0f, 1.0f};
+        VkRect2D scissor{{0, 0}, {size, size}};
+
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_.pipeline.get());
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdSetCullMode(cmd, setup.cull_back_faces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
+        vkCmdPushConstants(cmd, depth_.layout.get(), VK_SHADER_STAGE_ALL, 0, kPushSize, &push);
+        vkCmdBindIndexBuffer(cmd, index_buffer_.handle(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, uint32_t(mesh.indices.size()), views, 0, 0, 0);
+
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines_.pipeline.get());
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdPushConstants(cmd, lines_.layout.get(), VK_SHADER_STAGE_ALL, 0, kPushSize, &push);
+        vkCmdDrawIndirect(cmd, counter_buffer_.handle(), 0, 1, sizeof(VkDrawIndirectCommand));
+        vkCmdEndRendering(cmd);
+        timer_.stamp(cmd, 3, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT);
+
+        gpu::image_barrier(cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, views};
+        region.imageExtent = {size, size, 1};
+        vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pixel_readback_.handle(), 1, &region);
+        VkBufferCopy counter_copy{0, 0, sizeof(gpu_layout::ContourCounters)};
+        vkCmdCopyBuffer(cmd, counter_buffer_.handle(), counter_readback_.handle(), 1, &counter_copy);
+        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                            VK_ACCESS_2_HOST_READ_BIT);
+        timer_.stamp(cmd, 4, VK_PIPELINE_STAGE_2_COPY_BIT);
+    });
+
+    counter_readback_.invalidate();
+    gpu_layout::ContourCounters counters;
+    std::memcpy(&counters, counter_readback_.mapped(), sizeof(counters));
+    emitted = counters.segments_emitted;
+    std::vector<double> ms = timer_.read_ms(5);
+    timings_.perview_ms = ms[1];
+    timings_.segments_ms = ms[2] - ms[1];
+    timings_.raster_ms = ms[3] - ms[2];
+    timings_.readback_ms = ms[4] - ms[3];
+    timings_.gpu_ms = ms[4];
+    timings_.segments = std::min(emitted, capacity);
+    if (emitted > capacity) return false;
+
+    pixel_readback_.invalidate();
+    out.size = int(size);
+    out.views = n_views;
+    out.pixels.resize(size_t(size) * size * views);
+    const uint8_t* src = static_cast<const uint8_t*>(pixel_readback_.mapped());
+    // UNORM 1.0 arrives as 255 already; anything the blend left in between counts as a line.
+    std::transform(src, src + out.pixels.size(), out.pixels.begin(), [](uint8_t v) { return uint8_t(v ? 255 : 0); });
+    return true;
+}
+
+std::vector<LineImages> ContourRenderer::render_all(const std::vector<const ContourMesh*>& meshes,
+                                                    const std::vector<ViewFrame>& views) {
+    std::vector<LineImages> out;
+    out.reserve(meshes.size());
+    for (const ContourMesh* m : meshes) out.push_back(render(*m, views));
+    return out;
+}
+
+}  // namespace s2d::contours

@@ -1,0 +1,66 @@
+#pragma once
+// Silhouettes and suggestive contours of a mesh from many views at once, on the GPU.
+//
+// One submission per mesh draws every view: a compute pass evaluates n.v, kr and D_w kr per
+// (vertex, view); a second finds the zero-crossing segments per (face, view) and appends them
+// to one buffer; one instanced draw writes the mesh's depth into every layer of a 2D array
+// image (gl_Layer = view), and one indirect draw expands every segment to a quad in its view's
+// layer, depth-tested against it (hidden lines removed). The layers are read back as bytes.
+// The CPU reference is contour_cpu.h.
+#include <vector>
+
+#include "engine/contours/contour_mesh.h"
+#include "engine/contours/contour_params.h"
+#include "engine/contours/view_sphere.h"
+#include "engine/gpu/buffer.h"
+#include "engine/gpu/context.h"
+#include "engine/gpu/image.h"
+#include "engine/gpu/pipeline.h"
+#include "engine/gpu/timer.h"
+
+namespace s2d::contours {
+
+struct ContourTimings {
+    double perview_ms = 0.0;   // GPU time of each pass
+    double segments_ms = 0.0;
+    double raster_ms = 0.0;
+    double readback_ms = 0.0;
+    double gpu_ms = 0.0;       // all passes
+    uint32_t segments = 0;     // line segments drawn
+    int attempts = 0;          // 2 when the segment buffer had to grow
+};
+
+class ContourRenderer {
+public:
+    ContourRenderer(gpu::Context& context, const ContourParams& params);
+
+    // Draws `views` of `mesh`; the result has one layer per view.
+    LineImages render(const ContourMesh& mesh, const std::vector<ViewFrame>& views);
+    // Several meshes back to back with the same views (pipelines and buffers are reused).
+    std::vector<LineImages> render_all(const std::vector<const ContourMesh*>& meshes, const std::vector<ViewFrame>& views);
+
+    const ContourTimings& last_timings() const { return timings_; }
+    const ContourParams& params() const { return params_; }
+
+private:
+    void ensure_targets(int views);
+    void ensure_buffer(gpu::Buffer& buffer, VkDeviceSize size, VkBufferUsageFlags usage, gpu::MemoryKind kind);
+    bool try_render(const ContourMesh& mesh, int views, uint32_t capacity, LineImages& out, uint32_t& emitted);
+
+    gpu::Context& context_;
+    ContourParams params_;
+    gpu::Pipeline perview_;
+    gpu::Pipeline segments_;
+    gpu::Pipeline finish_;
+    gpu::Pipeline depth_;
+    gpu::Pipeline lines_;
+    gpu::GpuTimer timer_;
+    gpu::Image color_;
+    gpu::Image depth_image_;
+    int target_views_ = 0;
+    gpu::Buffer vertex_buffer_, index_buffer_, boundary_buffer_, view_buffer_;
+    gpu::Buffer perview_buffer_, segment_buffer_, counter_buffer_, counter_readback_, pixel_readback_;
+    ContourTimings timings_;
+};
+
+}  // namespace s2d::contours

@@ -1,0 +1,39 @@
+#pragma once
+// Compute and graphics pipelines built from embedded SPIR-V modules (shaders/registry.h).
+// Shaders reach their buffers through device addresses in push constants, so no pipeline
+// has descriptor sets: a pipeline is its module(s), its fixed state and a push-constant size.
+#include <string_view>
+#include <vulkan/vulkan.h>
+
+#include "engine/gpu/context.h"
+
+namespace s2d::gpu {
+
+struct Pipeline {
+    UniquePipelineLayout layout;
+    UniquePipeline pipeline;
+};
+
+// `module` is a shaders/ file name without ".glsl", e.g. "contour_perview.comp".
+Pipeline create_compute_pipeline(Context& context, std::string_view module, uint32_t push_size);
+
+struct GraphicsPipelineDesc {
+    std::string_view vertex_module;
+    std::string_view fragment_module;  // may be empty for depth-only passes
+    VkFormat color_format = VK_FORMAT_UNDEFINED;
+    VkFormat depth_format = VK_FORMAT_UNDEFINED;
+    VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    bool color_write = true;
+    bool depth_test = false;
+    bool depth_write = false;
+    VkCompareOp depth_compare = VK_COMPARE_OP_LESS;
+    bool blend = false;          // premultiplied-alpha blending of the colour output
+    bool dynamic_cull = false;   // cull mode set with vkCmdSetCullMode; otherwise none
+    VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    uint32_t push_size = 0;
+};
+
+// A pipeline for dynamic rendering; viewport and scissor are dynamic state.
+Pipeline create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc);
+
+}  // namespace s2d::gpu

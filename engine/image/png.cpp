@@ -1,0 +1,61 @@
+#include "engine/image/png.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+namespace s2d::image {
+
+void write_png(const std::filesystem::path& path, const Image8& image) {
+    if (image.width <= 0 || image.height <= 0) throw std::runtime_error(path.string() + ": cannot write an empty image");
+    if (!stbi_write_png(path.string().c_str(), image.width, image.height, image.channels, image.pixels.data(),
+                        image.width * image.channels))
+        throw std::runtime_error(path.string() + ": cannot write PNG file");
+}
+
+Image8 read_image(const std::filesystem::path& path, int channels) {
+    int w = 0, h = 0, c = 0;
+    unsigned char* data = stbi_load(path.string().c_str(), &w, &h, &c, channels);
+    if (!data) throw std::runtime_error(path.string() + ": cannot read image (" + std::string(stbi_failure_reason()) + ")");
+    Image8 out(w, h, channels);
+    std::copy(data, data + out.pixels.size(), out.pixels.begin());
+    stbi_image_free(data);
+    if (w == 0 || h == 0) throw std::runtime_error(path.string() + ": image has zero size");
+    return out;
+}
+
+Image8 mask_to_drawing(std::span<const uint8_t> mask, int size) {
+    Image8 out(size, size, 1);
+    for (size_t i = 0; i < out.pixels.size(); ++i) out.pixels[i] = uint8_t(255 - mask[i]);
+    return out;
+}
+
+Image8 contact_sheet(const std::vector<std::span<const uint8_t>>& masks, int size, int tile, int columns) {
+    int count = int(masks.size());
+    int rows = (count + columns - 1) / columns;
+    Image8 sheet(columns * tile, std::max(rows, 1) * tile, 1, 255);
+    for (int i = 0; i < count; ++i) {
+        int ox = (i % columns) * tile, oy = (i / columns) * tile;
+        // Box-filter downscale: a tile pixel is as dark as the share of line pixels under it,
+        // boosted so thin lines stay visible.
+        for (int ty = 0; ty < tile; ++ty)
+            for (int tx = 0; tx < tile; ++tx) {
+                int x0 = tx * size / tile, x1 = std::max(x0 + 1, (tx + 1) * size / tile);
+                int y0 = ty * size / tile, y1 = std::max(y0 + 1, (ty + 1) * size / tile);
+                int sum = 0, n = 0;
+                for (int y = y0; y < y1; ++y)
+                    for (int x = x0; x < x1; ++x, ++n) sum += masks[size_t(i)][size_t(y) * size + x];
+                float coverage = std::min(1.0f, 2.5f * float(sum) / (255.0f * float(n)));
+                *sheet.at(ox + tx, oy + ty) = uint8_t(255.0f * (1.0f - coverage));
+            }
+        for (int k = 0; k < tile; ++k) {
+            *sheet.at(ox + k, oy) = 200;
+            *sheet.at(ox, oy + k) = 200;
+        }
+    }
+    return sheet;
+}
+
+}  // namespace s2d::image

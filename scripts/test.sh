@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds with warnings as errors, and runs the whole test suite
+# (GoogleTest through CTest, headless on lavapipe, Khronos validation layer on).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/install-deps.sh"
+"$root/scripts/build.sh" -DS2D_WERROR=ON
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
+cd "${S2D_BUILD_DIR:-$root/build}"
+ctest --output-on-failure -j "$(nproc)" --timeout 900

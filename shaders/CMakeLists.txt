@@ -1,0 +1,8 @@
+s2d_add_shaders(TARGET s2d_shaders SOURCES
+  contour_perview.comp.glsl
+  contour_segments.comp.glsl
+  contour_finish.comp.glsl
+  contour_depth.vert.glsl
+  contour_lines.vert.glsl
+  contour_lines.frag.glsl
+)

@@ -1,0 +1,32 @@
+#include "tests/support/test_meshes.h"
+
+#include <unistd.h>
+
+#include "engine/geometry/mesh_io.h"
+
+namespace s2d::testing {
+
+std::optional<std::filesystem::path> datasets_dir() {
+    std::filesystem::path dir(S2D_DATASETS_DIR);
+    if (std::filesystem::is_directory(dir / "labeled-psb")) return dir;
+    return std::nullopt;
+}
+
+std::optional<geometry::Mesh> labeled_psb(const std::string& category, int id) {
+    auto dir = datasets_dir();
+    if (!dir) return std::nullopt;
+    return geometry::read_off(*dir / "labeled-psb" / category / (std::to_string(id) + ".off"));
+}
+
+std::filesystem::path scratch_dir() {
+    static std::filesystem::path dir = [] {
+        std::filesystem::path d =
+            std::filesystem::temp_directory_path() / ("s2d-tests-" + std::to_string(::getpid()));
+        std::filesystem::remove_all(d);
+        std::filesystem::create_directories(d);
+        return d;
+    }();
+    return dir;
+}
+
+}  // namespace s2d::testing

@@ -1,0 +1,20 @@
+#pragma once
+// Meshes the tests share: analytic surfaces, and real models from ../shared/datasets when
+// that folder is present (tests that need them skip otherwise).
+#include <filesystem>
+#include <optional>
+
+#include "engine/geometry/mesh.h"
+
+namespace s2d::testing {
+
+// The datasets folder configured at build time (S2D_DATASETS_DIR), or nullopt when missing.
+std::optional<std::filesystem::path> datasets_dir();
+
+// A Labeled PSB model, e.g. labeled_psb("Chair", 101); nullopt when the data is missing.
+std::optional<geometry::Mesh> labeled_psb(const std::string& category, int id);
+
+// A scratch folder for this test program, emptied at first use.
+std::filesystem::path scratch_dir();
+
+}  // namespace s2d::testing

@@ -1,0 +1,11 @@
+# The s2d command-line tool. (The studio, GLFW + Dear ImGui, will live beside it.)
+add_executable(s2d
+  cli/main.cpp
+  cli/config.cpp
+  cli/builtin_meshes.cpp
+  cli/cmd_contours.cpp
+  cli/cmd_devices.cpp
+)
+target_link_libraries(s2d PRIVATE s2d_engine)
+target_compile_definitions(s2d PRIVATE S2D_VERSION="${PROJECT_VERSION}")
+s2d_set_warnings(s2d)

@@ -1,0 +1,19 @@
+#pragma once
+// Each s2d subcommand registers its options on the CLI11 app and returns the action to run.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace s2d::cli {
+
+using Action = std::function<int()>;
+
+// Options every GPU command accepts.
+struct GlobalOptions {
+    std::string device;  // --device
+};
+
+void add_contours_command(CLI::App& app, const GlobalOptions& global, Action& action);
+void add_devices_command(CLI::App& app, Action& action);
+
+}  // namespace s2d::cli

@@ -1,0 +1,17 @@
+#include "ui/cli/config.h"
+
+#include <cstdlib>
+#include <string>
+
+namespace s2d::cli {
+
+gpu::ContextOptions context_options_from_environment(const std::string& device_flag) {
+    gpu::ContextOptions options;
+    const char* device = std::getenv("S2D_DEVICE");
+    options.device_selector = !device_flag.empty() ? device_flag : (device ? device : "");
+    const char* validation = std::getenv("S2D_VALIDATION");
+    options.validation = validation && std::string(validation) == "1";
+    return options;
+}
+
+}  // namespace s2d::cli

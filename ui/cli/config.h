@@ -1,0 +1,11 @@
+#pragma once
+// The one place that reads the environment. Algorithms never do: they get params structs.
+//   S2D_DEVICE      Vulkan device index or name substring (overridden by --device)
+//   S2D_VALIDATION  1 to load the Khronos validation layer
+#include "engine/gpu/context.h"
+
+namespace s2d::cli {
+
+gpu::ContextOptions context_options_from_environment(const std::string& device_flag);
+
+}  // namespace s2d::cli

@@ -1,0 +1,30 @@
+// s2d: Sketch-to-Design. Every subcommand exits 0 on success and 1 with a one-line message
+// on any error (bad input, no Vulkan device, unwritable output).
+#include <cstdio>
+#include <exception>
+
+#include "ui/cli/commands.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"s2d - Sketch-to-Design: design 3D objects by sketching their parts (Xie et al.)"};
+    app.set_version_flag("--version", std::string("s2d ") + S2D_VERSION);
+    app.require_subcommand(1);
+    s2d::cli::GlobalOptions global;
+    app.add_option("--device", global.device, "Vulkan device: index or name substring (default: best GPU, else lavapipe)");
+
+    s2d::cli::Action action;
+    s2d::cli::add_contours_command(app, global, action);
+    s2d::cli::add_devices_command(app, action);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    try {
+        return action ? action() : 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "s2d: error: %s\n", e.what());
+        return 1;
+    }
+}
