@@ -1,1 +1,11 @@
+find_package(benchmark REQUIRED)
 
+# Each GPU stage against its CPU reference, in one run, with the device named in the output.
+function(s2d_add_bench name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE s2d_engine benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE S2D_DATASETS_DIR="${S2D_DATASETS_DIR}")
+  s2d_set_warnings(${name})
+endfunction()
+
+s2d_add_bench(contours_bench)

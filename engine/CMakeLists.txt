@@ -15,6 +15,7 @@ add_library(s2d_engine STATIC
   contours/contour_mesh.cpp
   contours/contour_cpu.cpp
   contours/contour_renderer.cpp
+  contours/contour_backend.cpp
   image/png.cpp
 )
 target_include_directories(s2d_engine PUBLIC "${CMAKE_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/shaders")

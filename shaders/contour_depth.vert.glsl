@@ -6,6 +6,6 @@
 
 void main() {
     ContourView view = pc.views.v[gl_InstanceIndex];
-    gl_Position = project_to_clip(pc.vertices.v[gl_VertexIndex].position_k1.xyz, view);
-    gl_Layer = gl_InstanceIndex;
+    gl_Position = to_atlas(project_to_clip(pc.vertices.v[gl_VertexIndex].position_k1.xyz, view), gl_InstanceIndex);
+    gl_Layer = output_layer(gl_InstanceIndex);
 }

@@ -28,6 +28,6 @@ void main() {
     vec2 pos = at_b ? pb + t * hw : pa - t * hw;
     pos += (plus ? nrm : -nrm) * hw;
     float z = (at_b ? cb.z : ca.z) - pc.depth_offset;
-    gl_Position = vec4(pos / half_size, z, 1.0);
-    gl_Layer = int(view_index);
+    gl_Position = to_atlas(vec4(pos / half_size, z, 1.0), view_index);
+    gl_Layer = output_layer(view_index);
 }

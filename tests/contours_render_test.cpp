@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/contours/contour_backend.h"
 #include "engine/contours/contour_cpu.h"
 #include "engine/contours/contour_renderer.h"
 #include "engine/geometry/primitives.h"
@@ -95,8 +96,9 @@ TEST_F(ContourGpu, SphereImageIsACircle) {
 // The GPU renderer agrees with the CPU reference: for every view, at least 95% of each image's
 // line pixels lie within one pixel of a line pixel of the other.
 void expect_gpu_matches_cpu(gpu::Context& context, const geometry::Mesh& mesh, const std::vector<ViewFrame>& views,
-                            const char* name) {
+                            const char* name, contours::ViewBatching batching = contours::ViewBatching::Layers) {
     ContourParams params;
+    params.batching = batching;
     ContourMesh prepared = contours::prepare_contour_mesh(mesh);
     contours::ContourRenderer renderer(context, params);
     contours::LineImages gpu_images = renderer.render(prepared, views);
@@ -123,6 +125,10 @@ TEST_F(ContourGpu, MatchesCpuReferenceOnTorusAndVase) {
     expect_gpu_matches_cpu(context(), geometry::make_torus(1.0f, 0.4f, 96, 48), every_nth_view(1), "torus");
     expect_gpu_matches_cpu(context(), wavy_vase(), every_nth_view(4), "vase");
     expect_gpu_matches_cpu(context(), geometry::make_cylinder(0.5f, 1.5f, 48, 12, false), every_nth_view(9), "open cylinder");
+}
+
+TEST_F(ContourGpu, AtlasBatchingMatchesCpuReference) {
+    expect_gpu_matches_cpu(context(), wavy_vase(), every_nth_view(3), "vase (atlas)", contours::ViewBatching::Atlas);
 }
 
 TEST_F(ContourGpu, MatchesCpuReferenceOnLabeledPsbModels) {
@@ -155,6 +161,21 @@ TEST_F(ContourGpu, RejectsBadParameters) {
     ContourMesh sphere = contours::prepare_contour_mesh(geometry::make_icosphere(1.0f, 1));
     EXPECT_THROW(renderer.render(sphere, {}), std::invalid_argument);
     EXPECT_THROW(contours::prepare_contour_mesh(geometry::Mesh{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace s2d
+
+namespace s2d {
+namespace {
+
+TEST_F(ContourGpu, AutomaticBackendPicksTheCpuPathOnCpuDevices) {
+    bool cpu_device = context().device_info().type == "cpu";
+    EXPECT_EQ(contours::resolve_backend(contours::ContourBackend::Automatic, &context()),
+              cpu_device ? contours::ContourBackend::Cpu : contours::ContourBackend::Vulkan);
+    EXPECT_EQ(contours::resolve_backend(contours::ContourBackend::Vulkan, &context()), contours::ContourBackend::Vulkan);
+    EXPECT_EQ(contours::resolve_backend(contours::ContourBackend::Automatic, nullptr), contours::ContourBackend::Cpu);
+    EXPECT_THROW(contours::parse_backend("metal"), std::invalid_argument);
 }
 
 }  // namespace

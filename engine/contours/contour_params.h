@@ -15,6 +15,11 @@ enum class CullMode {
     None,
 };
 
+enum class ViewBatching {
+    Atlas,   // views tiled in a grid in one 2D image
+    Layers,  // one layer of a 2D array image per view (gl_Layer)
+};
+
 struct ContourParams {
     int image_size = 320;           // square images, the paper's 320 x 320
     float line_width_px = 1.5f;     // drawn line width in pixels
@@ -29,6 +34,10 @@ struct ContourParams {
     bool suggestive = true;
     bool boundaries = true;         // open borders of meshes (parts cut out of a model)
     CullMode cull = CullMode::Automatic;
+    // How the views share one render pass. On lavapipe both run at the same speed (its
+    // single-threaded vertex stage is the bottleneck, bench/contours_bench); layers have no
+    // image-size limit, so they are the default.
+    ViewBatching batching = ViewBatching::Layers;
 };
 
 // Line images of one mesh: `views` layers of size x size bytes, 255 on a line, 0 elsewhere.

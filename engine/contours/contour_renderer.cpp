@@ -53,14 +53,28 @@ ContourRenderer::ContourRenderer(gpu::Context& context, const ContourParams& par
     counter_readback_ = gpu::Buffer(context, sizeof(gpu_layout::ContourCounters), 0, gpu::MemoryKind::Readback);
 }
 
+uint32_t ContourRenderer::atlas_columns(int views) const {
+    if (params_.batching == ViewBatching::Layers) return 0;
+    return uint32_t(std::ceil(std::sqrt(double(views))));
+}
+
 void ContourRenderer::ensure_targets(int views) {
-    if (views <= target_views_) return;
     const uint32_t size = uint32_t(params_.image_size);
-    color_ = gpu::Image(context_, {kColorFormat, size, size, uint32_t(views),
+    uint32_t cols = atlas_columns(views);
+    uint32_t width = size, height = size, layers = uint32_t(views);
+    if (cols) {
+        width = cols * size;
+        height = ((uint32_t(views) + cols - 1) / cols) * size;
+        layers = 1;
+    }
+    if (width == target_width_ && height == target_height_ && layers == target_layers_) return;
+    color_ = gpu::Image(context_, {kColorFormat, width, height, layers,
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
-    depth_image_ = gpu::Image(context_, {kDepthFormat, size, size, uint32_t(views), VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
-    pixel_readback_ = gpu::Buffer(context_, VkDeviceSize(size) * size * uint32_t(views), 0, gpu::MemoryKind::Readback);
-    target_views_ = views;
+    depth_image_ = gpu::Image(context_, {kDepthFormat, width, height, layers, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
+    pixel_readback_ = gpu::Buffer(context_, VkDeviceSize(width) * height * layers, 0, gpu::MemoryKind::Readback);
+    target_width_ = width;
+    target_height_ = height;
+    target_layers_ = layers;
 }
 
 void ContourRenderer::ensure_buffer(gpu::Buffer& buffer, VkDeviceSize size, VkBufferUsageFlags usage, gpu::MemoryKind kind) {
@@ -127,6 +141,8 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
     push.draw_silhouettes = params_.silhouettes;
     push.draw_suggestive = params_.suggestive;
     push.draw_boundaries = params_.boundaries;
+    push.atlas_columns = atlas_columns(n_views);
+    const uint32_t width = target_width_, height = target_height_, layers = target_layers_;
 
     context_.submit_and_wait([&](VkCommandBuffer cmd) {
         timer_.reset(cmd);
@@ -149,7 +165,6 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
         };
         dispatch(perview_, groups(mesh.vertex_count(), 64), views);
         compute_to_compute();
-        timer_.stamp(cmd, 1, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
         dispatch(segments_, groups(mesh.face_count() + mesh.boundary_count(), 64), views);
         compute_to_compute();
         dispatch(finish_, 1, 1);
@@ -158,7 +173,7 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
                                 VK_PIPELINE_STAGE_2_COPY_BIT,
                             VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
                                 VK_ACCESS_2_TRANSFER_READ_BIT);
-        timer_.stamp(cmd, 2, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+        timer_.stamp(cmd, 1, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
 
         gpu::image_barrier(cmd, color_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                            VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
@@ -180,14 +195,14 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
         depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
         depth.clearValue.depthStencil = {1.0f, 0};
         VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        rendering.renderArea = {{0, 0}, {size, size}};
-        rendering.layerCount = views;
+        rendering.renderArea = {{0, 0}, {width, height}};
+        rendering.layerCount = layers;
         rendering.colorAttachmentCount = 1;
         rendering.pColorAttachments = &color;
         rendering.pDepthAttachment = &depth;
         vkCmdBeginRendering(cmd, &rendering);
-        VkViewport viewport{0.0f, 0.0f, float(size), float(size), 0.0f, 1.0f};
-        VkRect2D scissor{{0, 0}, {size, size}};
+        VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+        VkRect2D scissor{{0, 0}, {width, height}};
 
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_.pipeline.get());
         vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -203,32 +218,31 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
         vkCmdPushConstants(cmd, lines_.layout.get(), VK_SHADER_STAGE_ALL, 0, kPushSize, &push);
         vkCmdDrawIndirect(cmd, counter_buffer_.handle(), 0, 1, sizeof(VkDrawIndirectCommand));
         vkCmdEndRendering(cmd);
-        timer_.stamp(cmd, 3, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT);
+        timer_.stamp(cmd, 2, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT);
 
         gpu::image_barrier(cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                            VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
         VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, views};
-        region.imageExtent = {size, size, 1};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers};
+        region.imageExtent = {width, height, 1};
         vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pixel_readback_.handle(), 1, &region);
         VkBufferCopy counter_copy{0, 0, sizeof(gpu_layout::ContourCounters)};
         vkCmdCopyBuffer(cmd, counter_buffer_.handle(), counter_readback_.handle(), 1, &counter_copy);
         gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                             VK_ACCESS_2_HOST_READ_BIT);
-        timer_.stamp(cmd, 4, VK_PIPELINE_STAGE_2_COPY_BIT);
+        timer_.stamp(cmd, 3, VK_PIPELINE_STAGE_2_COPY_BIT);
     });
 
     counter_readback_.invalidate();
     gpu_layout::ContourCounters counters;
     std::memcpy(&counters, counter_readback_.mapped(), sizeof(counters));
     emitted = counters.segments_emitted;
-    std::vector<double> ms = timer_.read_ms(5);
-    timings_.perview_ms = ms[1];
-    timings_.segments_ms = ms[2] - ms[1];
-    timings_.raster_ms = ms[3] - ms[2];
-    timings_.readback_ms = ms[4] - ms[3];
-    timings_.gpu_ms = ms[4];
+    std::vector<double> ms = timer_.read_ms(4);
+    timings_.compute_ms = ms[1];
+    timings_.raster_ms = ms[2] - ms[1];
+    timings_.readback_ms = ms[3] - ms[2];
+    timings_.gpu_ms = ms[3];
     timings_.segments = std::min(emitted, capacity);
     if (emitted > capacity) return false;
 
@@ -237,8 +251,17 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
     out.views = n_views;
     out.pixels.resize(size_t(size) * size * views);
     const uint8_t* src = static_cast<const uint8_t*>(pixel_readback_.mapped());
-    // UNORM 1.0 arrives as 255 already; anything the blend left in between counts as a line.
-    std::transform(src, src + out.pixels.size(), out.pixels.begin(), [](uint8_t v) { return uint8_t(v ? 255 : 0); });
+    if (push.atlas_columns == 0) {
+        std::copy(src, src + out.pixels.size(), out.pixels.begin());
+    } else {
+        // Cut the atlas into one image per view.
+        const uint32_t cols = push.atlas_columns;
+        for (uint32_t v = 0; v < views; ++v) {
+            const uint8_t* tile = src + size_t(v / cols) * size * width + size_t(v % cols) * size;
+            uint8_t* dst = out.view(int(v)).data();
+            for (uint32_t y = 0; y < size; ++y) std::memcpy(dst + size_t(y) * size, tile + size_t(y) * width, size);
+        }
+    }
     return true;
 }
 

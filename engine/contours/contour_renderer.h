@@ -21,9 +21,10 @@
 namespace s2d::contours {
 
 struct ContourTimings {
-    double perview_ms = 0.0;   // GPU time of each pass
-    double segments_ms = 0.0;
-    double raster_ms = 0.0;
+    // GPU time of each stage, from timestamps. (lavapipe runs the two compute passes so that
+    // a timestamp between them is not meaningful, so they are reported together.)
+    double compute_ms = 0.0;   // n.v, kr, D_w kr per (vertex, view), then segments per (face, view)
+    double raster_ms = 0.0;    // depth of the mesh and the lines, every view
     double readback_ms = 0.0;
     double gpu_ms = 0.0;       // all passes
     uint32_t segments = 0;     // line segments drawn
@@ -44,6 +45,7 @@ public:
 
 private:
     void ensure_targets(int views);
+    uint32_t atlas_columns(int views) const;
     void ensure_buffer(gpu::Buffer& buffer, VkDeviceSize size, VkBufferUsageFlags usage, gpu::MemoryKind kind);
     bool try_render(const ContourMesh& mesh, int views, uint32_t capacity, LineImages& out, uint32_t& emitted);
 
@@ -58,6 +60,7 @@ private:
     gpu::Image color_;
     gpu::Image depth_image_;
     int target_views_ = 0;
+    uint32_t target_width_ = 0, target_height_ = 0, target_layers_ = 0;
     gpu::Buffer vertex_buffer_, index_buffer_, boundary_buffer_, view_buffer_;
     gpu::Buffer perview_buffer_, segment_buffer_, counter_buffer_, counter_readback_, pixel_readback_;
     ContourTimings timings_;

@@ -30,7 +30,7 @@ struct ContourPush {
     uint draw_silhouettes;
     uint draw_suggestive;
     uint draw_boundaries;
-    uint pad;
+    uint atlas_columns;             // 0: one array layer per view; n: views tiled n to a row in layer 0
 };
 
 #ifdef __cplusplus

@@ -21,3 +21,17 @@ vec4 project_to_clip(vec3 p, ContourView view) {
     return vec4(dot(q, view.right.xyz) * inv_r, -dot(q, view.up.xyz) * inv_r,
                 0.5 - 0.5 * dot(q, view.toward_camera.xyz) * inv_r, 1.0);
 }
+
+// Places a view's clip-space position into its tile of the atlas (when atlas_columns > 0).
+// Every drawing lies inside its tile, since the image half extent exceeds the bounding radius,
+// so tiles need no clipping of their own.
+vec4 to_atlas(vec4 clip, uint view) {
+    if (pc.atlas_columns == 0u) return clip;
+    uint cols = pc.atlas_columns;
+    uint rows = (pc.view_count + cols - 1u) / cols;
+    vec2 tile = vec2(float(view % cols), float(view / cols));
+    vec2 uv = (clip.xy * 0.5 + 0.5 + tile) / vec2(float(cols), float(rows));
+    return vec4(uv * 2.0 - 1.0, clip.zw);
+}
+
+int output_layer(uint view) { return pc.atlas_columns == 0u ? int(view) : 0; }

@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
+#include "engine/contours/contour_backend.h"
 #include "engine/contours/contour_cpu.h"
 #include "engine/contours/contour_renderer.h"
 #include "engine/geometry/mesh_io.h"
@@ -21,7 +23,7 @@ struct ContoursOptions {
     int views = 169;
     int view = -1;
     int sheet_tile = 160;
-    bool cpu = false;
+    std::string backend = "vulkan";
     bool allow_degenerate = false;
     contours::ContourParams params;
 };
@@ -64,13 +66,19 @@ int run(const ContoursOptions& o, const GlobalOptions& global) {
     if (o.view >= 0) frames = {sphere[o.view]};
 
     contours::LineImages images;
-    std::string device = "CPU reference";
-    if (o.cpu) {
+    std::string device = "the CPU (OpenMP)";
+    contours::ContourBackend backend = contours::parse_backend(o.backend);
+    std::unique_ptr<gpu::Context> context;
+    if (backend != contours::ContourBackend::Cpu) {
+        context = std::make_unique<gpu::Context>(context_options_from_environment(global.device));
+        backend = contours::resolve_backend(backend, context.get());
+    }
+    auto t_start = std::chrono::steady_clock::now();
+    if (backend == contours::ContourBackend::Cpu) {
         images = contours::render_contours_cpu(prepared, frames, o.params);
     } else {
-        gpu::Context context(context_options_from_environment(global.device));
-        device = context.device_info().name;
-        contours::ContourRenderer renderer(context, o.params);
+        device = context->device_info().name + " (Vulkan)";
+        contours::ContourRenderer renderer(*context, o.params);
         images = renderer.render(prepared, frames);
     }
     auto t2 = std::chrono::steady_clock::now();
@@ -89,8 +97,9 @@ int run(const ContoursOptions& o, const GlobalOptions& global) {
     auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     std::printf("%s: %zu vertices, %zu faces%s; %d views of %dx%d on %s\n", o.mesh.c_str(), mesh.positions.size(),
                 mesh.faces.size(), prepared.closed ? "" : " (open)", images.views, images.size, images.size, device.c_str());
-    std::printf("curvature %.1f ms, contours %.1f ms (%.0f views/s); wrote %d PNGs and contact_sheet.png to %s\n",
-                ms(t0, t1), ms(t1, t2), 1000.0 * images.views / ms(t1, t2), images.views, out_dir.string().c_str());
+    std::printf("curvature %.1f ms, contours %.1f ms (%.0f views/s, pipeline set-up included); wrote %d PNGs and "
+                "contact_sheet.png to %s\n",
+                ms(t0, t1), ms(t_start, t2), 1000.0 * images.views / ms(t_start, t2), images.views, out_dir.string().c_str());
     return 0;
 }
 
@@ -109,7 +118,8 @@ void add_contours_command(CLI::App& app, const GlobalOptions& global, Action& ac
     cmd->add_flag("!--no-suggestive", o->params.suggestive, "draw silhouettes and borders only");
     cmd->add_flag("!--no-boundaries", o->params.boundaries, "do not draw open mesh borders");
     cmd->add_option("--sheet-tile", o->sheet_tile, "contact sheet tile size in pixels")->capture_default_str();
-    cmd->add_flag("--cpu", o->cpu, "use the CPU reference renderer instead of Vulkan");
+    cmd->add_option("--backend", o->backend, "vulkan, cpu, or auto (the faster one for the device: cpu on lavapipe)")
+        ->capture_default_str();
     cmd->add_flag("--allow-degenerate", o->allow_degenerate, "drop degenerate faces with a warning instead of failing");
     cmd->callback([o, &global, &action] { action = [o, &global] { return run(*o, global); }; });
 }
