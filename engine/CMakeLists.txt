@@ -17,8 +17,17 @@ add_library(s2d_engine STATIC
   contours/contour_renderer.cpp
   contours/contour_backend.cpp
   image/png.cpp
+  features/line_image.cpp
+  features/strokes.cpp
+  features/normalize.cpp
+  features/skeleton.cpp
+  features/skeleton_gpu.cpp
+  features/galf.cpp
+  index/vocabulary.cpp
+  index/tfidf.cpp
+  index/inverted_index.cpp
 )
 target_include_directories(s2d_engine PUBLIC "${CMAKE_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/shaders")
-target_link_libraries(s2d_engine PUBLIC Vulkan::Vulkan s2d_shaders OpenMP::OpenMP_CXX PkgConfig::STB)
+target_link_libraries(s2d_engine PUBLIC Vulkan::Vulkan s2d_shaders OpenMP::OpenMP_CXX PkgConfig::STB PkgConfig::FFTW3F nlohmann_json::nlohmann_json)
 target_compile_definitions(s2d_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 s2d_set_warnings(s2d_engine)

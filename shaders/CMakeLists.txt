@@ -5,4 +5,5 @@ s2d_add_shaders(TARGET s2d_shaders SOURCES
   contour_depth.vert.glsl
   contour_lines.vert.glsl
   contour_lines.frag.glsl
+  skeleton_zhang_suen.comp.glsl
 )

@@ -14,11 +14,23 @@ function(s2d_add_test name)
                        PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
 endfunction()
 
+# A program whose tests share one expensive fixture (a corpus it builds) runs as one CTest
+# test, so the fixture is built once.
+function(s2d_add_test_program name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE s2d_test_support GTest::gtest_main)
+  s2d_set_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+endfunction()
+
 s2d_add_test(gpu_context_test)
 s2d_add_test(geometry_mesh_io_test)
 s2d_add_test(geometry_curvature_test)
 s2d_add_test(contours_view_sphere_test)
 s2d_add_test(contours_render_test)
+s2d_add_test(features_test)
+s2d_add_test_program(index_test)
 
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/xdg-runtime")
 file(CHMOD "${CMAKE_BINARY_DIR}/xdg-runtime" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)

@@ -70,6 +70,7 @@ std::string missing_requirement(VkPhysicalDevice device) {
     VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
     VkPhysicalDeviceFeatures2 f{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
     vkGetPhysicalDeviceFeatures2(device, &f);
+    if (!f.features.shaderInt64) return "shaderInt64";
     if (!f12.bufferDeviceAddress) return "bufferDeviceAddress";
     if (!f12.shaderOutputLayer) return "shaderOutputLayer";
     if (!f13.dynamicRendering) return "dynamicRendering";
@@ -292,6 +293,7 @@ void Context::create_device(bool surface_support) {
     f12.bufferDeviceAddress = VK_TRUE;
     f12.shaderOutputLayer = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
+    features.features.shaderInt64 = VK_TRUE;  // 64-bit buffer addresses in push constants
 
     std::vector<const char*> extensions;
     if (surface_support) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);

@@ -1,0 +1,165 @@
+#include "engine/features/galf.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <mutex>
+#include <numbers>
+#include <stdexcept>
+
+#include <fftw3.h>
+
+namespace s2d::features {
+namespace {
+// FFTW's planner is not thread-safe; execution with the new-array interface is.
+std::mutex& planner_mutex() {
+    static std::mutex m;
+    return m;
+}
+}  // namespace
+
+struct GalfExtractor::Plans {
+    fftwf_plan forward = nullptr;
+    fftwf_plan inverse = nullptr;
+    ~Plans() {
+        std::lock_guard lock(planner_mutex());
+        if (forward) fftwf_destroy_plan(forward);
+        if (inverse) fftwf_destroy_plan(inverse);
+    }
+};
+
+GalfExtractor::GalfExtractor(int image_size, const GalfParams& params) : size_(image_size), params_(params) {
+    if (image_size < 16 || image_size > 4096) throw std::invalid_argument("GALF image size must be within 16..4096");
+    if (params.orientations < 1 || params.grid < 1 || params.cells < 1 || !(params.feature_size > 0.0f))
+        throw std::invalid_argument("GALF parameters must be positive");
+    const int n = size_;
+    const float f0 = params.peak_frequency;
+    const float s_par = params.bandwidth_ratio * f0;
+    const float s_perp = params.line_width;
+    for (int o = 0; o < params.orientations; ++o) {
+        float theta = std::numbers::pi_v<float> * float(o) / float(params.orientations);
+        float c = std::cos(theta), s = std::sin(theta);
+        std::vector<float> g(size_t(n) * n);
+        for (int ky = 0; ky < n; ++ky)
+            for (int kx = 0; kx < n; ++kx) {
+                float fx = float(kx <= n / 2 ? kx : kx - n) / float(n);
+                float fy = float(ky <= n / 2 ? ky : ky - n) / float(n);
+                float par = fx * c + fy * s;
+                float perp = -fx * s + fy * c;
+                float e = (par - f0) * (par - f0) / (2.0f * s_par * s_par) + perp * perp / (2.0f * s_perp * s_perp);
+                g[size_t(ky) * n + kx] = std::exp(-e);
+            }
+        filters_.push_back(std::move(g));
+    }
+    plans_ = std::make_unique<Plans>();
+    std::lock_guard lock(planner_mutex());
+    fftwf_complex* a = fftwf_alloc_complex(size_t(n) * n);
+    fftwf_complex* b = fftwf_alloc_complex(size_t(n) * n);
+    plans_->forward = fftwf_plan_dft_2d(n, n, a, b, FFTW_FORWARD, FFTW_ESTIMATE);
+    plans_->inverse = fftwf_plan_dft_2d(n, n, a, b, FFTW_BACKWARD, FFTW_ESTIMATE);
+    fftwf_free(a);
+    fftwf_free(b);
+    if (!plans_->forward || !plans_->inverse) throw std::runtime_error("FFTW could not plan a " + std::to_string(n) + "^2 transform");
+}
+
+GalfExtractor::~GalfExtractor() = default;
+
+std::vector<std::vector<float>> GalfExtractor::responses(const LineImage& image) const {
+    if (image.width != size_ || image.height != size_)
+        throw std::invalid_argument("GALF expects " + std::to_string(size_) + "x" + std::to_string(size_) + " images");
+    const size_t n2 = size_t(size_) * size_;
+    fftwf_complex* in = fftwf_alloc_complex(n2);
+    fftwf_complex* spectrum = fftwf_alloc_complex(n2);
+    fftwf_complex* out = fftwf_alloc_complex(n2);
+    for (size_t i = 0; i < n2; ++i) {
+        in[i][0] = image.pixels[i] ? 1.0f : 0.0f;
+        in[i][1] = 0.0f;
+    }
+    fftwf_execute_dft(plans_->forward, in, spectrum);
+    std::vector<std::vector<float>> maps;
+    const float inv_n2 = 1.0f / float(n2);
+    for (const std::vector<float>& g : filters_) {
+        for (size_t i = 0; i < n2; ++i) {
+            in[i][0] = spectrum[i][0] * g[i];
+            in[i][1] = spectrum[i][1] * g[i];
+        }
+        fftwf_execute_dft(plans_->inverse, in, out);
+        std::vector<float> map(n2);
+        for (size_t i = 0; i < n2; ++i) map[i] = std::sqrt(out[i][0] * out[i][0] + out[i][1] * out[i][1]) * inv_n2;
+        maps.push_back(std::move(map));
+    }
+    fftwf_free(in);
+    fftwf_free(spectrum);
+    fftwf_free(out);
+    return maps;
+}
+
+GalfFeatures GalfExtractor::describe(const LineImage& image, const std::vector<std::vector<float>>& maps) const {
+    const int n = size_;
+    const int stride = n + 1;
+    // Summed-area tables (one row and column of zeros in front) of each map and of the lines.
+    auto integral = [&](auto value) {
+        std::vector<double> t(size_t(stride) * stride, 0.0);
+        for (int y = 0; y < n; ++y) {
+            double row = 0.0;
+            for (int x = 0; x < n; ++x) {
+                row += value(size_t(y) * n + x);
+                t[size_t(y + 1) * stride + x + 1] = t[size_t(y) * stride + x + 1] + row;
+            }
+        }
+        return t;
+    };
+    std::vector<std::vector<double>> tables;
+    for (const auto& m : maps) tables.push_back(integral([&](size_t i) { return double(m[i]); }));
+    std::vector<double> lines = integral([&](size_t i) { return image.pixels[i] ? 1.0 : 0.0; });
+    auto box_sum = [&](const std::vector<double>& t, int x0, int y0, int x1, int y1) {
+        x0 = std::clamp(x0, 0, n);
+        x1 = std::clamp(x1, 0, n);
+        y0 = std::clamp(y0, 0, n);
+        y1 = std::clamp(y1, 0, n);
+        if (x1 <= x0 || y1 <= y0) return 0.0;
+        return t[size_t(y1) * stride + x1] - t[size_t(y0) * stride + x1] - t[size_t(y1) * stride + x0] + t[size_t(y0) * stride + x0];
+    };
+
+    GalfFeatures f;
+    f.dims = params_.dims();
+    const float patch = params_.feature_size * float(n);
+    const float cell = patch / float(params_.cells);
+    std::vector<float> d(size_t(f.dims));
+    for (int gy = 0; gy < params_.grid; ++gy)
+        for (int gx = 0; gx < params_.grid; ++gx) {
+            float cx = keypoint_coordinate(gx, params_.grid, n), cy = keypoint_coordinate(gy, params_.grid, n);
+            int px0 = int(std::lround(cx - 0.5f * patch)), py0 = int(std::lround(cy - 0.5f * patch));
+            int px1 = int(std::lround(cx + 0.5f * patch)), py1 = int(std::lround(cy + 0.5f * patch));
+            if (box_sum(lines, px0, py0, px1, py1) == 0.0) {
+                ++f.empty_patches;
+                continue;
+            }
+            double norm2 = 0.0;
+            size_t k = 0;
+            for (int j = 0; j < params_.cells; ++j)
+                for (int i = 0; i < params_.cells; ++i) {
+                    int x0 = int(std::lround(cx - 0.5f * patch + float(i) * cell));
+                    int y0 = int(std::lround(cy - 0.5f * patch + float(j) * cell));
+                    int x1 = int(std::lround(cx - 0.5f * patch + float(i + 1) * cell));
+                    int y1 = int(std::lround(cy - 0.5f * patch + float(j + 1) * cell));
+                    // Mean over the whole cell area: pixels outside the image count as zero.
+                    double area = double(std::max(1, (x1 - x0) * (y1 - y0)));
+                    for (const auto& t : tables) {
+                        double mean = box_sum(t, x0, y0, x1, y1) / area;
+                        d[k++] = float(mean);
+                        norm2 += mean * mean;
+                    }
+                }
+            if (norm2 <= 0.0) {
+                ++f.empty_patches;
+                continue;
+            }
+            float inv = float(1.0 / std::sqrt(norm2));
+            for (float v : d) f.values.push_back(v * inv);
+            f.keypoints.push_back(uint32_t(gy * params_.grid + gx));
+        }
+    return f;
+}
+
+}  // namespace s2d::features

@@ -1,0 +1,148 @@
+#include "engine/features/strokes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace s2d::features {
+namespace {
+
+// Coordinates this far outside the canvas (in canvas sizes) are no drawing but a broken file.
+constexpr float kAbsurdFactor = 10.0f;
+
+[[noreturn]] void fail(const std::string& origin, const std::string& what) { throw SketchError(origin + ": " + what); }
+
+}  // namespace
+
+Sketch parse_sketch(const std::string& text, const std::string& origin) {
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        fail(origin, std::string("not valid JSON (") + e.what() + ")");
+    }
+    if (!j.is_object()) fail(origin, "expected a JSON object");
+    if (j.value("format", "") != "s2d-strokes") fail(origin, "not an s2d stroke file (\"format\" must be \"s2d-strokes\")");
+    if (!j.contains("version") || !j["version"].is_number_integer()) fail(origin, "missing integer \"version\"");
+    int version = j["version"].get<int>();
+    if (version > kStrokeFormatVersion)
+        fail(origin, "format version " + std::to_string(version) + " is newer than this s2d reads (" +
+                         std::to_string(kStrokeFormatVersion) + ")");
+    Sketch sketch;
+    if (j.contains("canvas")) {
+        const auto& c = j["canvas"];
+        if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number())
+            fail(origin, "\"canvas\" must be [width, height]");
+        sketch.canvas_width = c[0].get<int>();
+        sketch.canvas_height = c[1].get<int>();
+        if (sketch.canvas_width < 1 || sketch.canvas_height < 1 || sketch.canvas_width > 16384 || sketch.canvas_height > 16384)
+            fail(origin, "canvas size must be within 1..16384");
+    }
+    if (!j.contains("strokes") || !j["strokes"].is_array()) fail(origin, "missing array \"strokes\"");
+    const float limit = kAbsurdFactor * float(std::max(sketch.canvas_width, sketch.canvas_height));
+    size_t si = 0;
+    for (const auto& js : j["strokes"]) {
+        std::string where = "stroke " + std::to_string(si);
+        if (!js.is_object() || !js.contains("points") || !js["points"].is_array()) fail(origin, where + ": missing \"points\"");
+        Stroke stroke;
+        size_t pi = 0;
+        for (const auto& jp : js["points"]) {
+            std::string at = where + ", point " + std::to_string(pi);
+            if (!jp.is_array() || jp.size() != 2) fail(origin, at + ": a point must be [x, y]");
+            // JSON has no NaN; files written by other tools spell it as null or a string.
+            if (!jp[0].is_number() || !jp[1].is_number()) fail(origin, at + ": coordinates must be numbers (NaN is not)");
+            glm::vec2 p(jp[0].get<double>(), jp[1].get<double>());
+            if (!std::isfinite(p.x) || !std::isfinite(p.y)) fail(origin, at + ": coordinate is not finite");
+            if (std::abs(p.x) > limit || std::abs(p.y) > limit)
+                fail(origin, at + ": coordinate (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                                 ") is absurdly far outside the canvas");
+            stroke.points.push_back(p);
+            ++pi;
+        }
+        if (stroke.points.empty()) fail(origin, where + ": has no points");
+        if (js.contains("pressure")) {
+            const auto& jpr = js["pressure"];
+            if (!jpr.is_array() || jpr.size() != stroke.points.size())
+                fail(origin, where + ": \"pressure\" must have one value per point");
+            for (const auto& v : jpr) {
+                if (!v.is_number()) fail(origin, where + ": pressure values must be numbers");
+                stroke.pressure.push_back(std::clamp(v.get<float>(), 0.0f, 1.0f));
+            }
+        }
+        sketch.strokes.push_back(std::move(stroke));
+        ++si;
+    }
+    return sketch;
+}
+
+Sketch read_sketch(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SketchError(path.string() + ": cannot open file");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (ss.str().empty()) throw SketchError(path.string() + ": file is empty");
+    return parse_sketch(ss.str(), path.string());
+}
+
+std::string sketch_to_json(const Sketch& sketch) {
+    nlohmann::json j;
+    j["format"] = "s2d-strokes";
+    j["version"] = kStrokeFormatVersion;
+    j["canvas"] = {sketch.canvas_width, sketch.canvas_height};
+    j["strokes"] = nlohmann::json::array();
+    for (const Stroke& s : sketch.strokes) {
+        nlohmann::json js;
+        js["points"] = nlohmann::json::array();
+        for (glm::vec2 p : s.points) js["points"].push_back({p.x, p.y});
+        if (!s.pressure.empty()) js["pressure"] = s.pressure;
+        j["strokes"].push_back(std::move(js));
+    }
+    return j.dump();
+}
+
+void check_not_empty(const Sketch& sketch, const std::string& origin) {
+    for (const Stroke& s : sketch.strokes)
+        if (!s.points.empty()) return;
+    throw SketchError(origin + ": the sketch is empty (no strokes with points)");
+}
+
+LineImage rasterize_mapped(const Sketch& sketch, int width, int height, float scale, glm::vec2 offset,
+                           const RasterParams& params) {
+    LineImage image(width, height);
+    const float r = 0.5f * params.line_width_px;
+    auto stamp_segment = [&](glm::vec2 a, glm::vec2 b) {
+        int x0 = std::max(0, int(std::floor(std::min(a.x, b.x) - r)));
+        int x1 = std::min(width - 1, int(std::ceil(std::max(a.x, b.x) + r)));
+        int y0 = std::max(0, int(std::floor(std::min(a.y, b.y) - r)));
+        int y1 = std::min(height - 1, int(std::ceil(std::max(a.y, b.y) + r)));
+        glm::vec2 d = b - a;
+        float len2 = glm::dot(d, d);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
+                float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, d) / len2, 0.0f, 1.0f) : 0.0f;
+                glm::vec2 q = a + t * d - p;
+                if (glm::dot(q, q) <= r * r) image.at(x, y) = 255;
+            }
+    };
+    for (const Stroke& s : sketch.strokes) {
+        if (s.points.empty()) continue;
+        glm::vec2 prev = s.points[0] * scale + offset;
+        if (s.points.size() == 1) stamp_segment(prev, prev);
+        for (size_t i = 1; i < s.points.size(); ++i) {
+            glm::vec2 p = s.points[i] * scale + offset;
+            stamp_segment(prev, p);
+            prev = p;
+        }
+    }
+    return image;
+}
+
+LineImage rasterize(const Sketch& sketch, const RasterParams& params) {
+    return rasterize_mapped(sketch, sketch.canvas_width, sketch.canvas_height, 1.0f, glm::vec2(0.0f), params);
+}
+
+}  // namespace s2d::features

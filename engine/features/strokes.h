@@ -1,0 +1,60 @@
+#pragma once
+// Free-hand strokes as the studio records them and session files store them, and their
+// rasterisation into a line image.
+//
+// File format (JSON):
+//   {"format": "s2d-strokes", "version": 1, "canvas": [width, height],
+//    "strokes": [{"points": [[x, y], ...], "pressure": [p, ...]}, ...]}
+// Coordinates are canvas pixels, origin top left, y down; "pressure" is optional (0..1).
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/features/line_image.h"
+
+namespace s2d::features {
+
+struct Stroke {
+    std::vector<glm::vec2> points;
+    std::vector<float> pressure;  // empty, or one per point
+};
+
+struct Sketch {
+    int canvas_width = 320;
+    int canvas_height = 320;
+    std::vector<Stroke> strokes;
+};
+
+class SketchError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kStrokeFormatVersion = 1;
+
+// Reads and checks a stroke file; the error names the file and the stroke and point at fault
+// (NaN or infinite coordinates, a stroke without points, coordinates absurdly far outside the
+// canvas, a newer format version).
+Sketch read_sketch(const std::filesystem::path& path);
+// Parses the same format from text; `origin` names the source in errors.
+Sketch parse_sketch(const std::string& text, const std::string& origin);
+std::string sketch_to_json(const Sketch& sketch);
+
+// Throws SketchError when the sketch has no points at all.
+void check_not_empty(const Sketch& sketch, const std::string& origin);
+
+struct RasterParams {
+    float line_width_px = 2.0f;
+};
+
+// Draws every stroke as a chain of round-capped segments onto a canvas-sized line image.
+LineImage rasterize(const Sketch& sketch, const RasterParams& params = {});
+
+// Draws the strokes after mapping them by `scale` and `offset` onto a width x height image.
+LineImage rasterize_mapped(const Sketch& sketch, int width, int height, float scale, glm::vec2 offset,
+                           const RasterParams& params = {});
+
+}  // namespace s2d::features

@@ -1,0 +1,236 @@
+// Line-image features: strokes, normalisation, centre window, Zhang-Suen thinning (CPU and
+// GPU), and GALF descriptors.
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "engine/contours/contour_cpu.h"
+#include "engine/features/galf.h"
+#include "engine/features/normalize.h"
+#include "engine/features/skeleton.h"
+#include "engine/features/skeleton_gpu.h"
+#include "engine/features/strokes.h"
+#include "engine/geometry/primitives.h"
+#include "tests/support/gpu_test.h"
+#include "tests/support/test_meshes.h"
+
+namespace s2d {
+namespace {
+
+using features::LineImage;
+
+LineImage from_rows(const std::vector<std::string>& rows) {
+    LineImage im(int(rows[0].size()), int(rows.size()));
+    for (int y = 0; y < im.height; ++y)
+        for (int x = 0; x < im.width; ++x) im.at(x, y) = rows[size_t(y)][size_t(x)] == '#' ? 255 : 0;
+    return im;
+}
+
+std::vector<std::string> to_rows(const LineImage& im) {
+    std::vector<std::string> rows;
+    for (int y = 0; y < im.height; ++y) {
+        std::string r;
+        for (int x = 0; x < im.width; ++x) r += im.at(x, y) ? '#' : '.';
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+// A hand-drawn-looking sketch: a wobbly rectangle with a cross bar, deterministic from a seed.
+features::Sketch wobbly_chair_back(uint32_t seed, glm::vec2 offset = {0, 0}, float scale = 1.0f) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<float> wobble(0.0f, 1.2f);
+    features::Sketch s;
+    s.canvas_width = 640;
+    s.canvas_height = 480;
+    auto line = [&](glm::vec2 a, glm::vec2 b) {
+        features::Stroke st;
+        for (int i = 0; i <= 40; ++i) {
+            glm::vec2 p = a + (b - a) * (float(i) / 40.0f) + glm::vec2(wobble(rng), wobble(rng));
+            st.points.push_back(p * scale + offset);
+        }
+        s.strokes.push_back(st);
+    };
+    line({200, 100}, {420, 105});
+    line({420, 105}, {415, 380});
+    line({415, 380}, {205, 375});
+    line({205, 375}, {200, 100});
+    line({210, 240}, {410, 238});
+    line({310, 110}, {308, 370});
+    return s;
+}
+
+LineImage contour_view(int view) {
+    contours::ContourMesh torus = contours::prepare_contour_mesh(geometry::make_torus(1.0f, 0.4f, 96, 48));
+    contours::ViewSphere sphere(169);
+    contours::LineImages li = contours::render_contours_cpu(torus, {sphere[view]}, contours::ContourParams{});
+    return LineImage(li.size, li.size, li.view(0));
+}
+
+TEST(Skeleton, KnownPatternsGiveKnownSkeletons) {
+    // A 3-pixel-thick horizontal bar thins to its middle row.
+    LineImage bar = from_rows({"..........", ".########.", ".########.", ".########.", ".........."});
+    EXPECT_EQ(to_rows(features::skeletonize(bar)),
+              (std::vector<std::string>{"..........", "..........", "..#####...", "..........", ".........."}));
+    // (Worked by hand: the first sub-iteration strips the bottom row and right column, the
+    // second the top row, left column and the pixel at (7, 2), whose only neighbours are N, W
+    // and NW; what is left is one row with both ends eroded unevenly, as Zhang-Suen does.)
+    // A one-pixel line and an isolated pixel are already skeletons.
+    LineImage thin = from_rows({".......", ".#####.", ".......", "...#..."});
+    EXPECT_EQ(to_rows(features::skeletonize(thin)), to_rows(thin));
+    // A filled 5x5 square thins to its centre.
+    LineImage square = from_rows({".......", ".#####.", ".#####.", ".#####.", ".#####.", ".#####.", "......."});
+    LineImage s = features::skeletonize(square);
+    EXPECT_EQ(s.line_pixels(), 1u);
+    EXPECT_TRUE(s.at(3, 3));
+}
+
+// 8-connected components of the line pixels.
+int components(const LineImage& im) {
+    std::vector<int> label(im.pixels.size(), -1);
+    int n = 0;
+    for (int y = 0; y < im.height; ++y)
+        for (int x = 0; x < im.width; ++x) {
+            if (!im.at(x, y) || label[size_t(y) * im.width + x] >= 0) continue;
+            std::vector<std::pair<int, int>> stack{{x, y}};
+            label[size_t(y) * im.width + x] = n;
+            while (!stack.empty()) {
+                auto [cx, cy] = stack.back();
+                stack.pop_back();
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        int nx = cx + dx, ny = cy + dy;
+                        if (nx < 0 || ny < 0 || nx >= im.width || ny >= im.height || !im.at(nx, ny)) continue;
+                        int& l = label[size_t(ny) * im.width + nx];
+                        if (l < 0) {
+                            l = n;
+                            stack.push_back({nx, ny});
+                        }
+                    }
+            }
+            ++n;
+        }
+    return n;
+}
+
+TEST(Skeleton, IsOnePixelWideAndKeepsConnectivity) {
+    LineImage thick = features::normalize_sketch(wobbly_chair_back(3), {.size = 320, .stroke_width_px = 6.0f});
+    features::SkeletonReport report;
+    LineImage skel = features::skeletonize(thick, &report);
+    EXPECT_GT(report.iterations, 1);
+    EXPECT_EQ(components(skel), components(thick));
+    // One pixel wide: no 2x2 block of line pixels survives.
+    int blocks = 0;
+    for (int y = 0; y + 1 < skel.height; ++y)
+        for (int x = 0; x + 1 < skel.width; ++x)
+            blocks += skel.at(x, y) && skel.at(x + 1, y) && skel.at(x, y + 1) && skel.at(x + 1, y + 1);
+    EXPECT_EQ(blocks, 0);
+    EXPECT_LT(skel.line_pixels(), thick.line_pixels() / 3);
+}
+
+class FeaturesGpu : public testing::GpuTest {};
+
+TEST_F(FeaturesGpu, SkeletonGpuEqualsCpuBitForBit) {
+    std::vector<LineImage> batch;
+    for (uint32_t seed = 0; seed < 4; ++seed)
+        batch.push_back(features::normalize_sketch(wobbly_chair_back(seed), {.size = 320, .stroke_width_px = 2.0f + float(seed) * 2.0f}));
+    for (int v : {10, 80, 150}) batch.push_back(contour_view(v));
+    features::SkeletonGpu gpu(context());
+    int iterations = 0;
+    std::vector<LineImage> out = gpu.skeletonize(batch, &iterations);
+    ASSERT_EQ(out.size(), batch.size());
+    for (size_t i = 0; i < batch.size(); ++i) EXPECT_EQ(out[i].pixels, features::skeletonize(batch[i]).pixels) << "image " << i;
+    EXPECT_GE(iterations, 2);
+}
+
+TEST(Normalize, FitsLinesIntoTheImageCentredWithAspectKept) {
+    features::Sketch s = wobbly_chair_back(1);
+    LineImage n = features::normalize_sketch(s);
+    features::PixelBox box = features::line_bounds(n);
+    // The taller side (the sketch is 275 high, 220 wide) spans 90% of 320.
+    EXPECT_NEAR(box.height(), 288, 4);
+    EXPECT_NEAR(double(box.width()) / box.height(), 225.0 / 285.0, 0.03);
+    EXPECT_NEAR(0.5 * (box.x0 + box.x1), 160.0, 2.0);
+    EXPECT_NEAR(0.5 * (box.y0 + box.y1), 160.0, 2.0);
+    // The raster path gives the same box as the stroke path.
+    LineImage via_raster = features::normalize_image(features::rasterize(s));
+    features::PixelBox box2 = features::line_bounds(via_raster);
+    EXPECT_NEAR(box2.height(), box.height(), 4);
+    EXPECT_NEAR(box2.width(), box.width(), 4);
+}
+
+TEST(Normalize, CentreWindowHasTwoThirdsOfTheBoxArea) {
+    LineImage n = features::normalize_sketch(wobbly_chair_back(2));
+    features::PixelBox box = features::line_bounds(n);
+    features::Region w = features::centre_window(n);
+    double ratio = double(w.size().x * w.size().y) / double(box.width() * box.height());
+    EXPECT_NEAR(ratio, 2.0 / 3.0, 1e-4);
+    LineImage detail = features::centre_window_image(n);
+    EXPECT_FALSE(detail.empty_of_lines());  // the cross bars pass through the centre
+    EXPECT_EQ(detail.width, 320);
+}
+
+TEST(Strokes, RoundTripAndBadInput) {
+    features::Sketch s = wobbly_chair_back(5);
+    s.strokes[0].pressure.assign(s.strokes[0].points.size(), 0.5f);
+    features::Sketch back = features::parse_sketch(features::sketch_to_json(s), "mem");
+    ASSERT_EQ(back.strokes.size(), s.strokes.size());
+    EXPECT_EQ(back.strokes[0].pressure.size(), s.strokes[0].points.size());
+    EXPECT_NEAR(back.strokes[2].points[7].x, s.strokes[2].points[7].x, 1e-3f);
+
+    auto error = [](const std::string& text) {
+        try {
+            features::parse_sketch(text, "bad.json");
+        } catch (const features::SketchError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(error("{").find("bad.json: not valid JSON"), std::string::npos);
+    EXPECT_NE(error(R"({"format":"s2d-strokes","version":1,"strokes":[{"points":[[1,2],[null,3]]}]})").find("stroke 0, point 1"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"format":"s2d-strokes","version":1,"strokes":[{"points":[]}]})").find("stroke 0: has no points"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"format":"s2d-strokes","version":1,"canvas":[100,100],"strokes":[{"points":[[1e9,2]]}]})").find("absurdly far"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"format":"s2d-strokes","version":99,"strokes":[]})").find("newer"), std::string::npos);
+    EXPECT_NE(error(R"({"format":"svg","version":1,"strokes":[]})").find("not an s2d stroke file"), std::string::npos);
+    features::Sketch empty = features::parse_sketch(R"({"format":"s2d-strokes","version":1,"strokes":[]})", "e.json");
+    EXPECT_THROW(features::normalize_sketch(empty), features::SketchError);
+    EXPECT_THROW(features::read_sketch("/nonexistent/s.json"), features::SketchError);
+}
+
+TEST(Galf, EmptyImageGivesNoFeatures) {
+    features::GalfExtractor galf(320);
+    features::GalfFeatures f = galf.extract(LineImage(320, 320));
+    EXPECT_EQ(f.count(), 0u);
+    EXPECT_EQ(f.empty_patches, 1024);
+}
+
+TEST(Galf, DescriptorsAreNormalisedAndOrientationSelective) {
+    features::GalfExtractor galf(320);
+    // Horizontal lines respond to the filter whose frequency axis is vertical (theta = 90 deg).
+    LineImage lines(320, 320);
+    for (int y = 40; y < 280; y += 20)
+        for (int x = 40; x < 280; ++x) lines.at(x, y) = 255;
+    auto maps = galf.responses(lines);
+    ASSERT_EQ(maps.size(), 4u);
+    double energy[4] = {0, 0, 0, 0};
+    for (int o = 0; o < 4; ++o)
+        for (float v : maps[size_t(o)]) energy[o] += v;
+    EXPECT_GT(energy[2], 3.0 * energy[0]);
+    EXPECT_GT(energy[2], 3.0 * energy[1]);
+    features::GalfFeatures f = galf.extract(lines);
+    ASSERT_GT(f.count(), 100u);
+    for (size_t i = 0; i < f.count(); ++i) {
+        double n2 = 0.0;
+        for (int d = 0; d < 64; ++d) n2 += double(f.values[i * 64 + d]) * f.values[i * 64 + d];
+        EXPECT_NEAR(n2, 1.0, 1e-4);
+    }
+    EXPECT_EQ(f.count() + size_t(f.empty_patches), 1024u);
+}
+
+}  // namespace
+}  // namespace s2d

@@ -1,0 +1,191 @@
+// Visual vocabularies, TF-IDF and the inverted index, on features of real contour images.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "engine/contours/contour_cpu.h"
+#include "engine/features/galf.h"
+#include "engine/features/normalize.h"
+#include "engine/features/skeleton.h"
+#include "engine/geometry/primitives.h"
+#include "engine/index/inverted_index.h"
+#include "engine/index/tfidf.h"
+#include "engine/index/vocabulary.h"
+
+namespace s2d {
+namespace {
+
+using features::LineImage;
+
+// Contour images of a dozen procedural shapes from all 169 views (2028 images), normalised
+// and thinned, with their GALF features: a small corpus made by the test itself.
+struct Corpus {
+    std::vector<LineImage> images;
+    std::vector<features::GalfFeatures> features;
+};
+
+const Corpus& corpus() {
+    static Corpus c = [] {
+        std::vector<geometry::Mesh> meshes;
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<float> u(0.0f, 1.0f);
+        for (int i = 0; i < 6; ++i) {
+            std::vector<glm::vec2> profile;
+            float a = 0.15f + 0.3f * u(rng), b = 0.1f + 0.2f * u(rng), f = 2.0f + 6.0f * u(rng);
+            for (int k = 0; k <= 48; ++k) {
+                float t = float(k) / 48.0f;
+                profile.push_back({a + b * std::sin(f * t + 3.0f * u(rng) * 0.1f), -1.0f + 2.0f * t});
+            }
+            meshes.push_back(geometry::make_revolution(profile, 48));
+        }
+        for (int i = 0; i < 3; ++i) meshes.push_back(geometry::make_torus(1.0f, 0.2f + 0.15f * float(i), 64, 32));
+        for (int i = 0; i < 3; ++i) meshes.push_back(geometry::make_box({-1, -0.2f - 0.3f * float(i), -0.5f}, {1, 0.5f, 0.5f}, 4));
+        contours::ViewSphere sphere(169);
+        Corpus out;
+        features::GalfExtractor galf(320);
+        std::vector<contours::LineImages> drawn;
+        for (const geometry::Mesh& m : meshes)
+            drawn.push_back(contours::render_contours_cpu(contours::prepare_contour_mesh(m), sphere.frames(), contours::ContourParams{}));
+        const int views = sphere.size();
+        out.images.resize(drawn.size() * size_t(views));
+        out.features.resize(out.images.size());
+#pragma omp parallel for schedule(dynamic)
+        for (int i = 0; i < int(out.images.size()); ++i) {
+            const contours::LineImages& li = drawn[size_t(i / views)];
+            out.images[size_t(i)] = features::skeletonize(features::normalize_image(LineImage(li.size, li.size, li.view(i % views))));
+            out.features[size_t(i)] = galf.extract(out.images[size_t(i)]);
+        }
+        return out;
+    }();
+    return c;
+}
+
+struct Trained {
+    index::Vocabulary vocabulary;
+    index::KMeansReport report;
+    index::WordStatistics stats;
+    std::vector<index::SparseHistogram> histograms;
+};
+
+const Trained& trained() {
+    static Trained t = [] {
+        const Corpus& c = corpus();
+        std::vector<float> sample;
+        for (size_t i = 0; i < c.features.size(); i += 3)
+            sample.insert(sample.end(), c.features[i].values.begin(), c.features[i].values.end());
+        Trained out;
+        out.vocabulary = index::train_vocabulary(sample, 64, {.words = 200, .max_iterations = 12, .seed = 3}, &out.report);
+        std::vector<std::vector<uint32_t>> words;
+        for (const auto& f : c.features) {
+            words.push_back(index::assign_words(out.vocabulary, f.values));
+            out.stats.add_image(words.back());
+        }
+        for (const auto& w : words) out.histograms.push_back(index::tfidf_histogram(w, out.stats));
+        return out;
+    }();
+    return t;
+}
+
+TEST(Vocabulary, KMeansInertiaDecreasesMonotonically) {
+    const Trained& t = trained();
+    ASSERT_GE(t.report.inertia.size(), 3u);
+    for (size_t i = 1; i < t.report.inertia.size(); ++i) EXPECT_LE(t.report.inertia[i], t.report.inertia[i - 1]) << "iteration " << i;
+    EXPECT_EQ(t.vocabulary.size(), 200);
+}
+
+TEST(Vocabulary, TrainingIsDeterministicAndAssignmentIsNearest) {
+    std::mt19937 rng(5);
+    std::normal_distribution<float> n;
+    std::vector<float> x(3000 * 8);
+    for (float& v : x) v = n(rng);
+    index::Vocabulary a = index::train_vocabulary(x, 8, {.words = 20, .max_iterations = 8, .seed = 9});
+    index::Vocabulary b = index::train_vocabulary(x, 8, {.words = 20, .max_iterations = 8, .seed = 9});
+    EXPECT_EQ(a.centroids, b.centroids);
+    std::vector<uint32_t> w = index::assign_words(a, x);
+    for (size_t i = 0; i < 3000; i += 37) {
+        auto d = [&](int c) {
+            float s = 0;
+            for (int k = 0; k < 8; ++k) s += (x[i * 8 + k] - a.centroids[size_t(c) * 8 + k]) * (x[i * 8 + k] - a.centroids[size_t(c) * 8 + k]);
+            return s;
+        };
+        for (int c = 0; c < 20; ++c) EXPECT_LE(d(int(w[i])), d(c));
+    }
+    EXPECT_THROW(index::train_vocabulary(std::vector<float>(8 * 5), 8, {.words = 20}), std::invalid_argument);
+}
+
+TEST(TfIdf, FollowsThePapersFormula) {
+    index::WordStatistics stats;
+    std::vector<uint32_t> a = {0, 0, 1}, b = {1, 2, 2, 2};
+    stats.add_image(a);
+    stats.add_image(b);  // N = 7, N_0 = 2, N_1 = 2, N_2 = 3
+    index::SparseHistogram h = index::tfidf_histogram(a, stats);
+    ASSERT_EQ(h.words, (std::vector<uint32_t>{0, 1}));
+    EXPECT_NEAR(h.weights[0], (2.0 / 3.0) * std::log(7.0 / 2.0), 1e-6);
+    EXPECT_NEAR(h.weights[1], (1.0 / 3.0) * std::log(7.0 / 2.0), 1e-6);
+    EXPECT_NEAR(index::cosine_similarity(h, h), 1.0, 1e-12);
+    EXPECT_EQ(index::cosine_similarity(h, index::SparseHistogram{}), 0.0);
+}
+
+TEST(InvertedIndex, IdenticalImagesScoreOneAndEachRetrievesItselfFirst) {
+    const Trained& t = trained();
+    ASSERT_GE(t.histograms.size(), 2000u);
+    index::InvertedIndex ix;
+    for (size_t i = 0; i < t.histograms.size(); ++i) ix.add(uint32_t(i), t.histograms[i]);
+    int first = 0, checked = 0;
+    for (size_t i = 0; i < t.histograms.size(); i += 7) {
+        if (t.histograms[i].empty()) continue;
+        ++checked;
+        std::vector<index::Match> m = ix.query(t.histograms[i], 5);
+        ASSERT_FALSE(m.empty());
+        EXPECT_NEAR(ix.score(t.histograms[i], uint32_t(i)), 1.0, 1e-9);
+        // Views of a symmetric shape can coincide exactly: then the tie goes to the lower id,
+        // which must also score 1.
+        if (m[0].image == i) ++first;
+        else EXPECT_NEAR(m[0].score, 1.0, 1e-9) << "image " << i << " was beaten by " << m[0].image;
+    }
+    EXPECT_GT(checked, 250);
+    EXPECT_GT(first, checked * 8 / 10);
+}
+
+TEST(InvertedIndex, RankingEqualsBruteForceExactly) {
+    const Trained& t = trained();
+    index::InvertedIndex ix;
+    for (size_t i = 0; i < t.histograms.size(); ++i) ix.add(uint32_t(i * 3 + 1), t.histograms[i]);  // sparse ids
+    for (size_t q = 0; q < t.histograms.size(); q += 101) {
+        std::vector<index::Match> a = ix.query(t.histograms[q], 50), b = ix.brute_force(t.histograms[q], 50);
+        ASSERT_EQ(a.size(), b.size());
+        for (size_t k = 0; k < a.size(); ++k) {
+            EXPECT_EQ(a[k].image, b[k].image);
+            EXPECT_EQ(a[k].score, b[k].score);  // bit for bit
+        }
+        std::vector<uint32_t> cand = ix.candidates(t.histograms[q]);
+        EXPECT_LE(cand.size(), ix.images());
+        for (const index::Match& m : a) EXPECT_TRUE(std::binary_search(cand.begin(), cand.end(), m.image));
+    }
+    EXPECT_THROW(ix.add(1, t.histograms[0]), std::invalid_argument);
+}
+
+TEST(InvertedIndex, ShiftedOrScaledDrawingGivesANearIdenticalHistogram) {
+    const Trained& t = trained();
+    features::GalfExtractor galf(320);
+    // One contour view drawn again shifted by 37 px and scaled by 0.8 on a larger canvas.
+    const LineImage& original = corpus().images[400];
+    LineImage canvas(480, 480);
+    for (int y = 0; y < 320; ++y)
+        for (int x = 0; x < 320; ++x)
+            if (original.at(x, y)) canvas.at(int(37 + 0.8f * float(x)), int(21 + 0.8f * float(y))) = 255;
+    LineImage again = features::skeletonize(features::normalize_image(canvas));
+    auto words = index::assign_words(t.vocabulary, galf.extract(again).values);
+    index::SparseHistogram h = index::tfidf_histogram(words, t.stats);
+    double same = index::cosine_similarity(h, t.histograms[400]);
+    EXPECT_GT(same, 0.8);
+    // ... and much closer to its source than a typical other image is.
+    double others = 0.0;
+    for (size_t i = 0; i < t.histograms.size(); i += 50) others += index::cosine_similarity(h, t.histograms[i]);
+    others /= double((t.histograms.size() + 49) / 50);
+    EXPECT_GT(same, others + 0.3) << "mean similarity to others " << others;
+}
+
+}  // namespace
+}  // namespace s2d
