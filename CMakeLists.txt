@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(s2d VERSION 0.1.0 LANGUAGES CXX)
+project(s2d VERSION 0.1.0 LANGUAGES C CXX)
 
 # s2d: Sketch-to-Design (Xie et al.), a part-assembly modeler driven by sketches.
 # Every dependency is a Debian 12 package; see README.md for why each one is here.
@@ -25,6 +25,8 @@ find_package(OpenMP REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(glslang REQUIRED)  # VkFFT compiles its kernels with it
 find_package(CLI11 CONFIG QUIET)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(SPIRV_VAL spirv-val REQUIRED)

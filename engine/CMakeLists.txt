@@ -23,11 +23,18 @@ add_library(s2d_engine STATIC
   features/skeleton.cpp
   features/skeleton_gpu.cpp
   features/galf.cpp
+  features/galf_gpu.cpp
+  features/vkfft_glue.cpp
   index/vocabulary.cpp
   index/tfidf.cpp
   index/inverted_index.cpp
 )
 target_include_directories(s2d_engine PUBLIC "${CMAKE_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/shaders")
-target_link_libraries(s2d_engine PUBLIC Vulkan::Vulkan s2d_shaders OpenMP::OpenMP_CXX PkgConfig::STB PkgConfig::FFTW3F nlohmann_json::nlohmann_json)
+target_link_libraries(s2d_engine PUBLIC Vulkan::Vulkan s2d_shaders OpenMP::OpenMP_CXX PkgConfig::STB PkgConfig::FFTW3F nlohmann_json::nlohmann_json
+                                        glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 target_compile_definitions(s2d_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 s2d_set_warnings(s2d_engine)
+include(${CMAKE_SOURCE_DIR}/cmake/S2DVkFFT.cmake)
+target_include_directories(s2d_engine PRIVATE "${S2D_VKFFT_INCLUDE_DIR}")
+# VkFFT's own warnings are not ours to fix.
+set_source_files_properties(features/vkfft_glue.cpp PROPERTIES COMPILE_OPTIONS "-w")

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
-  glslang-tools spirv-tools
+  glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libimgui-dev libtinygltf-dev
   libvkfft-dev libfftw3-dev libstb-dev nlohmann-json3-dev libcli11-dev
   libnanoflann-dev libzstd-dev libxxhash-dev

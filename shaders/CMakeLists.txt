@@ -6,4 +6,6 @@ s2d_add_shaders(TARGET s2d_shaders SOURCES
   contour_lines.vert.glsl
   contour_lines.frag.glsl
   skeleton_zhang_suen.comp.glsl
+  galf_filter.comp.glsl
+  galf_magnitude.comp.glsl
 )

@@ -8,6 +8,7 @@
 
 #include "engine/contours/contour_cpu.h"
 #include "engine/features/galf.h"
+#include "engine/features/galf_gpu.h"
 #include "engine/features/normalize.h"
 #include "engine/features/skeleton.h"
 #include "engine/features/skeleton_gpu.h"
@@ -143,6 +144,33 @@ TEST_F(FeaturesGpu, SkeletonGpuEqualsCpuBitForBit) {
     ASSERT_EQ(out.size(), batch.size());
     for (size_t i = 0; i < batch.size(); ++i) EXPECT_EQ(out[i].pixels, features::skeletonize(batch[i]).pixels) << "image " << i;
     EXPECT_GE(iterations, 2);
+}
+
+TEST_F(FeaturesGpu, GalfGpuMatchesCpuOnContoursAndSketches) {
+    std::vector<LineImage> images;
+    for (int v : {5, 60, 120}) images.push_back(features::skeletonize(features::normalize_image(contour_view(v))));
+    for (uint32_t seed : {1u, 2u}) images.push_back(features::skeletonize(features::normalize_sketch(wobbly_chair_back(seed))));
+    features::GalfGpu gpu(context(), 320, {}, 4);  // a batch smaller than the input: two submissions
+    features::GalfExtractor cpu(320);
+    auto gpu_maps = gpu.responses(images);
+    ASSERT_EQ(gpu_maps.size(), images.size());
+    std::vector<features::GalfFeatures> gpu_features = gpu.extract(images);
+    for (size_t i = 0; i < images.size(); ++i) {
+        auto cpu_maps = cpu.responses(images[i]);
+        double peak = 0.0, worst = 0.0;
+        for (size_t o = 0; o < 4; ++o)
+            for (size_t p = 0; p < cpu_maps[o].size(); ++p) {
+                peak = std::max(peak, double(cpu_maps[o][p]));
+                worst = std::max(worst, double(std::abs(cpu_maps[o][p] - gpu_maps[i][o][p])));
+            }
+        // Tolerance: single-precision FFTs of different factorisations; 1e-4 of the peak response.
+        EXPECT_LT(worst, 1e-4 * peak) << "image " << i << " peak " << peak;
+        features::GalfFeatures f = cpu.extract(images[i]);
+        ASSERT_EQ(f.keypoints, gpu_features[i].keypoints) << "image " << i;
+        double worst_d = 0.0;
+        for (size_t k = 0; k < f.values.size(); ++k) worst_d = std::max(worst_d, double(std::abs(f.values[k] - gpu_features[i].values[k])));
+        EXPECT_LT(worst_d, 1e-3) << "image " << i;  // descriptors are unit vectors
+    }
 }
 
 TEST(Normalize, FitsLinesIntoTheImageCentredWithAspectKept) {

@@ -1,0 +1,36 @@
+#pragma once
+// The Gabor filtering of GALF (galf.h) on the GPU: a batch of images is transformed with
+// VkFFT, multiplied by every orientation's filter, transformed back and turned into response
+// magnitudes, all in one submission; the response maps are read back and the descriptors
+// assembled by GalfExtractor::describe(), the same code the CPU path uses. VkFFT compiles its
+// kernels with glslang when the extractor is created.
+#include <memory>
+#include <vector>
+
+#include "engine/features/galf.h"
+#include "engine/gpu/context.h"
+
+namespace s2d::features {
+
+class GalfGpu {
+public:
+    // `batch`: images per submission (buffers are sized for it).
+    GalfGpu(gpu::Context& context, int image_size, const GalfParams& params = {}, int batch = 16);
+    ~GalfGpu();
+
+    // Response maps of each image: result[i][o] has size * size floats, like
+    // GalfExtractor::responses().
+    std::vector<std::vector<std::vector<float>>> responses(const std::vector<LineImage>& images);
+    // Descriptors of each image.
+    std::vector<GalfFeatures> extract(const std::vector<LineImage>& images);
+
+    const GalfExtractor& cpu() const { return cpu_; }
+    double last_gpu_ms() const;
+
+private:
+    struct State;
+    GalfExtractor cpu_;  // filters and describe()
+    std::unique_ptr<State> state_;
+};
+
+}  // namespace s2d::features
