@@ -8,4 +8,5 @@ s2d_add_shaders(TARGET s2d_shaders SOURCES
   skeleton_zhang_suen.comp.glsl
   galf_filter.comp.glsl
   galf_magnitude.comp.glsl
+  assign_words.comp.glsl
 )

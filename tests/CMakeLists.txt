@@ -31,6 +31,7 @@ s2d_add_test(contours_view_sphere_test)
 s2d_add_test(contours_render_test)
 s2d_add_test(features_test)
 s2d_add_test_program(index_test)
+s2d_add_test(index_gpu_test)
 
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/xdg-runtime")
 file(CHMOD "${CMAKE_BINARY_DIR}/xdg-runtime" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
@@ -66,6 +67,12 @@ s2d_cli_test(contours_unknown_builtin 1 "unknown builtin mesh" contours builtin:
 s2d_cli_test(contours_bad_view 1 "--view 9 is not below --views 4" contours builtin:sphere --views 4 --view 9 --out ${cli_out}/x)
 s2d_cli_test(contours_unwritable 1 "cannot create output folder" contours builtin:sphere --views 2 --out /proc/s2d-not-here)
 s2d_cli_test(devices 0 "llvmpipe|[0-9]: " devices)
+s2d_cli_test(features_strokes 0 "features \\([0-9]+ empty patches dropped\\)" features ${fixtures}/chair_back_strokes.json --out ${cli_out}/features)
+s2d_cli_test(features_empty_strokes 1 "empty_strokes\\.json: the sketch is empty" features ${fixtures}/empty_strokes.json --out ${cli_out}/x)
+s2d_cli_test(features_nan_strokes 1 "nan_strokes\\.json: stroke 1, point 2: coordinates must be numbers" features ${fixtures}/nan_strokes.json --out ${cli_out}/x)
+s2d_cli_test(features_nan_literal 1 "nan_literal_strokes\\.json: not valid JSON.*line 1, column" features ${fixtures}/nan_literal_strokes.json --out ${cli_out}/x)
+s2d_cli_test(features_bad_image 1 "not_an_image\\.png: cannot read image" features ${fixtures}/not_an_image.png --out ${cli_out}/x)
+s2d_cli_test(features_blank_image 1 "blank\\.png: the image has no lines" features ${fixtures}/blank.png --out ${cli_out}/x)
 add_test(NAME cli.no_vulkan_driver COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=no Vulkan (driver|device)"
          "-DCOMMAND=$<TARGET_FILE:s2d>;contours;builtin:sphere;--views;2;--out;${cli_out}/nodev" -P "${expect}")
 set_tests_properties(cli.no_vulkan_driver PROPERTIES ENVIRONMENT

@@ -189,3 +189,57 @@ TEST(InvertedIndex, ShiftedOrScaledDrawingGivesANearIdenticalHistogram) {
 
 }  // namespace
 }  // namespace s2d
+
+#include <fstream>
+
+#include "engine/index/vocabulary_file.h"
+#include "engine/io/atomic_file.h"
+
+namespace s2d {
+namespace {
+
+TEST(VocabularyFile, RoundTripsAndRefusesDamage) {
+    index::Vocabulary v;
+    v.dims = 8;
+    for (int i = 0; i < 8 * 12; ++i) v.centroids.push_back(float(i) * 0.25f - 3.0f);
+    std::filesystem::path p = std::filesystem::temp_directory_path() / "s2d-vocab-test.s2dv";
+    index::write_vocabulary(p, v);
+    index::Vocabulary back = index::read_vocabulary(p);
+    EXPECT_EQ(back.dims, 8);
+    EXPECT_EQ(back.centroids, v.centroids);
+    std::string bytes = io::read_file(p);
+    auto expect_refused = [&](const std::string& damaged, const std::string& why) {
+        std::filesystem::path q = std::filesystem::temp_directory_path() / "s2d-vocab-damaged.s2dv";
+        std::ofstream(q, std::ios::binary) << damaged;
+        try {
+            index::read_vocabulary(q);
+            ADD_FAILURE() << "accepted: " << why;
+        } catch (const io::FileError& e) {
+            EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+        }
+    };
+    std::string flipped = bytes;
+    flipped[40] ^= 0x10;
+    expect_refused(flipped, "checksum mismatch");
+    expect_refused(bytes.substr(0, bytes.size() - 5), "truncated");
+    std::string newer = bytes;
+    newer[4] = 9;
+    expect_refused(newer, "newer than this s2d reads");
+    expect_refused("hello", "not an s2d vocabulary file");
+}
+
+TEST(AtomicFile, AFailedWriteLeavesTheOldFileIntact) {
+    std::filesystem::path dir = std::filesystem::temp_directory_path() / "s2d-atomic-test";
+    std::filesystem::create_directories(dir);
+    std::filesystem::path p = dir / "f.bin";
+    io::write_file_atomically(p, std::string("old contents"));
+    // Writing into a folder that does not exist fails before anything is replaced.
+    EXPECT_THROW(io::write_file_atomically(dir / "missing" / "f.bin", std::string("x")), io::FileError);
+    EXPECT_EQ(io::read_file(p), "old contents");
+    io::write_file_atomically(p, std::string("new"));
+    EXPECT_EQ(io::read_file(p), "new");
+    for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "f.bin") << "temporary file left";
+}
+
+}  // namespace
+}  // namespace s2d

@@ -5,6 +5,7 @@ add_executable(s2d
   cli/builtin_meshes.cpp
   cli/cmd_contours.cpp
   cli/cmd_devices.cpp
+  cli/cmd_features.cpp
 )
 target_link_libraries(s2d PRIVATE s2d_engine)
 target_compile_definitions(s2d PRIVATE S2D_VERSION="${PROJECT_VERSION}")

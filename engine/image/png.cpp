@@ -58,4 +58,24 @@ Image8 contact_sheet(const std::vector<std::span<const uint8_t>>& masks, int siz
     return sheet;
 }
 
+Image8 tile_row_major(const std::vector<Image8>& pictures, int columns, int gap) {
+    if (pictures.empty()) return {};
+    const int w = pictures[0].width, h = pictures[0].height;
+    int channels = 1;
+    for (const Image8& p : pictures) {
+        if (p.width != w || p.height != h) throw std::invalid_argument("tile_row_major: pictures differ in size");
+        channels = std::max(channels, p.channels == 4 ? 3 : p.channels);
+    }
+    const int rows = (int(pictures.size()) + columns - 1) / columns;
+    Image8 out(columns * w + (columns - 1) * gap, rows * h + (rows - 1) * gap, channels, 255);
+    for (size_t i = 0; i < pictures.size(); ++i) {
+        int ox = int(i % size_t(columns)) * (w + gap), oy = int(i / size_t(columns)) * (h + gap);
+        const Image8& p = pictures[i];
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (int c = 0; c < channels; ++c) out.at(ox + x, oy + y)[c] = p.at(x, y)[p.channels == 1 ? 0 : c];
+    }
+    return out;
+}
+
 }  // namespace s2d::image

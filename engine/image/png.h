@@ -32,4 +32,8 @@ Image8 mask_to_drawing(std::span<const uint8_t> mask, int size);
 // thin frame around each tile.
 Image8 contact_sheet(const std::vector<std::span<const uint8_t>>& masks, int size, int tile, int columns);
 
+// Pictures of equal size side by side, `columns` to a row, `gap` white pixels between them;
+// grey pictures are turned into RGB when any picture is RGB.
+Image8 tile_row_major(const std::vector<Image8>& pictures, int columns, int gap);
+
 }  // namespace s2d::image

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     s2d::cli::Action action;
     s2d::cli::add_contours_command(app, global, action);
     s2d::cli::add_devices_command(app, action);
+    s2d::cli::add_features_command(app, action);
 
     try {
         app.parse(argc, argv);

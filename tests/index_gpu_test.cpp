@@ -1,0 +1,56 @@
+// Word assignment on the GPU against the CPU, on real GALF features.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "engine/contours/contour_cpu.h"
+#include "engine/features/galf.h"
+#include "engine/features/normalize.h"
+#include "engine/features/skeleton.h"
+#include "engine/geometry/primitives.h"
+#include "engine/index/assign_gpu.h"
+#include "tests/support/gpu_test.h"
+
+namespace s2d {
+namespace {
+
+class IndexGpu : public testing::GpuTest {};
+
+float squared_distance(const float* a, const float* b, int dims) {
+    double s = 0.0;
+    for (int i = 0; i < dims; ++i) s += double(a[i] - b[i]) * double(a[i] - b[i]);
+    return float(s);
+}
+
+TEST_F(IndexGpu, AssignmentMatchesCpu) {
+    contours::ContourMesh vase = contours::prepare_contour_mesh(geometry::make_torus(1.0f, 0.35f, 64, 32));
+    contours::ViewSphere sphere(40);
+    contours::LineImages li = contours::render_contours_cpu(vase, sphere.frames(), contours::ContourParams{});
+    features::GalfExtractor galf(320);
+    std::vector<float> values;
+    for (int v = 0; v < li.views; ++v) {
+        features::LineImage im = features::skeletonize(features::normalize_image(features::LineImage(li.size, li.size, li.view(v))));
+        features::GalfFeatures f = galf.extract(im);
+        values.insert(values.end(), f.values.begin(), f.values.end());
+    }
+    index::Vocabulary vocabulary = index::train_vocabulary(values, 64, {.words = 300, .max_iterations = 5, .seed = 2});
+    std::vector<uint32_t> cpu = index::assign_words(vocabulary, values);
+    index::WordAssignerGpu gpu_assigner(context(), vocabulary);
+    std::vector<uint32_t> gpu = gpu_assigner.assign(values);
+    ASSERT_EQ(gpu.size(), cpu.size());
+    size_t differ = 0;
+    for (size_t i = 0; i < cpu.size(); ++i) {
+        if (cpu[i] == gpu[i]) continue;
+        ++differ;
+        // A disagreement is only allowed between two words equally near within float rounding.
+        float dc = squared_distance(&values[i * 64], &vocabulary.centroids[size_t(cpu[i]) * 64], 64);
+        float dg = squared_distance(&values[i * 64], &vocabulary.centroids[size_t(gpu[i]) * 64], 64);
+        EXPECT_NEAR(dc, dg, 1e-5f * std::max(dc, 1e-3f)) << "feature " << i;
+    }
+    std::printf("%zu features, %zu assignments differ\n", cpu.size(), differ);
+    EXPECT_LE(differ, cpu.size() / 1000);
+    EXPECT_GT(cpu.size(), 5000u);
+}
+
+}  // namespace
+}  // namespace s2d

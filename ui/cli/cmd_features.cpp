@@ -1,0 +1,169 @@
+// s2d features IMAGE|STROKES.json --out DIR: every stage of the matching features of one line
+// drawing, as pictures: the normalised image, its skeleton, the Gabor responses, the centre
+// window, and which visual word each keypoint got.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/contours/contour_cpu.h"
+#include "engine/features/galf.h"
+#include "engine/features/normalize.h"
+#include "engine/features/skeleton.h"
+#include "engine/features/strokes.h"
+#include "engine/geometry/primitives.h"
+#include "engine/image/png.h"
+#include "engine/index/vocabulary.h"
+#include "engine/index/vocabulary_file.h"
+#include "ui/cli/builtin_meshes.h"
+#include "ui/cli/commands.h"
+
+namespace s2d::cli {
+namespace {
+
+struct FeaturesOptions {
+    std::string input;
+    std::string out;
+    std::string vocab;
+    std::string vocab_out;
+    features::NormalizeParams normalize;
+    features::GalfParams galf;
+};
+
+// A line image from a PNG (or any image stb reads): dark lines on a light ground, or light
+// lines on a dark one, whichever the picture is.
+features::LineImage read_line_image(const std::string& path) {
+    image::Image8 im = image::read_image(path, 1);
+    double mean = 0.0;
+    for (uint8_t p : im.pixels) mean += p;
+    mean /= double(im.pixels.size());
+    bool dark_lines = mean > 127.0;
+    features::LineImage out(im.width, im.height);
+    for (size_t i = 0; i < im.pixels.size(); ++i) out.pixels[i] = (dark_lines ? im.pixels[i] < 128 : im.pixels[i] >= 128) ? 255 : 0;
+    if (out.empty_of_lines()) throw std::runtime_error(path + ": the image has no lines");
+    return out;
+}
+
+// A small vocabulary from the contour drawings of the builtin meshes, for when no vocabulary
+// file is given: enough to show what word assignment does, deterministic.
+index::Vocabulary demo_vocabulary(const features::GalfExtractor& galf, const features::NormalizeParams& normalize) {
+    std::vector<float> values;
+    contours::ViewSphere sphere(24);
+    for (const std::string& name : builtin_names()) {
+        contours::ContourMesh m = contours::prepare_contour_mesh(*builtin_mesh(name));
+        contours::LineImages li = contours::render_contours_cpu(m, sphere.frames(), contours::ContourParams{});
+        for (int v = 0; v < li.views; ++v) {
+            features::LineImage im = features::skeletonize(
+                features::normalize_image(features::LineImage(li.size, li.size, li.view(v)), normalize));
+            features::GalfFeatures f = galf.extract(im);
+            values.insert(values.end(), f.values.begin(), f.values.end());
+        }
+    }
+    return index::train_vocabulary(values, galf.params().dims(), {.words = 64, .max_iterations = 15, .seed = 1});
+}
+
+image::Image8 response_picture(const std::vector<float>& map, int size) {
+    float peak = *std::max_element(map.begin(), map.end());
+    image::Image8 out(size, size, 1);
+    for (size_t i = 0; i < map.size(); ++i) out.pixels[i] = uint8_t(255.0f - 255.0f * (peak > 0.0f ? map[i] / peak : 0.0f));
+    return out;
+}
+
+image::Image8 words_picture(const features::LineImage& skeleton, const features::GalfFeatures& f, const std::vector<uint32_t>& words,
+                            int grid) {
+    const int size = skeleton.width;
+    image::Image8 out(size, size, 3, 255);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            if (skeleton.at(x, y)) std::fill_n(out.at(x, y), 3, uint8_t(170));
+    for (size_t k = 0; k < f.count(); ++k) {
+        int gx = int(f.keypoints[k]) % grid, gy = int(f.keypoints[k]) / grid;
+        int cx = int(features::keypoint_coordinate(gx, grid, size)), cy = int(features::keypoint_coordinate(gy, grid, size));
+        uint32_t h = words[k] * 2654435761u;  // a colour per word
+        uint8_t rgb[3] = {uint8_t(40 + (h >> 8) % 200), uint8_t(40 + (h >> 16) % 200), uint8_t(40 + (h >> 24) % 200)};
+        for (int dy = -2; dy <= 2; ++dy)
+            for (int dx = -2; dx <= 2; ++dx) {
+                int x = cx + dx, y = cy + dy;
+                if (x >= 0 && y >= 0 && x < size && y < size) std::copy(rgb, rgb + 3, out.at(x, y));
+            }
+    }
+    return out;
+}
+
+int run(const FeaturesOptions& o) {
+    std::filesystem::path out_dir(o.out);
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec) throw std::runtime_error(out_dir.string() + ": cannot create output folder (" + ec.message() + ")");
+
+    features::LineImage normalized;
+    bool is_strokes = std::filesystem::path(o.input).extension() == ".json";
+    if (is_strokes) {
+        features::Sketch sketch = features::read_sketch(o.input);
+        features::check_not_empty(sketch, o.input);
+        normalized = features::normalize_sketch(sketch, o.normalize);
+    } else {
+        normalized = features::normalize_image(read_line_image(o.input), o.normalize);
+    }
+    features::LineImage skeleton = features::skeletonize(normalized);
+    features::GalfExtractor galf(o.normalize.size, o.galf);
+    auto maps = galf.responses(skeleton);
+    features::GalfFeatures f = galf.describe(skeleton, maps);
+
+    index::Vocabulary vocabulary;
+    if (!o.vocab.empty()) {
+        vocabulary = index::read_vocabulary(o.vocab);
+        if (vocabulary.dims != o.galf.dims())
+            throw std::runtime_error(o.vocab + ": vocabulary has " + std::to_string(vocabulary.dims) + "-d words, features are " +
+                                     std::to_string(o.galf.dims()) + "-d");
+    } else {
+        std::printf("no --vocab given: training a 64-word demonstration vocabulary on the builtin meshes' contours\n");
+        vocabulary = demo_vocabulary(galf, o.normalize);
+    }
+    if (!o.vocab_out.empty()) index::write_vocabulary(o.vocab_out, vocabulary);
+    std::vector<uint32_t> words = index::assign_words(vocabulary, f.values);
+
+    auto mask = [](const features::LineImage& im) { return image::mask_to_drawing(im.pixels, im.width); };
+    std::vector<image::Image8> stages;  // in the order of the overview
+    auto emit = [&](const std::string& name, image::Image8 picture) {
+        image::write_png(out_dir / name, picture);
+        stages.push_back(std::move(picture));
+    };
+    emit("normalized.png", mask(normalized));
+    emit("skeleton.png", mask(skeleton));
+    for (size_t i = 0; i < maps.size(); ++i) emit("gabor_" + std::to_string(i) + ".png", response_picture(maps[i], o.normalize.size));
+    emit("centre_window.png", mask(features::centre_window_image(normalized, o.normalize)));
+    emit("words.png", words_picture(skeleton, f, words, o.galf.grid));
+    image::write_png(out_dir / "overview.png", image::tile_row_major(stages, 4, 4));
+
+    std::vector<uint32_t> distinct = words;
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    std::printf("%s: %zu line pixels normalised, %zu after thinning; %zu features (%d empty patches dropped), %zu distinct "
+                "words of %d\n",
+                o.input.c_str(), normalized.line_pixels(), skeleton.line_pixels(), f.count(), f.empty_patches, distinct.size(),
+                vocabulary.size());
+    std::printf("wrote normalized.png skeleton.png gabor_0..%zu.png centre_window.png words.png overview.png to %s\n", maps.size() - 1,
+                out_dir.string().c_str());
+    return 0;
+}
+
+}  // namespace
+
+void add_features_command(CLI::App& app, Action& action) {
+    auto o = std::make_shared<FeaturesOptions>();
+    CLI::App* cmd = app.add_subcommand("features", "Show every stage of the matching features of a drawing or stroke file");
+    cmd->add_option("input", o->input, "PNG line drawing, or an s2d stroke file (.json)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--out", o->out, "output folder")->required();
+    cmd->add_option("--vocab", o->vocab, "vocabulary file (.s2dv); default: a small demonstration vocabulary");
+    cmd->add_option("--vocab-out", o->vocab_out, "also save the vocabulary used");
+    cmd->add_option("--size", o->normalize.size, "normalised image size")->capture_default_str();
+    cmd->add_option("--margin", o->normalize.margin, "normalisation margin (fraction of the size)")->capture_default_str();
+    cmd->add_option("--peak-frequency", o->galf.peak_frequency, "Gabor peak frequency (cycles/pixel)")->capture_default_str();
+    cmd->add_option("--line-width", o->galf.line_width, "Gabor line width (cycles/pixel)")->capture_default_str();
+    cmd->add_option("--bandwidth-ratio", o->galf.bandwidth_ratio, "Gabor bandwidth / peak frequency")->capture_default_str();
+    cmd->add_option("--feature-size", o->galf.feature_size, "patch side / image side")->capture_default_str();
+    cmd->add_option("--grid", o->galf.grid, "keypoints per side")->capture_default_str();
+    cmd->callback([o, &action] { action = [o] { return run(*o); }; });
+}
+
+}  // namespace s2d::cli
