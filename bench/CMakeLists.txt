@@ -9,3 +9,4 @@ function(s2d_add_bench name)
 endfunction()
 
 s2d_add_bench(contours_bench)
+s2d_add_bench(features_bench)

@@ -12,6 +12,6 @@ layout(push_constant, std430) uniform PushBlock { GalfPush pc; };
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
-    if (i >= pc.pixels * pc.orientations * pc.images) return;
+    if (i >= pc.response_size * pc.response_size * pc.orientations * pc.images) return;
     FloatsOut(pc.responses).v[i] = length(Complexes(pc.filtered).v[i]) * pc.scale;
 }

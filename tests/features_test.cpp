@@ -163,7 +163,8 @@ TEST_F(FeaturesGpu, GalfGpuMatchesCpuOnContoursAndSketches) {
                 peak = std::max(peak, double(cpu_maps[o][p]));
                 worst = std::max(worst, double(std::abs(cpu_maps[o][p] - gpu_maps[i][o][p])));
             }
-        // Tolerance: single-precision FFTs of different factorisations; 1e-4 of the peak response.
+        // Tolerance: single-precision FFTs of different factorisations (VkFFT transforms the full
+        // complex image, FFTW its real half); 1e-4 of the peak response.
         EXPECT_LT(worst, 1e-4 * peak) << "image " << i << " peak " << peak;
         features::GalfFeatures f = cpu.extract(images[i]);
         ASSERT_EQ(f.keypoints, gpu_features[i].keypoints) << "image " << i;
@@ -228,6 +229,25 @@ TEST(Strokes, RoundTripAndBadInput) {
     features::Sketch empty = features::parse_sketch(R"({"format":"s2d-strokes","version":1,"strokes":[]})", "e.json");
     EXPECT_THROW(features::normalize_sketch(empty), features::SketchError);
     EXPECT_THROW(features::read_sketch("/nonexistent/s.json"), features::SketchError);
+}
+
+TEST(Galf, CoarseResponseGridEqualsFullResolutionAtItsPixels) {
+    LineImage im = features::skeletonize(features::normalize_image(contour_view(30)));
+    features::GalfParams full;
+    full.response_step = 1;
+    features::GalfExtractor fine(320, full), coarse(320);
+    auto a = fine.responses(im), b = coarse.responses(im);
+    ASSERT_EQ(coarse.response_size(), 160);
+    double peak = 0.0, worst = 0.0;
+    for (int o = 0; o < 4; ++o)
+        for (int y = 0; y < 160; ++y)
+            for (int x = 0; x < 160; ++x) {
+                float va = a[size_t(o)][size_t(2 * y) * 320 + size_t(2 * x)], vb = b[size_t(o)][size_t(y) * 160 + size_t(x)];
+                peak = std::max(peak, double(va));
+                worst = std::max(worst, double(std::abs(va - vb)));
+            }
+    // Only the filter's tails beyond 0.25 cycles/pixel (below 4e-6 of its peak) are cut.
+    EXPECT_LT(worst, 1e-4 * peak);
 }
 
 TEST(Galf, EmptyImageGivesNoFeatures) {

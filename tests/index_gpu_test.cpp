@@ -34,7 +34,13 @@ TEST_F(IndexGpu, AssignmentMatchesCpu) {
         values.insert(values.end(), f.values.begin(), f.values.end());
     }
     index::Vocabulary vocabulary = index::train_vocabulary(values, 64, {.words = 300, .max_iterations = 5, .seed = 2});
-    std::vector<uint32_t> cpu = index::assign_words(vocabulary, values);
+    std::vector<uint32_t> cpu(values.size() / 64);
+    for (size_t i = 0; i < cpu.size(); ++i) cpu[i] = index::nearest_word_reference(vocabulary, {&values[i * 64], 64});
+    // The blocked CPU kernel agrees with the reference except at float-rounding ties.
+    std::vector<uint32_t> blocked = index::assign_words(vocabulary, values);
+    size_t blocked_differ = 0;
+    for (size_t i = 0; i < cpu.size(); ++i) blocked_differ += blocked[i] != cpu[i];
+    EXPECT_LE(blocked_differ, cpu.size() / 1000);
     index::WordAssignerGpu gpu_assigner(context(), vocabulary);
     std::vector<uint32_t> gpu = gpu_assigner.assign(values);
     ASSERT_EQ(gpu.size(), cpu.size());
@@ -47,7 +53,8 @@ TEST_F(IndexGpu, AssignmentMatchesCpu) {
         float dg = squared_distance(&values[i * 64], &vocabulary.centroids[size_t(gpu[i]) * 64], 64);
         EXPECT_NEAR(dc, dg, 1e-5f * std::max(dc, 1e-3f)) << "feature " << i;
     }
-    std::printf("%zu features, %zu assignments differ\n", cpu.size(), differ);
+    std::printf("%zu features; GPU differs from the reference on %zu, the blocked CPU kernel on %zu\n", cpu.size(), differ,
+                blocked_differ);
     EXPECT_LE(differ, cpu.size() / 1000);
     EXPECT_GT(cpu.size(), 5000u);
 }

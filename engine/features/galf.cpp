@@ -19,8 +19,8 @@ std::mutex& planner_mutex() {
 }  // namespace
 
 struct GalfExtractor::Plans {
-    fftwf_plan forward = nullptr;
-    fftwf_plan inverse = nullptr;
+    fftwf_plan forward = nullptr;  // size^2 real to half complex
+    fftwf_plan inverse = nullptr;  // response_size^2 complex to complex
     ~Plans() {
         std::lock_guard lock(planner_mutex());
         if (forward) fftwf_destroy_plan(forward);
@@ -32,33 +32,43 @@ GalfExtractor::GalfExtractor(int image_size, const GalfParams& params) : size_(i
     if (image_size < 16 || image_size > 4096) throw std::invalid_argument("GALF image size must be within 16..4096");
     if (params.orientations < 1 || params.grid < 1 || params.cells < 1 || !(params.feature_size > 0.0f))
         throw std::invalid_argument("GALF parameters must be positive");
+    if (params.response_step < 1 || image_size % params.response_step != 0)
+        throw std::invalid_argument("GALF response step must divide the image size");
     const int n = size_;
+    const int m = response_size();
     const float f0 = params.peak_frequency;
     const float s_par = params.bandwidth_ratio * f0;
     const float s_perp = params.line_width;
     for (int o = 0; o < params.orientations; ++o) {
         float theta = std::numbers::pi_v<float> * float(o) / float(params.orientations);
         float c = std::cos(theta), s = std::sin(theta);
-        std::vector<float> g(size_t(n) * n);
-        for (int ky = 0; ky < n; ++ky)
-            for (int kx = 0; kx < n; ++kx) {
-                float fx = float(kx <= n / 2 ? kx : kx - n) / float(n);
-                float fy = float(ky <= n / 2 ? ky : ky - n) / float(n);
+        std::vector<float> g(size_t(m) * m);
+        for (int ky = 0; ky < m; ++ky)
+            for (int kx = 0; kx < m; ++kx) {
+                // Frequency index in the full transform of this response-grid index.
+                float fx = float(kx < m / 2 ? kx : kx - m) / float(n);
+                float fy = float(ky < m / 2 ? ky : ky - m) / float(n);
                 float par = fx * c + fy * s;
                 float perp = -fx * s + fy * c;
                 float e = (par - f0) * (par - f0) / (2.0f * s_par * s_par) + perp * perp / (2.0f * s_perp * s_perp);
-                g[size_t(ky) * n + kx] = std::exp(-e);
+                g[size_t(ky) * m + kx] = std::exp(-e);
             }
         filters_.push_back(std::move(g));
     }
     plans_ = std::make_unique<Plans>();
     std::lock_guard lock(planner_mutex());
-    fftwf_complex* a = fftwf_alloc_complex(size_t(n) * n);
-    fftwf_complex* b = fftwf_alloc_complex(size_t(n) * n);
-    plans_->forward = fftwf_plan_dft_2d(n, n, a, b, FFTW_FORWARD, FFTW_ESTIMATE);
-    plans_->inverse = fftwf_plan_dft_2d(n, n, a, b, FFTW_BACKWARD, FFTW_ESTIMATE);
+    // FFTW_MEASURE times candidate algorithms once (a fraction of a second) for plans that
+    // then run ~2x faster than FFTW_ESTIMATE's on 320^2.
+    float* r = fftwf_alloc_real(size_t(n) * n);
+    fftwf_complex* a = fftwf_alloc_complex(size_t(n) * (n / 2 + 1));
+    fftwf_complex* b = fftwf_alloc_complex(size_t(m) * m);
+    fftwf_complex* c = fftwf_alloc_complex(size_t(m) * m);
+    plans_->forward = fftwf_plan_dft_r2c_2d(n, n, r, a, FFTW_MEASURE);
+    plans_->inverse = fftwf_plan_dft_2d(m, m, b, c, FFTW_BACKWARD, FFTW_MEASURE);
+    fftwf_free(r);
     fftwf_free(a);
     fftwf_free(b);
+    fftwf_free(c);
     if (!plans_->forward || !plans_->inverse) throw std::runtime_error("FFTW could not plan a " + std::to_string(n) + "^2 transform");
 }
 
@@ -67,59 +77,83 @@ GalfExtractor::~GalfExtractor() = default;
 std::vector<std::vector<float>> GalfExtractor::responses(const LineImage& image) const {
     if (image.width != size_ || image.height != size_)
         throw std::invalid_argument("GALF expects " + std::to_string(size_) + "x" + std::to_string(size_) + " images");
-    const size_t n2 = size_t(size_) * size_;
-    fftwf_complex* in = fftwf_alloc_complex(n2);
-    fftwf_complex* spectrum = fftwf_alloc_complex(n2);
-    fftwf_complex* out = fftwf_alloc_complex(n2);
-    for (size_t i = 0; i < n2; ++i) {
-        in[i][0] = image.pixels[i] ? 1.0f : 0.0f;
-        in[i][1] = 0.0f;
-    }
-    fftwf_execute_dft(plans_->forward, in, spectrum);
+    const int n = size_, m = response_size(), half = n / 2 + 1;
+    const size_t n2 = size_t(n) * n, m2 = size_t(m) * m;
+    float* in = fftwf_alloc_real(n2);
+    fftwf_complex* spectrum = fftwf_alloc_complex(size_t(n) * half);
+    fftwf_complex* cropped = fftwf_alloc_complex(m2);
+    fftwf_complex* filtered = fftwf_alloc_complex(m2);
+    fftwf_complex* out = fftwf_alloc_complex(m2);
+    for (size_t i = 0; i < n2; ++i) in[i] = image.pixels[i] ? 1.0f : 0.0f;
+    fftwf_execute_dft_r2c(plans_->forward, in, spectrum);
+    // The central m x m frequencies, negative ones wrapped as in a size-m transform; the half
+    // spectrum of a real image gives the other half as complex conjugates.
+    for (int ky = 0; ky < m; ++ky)
+        for (int kx = 0; kx < m; ++kx) {
+            int fx = kx < m / 2 ? kx : kx - m, fy = ky < m / 2 ? ky : ky - m;
+            float re, im;
+            if (fx >= 0) {
+                const fftwf_complex& v = spectrum[size_t((fy + n) % n) * half + size_t(fx)];
+                re = v[0];
+                im = v[1];
+            } else {
+                const fftwf_complex& v = spectrum[size_t((n - fy) % n) * half + size_t(-fx)];
+                re = v[0];
+                im = -v[1];
+            }
+            cropped[size_t(ky) * m + kx][0] = re;
+            cropped[size_t(ky) * m + kx][1] = im;
+        }
     std::vector<std::vector<float>> maps;
     const float inv_n2 = 1.0f / float(n2);
     for (const std::vector<float>& g : filters_) {
-        for (size_t i = 0; i < n2; ++i) {
-            in[i][0] = spectrum[i][0] * g[i];
-            in[i][1] = spectrum[i][1] * g[i];
+        for (size_t i = 0; i < m2; ++i) {
+            filtered[i][0] = cropped[i][0] * g[i];
+            filtered[i][1] = cropped[i][1] * g[i];
         }
-        fftwf_execute_dft(plans_->inverse, in, out);
-        std::vector<float> map(n2);
-        for (size_t i = 0; i < n2; ++i) map[i] = std::sqrt(out[i][0] * out[i][0] + out[i][1] * out[i][1]) * inv_n2;
+        fftwf_execute_dft(plans_->inverse, filtered, out);
+        std::vector<float> map(m2);
+        for (size_t i = 0; i < m2; ++i) map[i] = std::sqrt(out[i][0] * out[i][0] + out[i][1] * out[i][1]) * inv_n2;
         maps.push_back(std::move(map));
     }
     fftwf_free(in);
     fftwf_free(spectrum);
+    fftwf_free(cropped);
+    fftwf_free(filtered);
     fftwf_free(out);
     return maps;
 }
 
 GalfFeatures GalfExtractor::describe(const LineImage& image, const std::vector<std::vector<float>>& maps) const {
-    const int n = size_;
-    const int stride = n + 1;
-    // Summed-area tables (one row and column of zeros in front) of each map and of the lines.
-    auto integral = [&](auto value) {
+    const int n = size_, m = response_size(), step = params_.response_step;
+    // Summed-area tables (one row and column of zeros in front) of a side x side grid.
+    auto integral = [](int side, auto value) {
+        const int stride = side + 1;
         std::vector<double> t(size_t(stride) * stride, 0.0);
-        for (int y = 0; y < n; ++y) {
+        for (int y = 0; y < side; ++y) {
             double row = 0.0;
-            for (int x = 0; x < n; ++x) {
-                row += value(size_t(y) * n + x);
+            for (int x = 0; x < side; ++x) {
+                row += value(size_t(y) * side + x);
                 t[size_t(y + 1) * stride + x + 1] = t[size_t(y) * stride + x + 1] + row;
             }
         }
         return t;
     };
     std::vector<std::vector<double>> tables;
-    for (const auto& m : maps) tables.push_back(integral([&](size_t i) { return double(m[i]); }));
-    std::vector<double> lines = integral([&](size_t i) { return image.pixels[i] ? 1.0 : 0.0; });
-    auto box_sum = [&](const std::vector<double>& t, int x0, int y0, int x1, int y1) {
-        x0 = std::clamp(x0, 0, n);
-        x1 = std::clamp(x1, 0, n);
-        y0 = std::clamp(y0, 0, n);
-        y1 = std::clamp(y1, 0, n);
+    for (const auto& map : maps) tables.push_back(integral(m, [&](size_t i) { return double(map[i]); }));
+    std::vector<double> lines = integral(n, [&](size_t i) { return image.pixels[i] ? 1.0 : 0.0; });
+    auto box_sum = [](const std::vector<double>& t, int side, int x0, int y0, int x1, int y1) {
+        const int stride = side + 1;
+        x0 = std::clamp(x0, 0, side);
+        x1 = std::clamp(x1, 0, side);
+        y0 = std::clamp(y0, 0, side);
+        y1 = std::clamp(y1, 0, side);
         if (x1 <= x0 || y1 <= y0) return 0.0;
         return t[size_t(y1) * stride + x1] - t[size_t(y0) * stride + x1] - t[size_t(y1) * stride + x0] + t[size_t(y0) * stride + x0];
     };
+    // A pixel coordinate of the image on the response grid (response pixel k covers image
+    // pixels [k*step, (k+1)*step), sampled at k*step).
+    auto on_grid = [step](float x) { return int(std::lround(x / float(step))); };
 
     GalfFeatures f;
     f.dims = params_.dims();
@@ -131,7 +165,7 @@ GalfFeatures GalfExtractor::describe(const LineImage& image, const std::vector<s
             float cx = keypoint_coordinate(gx, params_.grid, n), cy = keypoint_coordinate(gy, params_.grid, n);
             int px0 = int(std::lround(cx - 0.5f * patch)), py0 = int(std::lround(cy - 0.5f * patch));
             int px1 = int(std::lround(cx + 0.5f * patch)), py1 = int(std::lround(cy + 0.5f * patch));
-            if (box_sum(lines, px0, py0, px1, py1) == 0.0) {
+            if (box_sum(lines, n, px0, py0, px1, py1) == 0.0) {
                 ++f.empty_patches;
                 continue;
             }
@@ -139,14 +173,14 @@ GalfFeatures GalfExtractor::describe(const LineImage& image, const std::vector<s
             size_t k = 0;
             for (int j = 0; j < params_.cells; ++j)
                 for (int i = 0; i < params_.cells; ++i) {
-                    int x0 = int(std::lround(cx - 0.5f * patch + float(i) * cell));
-                    int y0 = int(std::lround(cy - 0.5f * patch + float(j) * cell));
-                    int x1 = int(std::lround(cx - 0.5f * patch + float(i + 1) * cell));
-                    int y1 = int(std::lround(cy - 0.5f * patch + float(j + 1) * cell));
+                    int x0 = on_grid(cx - 0.5f * patch + float(i) * cell);
+                    int y0 = on_grid(cy - 0.5f * patch + float(j) * cell);
+                    int x1 = on_grid(cx - 0.5f * patch + float(i + 1) * cell);
+                    int y1 = on_grid(cy - 0.5f * patch + float(j + 1) * cell);
                     // Mean over the whole cell area: pixels outside the image count as zero.
                     double area = double(std::max(1, (x1 - x0) * (y1 - y0)));
                     for (const auto& t : tables) {
-                        double mean = box_sum(t, x0, y0, x1, y1) / area;
+                        double mean = box_sum(t, m, x0, y0, x1, y1) / area;
                         d[k++] = float(mean);
                         norm2 += mean * mean;
                     }

@@ -9,6 +9,12 @@
 // and across theta:  G = exp(-(f_par - f0)^2 / (2 s_par^2) - f_perp^2 / (2 s_perp^2)),
 // with f0 = peak_frequency, s_par = bandwidth_ratio * f0 and s_perp = line_width; the
 // response is the magnitude of the (complex) inverse transform of the filtered spectrum.
+//
+// The filtered spectrum is band-limited (it lies within f0 + 5 s_par of zero, where the filter
+// is below 4e-6), so the response is computed on a coarser grid: every `response_step`-th
+// pixel, by an inverse transform of only the central (size / step)^2 frequencies. The values
+// are exactly those of the full-resolution response at those pixels, but for the filter's
+// tails past the cut; the CPU and GPU paths both do this.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -25,6 +31,7 @@ struct GalfParams {
     float feature_size = 0.1f;     // patch side as a fraction of the image side (Eitz's default)
     int grid = 32;                 // grid x grid keypoints: the paper's 1024
     int cells = 4;                 // cells x cells cells per patch
+    int response_step = 2;         // response grid spacing in pixels (1: full resolution)
     int dims() const { return cells * cells * orientations; }
 };
 
@@ -44,15 +51,17 @@ public:
     GalfExtractor(const GalfExtractor&) = delete;
     GalfExtractor& operator=(const GalfExtractor&) = delete;
 
-    // The `orientations` response maps of a size x size image, each size * size floats.
+    // The `orientations` response maps of a size x size image, each response_size()^2 floats.
     std::vector<std::vector<float>> responses(const LineImage& image) const;
+    int response_size() const { return size_ / params_.response_step; }
     // Descriptors from the response maps and the image's line pixels.
     GalfFeatures describe(const LineImage& image, const std::vector<std::vector<float>>& responses) const;
     GalfFeatures extract(const LineImage& image) const { return describe(image, responses(image)); }
 
     const GalfParams& params() const { return params_; }
     int image_size() const { return size_; }
-    // The frequency-domain filter of one orientation, size * size values in FFT order.
+    // The frequency-domain filter of one orientation on the response grid's frequencies:
+    // response_size()^2 values in FFT order (index (ky, kx), negative frequencies wrapped).
     const std::vector<float>& filter(int orientation) const { return filters_[size_t(orientation)]; }
 
 private:

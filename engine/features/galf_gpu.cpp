@@ -15,7 +15,7 @@
 
 namespace s2d::features {
 
-static_assert(sizeof(gpu_layout::GalfPush) == 48);
+static_assert(sizeof(gpu_layout::GalfPush) == 64);
 
 namespace {
 
@@ -35,7 +35,7 @@ void check_vkfft(int r, const char* what) {
 struct GalfGpu::State {
     gpu::Context& context;
     int batch;
-    uint32_t n2;
+    uint32_t n, n2, m, m2;
     uint32_t orientations;
     gpu::Buffer staging, spectrum, filtered, filters, responses, readback;
     gpu::Pipeline filter_pipeline, magnitude_pipeline;
@@ -51,7 +51,8 @@ struct GalfGpu::State {
     S2dFft* inverse = nullptr;
     double gpu_ms = 0.0;
 
-    State(gpu::Context& c, int b, uint32_t n, uint32_t o) : context(c), batch(b), n2(n * n), orientations(o), timer(c, 4) {}
+    State(gpu::Context& c, int b, uint32_t size, uint32_t response, uint32_t o)
+        : context(c), batch(b), n(size), n2(size * size), m(response), m2(response * response), orientations(o), timer(c, 4) {}
     ~State() {
         s2d_fft_destroy(forward);
         s2d_fft_destroy(inverse);
@@ -64,22 +65,23 @@ GalfGpu::GalfGpu(gpu::Context& context, int image_size, const GalfParams& params
     : cpu_(image_size, params) {
     if (batch < 1) throw std::invalid_argument("GALF batch must be positive");
     const uint32_t n = uint32_t(image_size);
-    state_ = std::make_unique<State>(context, batch, n, uint32_t(params.orientations));
+    const uint32_t m = uint32_t(cpu_.response_size());
+    state_ = std::make_unique<State>(context, batch, n, m, uint32_t(params.orientations));
     State& s = *state_;
     s.device = context.device();
     s.physical = context.physical_device();
     s.queue = context.queue();
     const VkDeviceSize complex_bytes = VkDeviceSize(s.n2) * 8;
     s.spectrum_size = complex_bytes * uint32_t(batch);
-    s.filtered_size = s.spectrum_size * s.orientations;
+    s.filtered_size = VkDeviceSize(s.m2) * 8 * uint32_t(batch) * s.orientations;
     s.staging = gpu::Buffer(context, s.spectrum_size, 0, gpu::MemoryKind::Upload);
     s.spectrum = gpu::Buffer(context, s.spectrum_size, 0, gpu::MemoryKind::DeviceLocal);
     s.filtered = gpu::Buffer(context, s.filtered_size, 0, gpu::MemoryKind::DeviceLocal);
-    s.filters = gpu::Buffer(context, VkDeviceSize(s.n2) * 4 * s.orientations, 0, gpu::MemoryKind::Upload);
-    s.responses = gpu::Buffer(context, VkDeviceSize(s.n2) * 4 * s.orientations * uint32_t(batch), 0, gpu::MemoryKind::DeviceLocal);
+    s.filters = gpu::Buffer(context, VkDeviceSize(s.m2) * 4 * s.orientations, 0, gpu::MemoryKind::Upload);
+    s.responses = gpu::Buffer(context, VkDeviceSize(s.m2) * 4 * s.orientations * uint32_t(batch), 0, gpu::MemoryKind::DeviceLocal);
     s.readback = gpu::Buffer(context, s.responses.size(), 0, gpu::MemoryKind::Readback);
     auto* f = static_cast<float*>(s.filters.mapped());
-    for (uint32_t o = 0; o < s.orientations; ++o) std::memcpy(f + size_t(o) * s.n2, cpu_.filter(int(o)).data(), s.n2 * 4);
+    for (uint32_t o = 0; o < s.orientations; ++o) std::memcpy(f + size_t(o) * s.m2, cpu_.filter(int(o)).data(), s.m2 * 4);
     s.filter_pipeline = gpu::create_compute_pipeline(context, "galf_filter.comp", sizeof(gpu_layout::GalfPush));
     s.magnitude_pipeline = gpu::create_compute_pipeline(context, "galf_magnitude.comp", sizeof(gpu_layout::GalfPush));
 
@@ -98,7 +100,7 @@ GalfGpu::GalfGpu(gpu::Context& context, int image_size, const GalfParams& params
                                &s.spectrum_size, n, uint32_t(batch)),
                 "forward plan");
     check_vkfft(s2d_fft_create(&s.inverse, &s.physical, &s.device, &s.queue, &s.pool, &s.fence, &s.filtered_handle,
-                               &s.filtered_size, n, uint32_t(batch) * s.orientations),
+                               &s.filtered_size, m, uint32_t(batch) * s.orientations),
                 "inverse plan");
 }
 
@@ -123,7 +125,7 @@ std::vector<std::vector<std::vector<float>>> GalfGpu::responses(const std::vecto
             for (uint32_t p = 0; p < s.n2; ++p) dst[2 * p] = im.pixels[p] ? 1.0f : 0.0f;
         }
         gpu_layout::GalfPush push{s.spectrum.address(), s.filtered.address(), s.filters.address(), s.responses.address(),
-                                  s.n2, s.orientations, uint32_t(s.batch), 1.0f / float(s.n2)};
+                                  s.n, s.m, s.orientations, uint32_t(s.batch), 1.0f / float(s.n2), 0, 0, 0};
         s.context.submit_and_wait([&](VkCommandBuffer cmd) {
             s.timer.reset(cmd);
             VkBufferCopy region{0, 0, s.spectrum_size};
@@ -137,7 +139,7 @@ std::vector<std::vector<std::vector<float>>> GalfGpu::responses(const std::vecto
                                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.filter_pipeline.pipeline.get());
             vkCmdPushConstants(cmd, s.filter_pipeline.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
-            vkCmdDispatch(cmd, (s.n2 + 255) / 256, s.orientations, uint32_t(s.batch));
+            vkCmdDispatch(cmd, (s.m2 + 255) / 256, s.orientations, uint32_t(s.batch));
             gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
@@ -147,11 +149,11 @@ std::vector<std::vector<std::vector<float>>> GalfGpu::responses(const std::vecto
                                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.magnitude_pipeline.pipeline.get());
             vkCmdPushConstants(cmd, s.magnitude_pipeline.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
-            vkCmdDispatch(cmd, (s.n2 * s.orientations * uint32_t(s.batch) + 255) / 256, 1, 1);
+            vkCmdDispatch(cmd, (s.m2 * s.orientations * uint32_t(s.batch) + 255) / 256, 1, 1);
             gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
             s.timer.stamp(cmd, 1, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
-            VkBufferCopy back{0, 0, VkDeviceSize(s.n2) * 4 * s.orientations * count};
+            VkBufferCopy back{0, 0, VkDeviceSize(s.m2) * 4 * s.orientations * count};
             vkCmdCopyBuffer(cmd, s.responses.handle(), s.readback.handle(), 1, &back);
             gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                                 VK_ACCESS_2_HOST_READ_BIT);
@@ -162,8 +164,8 @@ std::vector<std::vector<std::vector<float>>> GalfGpu::responses(const std::vecto
         for (uint32_t i = 0; i < count; ++i) {
             std::vector<std::vector<float>> maps;
             for (uint32_t o = 0; o < s.orientations; ++o) {
-                const float* src = r + (size_t(i) * s.orientations + o) * s.n2;
-                maps.emplace_back(src, src + s.n2);
+                const float* src = r + (size_t(i) * s.orientations + o) * s.m2;
+                maps.emplace_back(src, src + s.m2);
             }
             out.push_back(std::move(maps));
         }

@@ -18,7 +18,7 @@ public:
     GalfGpu(gpu::Context& context, int image_size, const GalfParams& params = {}, int batch = 16);
     ~GalfGpu();
 
-    // Response maps of each image: result[i][o] has size * size floats, like
+    // Response maps of each image: result[i][o] has response_size()^2 floats, like
     // GalfExtractor::responses().
     std::vector<std::vector<std::vector<float>>> responses(const std::vector<LineImage>& images);
     // Descriptors of each image.

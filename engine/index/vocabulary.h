@@ -33,8 +33,13 @@ struct KMeansReport {
 Vocabulary train_vocabulary(std::span<const float> features, int dims, const KMeansParams& params,
                             KMeansReport* report = nullptr);
 
-// The nearest word (squared Euclidean distance, lowest index on ties) of each feature.
+// The nearest word (squared Euclidean distance, lowest index on ties) of each feature,
+// computed as |c|^2 - 2 x.c by a blocked kernel; where two words are equally near within
+// float rounding it may pick either (nearest_word_reference() is the plain definition).
 void assign_words(const Vocabulary& vocabulary, std::span<const float> features, std::span<uint32_t> words);
 std::vector<uint32_t> assign_words(const Vocabulary& vocabulary, std::span<const float> features);
+
+// One feature's nearest word by direct differences, and its squared distance.
+uint32_t nearest_word_reference(const Vocabulary& vocabulary, std::span<const float> feature, float* distance = nullptr);
 
 }  // namespace s2d::index

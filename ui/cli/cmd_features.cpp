@@ -61,10 +61,15 @@ index::Vocabulary demo_vocabulary(const features::GalfExtractor& galf, const fea
     return index::train_vocabulary(values, galf.params().dims(), {.words = 64, .max_iterations = 15, .seed = 1});
 }
 
-image::Image8 response_picture(const std::vector<float>& map, int size) {
+// A response map (on the coarser response grid) shown at the image's size, darker = stronger.
+image::Image8 response_picture(const std::vector<float>& map, int response_size, int size) {
     float peak = *std::max_element(map.begin(), map.end());
     image::Image8 out(size, size, 1);
-    for (size_t i = 0; i < map.size(); ++i) out.pixels[i] = uint8_t(255.0f - 255.0f * (peak > 0.0f ? map[i] / peak : 0.0f));
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            float v = map[size_t(y * response_size / size) * response_size + size_t(x * response_size / size)];
+            *out.at(x, y) = uint8_t(255.0f - 255.0f * (peak > 0.0f ? v / peak : 0.0f));
+        }
     return out;
 }
 
@@ -130,7 +135,7 @@ int run(const FeaturesOptions& o) {
     };
     emit("normalized.png", mask(normalized));
     emit("skeleton.png", mask(skeleton));
-    for (size_t i = 0; i < maps.size(); ++i) emit("gabor_" + std::to_string(i) + ".png", response_picture(maps[i], o.normalize.size));
+    for (size_t i = 0; i < maps.size(); ++i) emit("gabor_" + std::to_string(i) + ".png", response_picture(maps[i], galf.response_size(), o.normalize.size));
     emit("centre_window.png", mask(features::centre_window_image(normalized, o.normalize)));
     emit("words.png", words_picture(skeleton, f, words, o.galf.grid));
     image::write_png(out_dir / "overview.png", image::tile_row_major(stages, 4, 4));
