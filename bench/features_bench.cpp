@@ -251,6 +251,10 @@ void train(benchmark::State& state, size_t count) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Training on a million features takes minutes: only when asked for by name. (Read before
+    // Initialize, which consumes the --benchmark_filter flag.)
+    bool asked = false;
+    for (int i = 1; i < argc; ++i) asked |= std::string(argv[i]).find("train_1M") != std::string::npos;
     benchmark::Initialize(&argc, argv);
     benchmark::AddCustomContext("vulkan_device", context().device_info().name);
     // Build every fixture before the clock starts.
@@ -273,9 +277,6 @@ int main(int argc, char** argv) {
     ms(benchmark::RegisterBenchmark("query_200k/brute_force_lookup", BM_query_200k_lookup_only, true));
     benchmark::RegisterBenchmark("train_100k/cpu", train, size_t(100000))->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
     benchmark::RegisterBenchmark("train_1M/cpu", train, size_t(1000000))->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
-    // Training on a million features takes minutes: only when asked for by name.
-    bool asked = false;
-    for (int i = 1; i < argc; ++i) asked |= std::string(argv[i]).find("train_1M") != std::string::npos;
     if (!asked) benchmark::RunSpecifiedBenchmarks(new benchmark::ConsoleReporter, "-train_1M");
     else benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

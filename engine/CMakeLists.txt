@@ -23,12 +23,14 @@ add_library(s2d_engine STATIC
   features/skeleton.cpp
   features/skeleton_gpu.cpp
   features/galf.cpp
+  features/feature_backend.cpp
   features/galf_gpu.cpp
   features/vkfft_glue.cpp
   index/vocabulary.cpp
   index/tfidf.cpp
   index/inverted_index.cpp
   index/assign_gpu.cpp
+  index/term_index.cpp
   index/vocabulary_file.cpp
   io/atomic_file.cpp
 )

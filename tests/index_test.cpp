@@ -243,3 +243,28 @@ TEST(AtomicFile, AFailedWriteLeavesTheOldFileIntact) {
 
 }  // namespace
 }  // namespace s2d
+
+#include "engine/index/term_index.h"
+
+namespace s2d {
+namespace {
+
+TEST(TermIndex, CandidateIntersection) {
+    EXPECT_EQ(index::intersect_sorted({{1, 3, 5, 9}, {0, 3, 5, 7, 9}, {3, 9, 11}}), (std::vector<uint32_t>{3, 9}));
+    EXPECT_TRUE(index::intersect_sorted({}).empty());
+    EXPECT_TRUE(index::intersect_sorted({{1, 2}, {}}).empty());
+}
+
+TEST(TermIndex, HistogramUsesTheTermsOwnVocabularyAndStatistics) {
+    const Trained& t = trained();
+    index::TermIndex term;
+    term.vocabulary = t.vocabulary;
+    term.statistics = t.stats;
+    const features::GalfFeatures& f = corpus().features[123];
+    index::SparseHistogram h = term.histogram(f.values);
+    EXPECT_NEAR(index::cosine_similarity(h, t.histograms[123]), 1.0, 1e-9);
+    EXPECT_TRUE(term.histogram({}).empty());
+}
+
+}  // namespace
+}  // namespace s2d

@@ -26,4 +26,7 @@ private:
     bool echo_ = true;
 };
 
+// Messages received by every sink of this process so far (the CLI fails on any in tests).
+size_t validation_messages_in_process();
+
 }  // namespace s2d::gpu

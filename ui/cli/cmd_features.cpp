@@ -4,9 +4,15 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "engine/contours/contour_cpu.h"
+#include "engine/features/feature_backend.h"
 #include "engine/features/galf.h"
+#include "engine/features/galf_gpu.h"
+#include "engine/features/skeleton_gpu.h"
+#include "engine/index/assign_gpu.h"
+#include "ui/cli/config.h"
 #include "engine/features/normalize.h"
 #include "engine/features/skeleton.h"
 #include "engine/features/strokes.h"
@@ -25,6 +31,7 @@ struct FeaturesOptions {
     std::string out;
     std::string vocab;
     std::string vocab_out;
+    std::string backend = "cpu";
     features::NormalizeParams normalize;
     features::GalfParams galf;
 };
@@ -94,7 +101,7 @@ image::Image8 words_picture(const features::LineImage& skeleton, const features:
     return out;
 }
 
-int run(const FeaturesOptions& o) {
+int run(const FeaturesOptions& o, const GlobalOptions& global) {
     std::filesystem::path out_dir(o.out);
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
@@ -109,11 +116,7 @@ int run(const FeaturesOptions& o) {
     } else {
         normalized = features::normalize_image(read_line_image(o.input), o.normalize);
     }
-    features::LineImage skeleton = features::skeletonize(normalized);
     features::GalfExtractor galf(o.normalize.size, o.galf);
-    auto maps = galf.responses(skeleton);
-    features::GalfFeatures f = galf.describe(skeleton, maps);
-
     index::Vocabulary vocabulary;
     if (!o.vocab.empty()) {
         vocabulary = index::read_vocabulary(o.vocab);
@@ -125,7 +128,27 @@ int run(const FeaturesOptions& o) {
         vocabulary = demo_vocabulary(galf, o.normalize);
     }
     if (!o.vocab_out.empty()) index::write_vocabulary(o.vocab_out, vocabulary);
-    std::vector<uint32_t> words = index::assign_words(vocabulary, f.values);
+
+    // Each stage on the device the backend choice gives it (for one image, "auto" spends far
+    // longer measuring than working; it is there to show what a long job would pick).
+    features::FeatureBackend requested = features::parse_feature_backend(o.backend);
+    std::unique_ptr<gpu::Context> context;
+    if (requested != features::FeatureBackend::Cpu) context = std::make_unique<gpu::Context>(context_options_from_environment(global.device));
+    features::FeatureBackendChoice choice = features::choose_feature_backends(requested, context.get(), {normalized}, vocabulary);
+    std::printf("backends: %s\n", choice.summary().c_str());
+    std::vector<features::LineImage> one{normalized};
+    features::LineImage skeleton = choice.thin.on_gpu ? features::SkeletonGpu(*context).skeletonize(one)[0]
+                                                      : features::skeletonize(normalized);
+    std::vector<std::vector<float>> maps;
+    if (choice.gabor.on_gpu) {
+        features::GalfGpu gpu_galf(*context, o.normalize.size, o.galf, 1);
+        maps = gpu_galf.responses({skeleton})[0];
+    } else {
+        maps = galf.responses(skeleton);
+    }
+    features::GalfFeatures f = galf.describe(skeleton, maps);
+    std::vector<uint32_t> words = choice.assign.on_gpu && f.count() > 0 ? index::WordAssignerGpu(*context, vocabulary).assign(f.values)
+                                                                        : index::assign_words(vocabulary, f.values);
 
     auto mask = [](const features::LineImage& im) { return image::mask_to_drawing(im.pixels, im.width); };
     std::vector<image::Image8> stages;  // in the order of the overview
@@ -154,7 +177,7 @@ int run(const FeaturesOptions& o) {
 
 }  // namespace
 
-void add_features_command(CLI::App& app, Action& action) {
+void add_features_command(CLI::App& app, const GlobalOptions& global, Action& action) {
     auto o = std::make_shared<FeaturesOptions>();
     CLI::App* cmd = app.add_subcommand("features", "Show every stage of the matching features of a drawing or stroke file");
     cmd->add_option("input", o->input, "PNG line drawing, or an s2d stroke file (.json)")->required()->check(CLI::ExistingFile);
@@ -168,7 +191,9 @@ void add_features_command(CLI::App& app, Action& action) {
     cmd->add_option("--bandwidth-ratio", o->galf.bandwidth_ratio, "Gabor bandwidth / peak frequency")->capture_default_str();
     cmd->add_option("--feature-size", o->galf.feature_size, "patch side / image side")->capture_default_str();
     cmd->add_option("--grid", o->galf.grid, "keypoints per side")->capture_default_str();
-    cmd->callback([o, &action] { action = [o] { return run(*o); }; });
+    cmd->add_option("--backend", o->backend, "cpu, vulkan, or auto (measure both and pick the faster per stage)")
+        ->capture_default_str();
+    cmd->callback([o, &global, &action] { action = [o, &global] { return run(*o, global); }; });
 }
 
 }  // namespace s2d::cli

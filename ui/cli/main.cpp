@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "engine/gpu/validation.h"
 #include "ui/cli/commands.h"
 
 int main(int argc, char** argv) {
@@ -15,17 +16,24 @@ int main(int argc, char** argv) {
     s2d::cli::Action action;
     s2d::cli::add_contours_command(app, global, action);
     s2d::cli::add_devices_command(app, action);
-    s2d::cli::add_features_command(app, action);
+    s2d::cli::add_features_command(app, global, action);
 
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     }
+    int code = 1;
     try {
-        return action ? action() : 1;
+        code = action ? action() : 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "s2d: error: %s\n", e.what());
-        return 1;
+        code = 1;
     }
+    // Under S2D_VALIDATION=1 (as in the tests) any validation message is a failure.
+    if (size_t n = s2d::gpu::validation_messages_in_process(); n > 0) {
+        std::fprintf(stderr, "s2d: %zu Vulkan validation message(s); failing\n", n);
+        if (code == 0) code = 3;
+    }
+    return code;
 }

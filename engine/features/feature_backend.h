@@ -1,0 +1,36 @@
+#pragma once
+// Which device runs each feature stage. The engine measures both paths of each stage on the
+// device at hand (a short calibration on real line images) and picks the faster, unless told.
+// On lavapipe the CPU wins every stage (README, "Speed"); on a real GPU the measurement
+// decides.
+#include <string>
+#include <vector>
+
+#include "engine/features/line_image.h"
+#include "engine/gpu/context.h"
+#include "engine/index/vocabulary.h"
+
+namespace s2d::features {
+
+enum class FeatureBackend { Automatic, Vulkan, Cpu };
+
+FeatureBackend parse_feature_backend(const std::string& name);  // "auto", "vulkan", "cpu"
+
+struct StageChoice {
+    bool on_gpu = false;
+    double cpu_ms_per_image = 0.0;  // measured (0 when not measured)
+    double gpu_ms_per_image = 0.0;
+};
+
+struct FeatureBackendChoice {
+    StageChoice thin, gabor, assign;
+    std::string summary() const;  // one line, e.g. "thin cpu (0.2 vs 13.1 ms/image), ..."
+};
+
+// Vulkan or Cpu: every stage there, nothing measured. Automatic: times each stage both ways
+// on `sample` (normalised images; a dozen is plenty), after a warm-up, and keeps the faster.
+// Without a context everything runs on the CPU.
+FeatureBackendChoice choose_feature_backends(FeatureBackend requested, gpu::Context* context,
+                                             const std::vector<LineImage>& sample, const index::Vocabulary& vocabulary);
+
+}  // namespace s2d::features
