@@ -198,6 +198,10 @@ TEST(Normalize, CentreWindowHasTwoThirdsOfTheBoxArea) {
     EXPECT_NEAR(ratio, 2.0 / 3.0, 1e-4);
     LineImage detail = features::centre_window_image(n);
     EXPECT_FALSE(detail.empty_of_lines());  // the cross bars pass through the centre
+    // The window holds the cross but not the frame around it: no line pixel in the outer
+    // columns, where the frame's sides would land if the window leaked.
+    for (int y = 0; y < 320; ++y)
+        for (int x : {0, 1, 2, 317, 318, 319}) ASSERT_FALSE(detail.at(x, y)) << x << "," << y;
     EXPECT_EQ(detail.width, 320);
 }
 

@@ -28,10 +28,11 @@ LineImage resample_region(const LineImage& image, const Region& region, const No
                 sx1 = sx0 + 1;
                 sy1 = sy0 + 1;
             }
-            sx0 = std::max(sx0, 0);
-            sy0 = std::max(sy0, 0);
-            sx1 = std::min(sx1, image.width);
-            sy1 = std::min(sy1, image.height);
+            // Only what lies inside the region: the centre window must not show its surroundings.
+            sx0 = std::max({sx0, 0, int(std::floor(region.min.x))});
+            sy0 = std::max({sy0, 0, int(std::floor(region.min.y))});
+            sx1 = std::min({sx1, image.width, int(std::ceil(region.max.x))});
+            sy1 = std::min({sy1, image.height, int(std::ceil(region.max.y))});
             bool line = false;
             for (int sy = sy0; sy < sy1 && !line; ++sy)
                 for (int sx = sx0; sx < sx1 && !line; ++sx) line = image.at(sx, sy) != 0;

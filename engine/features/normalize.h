@@ -25,7 +25,8 @@ struct Region {
 
 // Resamples `region` of `image` into a size x size image, aspect preserved, centred, so the
 // region's longer side spans size * (1 - 2 margin). A destination pixel is a line when any
-// source pixel under it is (max-pooling), so thin lines survive shrinking.
+// source pixel under it, inside the region, is (max-pooling), so thin lines survive
+// shrinking and nothing outside the region shows.
 LineImage resample_region(const LineImage& image, const Region& region, const NormalizeParams& params);
 
 // The lines' bounding box scaled into size x size. An image without lines stays empty.
