@@ -42,6 +42,7 @@ endif()
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
+add_subdirectory(database)
 add_subdirectory(ui)
 
 if(S2D_BUILD_TESTS)

@@ -11,6 +11,11 @@ add_library(s2d_engine STATIC
   geometry/mesh_io.cpp
   geometry/curvature.cpp
   geometry/primitives.cpp
+  geometry/sampling.cpp
+  geometry/submesh.cpp
+  geometry/point_index.cpp
+  geometry/obb.cpp
+  geometry/symmetry.cpp
   contours/view_sphere.cpp
   contours/contour_mesh.cpp
   contours/contour_cpu.cpp

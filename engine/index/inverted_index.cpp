@@ -32,20 +32,23 @@ void InvertedIndex::add(uint32_t id, const SparseHistogram& histogram) {
 std::vector<Match> InvertedIndex::query(const SparseHistogram& q, size_t top) const {
     if (q.norm <= 0.0) return {};
     // Accumulate over the query's words in ascending order: per image, the products arrive in
-    // the order cosine_similarity() adds them.
+    // the order cosine_similarity() adds them, so the scores are bit for bit the same. Every
+    // product is positive (weights are), so a zero accumulator means "shares no word".
     std::vector<double> dot(histograms_.size(), 0.0);
-    std::vector<uint32_t> touched;
     for (size_t i = 0; i < q.words.size(); ++i) {
         uint32_t w = q.words[i];
         if (w >= postings_.size()) continue;
-        for (const Posting& p : postings_[w]) {
-            if (dot[p.slot] == 0.0) touched.push_back(p.slot);
-            dot[p.slot] += double(q.weights[i]) * double(p.weight);
-        }
+        const double qw = double(q.weights[i]);
+        for (const Posting& p : postings_[w]) dot[p.slot] += qw * double(p.weight);
     }
+    // Keep the best `top` while scanning, rather than collecting every candidate.
     std::vector<Match> matches;
-    matches.reserve(touched.size());
-    for (uint32_t slot : touched) matches.push_back({ids_[slot], dot[slot] / (q.norm * histograms_[slot].norm)});
+    matches.reserve(std::min(top, dot.size()) * 2 + 16);
+    for (uint32_t slot = 0; slot < dot.size(); ++slot) {
+        if (dot[slot] == 0.0) continue;
+        matches.push_back({ids_[slot], dot[slot] / (q.norm * histograms_[slot].norm)});
+        if (matches.size() >= 2 * top + 16) rank(matches, top);
+    }
     rank(matches, top);
     return matches;
 }
