@@ -6,6 +6,7 @@ add_library(s2d_database STATIC
   orientation.cpp
   part_cutting.cpp
   import_labeled_off.cpp
+  store.cpp
 )
 target_link_libraries(s2d_database PUBLIC s2d_engine)
 s2d_set_warnings(s2d_database)

@@ -38,9 +38,10 @@ add_library(s2d_engine STATIC
   index/term_index.cpp
   index/vocabulary_file.cpp
   io/atomic_file.cpp
+  io/section_file.cpp
 )
 target_include_directories(s2d_engine PUBLIC "${CMAKE_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/shaders")
-target_link_libraries(s2d_engine PUBLIC Vulkan::Vulkan s2d_shaders OpenMP::OpenMP_CXX PkgConfig::STB PkgConfig::FFTW3F PkgConfig::XXHASH nlohmann_json::nlohmann_json
+target_link_libraries(s2d_engine PUBLIC Vulkan::Vulkan s2d_shaders OpenMP::OpenMP_CXX PkgConfig::STB PkgConfig::FFTW3F PkgConfig::XXHASH PkgConfig::ZSTD nlohmann_json::nlohmann_json
                                         glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 target_compile_definitions(s2d_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 s2d_set_warnings(s2d_engine)

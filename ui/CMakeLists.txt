@@ -6,7 +6,8 @@ add_executable(s2d
   cli/cmd_contours.cpp
   cli/cmd_devices.cpp
   cli/cmd_features.cpp
+  cli/cmd_build.cpp
 )
-target_link_libraries(s2d PRIVATE s2d_engine)
+target_link_libraries(s2d PRIVATE s2d_engine s2d_database)
 target_compile_definitions(s2d PRIVATE S2D_VERSION="${PROJECT_VERSION}")
 s2d_set_warnings(s2d)

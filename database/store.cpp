@@ -1,0 +1,160 @@
+#include "database/store.h"
+
+#include <map>
+#include <sstream>
+
+#include "engine/io/byte_stream.h"
+#include "engine/io/section_file.h"
+
+namespace s2d::database {
+namespace {
+
+constexpr char kMagic[4] = {'S', '2', 'D', 'B'};
+
+void put_mesh(io::ByteWriter& w, const geometry::Mesh& m) {
+    w.array(m.positions);
+    w.array(m.faces);
+}
+
+geometry::Mesh get_mesh(io::ByteReader& r) {
+    geometry::Mesh m;
+    m.positions = r.array<glm::vec3>("mesh positions");
+    m.faces = r.array<glm::uvec3>("mesh faces");
+    for (const glm::uvec3& f : m.faces)
+        if (f.x >= m.positions.size() || f.y >= m.positions.size() || f.z >= m.positions.size())
+            r.fail("mesh faces", "vertex index out of range");
+    return m;
+}
+
+}  // namespace
+
+std::vector<uint8_t> encode_models(const std::vector<Model>& models) {
+    io::ByteWriter w;
+    w.u32(uint32_t(models.size()));
+    for (const Model& m : models) {
+        w.string(m.name);
+        w.string(m.source);
+        w.u32(uint32_t(m.object_class));
+        w.pod(m.orientation);
+        w.f32(m.scale);
+        w.vec3(m.symmetry.plane.normal);
+        w.f32(m.symmetry.plane.offset);
+        w.f32(m.symmetry.error);
+        w.u32(m.symmetry.found);
+        w.u32(uint32_t(m.parts.size()));
+        for (const Part& p : m.parts) {
+            w.string(p.label);
+            put_mesh(w, p.mesh);
+            w.u32(uint32_t(p.pieces.size()));
+            for (const Piece& piece : p.pieces) w.array(piece.faces);
+            w.vec3(p.obb.center);
+            w.pod(p.obb.axes);
+            w.vec3(p.obb.half_extent);
+            w.pod(int32_t(p.counterpart));
+            w.u32(p.self_symmetric);
+            w.array(p.source_faces);
+        }
+        w.u32(uint32_t(m.contacts.size()));
+        for (const Contact& c : m.contacts) {
+            w.pod(int32_t(c.a));
+            w.pod(int32_t(c.b));
+            w.array(c.points);
+        }
+    }
+    return w.bytes();
+}
+
+std::vector<Model> decode_models(const std::vector<uint8_t>& bytes, const std::string& origin) {
+    io::ByteReader r(bytes, origin + ", section models");
+    uint32_t count = r.u32("model count");
+    std::vector<Model> models;
+    for (uint32_t i = 0; i < count; ++i) {
+        Model m;
+        m.name = r.string("model name");
+        m.source = r.string("model source");
+        uint32_t c = r.u32("model class");
+        if (c > uint32_t(ObjectClass::Lamp)) r.fail("model class", "unknown class " + std::to_string(c));
+        m.object_class = ObjectClass(c);
+        m.orientation = r.pod<glm::mat3>("orientation");
+        m.scale = r.f32("scale");
+        m.symmetry.plane.normal = r.vec3("symmetry normal");
+        m.symmetry.plane.offset = r.f32("symmetry offset");
+        m.symmetry.error = r.f32("symmetry error");
+        m.symmetry.found = r.u32("symmetry found") != 0;
+        uint32_t parts = r.u32("part count");
+        for (uint32_t k = 0; k < parts; ++k) {
+            Part p;
+            p.label = r.string("part label");
+            p.mesh = get_mesh(r);
+            uint32_t pieces = r.u32("piece count");
+            for (uint32_t q = 0; q < pieces; ++q) p.pieces.push_back({r.array<uint32_t>("piece faces")});
+            p.obb.center = r.vec3("obb centre");
+            p.obb.axes = r.pod<glm::mat3>("obb axes");
+            p.obb.half_extent = r.vec3("obb extent");
+            p.counterpart = r.pod<int32_t>("counterpart");
+            p.self_symmetric = r.u32("self symmetric") != 0;
+            p.source_faces = r.array<uint32_t>("source faces");
+            m.parts.push_back(std::move(p));
+        }
+        uint32_t contacts = r.u32("contact count");
+        for (uint32_t k = 0; k < contacts; ++k) {
+            Contact ct;
+            ct.a = r.pod<int32_t>("contact part");
+            ct.b = r.pod<int32_t>("contact part");
+            if (ct.a < 0 || ct.b < 0 || size_t(ct.a) >= m.parts.size() || size_t(ct.b) >= m.parts.size())
+                r.fail("contact part", "part index out of range");
+            ct.points = r.array<glm::vec3>("contact points");
+            m.contacts.push_back(std::move(ct));
+        }
+        for (const Part& p : m.parts)
+            if (p.counterpart >= int(m.parts.size())) r.fail("counterpart", "part index out of range");
+        models.push_back(std::move(m));
+    }
+    if (!r.at_end()) r.fail("end of section", "unexpected trailing bytes");
+    return models;
+}
+
+void write_database(const std::filesystem::path& path, const Database& db) {
+    io::SectionFile file;
+    std::string meta = db.meta.dump(2);
+    file.set("meta", std::vector<uint8_t>(meta.begin(), meta.end()));
+    file.set("models", encode_models(db.models));
+    file.write(path, kMagic, kDatabaseFormatVersion);
+}
+
+Database read_database(const std::filesystem::path& path) {
+    io::SectionFile file = io::SectionFile::read(path, kMagic, kDatabaseFormatVersion);
+    Database db;
+    const std::vector<uint8_t>& meta = file.get("meta");
+    try {
+        db.meta = nlohmann::json::parse(meta.begin(), meta.end());
+    } catch (const nlohmann::json::parse_error& e) {
+        throw io::FileError(path.string() + ": section meta is not valid JSON (" + e.what() + ")");
+    }
+    db.models = decode_models(file.get("models"), path.string());
+    return db;
+}
+
+std::string describe(const Database& db, const std::filesystem::path& path) {
+    std::ostringstream out;
+    std::error_code ec;
+    auto bytes = std::filesystem::file_size(path, ec);
+    out << path.string() << ": " << (ec ? 0 : bytes) << " bytes, " << db.models.size() << " models\n";
+    std::map<ObjectClass, std::map<std::string, int>> parts;
+    std::map<ObjectClass, int> models;
+    for (const Model& m : db.models) {
+        ++models[m.object_class];
+        for (const Part& p : m.parts) ++parts[m.object_class][p.label];
+    }
+    for (const auto& [c, n] : models) {
+        out << "  " << class_name(c) << " (" << class_group_name(class_group(c)) << "): " << n << " models; parts:";
+        for (const auto& [label, count] : parts[c]) out << " " << label << " " << count;
+        out << "\n";
+    }
+    out << "  views, features, vocabularies, indexes: "
+        << (db.meta.contains("views") ? "built" : "not built yet (this database holds models and their analysis)") << "\n";
+    out << "  build: " << db.meta.dump() << "\n";
+    return out.str();
+}
+
+}  // namespace s2d::database

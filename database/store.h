@@ -1,0 +1,37 @@
+#pragma once
+// The .s2db database file (engine/io/section_file.h): one file, magic "S2DB", a format version,
+// zstd-compressed sections with a checksum each, written atomically.
+//
+// Sections now: "meta" (JSON: what built it and with which parameters), "models" (every
+// model's parts, pieces, OBBs, counterparts, contacts and mirror plane). The contour views,
+// features, vocabularies and indexes join as the offline build grows.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "database/model.h"
+
+namespace s2d::database {
+
+inline constexpr uint32_t kDatabaseFormatVersion = 1;
+
+struct Database {
+    std::vector<Model> models;
+    nlohmann::json meta = nlohmann::json::object();  // build parameters, sources, s2d version
+};
+
+void write_database(const std::filesystem::path& path, const Database& db);
+// Throws io::FileError naming the file and what is wrong (not a database, newer version,
+// damaged or truncated section).
+Database read_database(const std::filesystem::path& path);
+
+// Bytes of the "models" section (also used by tests to compare contents exactly).
+std::vector<uint8_t> encode_models(const std::vector<Model>& models);
+std::vector<Model> decode_models(const std::vector<uint8_t>& bytes, const std::string& origin);
+
+// What `s2d info` prints: classes, models, parts per label, build parameters, file size.
+std::string describe(const Database& db, const std::filesystem::path& path);
+
+}  // namespace s2d::database

@@ -1,0 +1,118 @@
+// The .s2db store: exact round trip, and each kind of damage refused with its own message.
+#include <fstream>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "database/import_labeled_off.h"
+#include "database/part_cutting.h"
+#include "database/store.h"
+#include "engine/geometry/primitives.h"
+#include "engine/io/atomic_file.h"
+#include "tests/support/test_meshes.h"
+
+namespace s2d {
+namespace {
+
+// A small two-part model made here: a seat (box) on a leg (cylinder) that touches it.
+database::Database small_database() {
+    geometry::Mesh seat = geometry::make_box({-0.5f, 0.0f, -0.5f}, {0.5f, 0.1f, 0.5f}, 3);
+    geometry::Mesh leg = geometry::make_cylinder(0.05f, 0.6f, 12, 4, true);
+    for (glm::vec3& p : leg.positions) p.y -= 0.3f;
+    geometry::Mesh mesh = seat;
+    geometry::append(mesh, leg);
+    std::vector<std::string> labels(seat.faces.size(), "seat");
+    labels.resize(mesh.faces.size(), "legs");
+    database::normalize_into_frame(mesh, glm::mat3(1.0f));
+    database::Database db;
+    db.models.push_back(database::cut_into_parts(mesh, labels, database::ObjectClass::Chair, "test/stool", "made by the test"));
+    db.meta["format"] = "s2d-database";
+    db.meta["note"] = "test";
+    return db;
+}
+
+std::filesystem::path temp(const std::string& name) { return testing::scratch_dir() / name; }
+
+std::string error_reading(const std::filesystem::path& p) {
+    try {
+        database::read_database(p);
+    } catch (const io::FileError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(Store, WriteThenReadGivesIdenticalContent) {
+    database::Database db = small_database();
+    ASSERT_EQ(db.models[0].parts.size(), 2u);
+    ASSERT_EQ(db.models[0].contacts.size(), 1u);  // the leg touches the seat
+    std::filesystem::path p = temp("small.s2db");
+    database::write_database(p, db);
+    database::Database back = database::read_database(p);
+    EXPECT_EQ(database::encode_models(back.models), database::encode_models(db.models));
+    EXPECT_EQ(back.meta, db.meta);
+    // Writing what was read gives the same file, byte for byte.
+    std::filesystem::path q = temp("small-again.s2db");
+    database::write_database(q, back);
+    EXPECT_EQ(io::read_file(p), io::read_file(q));
+}
+
+TEST(Store, RealModelsRoundTrip) {
+    if (!testing::datasets_dir()) GTEST_SKIP() << "datasets not present";
+    database::Database db;
+    db.models = database::import_labeled_psb(*testing::datasets_dir() / "labeled-psb", {"Chair", "Airplane"}, {}, 2);
+    std::filesystem::path p = temp("psb.s2db");
+    database::write_database(p, db);
+    database::Database back = database::read_database(p);
+    ASSERT_EQ(back.models.size(), 4u);
+    EXPECT_EQ(database::encode_models(back.models), database::encode_models(db.models));
+    EXPECT_EQ(back.models[0].parts[0].mesh.faces, db.models[0].parts[0].mesh.faces);
+}
+
+TEST(Store, DamageIsRefusedWithItsOwnMessage) {
+    std::filesystem::path p = temp("damage.s2db");
+    database::write_database(p, small_database());
+    std::string good = io::read_file(p);
+    auto with = [&](const std::string& bytes, const std::string& name) {
+        std::filesystem::path q = temp(name);
+        std::ofstream(q, std::ios::binary) << bytes;
+        return error_reading(q);
+    };
+    std::string flipped = good;
+    flipped[flipped.size() - 40] ^= 0x5a;  // inside the last section's payload
+    EXPECT_NE(with(flipped, "flipped.s2db").find("is damaged (checksum mismatch)"), std::string::npos);
+    EXPECT_NE(with(good.substr(0, good.size() - 100), "truncated.s2db").find("truncated: section"), std::string::npos);
+    std::string future = good;
+    future[4] = 42;
+    EXPECT_NE(with(future, "future.s2db").find("format version 42 is newer than this s2d reads (1)"), std::string::npos);
+    // A flipped bit anywhere in the section table is caught (by the header checksum, or earlier
+    // when the table no longer parses).
+    for (size_t at = 8; at < 60; at += 7) {
+        std::string header = good;
+        header[at] ^= 1;
+        std::string e = with(header, "header.s2db");
+        EXPECT_NE(e.find("header.s2db"), std::string::npos) << "byte " << at << " flipped was accepted";
+    }
+    EXPECT_NE(with("hello world, not a database", "text.s2db").find("not an s2d S2DB file"), std::string::npos);
+    EXPECT_NE(error_reading(temp("missing.s2db")).find("cannot open file"), std::string::npos);
+}
+
+TEST(Store, AnInterruptedWriteLeavesTheOldFileIntact) {
+    std::filesystem::path p = temp("keep.s2db");
+    database::Database db = small_database();
+    database::write_database(p, db);
+    std::string before = io::read_file(p);
+    // The temporary file's name is taken by a folder, so the write fails before the rename,
+    // as a crash mid-write would leave things: the old file must be untouched.
+    std::filesystem::path blocker = p;
+    blocker += ".tmp-" + std::to_string(::getpid());
+    std::filesystem::create_directories(blocker);
+    db.meta["note"] = "changed";
+    EXPECT_THROW(database::write_database(p, db), io::FileError);
+    std::filesystem::remove_all(blocker);
+    EXPECT_EQ(io::read_file(p), before);
+    EXPECT_EQ(database::read_database(p).meta["note"], "test");
+}
+
+}  // namespace
+}  // namespace s2d

@@ -1,0 +1,96 @@
+// s2d build SOURCE... --out FILE.s2db: the offline preprocessing into one database file, and
+// s2d info FILE.s2db. So far a build imports and analyses the models (parts, pieces,
+// symmetry, OBBs, contacts); contour views, features and indexes are the next stages.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "database/import_labeled_off.h"
+#include "database/store.h"
+#include "ui/cli/commands.h"
+
+namespace s2d::cli {
+namespace {
+
+struct BuildOptions {
+    std::vector<std::string> sources;
+    std::string out;
+    std::vector<std::string> categories = {"Chair", "Table", "Airplane", "Bird", "Vase"};
+    size_t limit = 0;
+    std::string mapping;
+    std::string overrides;
+};
+
+bool is_labeled_psb_folder(const std::filesystem::path& dir) {
+    if (!std::filesystem::is_directory(dir)) return false;
+    for (const auto& category : std::filesystem::directory_iterator(dir)) {
+        if (!category.is_directory()) continue;
+        for (const auto& f : std::filesystem::directory_iterator(category.path()))
+            if (f.path().filename().string().ends_with("_labels.txt")) return true;
+    }
+    return false;
+}
+
+int run_build(const BuildOptions& o) {
+    database::ImportOptions options;
+    if (!o.mapping.empty()) options.mapping = database::read_label_mapping(o.mapping);
+    if (!o.overrides.empty()) options.overrides = database::read_orientation_overrides(o.overrides);
+    database::Database db;
+    database::ImportReport report;
+    auto t0 = std::chrono::steady_clock::now();
+    nlohmann::json sources = nlohmann::json::array();
+    for (const std::string& source : o.sources) {
+        if (!std::filesystem::exists(source)) throw std::runtime_error(source + ": no such file or folder");
+        if (!is_labeled_psb_folder(source))
+            throw std::runtime_error(source + ": not a source s2d can build from yet (supported: Labeled PSB folders, "
+                                              "<Category>/<id>.off with <id>_labels.txt)");
+        std::vector<database::Model> models = database::import_labeled_psb(source, o.categories, options, o.limit, &report);
+        std::printf("%s: %zu models\n", source.c_str(), models.size());
+        sources.push_back({{"path", source}, {"kind", "labeled-psb"}, {"models", models.size()}});
+        for (auto& m : models) db.models.push_back(std::move(m));
+    }
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (const std::string& w : report.warnings) std::fprintf(stderr, "s2d: warning: %s\n", w.c_str());
+    if (db.models.empty()) throw std::runtime_error("no models found in the sources");
+    db.meta["format"] = "s2d-database";
+    db.meta["created_by"] = std::string("s2d ") + S2D_VERSION;
+    db.meta["sources"] = sources;
+    db.meta["analysis"] = {{"model_samples", options.analysis.model_samples},
+                           {"part_samples", options.analysis.part_samples},
+                           {"symmetry_threshold", options.analysis.symmetry_threshold},
+                           {"contact_distance", options.analysis.contact_distance}};
+    db.meta["stages"] = {{"import_and_analysis_seconds", seconds}};
+    database::write_database(o.out, db);
+    std::printf("import and analysis %.1f s; wrote %s\n", seconds, o.out.c_str());
+    return 0;
+}
+
+}  // namespace
+
+void add_build_commands(CLI::App& app, Action& action) {
+    auto o = std::make_shared<BuildOptions>();
+    CLI::App* build = app.add_subcommand("build", "Build a part database (.s2db) from labelled model collections");
+    build->add_option("sources", o->sources, "Labeled PSB folders")->required();
+    build->add_option("--out", o->out, "database file to write (atomically)")->required();
+    build->add_option("--categories", o->categories, "categories to import")->delimiter(',')->capture_default_str();
+    build->add_option("--limit", o->limit, "at most this many models per category (0: all)");
+    build->add_option("--mapping", o->mapping, "label mapping file (JSON), instead of the Labeled PSB's");
+    build->add_option("--overrides", o->overrides, "orientation overrides (JSON)");
+    build->callback([o, &action] { action = [o] { return run_build(*o); }; });
+
+    auto path = std::make_shared<std::string>();
+    CLI::App* info = app.add_subcommand("info", "Describe a part database");
+    info->add_option("database", *path, ".s2db file")->required();
+    info->callback([path, &action] {
+        action = [path] {
+            auto t0 = std::chrono::steady_clock::now();
+            database::Database db = database::read_database(*path);
+            double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            std::printf("%s  loaded in %.0f ms\n\n", database::describe(db, *path).c_str(), ms);
+            return 0;
+        };
+    });
+}
+
+}  // namespace s2d::cli
