@@ -27,6 +27,7 @@ pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glslang REQUIRED)  # VkFFT compiles its kernels with it
 find_package(CLI11 CONFIG QUIET)

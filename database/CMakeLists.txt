@@ -7,6 +7,8 @@ add_library(s2d_database STATIC
   part_cutting.cpp
   import_labeled_off.cpp
   store.cpp
+  generator.cpp
+  import_gltf.cpp
 )
 target_link_libraries(s2d_database PUBLIC s2d_engine)
 s2d_set_warnings(s2d_database)

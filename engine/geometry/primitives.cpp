@@ -65,28 +65,39 @@ Mesh make_torus(float major, float minor, int major_segments, int minor_segments
 }
 
 Mesh make_revolution(const std::vector<glm::vec2>& profile, int segments) {
+    // Rings of `segments` vertices; an end of radius zero is one apex vertex instead (a pointed
+    // nose), and an end of positive radius is closed by a flat cap around a centre vertex.
     Mesh m;
     const float two_pi = 2.0f * std::numbers::pi_v<float>;
     const int rows = int(profile.size());
-    for (int r = 0; r < rows; ++r)
+    std::vector<int> first(size_t(rows), -1);
+    std::vector<bool> apex(size_t(rows), false);
+    for (int r = 0; r < rows; ++r) {
+        first[size_t(r)] = int(m.positions.size());
+        bool is_end = r == 0 || r == rows - 1;
+        if (is_end && profile[size_t(r)].x <= 0.0f) {
+            apex[size_t(r)] = true;
+            m.positions.push_back({0.0f, profile[size_t(r)].y, 0.0f});
+            continue;
+        }
         for (int s = 0; s < segments; ++s) {
             float a = two_pi * float(s) / float(segments);
             m.positions.push_back({profile[size_t(r)].x * std::cos(a), profile[size_t(r)].y, profile[size_t(r)].x * std::sin(a)});
         }
-    auto at = [&](int r, int s) { return uint32_t(r * segments + (s % segments)); };
+    }
+    auto at = [&](int r, int s) { return apex[size_t(r)] ? uint32_t(first[size_t(r)]) : uint32_t(first[size_t(r)] + s % segments); };
     for (int r = 0; r + 1 < rows; ++r)
         for (int s = 0; s < segments; ++s) {
             uint32_t a = at(r, s), b = at(r, s + 1), c = at(r + 1, s + 1), d = at(r + 1, s);
-            m.faces.push_back({a, d, c});
-            m.faces.push_back({a, c, b});
+            if (!apex[size_t(r + 1)]) m.faces.push_back({a, d, c});
+            if (!apex[size_t(r)]) m.faces.push_back({a, c, b});
         }
-    // Caps: a centre vertex fanned to the end ring.
-    if (profile.front().x > 0.0f) {
+    if (!apex[0]) {
         uint32_t centre = uint32_t(m.positions.size());
         m.positions.push_back({0.0f, profile.front().y, 0.0f});
         for (int s = 0; s < segments; ++s) m.faces.push_back({centre, at(0, s), at(0, s + 1)});
     }
-    if (profile.back().x > 0.0f) {
+    if (!apex[size_t(rows - 1)]) {
         uint32_t centre = uint32_t(m.positions.size());
         m.positions.push_back({0.0f, profile.back().y, 0.0f});
         for (int s = 0; s < segments; ++s) m.faces.push_back({centre, at(rows - 1, s + 1), at(rows - 1, s)});
@@ -116,6 +127,14 @@ Mesh make_cylinder(float radius, float height, int segments, int rings, bool cap
 }
 
 Mesh make_box(glm::vec3 lo, glm::vec3 hi, int n) {
+    glm::vec3 c[8];
+    for (int i = 0; i < 8; ++i) c[i] = glm::vec3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+    return make_hexahedron(c, n);
+}
+
+Mesh make_hexahedron(const glm::vec3 corners[8], int n) {
+    // Trilinear map of the unit cube: the box code below on (0,0,0)-(1,1,1), then mapped.
+    glm::vec3 lo(0.0f), hi(1.0f);
     Mesh m;
     // Each face: origin corner, two spanning axes chosen so that (u x v) points outward.
     struct Side {
@@ -149,7 +168,37 @@ Mesh make_box(glm::vec3 lo, glm::vec3 hi, int n) {
                 m.faces.push_back({a, b, c});
                 m.faces.push_back({a, c, e});
             }
+    for (glm::vec3& q : m.positions) {
+        glm::vec3 x00 = glm::mix(corners[0], corners[1], q.x), x10 = glm::mix(corners[2], corners[3], q.x);
+        glm::vec3 x01 = glm::mix(corners[4], corners[5], q.x), x11 = glm::mix(corners[6], corners[7], q.x);
+        q = glm::mix(glm::mix(x00, x10, q.y), glm::mix(x01, x11, q.y), q.z);
+    }
     return m;
+}
+
+Mesh make_cylinder_between(glm::vec3 a, glm::vec3 b, float radius, int segments, int rings) {
+    glm::vec3 axis = b - a;
+    float length = glm::length(axis);
+    Mesh m = make_cylinder(radius, length, segments, rings, true);
+    glm::vec3 y = axis / length;
+    glm::vec3 x = std::abs(y.x) < 0.9f ? glm::normalize(glm::cross(y, glm::vec3(1, 0, 0))) : glm::normalize(glm::cross(y, glm::vec3(0, 0, 1)));
+    glm::vec3 z = glm::cross(x, y);
+    glm::vec3 mid = 0.5f * (a + b);
+    for (glm::vec3& p : m.positions) p = mid + p.x * x + p.y * y + p.z * z;
+    // (x, y, z) is right-handed, so the winding stays outward.
+    return m;
+}
+
+Mesh make_ellipsoid(glm::vec3 center, glm::vec3 radii, int subdivisions) {
+    Mesh m = make_icosphere(1.0f, subdivisions);
+    for (glm::vec3& p : m.positions) p = center + p * radii;
+    return m;
+}
+
+void apply(Mesh& mesh, const glm::mat4& transform) {
+    for (glm::vec3& p : mesh.positions) p = glm::vec3(transform * glm::vec4(p, 1.0f));
+    if (glm::determinant(glm::mat3(transform)) < 0.0f)
+        for (glm::uvec3& f : mesh.faces) std::swap(f.y, f.z);
 }
 
 }  // namespace s2d::geometry

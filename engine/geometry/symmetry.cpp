@@ -41,7 +41,13 @@ SymmetryResult detect_global_symmetry(const std::vector<glm::vec3>& points, floa
         }
     }
     // Models arrive axis-aligned: a coordinate plane nearly as good as the best principal one
-    // (sampling noise tilts principal axes a little) is the truer plane.
+    // (sampling noise tilts principal axes a little) is the truer plane; and among several
+    // good planes (a round table has many) x = const, the left-right plane of the model
+    // frame, is the one placement uses.
+    if (errors[3] <= 1.5f * best.error && errors[3] < threshold) {
+        best.plane = {normals[3], glm::dot(normals[3], mean)};
+        best.error = errors[3];
+    } else
     for (size_t i = 3; i < normals.size(); ++i)
         if (errors[i] <= 1.15f * best.error && glm::dot(best.plane.normal, normals[i]) * glm::dot(best.plane.normal, normals[i]) > 0.5f) {
             best.plane = {normals[i], glm::dot(normals[i], mean)};

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "database/import_gltf.h"
 #include "database/import_labeled_off.h"
 #include "database/store.h"
 #include "ui/cli/commands.h"
@@ -32,6 +33,12 @@ bool is_labeled_psb_folder(const std::filesystem::path& dir) {
     return false;
 }
 
+bool has_gltf(const std::filesystem::path& dir) {
+    for (const auto& f : std::filesystem::directory_iterator(dir))
+        if (f.path().extension() == ".glb" || f.path().extension() == ".gltf") return true;
+    return false;
+}
+
 int run_build(const BuildOptions& o) {
     database::ImportOptions options;
     if (!o.mapping.empty()) options.mapping = database::read_label_mapping(o.mapping);
@@ -42,12 +49,21 @@ int run_build(const BuildOptions& o) {
     nlohmann::json sources = nlohmann::json::array();
     for (const std::string& source : o.sources) {
         if (!std::filesystem::exists(source)) throw std::runtime_error(source + ": no such file or folder");
-        if (!is_labeled_psb_folder(source))
-            throw std::runtime_error(source + ": not a source s2d can build from yet (supported: Labeled PSB folders, "
-                                              "<Category>/<id>.off with <id>_labels.txt)");
-        std::vector<database::Model> models = database::import_labeled_psb(source, o.categories, options, o.limit, &report);
+        std::vector<database::Model> models;
+        std::string kind;
+        if (is_labeled_psb_folder(source)) {
+            kind = "labeled-psb";
+            models = database::import_labeled_psb(source, o.categories, options, o.limit, &report);
+        } else if (std::filesystem::is_directory(source) && has_gltf(source)) {
+            kind = "gltf-folder";
+            models = database::import_gltf_folder(source, options, &report);
+        } else {
+            throw std::runtime_error(source + ": not a source s2d can build from (supported: Labeled PSB folders, "
+                                              "<Category>/<id>.off with <id>_labels.txt; folders of labelled glTF models "
+                                              "such as s2d generate writes)");
+        }
         std::printf("%s: %zu models\n", source.c_str(), models.size());
-        sources.push_back({{"path", source}, {"kind", "labeled-psb"}, {"models", models.size()}});
+        sources.push_back({{"path", source}, {"kind", kind}, {"models", models.size()}});
         for (auto& m : models) db.models.push_back(std::move(m));
     }
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -71,7 +87,7 @@ int run_build(const BuildOptions& o) {
 void add_build_commands(CLI::App& app, Action& action) {
     auto o = std::make_shared<BuildOptions>();
     CLI::App* build = app.add_subcommand("build", "Build a part database (.s2db) from labelled model collections");
-    build->add_option("sources", o->sources, "Labeled PSB folders")->required();
+    build->add_option("sources", o->sources, "Labeled PSB folders, or folders of labelled glTF models")->required();
     build->add_option("--out", o->out, "database file to write (atomically)")->required();
     build->add_option("--categories", o->categories, "categories to import")->delimiter(',')->capture_default_str();
     build->add_option("--limit", o->limit, "at most this many models per category (0: all)");

@@ -1,0 +1,23 @@
+#pragma once
+// Importers of models whose parts are named: glTF 2.0 (node or mesh names give the labels,
+// tinygltf) and OBJ (group or object names give the labels). A name's label is the part before
+// the first '.', mapped through the label mapping (project labels map to themselves). The
+// generator's own files (scene extras "s2d_class", "s2d_frame") need no orientation inference.
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "database/import_labeled_off.h"
+#include "database/model.h"
+
+namespace s2d::database {
+
+// `c`: the class, or nullopt to take it from the file's scene extras ("s2d_class").
+Model import_gltf_model(const std::filesystem::path& path, std::optional<ObjectClass> c, const ImportOptions& options,
+                        ImportReport* report = nullptr);
+Model import_obj_model(const std::filesystem::path& path, ObjectClass c, const ImportOptions& options, ImportReport* report = nullptr);
+
+// Every .glb/.gltf file of a folder (sorted by name).
+std::vector<Model> import_gltf_folder(const std::filesystem::path& dir, const ImportOptions& options, ImportReport* report = nullptr);
+
+}  // namespace s2d::database

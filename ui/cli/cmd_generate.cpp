@@ -1,0 +1,76 @@
+// s2d generate --out DIR --seed S --count N: the embedded default collection as glTF files,
+// one labelled node per part piece, plus collection.json (every model's style) and a contact
+// sheet of line drawings of all models.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "database/generator.h"
+#include "engine/contours/contour_cpu.h"
+#include "engine/image/png.h"
+#include "engine/io/atomic_file.h"
+#include "ui/cli/commands.h"
+
+namespace s2d::cli {
+namespace {
+
+struct GenerateOptions {
+    std::string out;
+    database::GeneratorParams params;
+    bool sheet = true;
+};
+
+int run_generate(const GenerateOptions& o) {
+    if (o.params.count < 6) throw std::invalid_argument("--count must be at least 6 (one model per class)");
+    if (o.params.coherence < 0.0 || o.params.coherence > 1.0) throw std::invalid_argument("--coherence must be within 0..1");
+    std::filesystem::path dir(o.out);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw std::runtime_error(dir.string() + ": cannot create output folder (" + ec.message() + ")");
+    auto t0 = std::chrono::steady_clock::now();
+    std::vector<database::GeneratedModel> models = database::generate_collection(o.params);
+    nlohmann::json manifest = {{"format", "s2d-collection"}, {"version", 1}, {"seed", o.params.seed},
+                               {"coherence", o.params.coherence}, {"models", nlohmann::json::array()}};
+    std::vector<std::vector<uint8_t>> drawings;
+    contours::ViewFrame view = contours::view_frame(contours::direction_from_angles(35.0f, 20.0f));
+    contours::ContourParams cp;
+    cp.image_size = 160;
+    for (const database::GeneratedModel& g : models) {
+        std::string file = g.name.substr(g.name.find('/') + 1) + ".glb";
+        nlohmann::json extras = {{"s2d_class", database::class_name(g.object_class)}, {"s2d_frame", "y-up z-front"}, {"style", g.style}};
+        geometry::write_gltf(dir / file, g.pieces, extras);
+        manifest["models"].push_back({{"file", file}, {"name", g.name}, {"class", database::class_name(g.object_class)}, {"style", g.style}});
+        if (o.sheet) {
+            geometry::Mesh all;
+            for (const auto& p : g.pieces) geometry::append(all, p.mesh);
+            contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(all), {view}, cp);
+            drawings.push_back(li.pixels);
+        }
+    }
+    io::write_file_atomically(dir / "collection.json", manifest.dump(1));
+    if (o.sheet) {
+        std::vector<std::span<const uint8_t>> masks(drawings.begin(), drawings.end());
+        int columns = int(std::ceil(std::sqrt(double(masks.size()) * 1.5)));
+        image::write_png(dir / "contact_sheet.png", image::contact_sheet(masks, 160, 120, columns));
+    }
+    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("generated %zu models (", models.size());
+    for (auto [c, n] : database::class_shares(o.params.count)) std::printf(" %s %d", database::class_name(c), n);
+    std::printf(" ) in %.1f s into %s\n", s, dir.string().c_str());
+    return 0;
+}
+
+}  // namespace
+
+void add_generate_command(CLI::App& app, Action& action) {
+    auto o = std::make_shared<GenerateOptions>();
+    CLI::App* cmd = app.add_subcommand("generate", "Write the procedural default collection as labelled glTF models");
+    cmd->add_option("--out", o->out, "output folder")->required();
+    cmd->add_option("--seed", o->params.seed, "random seed")->capture_default_str();
+    cmd->add_option("--count", o->params.count, "number of models in all")->capture_default_str();
+    cmd->add_option("--coherence", o->params.coherence, "probability a part follows its model's style")->capture_default_str();
+    cmd->add_flag("!--no-sheet", o->sheet, "skip the contact sheet");
+    cmd->callback([o, &action] { action = [o] { return run_generate(*o); }; });
+}
+
+}  // namespace s2d::cli
