@@ -9,6 +9,7 @@ add_library(s2d_database STATIC
   store.cpp
   generator.cpp
   import_gltf.cpp
+  default_database.cpp
 )
 target_link_libraries(s2d_database PUBLIC s2d_engine)
 s2d_set_warnings(s2d_database)

@@ -153,7 +153,9 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
     }
     out << "  views, features, vocabularies, indexes: "
         << (db.meta.contains("views") ? "built" : "not built yet (this database holds models and their analysis)") << "\n";
-    out << "  build: " << db.meta.dump() << "\n";
+    nlohmann::json shown = db.meta;
+    if (shown.contains("styles")) shown["styles"] = std::to_string(db.meta["styles"].size()) + " model styles (the generator's truth)";
+    out << "  build: " << shown.dump() << "\n";
     return out.str();
 }
 

@@ -15,3 +15,13 @@ gpu::ContextOptions context_options_from_environment(const std::string& device_f
 }
 
 }  // namespace s2d::cli
+
+namespace s2d::cli {
+
+std::filesystem::path cache_directory() {
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "s2d";
+    if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "s2d";
+    return std::filesystem::temp_directory_path() / "s2d-cache";
+}
+
+}  // namespace s2d::cli

@@ -2,10 +2,16 @@
 // The one place that reads the environment. Algorithms never do: they get params structs.
 //   S2D_DEVICE      Vulkan device index or name substring (overridden by --device)
 //   S2D_VALIDATION  1 to load the Khronos validation layer
+//   XDG_CACHE_HOME, HOME  where the default database is cached
+#include <filesystem>
+
 #include "engine/gpu/context.h"
 
 namespace s2d::cli {
 
 gpu::ContextOptions context_options_from_environment(const std::string& device_flag);
+
+// Where s2d caches what it builds: $XDG_CACHE_HOME/s2d, else $HOME/.cache/s2d.
+std::filesystem::path cache_directory();
 
 }  // namespace s2d::cli
