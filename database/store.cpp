@@ -119,6 +119,7 @@ void write_database(const std::filesystem::path& path, const Database& db) {
     std::string meta = db.meta.dump(2);
     file.set("meta", std::vector<uint8_t>(meta.begin(), meta.end()));
     file.set("models", encode_models(db.models));
+    if (db.views) file.set("views", encode_view_data(*db.views));
     file.write(path, kMagic, kDatabaseFormatVersion);
 }
 
@@ -132,6 +133,13 @@ Database read_database(const std::filesystem::path& path) {
         throw io::FileError(path.string() + ": section meta is not valid JSON (" + e.what() + ")");
     }
     db.models = decode_models(file.get("models"), path.string());
+    if (file.has("views")) {
+        db.views = decode_view_data(file.get("views"), path.string());
+        if (db.views->words.size() != db.models.size()) throw io::FileError(path.string() + ": section views does not match the models");
+        for (size_t m = 0; m < db.models.size(); ++m)
+            if (db.views->words[m].size() != db.models[m].parts.size())
+                throw io::FileError(path.string() + ": section views does not match the parts of " + db.models[m].name);
+    }
     return db;
 }
 
@@ -151,8 +159,21 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
         for (const auto& [label, count] : parts[c]) out << " " << label << " " << count;
         out << "\n";
     }
-    out << "  views, features, vocabularies, indexes: "
-        << (db.meta.contains("views") ? "built" : "not built yet (this database holds models and their analysis)") << "\n";
+    if (db.views) {
+        size_t drawings = 0, words = 0;
+        for (const auto& model : db.views->words)
+            for (const PartWords& p : model) {
+                drawings += p.sketch.size() + 4;
+                for (const Words& w : p.sketch) words += w.size();
+            }
+        out << "  views: " << db.views->params.views << " per part + 2 common views; " << drawings << " drawings of "
+            << db.views->params.normalize.size << "x" << db.views->params.normalize.size << ", " << words << " sketch-term words\n";
+        out << "  vocabularies: sketch " << db.views->vocabularies[0].size() << ", detail " << db.views->vocabularies[1].size()
+            << ", style " << db.views->vocabularies[2].size() << " words; common views of " << db.views->common_view.size()
+            << " labels\n";
+    } else {
+        out << "  views, features, vocabularies: not built (build with --views N to add them)\n";
+    }
     nlohmann::json shown = db.meta;
     if (shown.contains("styles")) shown["styles"] = std::to_string(db.meta["styles"].size()) + " model styles (the generator's truth)";
     out << "  build: " << shown.dump() << "\n";

@@ -2,16 +2,20 @@
 // The .s2db database file (engine/io/section_file.h): one file, magic "S2DB", a format version,
 // zstd-compressed sections with a checksum each, written atomically.
 //
-// Sections now: "meta" (JSON: what built it and with which parameters), "models" (every
-// model's parts, pieces, OBBs, counterparts, contacts and mirror plane). The contour views,
-// features, vocabularies and indexes join as the offline build grows.
+// Sections: "meta" (JSON: what built it and with which parameters), "models" (every model's
+// parts, pieces, OBBs, counterparts, contacts and mirror plane), and, once built, "views"
+// (common views, the three vocabularies, every part's words per drawing; the TF-IDF histograms
+// and inverted indexes are rebuilt from these at load time).
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
+
 #include "database/model.h"
+#include "database/view_features.h"
 
 namespace s2d::database {
 
@@ -20,6 +24,7 @@ inline constexpr uint32_t kDatabaseFormatVersion = 1;
 struct Database {
     std::vector<Model> models;
     nlohmann::json meta = nlohmann::json::object();  // build parameters, sources, s2d version
+    std::optional<ViewData> views;                    // the matching data, once built
 };
 
 void write_database(const std::filesystem::path& path, const Database& db);

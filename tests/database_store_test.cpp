@@ -116,3 +116,47 @@ TEST(Store, AnInterruptedWriteLeavesTheOldFileIntact) {
 
 }  // namespace
 }  // namespace s2d
+
+#include "database/default_database.h"
+#include "database/view_features.h"
+
+namespace s2d {
+namespace {
+
+TEST(ViewData, CommonViewsAndWordsRoundTripThroughTheStore) {
+    database::GeneratorParams g;
+    g.count = 6;  // one model of each class
+    database::Database db = database::build_default_database(g);
+    database::ViewBuildParams p;
+    p.views = 3;
+    p.normalize.size = 96;
+    p.contours.image_size = 96;
+    p.vocabulary_words = 16;
+    p.vocabulary_samples = 4000;
+    p.kmeans_iterations = 4;
+    db.views = database::build_view_data(db.models, p);
+    // A seat or table top is flat: its outline shows best from above, so its common view is
+    // vertical; a chair back stands upright facing front, so its view is along z.
+    EXPECT_GT(std::abs(db.views->common_view.at("seat").y), 0.95f);
+    EXPECT_GT(std::abs(db.views->common_view.at("top").y), 0.95f);
+    EXPECT_GT(std::abs(db.views->common_view.at("back").z), 0.9f);
+    for (size_t m = 0; m < db.models.size(); ++m) {
+        ASSERT_EQ(db.views->words[m].size(), db.models[m].parts.size());
+        for (const database::PartWords& w : db.views->words[m]) {
+            ASSERT_EQ(w.sketch.size(), 3u);
+            size_t any = 0;
+            for (const auto& v : w.sketch) any += v.size();
+            EXPECT_GT(any, 0u) << db.models[m].name;  // every part draws something
+            for (const auto& v : w.sketch)
+                for (uint16_t word : v) EXPECT_LT(word, 16);
+        }
+    }
+    std::filesystem::path path = temp("views.s2db");
+    database::write_database(path, db);
+    database::Database back = database::read_database(path);
+    ASSERT_TRUE(back.views.has_value());
+    EXPECT_EQ(database::encode_view_data(*back.views), database::encode_view_data(*db.views));
+}
+
+}  // namespace
+}  // namespace s2d

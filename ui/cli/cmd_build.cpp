@@ -10,6 +10,7 @@
 #include "database/import_labeled_off.h"
 #include "database/store.h"
 #include "ui/cli/commands.h"
+#include "ui/cli/progress.h"
 
 namespace s2d::cli {
 namespace {
@@ -21,6 +22,7 @@ struct BuildOptions {
     size_t limit = 0;
     std::string mapping;
     std::string overrides;
+    database::ViewBuildParams views;
 };
 
 bool is_labeled_psb_folder(const std::filesystem::path& dir) {
@@ -77,6 +79,22 @@ int run_build(const BuildOptions& o) {
                            {"symmetry_threshold", options.analysis.symmetry_threshold},
                            {"contact_distance", options.analysis.contact_distance}};
     db.meta["stages"] = {{"import_and_analysis_seconds", seconds}};
+    if (o.views.views > 0) {
+        ProgressReporter progress("drawing and describing parts");
+        auto t1 = std::chrono::steady_clock::now();
+        db.views = database::build_view_data(db.models, o.views, [&](const std::string&, size_t d, size_t n) { progress.update(d, n); });
+        progress.finish();
+        double view_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+        db.meta["stages"]["views_features_vocabularies_seconds"] = view_seconds;
+        db.meta["views"] = {{"views", o.views.views},
+                            {"image_size", o.views.normalize.size},
+                            {"vocabulary_words", o.views.vocabulary_words},
+                            {"vocabulary_samples", o.views.vocabulary_samples},
+                            {"kmeans_iterations", o.views.kmeans_iterations},
+                            {"line_width_px", o.views.contours.line_width_px},
+                            {"sc_threshold", o.views.contours.sc_threshold}};
+        std::printf("views, features and vocabularies %.1f s\n", view_seconds);
+    }
     database::write_database(o.out, db);
     std::printf("import and analysis %.1f s; wrote %s\n", seconds, o.out.c_str());
     return 0;
@@ -93,6 +111,11 @@ void add_build_commands(CLI::App& app, Action& action) {
     build->add_option("--limit", o->limit, "at most this many models per category (0: all)");
     build->add_option("--mapping", o->mapping, "label mapping file (JSON), instead of the Labeled PSB's");
     build->add_option("--overrides", o->overrides, "orientation overrides (JSON)");
+    build->add_option("--views", o->views.views, "view-sphere directions per part (0: models only)")->capture_default_str();
+    build->add_option("--size", o->views.normalize.size, "drawing size in pixels")->capture_default_str();
+    build->add_option("--vocab", o->views.vocabulary_words, "words per vocabulary")->capture_default_str();
+    build->add_option("--vocab-samples", o->views.vocabulary_samples, "features sampled to train a vocabulary")->capture_default_str();
+    build->add_option("--kmeans-iterations", o->views.kmeans_iterations, "Lloyd iterations")->capture_default_str();
     build->callback([o, &action] { action = [o] { return run_build(*o); }; });
 
     auto path = std::make_shared<std::string>();

@@ -1,0 +1,224 @@
+#include "database/view_features.h"
+
+#include <algorithm>
+#include <random>
+
+#include "engine/contours/contour_cpu.h"
+#include "engine/contours/contour_mesh.h"
+#include "engine/features/skeleton.h"
+#include "engine/geometry/obb.h"
+#include "engine/geometry/sampling.h"
+#include "engine/io/byte_stream.h"
+
+namespace s2d::database {
+namespace {
+
+// The drawings of one part: the view sphere's, then the two common-view orientations.
+struct PartDrawings {
+    std::vector<features::LineImage> sphere;  // normalised and thinned
+    std::array<features::LineImage, 2> style, detail;
+};
+
+PartDrawings draw_part(const Part& part, const std::vector<contours::ViewFrame>& sphere, glm::vec3 common, const ViewBuildParams& p) {
+    contours::ContourMesh mesh = contours::prepare_contour_mesh(part.mesh);
+    std::vector<contours::ViewFrame> frames = sphere;
+    frames.push_back(contours::view_frame(common));
+    frames.push_back(contours::view_frame(-common));
+    contours::LineImages li = contours::render_contours_cpu(mesh, frames, p.contours);
+    PartDrawings d;
+    auto prepare = [&](int v) {
+        return features::normalize_image(features::LineImage(li.size, li.size, li.view(v)), p.normalize);
+    };
+    for (size_t v = 0; v < sphere.size(); ++v) d.sphere.push_back(features::skeletonize(prepare(int(v))));
+    for (int o = 0; o < 2; ++o) {
+        features::LineImage n = prepare(int(sphere.size()) + o);
+        d.style[size_t(o)] = features::skeletonize(n);
+        d.detail[size_t(o)] = features::skeletonize(features::centre_window_image(n, p.normalize));
+    }
+    return d;
+}
+
+Words to_words(const std::vector<uint32_t>& w) { return Words(w.begin(), w.end()); }
+
+}  // namespace
+
+std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models) {
+    // The averaged shape of a category: the mean of its parts' second-moment matrices (parts
+    // share the model frame, so they are aligned); its least-spread axis is the view that
+    // shows the parts' outline best.
+    std::map<std::string, glm::dmat3> moments;
+    std::map<std::string, int> counts;
+    for (const Model& m : models)
+        for (const Part& part : m.parts) {
+            std::vector<glm::vec3> pts = geometry::sample_surface(part.mesh, 400, 7);
+            glm::dvec3 mean(0.0);
+            for (const glm::vec3& q : pts) mean += glm::dvec3(q);
+            mean /= double(std::max<size_t>(pts.size(), 1));
+            glm::dmat3 c(0.0);
+            for (const glm::vec3& q : pts) c += glm::outerProduct(glm::dvec3(q) - mean, glm::dvec3(q) - mean);
+            double trace = c[0][0] + c[1][1] + c[2][2];
+            if (trace > 0.0) c /= trace;  // every part counts the same, whatever its size
+            moments[part.label] += c;
+            ++counts[part.label];
+        }
+    std::map<std::string, glm::vec3> out;
+    for (auto& [label, c] : moments) {
+        glm::dvec3 values;
+        glm::dmat3 vectors;
+        geometry::symmetric_eigen(c, values, vectors);
+        glm::vec3 axis = glm::normalize(glm::vec3(vectors[2]));
+        // Point it toward the viewer's side of the model frame (+z, then +y, then +x first).
+        if (axis.z < -1e-3f || (std::abs(axis.z) <= 1e-3f && (axis.y < -1e-3f || (std::abs(axis.y) <= 1e-3f && axis.x < 0.0f)))) axis = -axis;
+        out[label] = axis;
+    }
+    return out;
+}
+
+ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const BuildProgress& progress) {
+    ViewData data;
+    data.params = params;
+    data.common_view = common_views(models);
+    contours::ViewSphere sphere(params.views);
+    features::GalfExtractor galf(params.normalize.size, params.galf);
+    const int dims = params.galf.dims();
+
+    std::vector<std::pair<size_t, size_t>> parts;  // (model, part)
+    for (size_t m = 0; m < models.size(); ++m)
+        for (size_t p = 0; p < models[m].parts.size(); ++p) parts.push_back({m, p});
+
+    // Pass 1: features of a random subset of the parts, to train the three vocabularies.
+    std::vector<size_t> order(parts.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::mt19937_64 rng(params.seed);
+    std::shuffle(order.begin(), order.end(), rng);
+    std::array<std::vector<float>, index::kTermCount> samples;
+    const size_t per_view = 1024 / 3;  // a rough count of features in a drawing, for the sample size
+    size_t train_parts = std::clamp<size_t>(params.vocabulary_samples / (per_view * size_t(params.views)) + 1, 1, parts.size());
+    // The style and detail terms have two drawings a part: draw on every part for them.
+    std::vector<PartDrawings> trained(train_parts);
+#pragma omp parallel for schedule(dynamic)
+    for (long long i = 0; i < (long long)train_parts; ++i) {
+        auto [m, p] = parts[order[size_t(i)]];
+        trained[size_t(i)] = draw_part(models[m].parts[p], sphere.frames(), data.common_view.at(models[m].parts[p].label), params);
+    }
+    for (const PartDrawings& d : trained)
+        for (const auto& im : d.sphere) {
+            features::GalfFeatures f = galf.extract(im);
+            samples[0].insert(samples[0].end(), f.values.begin(), f.values.end());
+        }
+    for (size_t i = 0; i < parts.size(); ++i) {  // style and detail drawings of every part (cheap: 4 images each)
+        auto [m, p] = parts[i];
+        const Part& part = models[m].parts[p];
+        contours::ContourMesh mesh = contours::prepare_contour_mesh(part.mesh);
+        glm::vec3 cv = data.common_view.at(part.label);
+        contours::LineImages li = contours::render_contours_cpu(mesh, {contours::view_frame(cv), contours::view_frame(-cv)}, params.contours);
+        for (int o = 0; o < 2; ++o) {
+            features::LineImage n = features::normalize_image(features::LineImage(li.size, li.size, li.view(o)), params.normalize);
+            features::GalfFeatures fs = galf.extract(features::skeletonize(n));
+            features::GalfFeatures fd = galf.extract(features::skeletonize(features::centre_window_image(n, params.normalize)));
+            samples[2].insert(samples[2].end(), fs.values.begin(), fs.values.end());
+            samples[1].insert(samples[1].end(), fd.values.begin(), fd.values.end());
+        }
+    }
+    for (int t = 0; t < index::kTermCount; ++t) {
+        if (progress) progress("vocabulary " + std::to_string(t), size_t(t), index::kTermCount);
+        std::vector<float>& s = samples[size_t(t)];
+        size_t count = s.size() / size_t(dims);
+        if (count > params.vocabulary_samples) {  // keep a random subset
+            std::vector<float> kept;
+            std::vector<size_t> pick(count);
+            for (size_t i = 0; i < count; ++i) pick[i] = i;
+            std::shuffle(pick.begin(), pick.end(), rng);
+            for (size_t i = 0; i < params.vocabulary_samples; ++i) kept.insert(kept.end(), s.begin() + std::ptrdiff_t(pick[i] * dims), s.begin() + std::ptrdiff_t((pick[i] + 1) * dims));
+            s = std::move(kept);
+            count = params.vocabulary_samples;
+        }
+        int words = int(std::min<size_t>(size_t(params.vocabulary_words), count));
+        if (words < 1) throw std::runtime_error("no features to train vocabulary " + std::to_string(t) + " (are the parts' drawings empty?)");
+        data.vocabularies[size_t(t)] = index::train_vocabulary(s, dims, {.words = words, .max_iterations = params.kmeans_iterations, .seed = params.seed + uint64_t(t)});
+    }
+
+    // Pass 2: every part's drawings, their features and words.
+    data.words.resize(models.size());
+    for (size_t m = 0; m < models.size(); ++m) data.words[m].resize(models[m].parts.size());
+    size_t done = 0;
+#pragma omp parallel for schedule(dynamic)
+    for (long long i = 0; i < (long long)parts.size(); ++i) {
+        auto [m, p] = parts[size_t(i)];
+        const Part& part = models[m].parts[p];
+        PartDrawings d = draw_part(part, sphere.frames(), data.common_view.at(part.label), params);
+        PartWords w;
+        for (const auto& im : d.sphere) w.sketch.push_back(to_words(index::assign_words(data.vocabularies[0], galf.extract(im).values)));
+        for (int o = 0; o < 2; ++o) {
+            w.style[size_t(o)] = to_words(index::assign_words(data.vocabularies[2], galf.extract(d.style[size_t(o)]).values));
+            w.detail[size_t(o)] = to_words(index::assign_words(data.vocabularies[1], galf.extract(d.detail[size_t(o)]).values));
+        }
+        data.words[m][p] = std::move(w);
+#pragma omp critical
+        {
+            ++done;
+            if (progress) progress("part drawings and words", done, parts.size());
+        }
+    }
+    return data;
+}
+
+std::vector<uint8_t> encode_view_data(const ViewData& d) {
+    io::ByteWriter w;
+    w.u32(uint32_t(d.params.views));
+    w.u32(uint32_t(d.params.normalize.size));
+    w.u32(uint32_t(d.params.vocabulary_words));
+    w.u32(uint32_t(d.common_view.size()));
+    for (const auto& [label, v] : d.common_view) {
+        w.string(label);
+        w.vec3(v);
+    }
+    for (const index::Vocabulary& v : d.vocabularies) {
+        w.u32(uint32_t(v.dims));
+        w.array(v.centroids);
+    }
+    w.u32(uint32_t(d.words.size()));
+    for (const auto& model : d.words) {
+        w.u32(uint32_t(model.size()));
+        for (const PartWords& p : model) {
+            w.u32(uint32_t(p.sketch.size()));
+            for (const Words& v : p.sketch) w.array(v);
+            for (const Words& v : p.style) w.array(v);
+            for (const Words& v : p.detail) w.array(v);
+        }
+    }
+    return w.bytes();
+}
+
+ViewData decode_view_data(const std::vector<uint8_t>& bytes, const std::string& origin) {
+    io::ByteReader r(bytes, origin + ", section views");
+    ViewData d;
+    d.params.views = int(r.u32("view count"));
+    d.params.normalize.size = int(r.u32("image size"));
+    d.params.vocabulary_words = int(r.u32("vocabulary size"));
+    uint32_t labels = r.u32("common view count");
+    for (uint32_t i = 0; i < labels; ++i) {
+        std::string label = r.string("common view label");
+        d.common_view[label] = r.vec3("common view");
+    }
+    for (index::Vocabulary& v : d.vocabularies) {
+        v.dims = int(r.u32("vocabulary dims"));
+        v.centroids = r.array<float>("vocabulary words");
+        if (v.dims <= 0 || v.centroids.size() % size_t(v.dims)) r.fail("vocabulary words", "not a whole number of words");
+    }
+    uint32_t models = r.u32("model count");
+    d.words.resize(models);
+    for (auto& model : d.words) {
+        model.resize(r.u32("part count"));
+        for (PartWords& p : model) {
+            p.sketch.resize(r.u32("sketch view count"));
+            for (Words& v : p.sketch) v = r.array<uint16_t>("sketch words");
+            for (Words& v : p.style) v = r.array<uint16_t>("style words");
+            for (Words& v : p.detail) v = r.array<uint16_t>("detail words");
+        }
+    }
+    if (!r.at_end()) r.fail("end of section", "unexpected trailing bytes");
+    return d;
+}
+
+}  // namespace s2d::database
