@@ -30,6 +30,7 @@ struct Part {
     int counterpart = -1;         // the mirrored other side (rule R3), or -1
     bool self_symmetric = false;  // symmetric about the model's global plane (rule R2)
     std::vector<uint32_t> source_faces;  // the faces of the source mesh it was cut from (when cut)
+    std::vector<float> d2;               // D2 shape distribution (Osada 2002), for suggestion clustering
 };
 
 // Where two parts touch or nearly touch.

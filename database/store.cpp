@@ -53,6 +53,7 @@ std::vector<uint8_t> encode_models(const std::vector<Model>& models) {
             w.pod(int32_t(p.counterpart));
             w.u32(p.self_symmetric);
             w.array(p.source_faces);
+            w.array(p.d2);
         }
         w.u32(uint32_t(m.contacts.size()));
         for (const Contact& c : m.contacts) {
@@ -94,6 +95,7 @@ std::vector<Model> decode_models(const std::vector<uint8_t>& bytes, const std::s
             p.counterpart = r.pod<int32_t>("counterpart");
             p.self_symmetric = r.u32("self symmetric") != 0;
             p.source_faces = r.array<uint32_t>("source faces");
+            p.d2 = r.array<float>("d2 distribution");
             m.parts.push_back(std::move(p));
         }
         uint32_t contacts = r.u32("contact count");
@@ -124,7 +126,11 @@ void write_database(const std::filesystem::path& path, const Database& db) {
 }
 
 Database read_database(const std::filesystem::path& path) {
-    io::SectionFile file = io::SectionFile::read(path, kMagic, kDatabaseFormatVersion);
+    uint32_t version = 0;
+    io::SectionFile file = io::SectionFile::read(path, kMagic, kDatabaseFormatVersion, &version);
+    if (version < kDatabaseFormatVersion)
+        throw io::FileError(path.string() + ": format version " + std::to_string(version) + " was written by an older s2d (this one reads " +
+                            std::to_string(kDatabaseFormatVersion) + "); build the database again");
     Database db;
     const std::vector<uint8_t>& meta = file.get("meta");
     try {

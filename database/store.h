@@ -19,7 +19,9 @@
 
 namespace s2d::database {
 
-inline constexpr uint32_t kDatabaseFormatVersion = 1;
+// Version 2: parts carry their D2 distribution. Files of older versions are refused (the
+// build is cheap to run again); files of newer ones too.
+inline constexpr uint32_t kDatabaseFormatVersion = 2;
 
 struct Database {
     std::vector<Model> models;

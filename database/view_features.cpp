@@ -121,7 +121,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
         }
     }
     for (int t = 0; t < index::kTermCount; ++t) {
-        if (progress) progress("vocabulary " + std::to_string(t), size_t(t), index::kTermCount);
+        if (progress) progress("training vocabularies", size_t(t), index::kTermCount);
         std::vector<float>& s = samples[size_t(t)];
         size_t count = s.size() / size_t(dims);
         if (count > params.vocabulary_samples) {  // keep a random subset
@@ -137,6 +137,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
         if (words < 1) throw std::runtime_error("no features to train vocabulary " + std::to_string(t) + " (are the parts' drawings empty?)");
         data.vocabularies[size_t(t)] = index::train_vocabulary(s, dims, {.words = words, .max_iterations = params.kmeans_iterations, .seed = params.seed + uint64_t(t)});
     }
+    if (progress) progress("training vocabularies", index::kTermCount, index::kTermCount);
 
     // Pass 2: every part's drawings, their features and words.
     data.words.resize(models.size());
@@ -157,7 +158,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
 #pragma omp critical
         {
             ++done;
-            if (progress) progress("part drawings and words", done, parts.size());
+            if (progress) progress("drawing and describing every part", done, parts.size());
         }
     }
     return data;

@@ -16,6 +16,7 @@ add_library(s2d_engine STATIC
   geometry/point_index.cpp
   geometry/obb.cpp
   geometry/gltf_io.cpp
+  geometry/shape_distribution.cpp
   geometry/symmetry.cpp
   contours/view_sphere.cpp
   contours/contour_mesh.cpp

@@ -9,6 +9,7 @@
 #include "database/store.h"
 #include "engine/geometry/primitives.h"
 #include "engine/io/atomic_file.h"
+#include "engine/io/section_file.h"
 #include "tests/support/test_meshes.h"
 
 namespace s2d {
@@ -84,7 +85,12 @@ TEST(Store, DamageIsRefusedWithItsOwnMessage) {
     EXPECT_NE(with(good.substr(0, good.size() - 100), "truncated.s2db").find("truncated: section"), std::string::npos);
     std::string future = good;
     future[4] = 42;
-    EXPECT_NE(with(future, "future.s2db").find("format version 42 is newer than this s2d reads (1)"), std::string::npos);
+    EXPECT_NE(with(future, "future.s2db").find("format version 42 is newer than this s2d reads (2)"), std::string::npos);
+    // A well-formed file of an older format version (as an older s2d wrote it).
+    io::SectionFile sections = io::SectionFile::read(p, "S2DB", database::kDatabaseFormatVersion);
+    std::filesystem::path older = temp("older.s2db");
+    sections.write(older, "S2DB", 1);
+    EXPECT_NE(error_reading(older).find("format version 1 was written by an older s2d"), std::string::npos);
     // A flipped bit anywhere in the section table is caught (by the header checksum, or earlier
     // when the table no longer parses).
     for (size_t at = 8; at < 60; at += 7) {

@@ -98,3 +98,24 @@ TEST(Curvature, PointAreasSumToSurfaceArea) {
 
 }  // namespace
 }  // namespace s2d
+
+#include "engine/geometry/shape_distribution.h"
+
+namespace s2d {
+namespace {
+
+TEST(ShapeDistribution, IgnoresScaleAndTellsShapesApart) {
+    geometry::Mesh sphere = geometry::make_icosphere(1.0f, 3), big = geometry::make_icosphere(5.0f, 3);
+    geometry::Mesh rod = geometry::make_cylinder(0.1f, 4.0f, 16, 8, true);
+    std::vector<float> a = geometry::d2_distribution(sphere), b = geometry::d2_distribution(big), c = geometry::d2_distribution(rod);
+    float total = 0.0f;
+    for (float v : a) total += v;
+    EXPECT_NEAR(total, 1.0f, 1e-4f);
+    EXPECT_LT(geometry::d2_distance(a, b), 0.1f);   // same shape, other size
+    EXPECT_GT(geometry::d2_distance(a, c), 0.4f);   // another shape
+    // The D2 of a sphere is linear in the distance (p(d) ~ d / 2r^2): rising, then cut at 2r.
+    EXPECT_LT(a[2], a[10]);
+}
+
+}  // namespace
+}  // namespace s2d

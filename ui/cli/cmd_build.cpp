@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "database/import_gltf.h"
@@ -80,10 +81,19 @@ int run_build(const BuildOptions& o) {
                            {"contact_distance", options.analysis.contact_distance}};
     db.meta["stages"] = {{"import_and_analysis_seconds", seconds}};
     if (o.views.views > 0) {
-        ProgressReporter progress("drawing and describing parts");
+        // One progress bar per stage of the view build.
+        std::unique_ptr<ProgressReporter> progress;
+        std::string current;
         auto t1 = std::chrono::steady_clock::now();
-        db.views = database::build_view_data(db.models, o.views, [&](const std::string&, size_t d, size_t n) { progress.update(d, n); });
-        progress.finish();
+        db.views = database::build_view_data(db.models, o.views, [&](const std::string& stage, size_t d, size_t n) {
+            if (stage != current) {
+                if (progress) progress->finish();
+                progress = std::make_unique<ProgressReporter>(stage);
+                current = stage;
+            }
+            progress->update(d, n);
+        });
+        if (progress) progress->finish();
         double view_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
         db.meta["stages"]["views_features_vocabularies_seconds"] = view_seconds;
         db.meta["views"] = {{"views", o.views.views},
