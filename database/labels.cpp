@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/io/atomic_file.h"
+#include "engine/io/json_file.h"
 
 namespace s2d::database {
 
@@ -91,12 +91,7 @@ LabelMapping labeled_psb_mapping() {
 
 LabelMapping read_label_mapping(const std::filesystem::path& path) {
     const std::string name = path.string();
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(io::read_file(path));
-    } catch (const nlohmann::json::parse_error& e) {
-        throw std::runtime_error(name + ": not valid JSON (" + e.what() + ")");
-    }
+    nlohmann::json j = io::read_json_file(path);
     if (!j.is_object()) throw std::runtime_error(name + ": expected an object of classes");
     LabelMapping m;
     for (auto& [cls, entries] : j.items()) {

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/geometry/obb.h"
-#include "engine/io/atomic_file.h"
+#include "engine/io/json_file.h"
 
 namespace s2d::database {
 namespace {
@@ -136,12 +136,7 @@ AxisFrame infer_frame(const geometry::Mesh& mesh, const std::vector<std::string>
 
 OrientationOverrides read_orientation_overrides(const std::filesystem::path& path) {
     const std::string name = path.string();
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(io::read_file(path));
-    } catch (const nlohmann::json::parse_error& e) {
-        throw std::runtime_error(name + ": not valid JSON (" + e.what() + ")");
-    }
+    nlohmann::json j = io::read_json_file(path);
     OrientationOverrides out;
     for (auto& [model, entry] : j.items()) {
         AxisFrame f;
