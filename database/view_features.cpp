@@ -8,7 +8,12 @@
 #include "engine/features/skeleton.h"
 #include "engine/geometry/obb.h"
 #include "engine/geometry/sampling.h"
+#include "engine/index/vocabulary_file.h"
+#include "engine/io/atomic_file.h"
 #include "engine/io/byte_stream.h"
+
+#include <cstring>
+#include <optional>
 
 namespace s2d::database {
 namespace {
@@ -39,6 +44,67 @@ PartDrawings draw_part(const Part& part, const std::vector<contours::ViewFrame>&
 }
 
 Words to_words(const std::vector<uint32_t>& w) { return Words(w.begin(), w.end()); }
+
+// What the work folder's contents depend on: any change of parameters or models starts over.
+std::string fingerprint(const std::vector<Model>& models, const ViewBuildParams& p) {
+    io::ByteWriter w;
+    w.u32(uint32_t(p.views));
+    w.u32(uint32_t(p.normalize.size));
+    w.f32(p.normalize.margin);
+    w.u32(uint32_t(p.vocabulary_words));
+    w.u64(p.vocabulary_samples);
+    w.u32(uint32_t(p.kmeans_iterations));
+    w.u64(p.seed);
+    w.u32(uint32_t(p.contours.image_size));
+    w.f32(p.contours.line_width_px);
+    w.f32(p.contours.sc_threshold);
+    w.f32(p.galf.peak_frequency);
+    w.f32(p.galf.line_width);
+    w.f32(p.galf.bandwidth_ratio);
+    w.f32(p.galf.feature_size);
+    w.u32(uint32_t(p.galf.grid));
+    for (const Model& m : models) {
+        w.string(m.name);
+        for (const Part& part : m.parts) {
+            w.string(part.label);
+            w.u64(io::checksum({reinterpret_cast<const uint8_t*>(part.mesh.positions.data()), part.mesh.positions.size() * 12}));
+        }
+    }
+    return std::to_string(io::checksum(w.bytes()));
+}
+
+std::vector<uint8_t> encode_part_words(const PartWords& p) {
+    io::ByteWriter w;
+    w.u32(uint32_t(p.sketch.size()));
+    for (const Words& v : p.sketch) w.array(v);
+    for (const Words& v : p.style) w.array(v);
+    for (const Words& v : p.detail) w.array(v);
+    w.u64(io::checksum(w.bytes()));
+    return w.bytes();
+}
+
+// The part's words from the work folder, or nullopt when absent or damaged (then redone).
+std::optional<PartWords> load_part_words(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) return std::nullopt;
+    try {
+        std::string data = io::read_file(file);
+        if (data.size() < 8) return std::nullopt;
+        std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(data.data()), data.size());
+        uint64_t stored;
+        std::memcpy(&stored, data.data() + data.size() - 8, 8);
+        if (io::checksum(bytes.subspan(0, bytes.size() - 8)) != stored) return std::nullopt;
+        io::ByteReader r(bytes.subspan(0, bytes.size() - 8), file.string());
+        PartWords p;
+        p.sketch.resize(r.u32("views"));
+        for (Words& v : p.sketch) v = r.array<uint16_t>("sketch words");
+        for (Words& v : p.style) v = r.array<uint16_t>("style words");
+        for (Words& v : p.detail) v = r.array<uint16_t>("detail words");
+        return p;
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
 
 }  // namespace
 
@@ -74,7 +140,24 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models) 
     return out;
 }
 
-ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const BuildProgress& progress) {
+ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const BuildProgress& progress,
+                         ViewBuildReport* report) {
+    ViewBuildReport local;
+    ViewBuildReport& rep = report ? *report : local;
+    rep = {};
+    const bool keep = !params.work_dir.empty();
+    if (keep) {
+        std::filesystem::create_directories(params.work_dir);
+        std::string print = fingerprint(models, params);
+        std::filesystem::path stamp = params.work_dir / "fingerprint";
+        bool same = std::filesystem::exists(stamp) && io::read_file(stamp) == print;
+        if (!same) {  // another build's leftovers: start this one afresh
+            for (const auto& e : std::filesystem::directory_iterator(params.work_dir)) std::filesystem::remove_all(e.path());
+            io::write_file_atomically(stamp, print);
+        }
+    }
+    auto vocab_file = [&](int t) { return params.work_dir / ("vocabulary-" + std::to_string(t) + ".s2dv"); };
+    auto part_file = [&](size_t m, size_t p) { return params.work_dir / ("part-" + std::to_string(m) + "-" + std::to_string(p) + ".words"); };
     ViewData data;
     data.params = params;
     data.common_view = common_views(models);
@@ -86,6 +169,11 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     for (size_t m = 0; m < models.size(); ++m)
         for (size_t p = 0; p < models[m].parts.size(); ++p) parts.push_back({m, p});
 
+    bool vocabularies_kept = keep;
+    for (int t = 0; t < index::kTermCount && keep; ++t) vocabularies_kept = vocabularies_kept && std::filesystem::exists(vocab_file(t));
+    if (vocabularies_kept)
+        for (int t = 0; t < index::kTermCount; ++t) data.vocabularies[size_t(t)] = index::read_vocabulary(vocab_file(t));
+
     // Pass 1: features of a random subset of the parts, to train the three vocabularies.
     std::vector<size_t> order(parts.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -94,6 +182,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     std::array<std::vector<float>, index::kTermCount> samples;
     const size_t per_view = 1024 / 3;  // a rough count of features in a drawing, for the sample size
     size_t train_parts = std::clamp<size_t>(params.vocabulary_samples / (per_view * size_t(params.views)) + 1, 1, parts.size());
+    if (vocabularies_kept) train_parts = 0;
     // The style and detail terms have two drawings a part: draw on every part for them.
     std::vector<PartDrawings> trained(train_parts);
 #pragma omp parallel for schedule(dynamic)
@@ -106,7 +195,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
             features::GalfFeatures f = galf.extract(im);
             samples[0].insert(samples[0].end(), f.values.begin(), f.values.end());
         }
-    for (size_t i = 0; i < parts.size(); ++i) {  // style and detail drawings of every part (cheap: 4 images each)
+    for (size_t i = 0; i < parts.size() && !vocabularies_kept; ++i) {  // style and detail drawings of every part (cheap: 4 images each)
         auto [m, p] = parts[i];
         const Part& part = models[m].parts[p];
         contours::ContourMesh mesh = contours::prepare_contour_mesh(part.mesh);
@@ -120,7 +209,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
             samples[1].insert(samples[1].end(), fd.values.begin(), fd.values.end());
         }
     }
-    for (int t = 0; t < index::kTermCount; ++t) {
+    for (int t = 0; t < index::kTermCount && !vocabularies_kept; ++t) {
         if (progress) progress("training vocabularies", size_t(t), index::kTermCount);
         std::vector<float>& s = samples[size_t(t)];
         size_t count = s.size() / size_t(dims);
@@ -136,6 +225,8 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
         int words = int(std::min<size_t>(size_t(params.vocabulary_words), count));
         if (words < 1) throw std::runtime_error("no features to train vocabulary " + std::to_string(t) + " (are the parts' drawings empty?)");
         data.vocabularies[size_t(t)] = index::train_vocabulary(s, dims, {.words = words, .max_iterations = params.kmeans_iterations, .seed = params.seed + uint64_t(t)});
+        ++rep.vocabularies_trained;
+        if (keep) index::write_vocabulary(vocab_file(t), data.vocabularies[size_t(t)]);
     }
     if (progress) progress("training vocabularies", index::kTermCount, index::kTermCount);
 
@@ -147,6 +238,18 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     for (long long i = 0; i < (long long)parts.size(); ++i) {
         auto [m, p] = parts[size_t(i)];
         const Part& part = models[m].parts[p];
+        if (keep) {
+            if (std::optional<PartWords> kept = load_part_words(part_file(m, p)); kept && kept->sketch.size() == size_t(params.views)) {
+                data.words[m][p] = std::move(*kept);
+#pragma omp critical
+                {
+                    ++done;
+                    ++rep.parts_reused;
+                    if (progress) progress("drawing and describing every part", done, parts.size());
+                }
+                continue;
+            }
+        }
         PartDrawings d = draw_part(part, sphere.frames(), data.common_view.at(part.label), params);
         PartWords w;
         for (const auto& im : d.sphere) w.sketch.push_back(to_words(index::assign_words(data.vocabularies[0], galf.extract(im).values)));
@@ -154,10 +257,12 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
             w.style[size_t(o)] = to_words(index::assign_words(data.vocabularies[2], galf.extract(d.style[size_t(o)]).values));
             w.detail[size_t(o)] = to_words(index::assign_words(data.vocabularies[1], galf.extract(d.detail[size_t(o)]).values));
         }
+        if (keep) io::write_file_atomically(part_file(m, p), encode_part_words(w));
         data.words[m][p] = std::move(w);
 #pragma omp critical
         {
             ++done;
+            ++rep.parts_described;
             if (progress) progress("drawing and describing every part", done, parts.size());
         }
     }

@@ -6,6 +6,7 @@
 // common view of every category (the shortest principal axis of the category's averaged
 // shape, both orientations).
 #include <array>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <string>
@@ -28,6 +29,16 @@ struct ViewBuildParams {
     size_t vocabulary_samples = 1000000;  // features sampled to train each vocabulary
     int kmeans_iterations = 10;
     uint64_t seed = 1;
+    // Where finished work is kept while building (empty: nowhere). A build that is killed and
+    // run again with the same folder and parameters reuses its vocabularies and every part
+    // already described, instead of redoing them.
+    std::filesystem::path work_dir;
+};
+
+struct ViewBuildReport {
+    size_t parts_described = 0;    // parts drawn and described in this run
+    size_t parts_reused = 0;       // parts taken from the work folder
+    int vocabularies_trained = 0;  // the others came from the work folder
 };
 
 // The words of one drawing (one per kept keypoint), in the vocabulary of its term.
@@ -51,7 +62,8 @@ using BuildProgress = std::function<void(const std::string& stage, size_t done, 
 // Every label's common view direction over `models`.
 std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models);
 
-ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const BuildProgress& progress = {});
+ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const BuildProgress& progress = {},
+                         ViewBuildReport* report = nullptr);
 
 // Serialised form for the .s2db "views" section.
 std::vector<uint8_t> encode_view_data(const ViewData& data);

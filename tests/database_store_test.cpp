@@ -166,3 +166,47 @@ TEST(ViewData, CommonViewsAndWordsRoundTripThroughTheStore) {
 
 }  // namespace
 }  // namespace s2d
+
+namespace s2d {
+namespace {
+
+TEST(ViewData, AKilledBuildResumesWithoutRedoingFinishedWork) {
+    database::GeneratorParams g;
+    g.count = 6;
+    database::Database db = database::build_default_database(g);
+    database::ViewBuildParams p;
+    p.views = 2;
+    p.normalize.size = 96;
+    p.contours.image_size = 96;
+    p.vocabulary_words = 12;
+    p.vocabulary_samples = 3000;
+    p.kmeans_iterations = 3;
+    p.work_dir = temp("resume.partial");
+    std::filesystem::remove_all(p.work_dir);
+    database::ViewBuildReport first;
+    database::ViewData full = database::build_view_data(db.models, p, {}, &first);
+    EXPECT_EQ(first.parts_reused, 0u);
+    EXPECT_EQ(first.vocabularies_trained, 3);
+    // As if killed part way: some parts' work is gone.
+    size_t removed = 0;
+    for (const auto& e : std::filesystem::directory_iterator(p.work_dir))
+        if (e.path().extension() == ".words" && removed < 5) {
+            std::filesystem::remove(e.path());
+            ++removed;
+        }
+    database::ViewBuildReport second;
+    database::ViewData again = database::build_view_data(db.models, p, {}, &second);
+    EXPECT_EQ(second.vocabularies_trained, 0);
+    EXPECT_EQ(second.parts_described, removed);
+    EXPECT_EQ(second.parts_reused, first.parts_described - removed);
+    EXPECT_EQ(database::encode_view_data(again), database::encode_view_data(full));
+    // Other parameters: the folder's contents are not reused.
+    p.vocabulary_words = 10;
+    database::ViewBuildReport third;
+    database::build_view_data(db.models, p, {}, &third);
+    EXPECT_EQ(third.parts_reused, 0u);
+    EXPECT_EQ(third.vocabularies_trained, 3);
+}
+
+}  // namespace
+}  // namespace s2d

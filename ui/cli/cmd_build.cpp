@@ -81,19 +81,27 @@ int run_build(const BuildOptions& o) {
                            {"contact_distance", options.analysis.contact_distance}};
     db.meta["stages"] = {{"import_and_analysis_seconds", seconds}};
     if (o.views.views > 0) {
+        // Finished work waits beside the output until the database is written, so a killed build
+        // run again picks up where it stopped.
+        database::ViewBuildParams view_params = o.views;
+        view_params.work_dir = std::filesystem::path(o.out).string() + ".partial";
+        database::ViewBuildReport view_report;
         // One progress bar per stage of the view build.
         std::unique_ptr<ProgressReporter> progress;
         std::string current;
         auto t1 = std::chrono::steady_clock::now();
-        db.views = database::build_view_data(db.models, o.views, [&](const std::string& stage, size_t d, size_t n) {
+        db.views = database::build_view_data(db.models, view_params, [&](const std::string& stage, size_t d, size_t n) {
             if (stage != current) {
                 if (progress) progress->finish();
                 progress = std::make_unique<ProgressReporter>(stage);
                 current = stage;
             }
             progress->update(d, n);
-        });
+        }, &view_report);
         if (progress) progress->finish();
+        if (view_report.parts_reused)
+            std::printf("resumed: %zu parts and %d vocabularies from %s\n", view_report.parts_reused,
+                        3 - view_report.vocabularies_trained, view_params.work_dir.string().c_str());
         double view_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
         db.meta["stages"]["views_features_vocabularies_seconds"] = view_seconds;
         db.meta["views"] = {{"views", o.views.views},
@@ -106,6 +114,10 @@ int run_build(const BuildOptions& o) {
         std::printf("views, features and vocabularies %.1f s\n", view_seconds);
     }
     database::write_database(o.out, db);
+    if (o.views.views > 0) {
+        std::error_code ec;
+        std::filesystem::remove_all(std::filesystem::path(o.out).string() + ".partial", ec);
+    }
     std::printf("import and analysis %.1f s; wrote %s\n", seconds, o.out.c_str());
     return 0;
 }
