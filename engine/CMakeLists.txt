@@ -24,6 +24,7 @@ add_library(s2d_engine STATIC
   contours/contour_renderer.cpp
   contours/contour_backend.cpp
   image/png.cpp
+  render/shaded_cpu.cpp
   features/line_image.cpp
   features/strokes.cpp
   features/normalize.cpp

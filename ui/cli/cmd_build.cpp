@@ -2,6 +2,7 @@
 // s2d info FILE.s2db. So far a build imports and analyses the models (parts, pieces,
 // symmetry, OBBs, contacts); contour views, features and indexes are the next stages.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -10,6 +11,9 @@
 #include "database/import_gltf.h"
 #include "database/import_labeled_off.h"
 #include "database/store.h"
+#include "engine/contours/view_sphere.h"
+#include "engine/image/png.h"
+#include "engine/render/shaded_cpu.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/progress.h"
 
@@ -141,14 +145,28 @@ void add_build_commands(CLI::App& app, Action& action) {
     build->callback([o, &action] { action = [o] { return run_build(*o); }; });
 
     auto path = std::make_shared<std::string>();
+    auto sheet = std::make_shared<std::string>();
     CLI::App* info = app.add_subcommand("info", "Describe a part database");
     info->add_option("database", *path, ".s2db file")->required();
-    info->callback([path, &action] {
-        action = [path] {
+    info->add_option("--sheet", *sheet, "also write a contact sheet of every model, parts coloured by label (PNG)");
+    info->callback([path, sheet, &action] {
+        action = [path, sheet] {
             auto t0 = std::chrono::steady_clock::now();
             database::Database db = database::read_database(*path);
             double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
             std::printf("%s  loaded in %.0f ms\n\n", database::describe(db, *path).c_str(), ms);
+            if (!sheet->empty()) {
+                contours::ViewFrame view = contours::view_frame(contours::direction_from_angles(35.0f, 25.0f));
+                std::vector<image::Image8> tiles;
+                for (const database::Model& m : db.models) {
+                    std::vector<render::ColoredMesh> parts;
+                    for (const database::Part& p : m.parts) parts.push_back({&p.mesh, render::label_color(p.label)});
+                    tiles.push_back(render::render_shaded(parts, view, 128));
+                }
+                int columns = int(std::ceil(std::sqrt(double(tiles.size()) * 1.5)));
+                image::write_png(*sheet, image::tile_row_major(tiles, columns, 2));
+                std::printf("wrote %s\n", sheet->c_str());
+            }
             return 0;
         };
     });

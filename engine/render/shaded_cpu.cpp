@@ -1,0 +1,82 @@
+#include "engine/render/shaded_cpu.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace s2d::render {
+
+glm::vec3 label_color(const std::string& label) {
+    static const glm::vec3 palette[] = {{0.90f, 0.45f, 0.35f}, {0.35f, 0.60f, 0.90f}, {0.45f, 0.75f, 0.40f}, {0.95f, 0.75f, 0.30f},
+                                        {0.65f, 0.45f, 0.85f}, {0.30f, 0.75f, 0.75f}, {0.85f, 0.50f, 0.70f}, {0.60f, 0.60f, 0.60f}};
+    // The project's labels, chosen so that no two labels of one class share a colour; any
+    // other name falls back to a hash.
+    static const std::pair<const char*, int> known[] = {
+        {"seat", 0}, {"back", 1}, {"legs", 2}, {"armrest", 3}, {"top", 4},                                  // chair, table
+        {"fuselage", 7}, {"wings", 6}, {"horizontal_tail", 5}, {"vertical_tail", 0}, {"engines", 1},      // airplane
+        {"body", 5}, {"head", 3}, {"tail", 4},                                                             // bird (+ wings, legs)
+        {"neck", 6}, {"handle", 3}, {"base", 0}, {"spout", 1},                                             // vase (+ body)
+        {"shade", 3}, {"pole", 7}};                                                                        // lamp (+ base)
+    for (const auto& [name, index] : known)
+        if (label == name) return palette[index];
+    uint32_t h = 2166136261u;
+    for (char c : label) h = (h ^ uint8_t(c)) * 16777619u;
+    return palette[h % (sizeof(palette) / sizeof(palette[0]))];
+}
+
+image::Image8 render_shaded(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size) {
+    image::Image8 out(size, size, 3, 255);
+    geometry::Mesh all;
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const ColoredMesh& m : meshes)
+        for (const glm::vec3& p : m.mesh->positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+    if (lo.x > hi.x) return out;
+    glm::vec3 centre = 0.5f * (lo + hi);
+    float radius = 0.5f * glm::length(hi - lo) * 1.05f;
+    std::vector<float> depth(size_t(size) * size, std::numeric_limits<float>::max());
+    const glm::vec3 light = glm::normalize(view.toward_camera + 0.5f * view.up - 0.4f * view.right);
+    auto screen = [&](glm::vec3 p) {
+        glm::vec3 q = p - centre;
+        float half = 0.5f * float(size);
+        return glm::vec3((glm::dot(q, view.right) / radius + 1.0f) * half, (-glm::dot(q, view.up) / radius + 1.0f) * half,
+                         -glm::dot(q, view.toward_camera));
+    };
+    for (const ColoredMesh& cm : meshes) {
+        const geometry::Mesh& m = *cm.mesh;
+        for (const glm::uvec3& f : m.faces) {
+            glm::vec3 pa = m.positions[f.x], pb = m.positions[f.y], pc = m.positions[f.z];
+            glm::vec3 n = glm::cross(pb - pa, pc - pa);
+            float len = glm::length(n);
+            if (len <= 0.0f) continue;
+            n /= len;
+            // Two-sided: open parts show their inside too.
+            float lambert = std::abs(glm::dot(n, light));
+            glm::vec3 color = cm.color * (0.35f + 0.65f * lambert);
+            glm::vec3 a = screen(pa), b = screen(pb), c = screen(pc);
+            float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+            if (area == 0.0f) continue;
+            int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x})))), x1 = std::min(size - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
+            int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y})))), y1 = std::min(size - 1, int(std::ceil(std::max({a.y, b.y, c.y}))));
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x) {
+                    float px = float(x) + 0.5f, py = float(y) + 0.5f;
+                    float w0 = ((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) / area;
+                    float w1 = ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area;
+                    float w2 = 1.0f - w0 - w1;
+                    if (w0 < 0.0f || w1 < 0.0f || w2 < 0.0f) continue;
+                    float z = w0 * a.z + w1 * b.z + w2 * c.z;
+                    float& d = depth[size_t(y) * size + x];
+                    if (z >= d) continue;
+                    d = z;
+                    uint8_t* px8 = out.at(x, y);
+                    for (int k = 0; k < 3; ++k) px8[k] = uint8_t(std::clamp(color[k], 0.0f, 1.0f) * 255.0f);
+                }
+        }
+    }
+    return out;
+}
+
+}  // namespace s2d::render

@@ -1,0 +1,27 @@
+#pragma once
+// A small software renderer of flat-shaded, coloured meshes (orthographic, depth-buffered,
+// Lambert light from the viewer's upper left): pictures of models with their parts coloured
+// by label, for contact sheets and design previews. (The studio draws with Vulkan; this needs
+// no device.)
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/contours/view_sphere.h"
+#include "engine/geometry/mesh.h"
+#include "engine/image/png.h"
+
+namespace s2d::render {
+
+struct ColoredMesh {
+    const geometry::Mesh* mesh = nullptr;
+    glm::vec3 color{0.8f};
+};
+
+// Renders into a size x size RGB image on white, framing the meshes' joint bounding sphere.
+image::Image8 render_shaded(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size);
+
+// A distinct, stable colour for a label (hashing its name into a pleasant palette).
+glm::vec3 label_color(const std::string& label);
+
+}  // namespace s2d::render
