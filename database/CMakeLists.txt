@@ -11,6 +11,7 @@ add_library(s2d_database STATIC
   import_gltf.cpp
   default_database.cpp
   view_features.cpp
+  light_field.cpp
 )
 target_link_libraries(s2d_database PUBLIC s2d_engine)
 s2d_set_warnings(s2d_database)

@@ -1,5 +1,7 @@
 #include "database/default_database.h"
 
+#include "database/light_field.h"
+
 namespace s2d::database {
 
 Model analyse_generated(const GeneratedModel& g, const AnalysisParams& analysis) {
@@ -35,6 +37,7 @@ Database build_default_database(const GeneratorParams& generator, const Analysis
     db.meta["format"] = "s2d-database";
     db.meta["sources"] = {{{"kind", "generator"}, {"seed", generator.seed}, {"count", generator.count}, {"coherence", generator.coherence}}};
     db.meta["styles"] = styles;  // the generator's truth, for evaluation
+    db.meta["representatives"] = representatives_json(db.models);
     return db;
 }
 

@@ -165,6 +165,11 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
         for (const auto& [label, count] : parts[c]) out << " " << label << " " << count;
         out << "\n";
     }
+    if (db.meta.contains("representatives")) {
+        out << "  representatives (light-field centres):";
+        for (auto& [c, name] : db.meta["representatives"].items()) out << " " << c << " " << name.get<std::string>();
+        out << "\n";
+    }
     if (db.views) {
         size_t drawings = 0, words = 0;
         for (const auto& model : db.views->words)
@@ -182,6 +187,7 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
     }
     nlohmann::json shown = db.meta;
     if (shown.contains("styles")) shown["styles"] = std::to_string(db.meta["styles"].size()) + " model styles (the generator's truth)";
+    shown.erase("representatives");
     out << "  build: " << shown.dump() << "\n";
     return out.str();
 }

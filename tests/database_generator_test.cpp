@@ -152,3 +152,36 @@ TEST(Gltf, BadFilesAndNamesGiveClearErrors) {
 
 }  // namespace
 }  // namespace s2d
+
+#include "database/default_database.h"
+#include "database/light_field.h"
+
+namespace s2d {
+namespace {
+
+TEST(LightField, RepresentativeIsTheCentreNotTheOutlier) {
+    database::GeneratorParams params;
+    std::vector<database::Model> chairs;
+    for (int i = 0; i < 5; ++i) chairs.push_back(database::analyse_generated(database::generate_model(ObjectClass::Chair, i, params), {}));
+    // An outlier filed as a chair: an airplane.
+    chairs.push_back(database::analyse_generated(database::generate_model(ObjectClass::Airplane, 0, params), {}));
+    chairs.back().object_class = ObjectClass::Chair;
+    std::vector<database::LightField> fields;
+    for (const auto& m : chairs) fields.push_back(database::light_field(m));
+    ASSERT_EQ(fields[0].views.size(), 10u);
+    ASSERT_EQ(fields[0].views[0].size(), 45u);
+    EXPECT_EQ(database::light_field_distance(fields[0], fields[0]), 0.0f);
+    // Every chair is nearer to another chair than to the airplane.
+    for (size_t i = 0; i < 5; ++i) {
+        float nearest_chair = 1e30f;
+        for (size_t j = 0; j < 5; ++j)
+            if (j != i) nearest_chair = std::min(nearest_chair, database::light_field_distance(fields[i], fields[j]));
+        EXPECT_LT(nearest_chair, database::light_field_distance(fields[i], fields[5])) << i;
+    }
+    auto reps = database::representatives(chairs, fields);
+    ASSERT_EQ(reps.size(), 1u);
+    EXPECT_LT(reps.at(ObjectClass::Chair), 5u);
+}
+
+}  // namespace
+}  // namespace s2d

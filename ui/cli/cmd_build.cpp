@@ -10,6 +10,7 @@
 
 #include "database/import_gltf.h"
 #include "database/import_labeled_off.h"
+#include "database/light_field.h"
 #include "database/store.h"
 #include "engine/contours/view_sphere.h"
 #include "engine/image/png.h"
@@ -84,6 +85,9 @@ int run_build(const BuildOptions& o) {
                            {"symmetry_threshold", options.analysis.symmetry_threshold},
                            {"contact_distance", options.analysis.contact_distance}};
     db.meta["stages"] = {{"import_and_analysis_seconds", seconds}};
+    auto t_lfd = std::chrono::steady_clock::now();
+    db.meta["representatives"] = database::representatives_json(db.models);
+    db.meta["stages"]["light_fields_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_lfd).count();
     if (o.views.views > 0) {
         // Finished work waits beside the output until the database is written, so a killed build
         // run again picks up where it stopped.

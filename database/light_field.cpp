@@ -1,0 +1,149 @@
+#include "database/light_field.h"
+
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <numbers>
+
+#include "engine/render/shaded_cpu.h"
+
+namespace s2d::database {
+namespace {
+
+// The 20 vertices of a regular dodecahedron, one of each antipodal pair (10 directions).
+std::vector<glm::vec3> dodecahedron_directions() {
+    const float phi = (1.0f + std::sqrt(5.0f)) / 2.0f, inv = 1.0f / phi;
+    std::vector<glm::vec3> all;
+    for (float x : {-1.0f, 1.0f})
+        for (float y : {-1.0f, 1.0f})
+            for (float z : {-1.0f, 1.0f}) all.push_back({x, y, z});
+    for (float a : {-inv, inv})
+        for (float b : {-phi, phi}) {
+            all.push_back({0.0f, a, b});
+            all.push_back({a, b, 0.0f});
+            all.push_back({b, 0.0f, a});
+        }
+    std::vector<glm::vec3> half;
+    for (glm::vec3 v : all) {
+        glm::vec3 u = glm::normalize(v);
+        bool seen = false;
+        for (glm::vec3 h : half) seen |= glm::dot(h, u) < -0.999f;
+        if (!seen) half.push_back(u);
+    }
+    return half;  // 10
+}
+
+double factorial(int n) { return n <= 1 ? 1.0 : n * factorial(n - 1); }
+
+// Zernike radial polynomial R_n^m(rho).
+double radial(int n, int m, double rho) {
+    double r = 0.0;
+    for (int s = 0; s <= (n - m) / 2; ++s)
+        r += ((s % 2) ? -1.0 : 1.0) * factorial(n - s) / (factorial(s) * factorial((n + m) / 2 - s) * factorial((n - m) / 2 - s)) *
+             std::pow(rho, n - 2 * s);
+    return r;
+}
+
+std::vector<float> describe_silhouette(const std::vector<uint8_t>& mask, int size) {
+    // Centroid and extent: moments about the centroid, scaled by the farthest pixel.
+    double cx = 0, cy = 0, count = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            if (mask[size_t(y) * size + x]) {
+                cx += x;
+                cy += y;
+                ++count;
+            }
+    std::vector<float> d;
+    if (count == 0) return std::vector<float>(45, 0.0f);
+    cx /= count;
+    cy /= count;
+    double rmax = 0.0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            if (mask[size_t(y) * size + x]) rmax = std::max(rmax, std::hypot(x - cx, y - cy));
+    rmax = std::max(rmax, 1.0);
+    for (int n = 1; n <= 10; ++n)
+        for (int m = n % 2; m <= n; m += 2) {
+            std::complex<double> z = 0.0;
+            for (int y = 0; y < size; ++y)
+                for (int x = 0; x < size; ++x) {
+                    if (!mask[size_t(y) * size + x]) continue;
+                    double dx = (x - cx) / rmax, dy = (y - cy) / rmax, rho = std::hypot(dx, dy);
+                    if (rho > 1.0) continue;
+                    z += radial(n, m, rho) * std::polar(1.0, -m * std::atan2(dy, dx));
+                }
+            d.push_back(float(std::abs(z) * (n + 1) / (std::numbers::pi * count)));
+        }
+    // Fourier descriptor of the silhouette's extent per direction from the centroid.
+    const int rays = 64;
+    std::vector<double> radius(rays, 0.0);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            if (mask[size_t(y) * size + x]) {
+                double a = std::atan2(y - cy, x - cx);
+                int k = int(std::floor((a + std::numbers::pi) / (2.0 * std::numbers::pi) * rays)) % rays;
+                radius[size_t(k)] = std::max(radius[size_t(k)], std::hypot(x - cx, y - cy));
+            }
+    std::complex<double> dc = 0.0;
+    for (double r : radius) dc += r;
+    for (int k = 1; k <= 10; ++k) {
+        std::complex<double> c = 0.0;
+        for (int i = 0; i < rays; ++i) c += radius[size_t(i)] * std::polar(1.0, -2.0 * std::numbers::pi * k * i / rays);
+        d.push_back(float(std::abs(c) / std::max(std::abs(dc), 1e-9)));
+    }
+    return d;  // 35 + 10
+}
+
+}  // namespace
+
+LightField light_field(const Model& model, int image_size) {
+    LightField lf;
+    std::vector<render::ColoredMesh> parts;
+    for (const Part& p : model.parts) parts.push_back({&p.mesh, glm::vec3(0.0f)});
+    for (glm::vec3 dir : dodecahedron_directions()) {
+        image::Image8 im = render::render_shaded(parts, contours::view_frame(dir), image_size);
+        std::vector<uint8_t> mask(size_t(image_size) * image_size);
+        for (size_t i = 0; i < mask.size(); ++i) mask[i] = im.pixels[3 * i] < 250 ? 1 : 0;
+        lf.views.push_back(describe_silhouette(mask, image_size));
+    }
+    return lf;
+}
+
+float light_field_distance(const LightField& a, const LightField& b) {
+    float s = 0.0f;
+    for (size_t v = 0; v < a.views.size() && v < b.views.size(); ++v)
+        for (size_t k = 0; k < a.views[v].size(); ++k) s += std::abs(a.views[v][k] - b.views[v][k]);
+    return s;
+}
+
+std::map<ObjectClass, size_t> representatives(const std::vector<Model>& models, const std::vector<LightField>& fields) {
+    std::map<ObjectClass, size_t> best;
+    std::map<ObjectClass, float> best_sum;
+    for (size_t i = 0; i < models.size(); ++i) {
+        float sum = 0.0f;
+        for (size_t j = 0; j < models.size(); ++j)
+            if (j != i && models[j].object_class == models[i].object_class) sum += light_field_distance(fields[i], fields[j]);
+        auto it = best_sum.find(models[i].object_class);
+        if (it == best_sum.end() || sum < it->second) {
+            best_sum[models[i].object_class] = sum;
+            best[models[i].object_class] = i;
+        }
+    }
+    return best;
+}
+
+}  // namespace s2d::database
+
+namespace s2d::database {
+
+nlohmann::json representatives_json(const std::vector<Model>& models) {
+    std::vector<LightField> fields(models.size());
+#pragma omp parallel for schedule(dynamic)
+    for (int i = 0; i < int(models.size()); ++i) fields[size_t(i)] = light_field(models[size_t(i)]);
+    nlohmann::json out = nlohmann::json::object();
+    for (auto [c, index] : representatives(models, fields)) out[class_name(c)] = models[index].name;
+    return out;
+}
+
+}  // namespace s2d::database
