@@ -35,15 +35,6 @@ std::vector<glm::vec3> dodecahedron_directions() {
 
 double factorial(int n) { return n <= 1 ? 1.0 : n * factorial(n - 1); }
 
-// Zernike radial polynomial R_n^m(rho).
-double radial(int n, int m, double rho) {
-    double r = 0.0;
-    for (int s = 0; s <= (n - m) / 2; ++s)
-        r += ((s % 2) ? -1.0 : 1.0) * factorial(n - s) / (factorial(s) * factorial((n + m) / 2 - s) * factorial((n - m) / 2 - s)) *
-             std::pow(rho, n - 2 * s);
-    return r;
-}
-
 std::vector<float> describe_silhouette(const std::vector<uint8_t>& mask, int size) {
     // Centroid and extent: moments about the centroid, scaled by the farthest pixel.
     double cx = 0, cy = 0, count = 0;
@@ -63,18 +54,44 @@ std::vector<float> describe_silhouette(const std::vector<uint8_t>& mask, int siz
         for (int x = 0; x < size; ++x)
             if (mask[size_t(y) * size + x]) rmax = std::max(rmax, std::hypot(x - cx, y - cy));
     rmax = std::max(rmax, 1.0);
-    for (int n = 1; n <= 10; ++n)
-        for (int m = n % 2; m <= n; m += 2) {
-            std::complex<double> z = 0.0;
-            for (int y = 0; y < size; ++y)
-                for (int x = 0; x < size; ++x) {
-                    if (!mask[size_t(y) * size + x]) continue;
-                    double dx = (x - cx) / rmax, dy = (y - cy) / rmax, rho = std::hypot(dx, dy);
-                    if (rho > 1.0) continue;
-                    z += radial(n, m, rho) * std::polar(1.0, -m * std::atan2(dy, dx));
-                }
-            d.push_back(float(std::abs(z) * (n + 1) / (std::numbers::pi * count)));
+    // Zernike moments: every (n, m) accumulated in one pass over the pixels, with the radial
+    // polynomials' coefficients computed once and powers of rho and e^{-i theta} built up.
+    struct Term {
+        int n, m;
+        std::vector<double> coefficient;  // of rho^(n - 2s), s = 0..(n-m)/2
+    };
+    static const std::vector<Term> terms = [] {
+        std::vector<Term> t;
+        for (int n = 1; n <= 10; ++n)
+            for (int m = n % 2; m <= n; m += 2) {
+                Term term{n, m, {}};
+                for (int s = 0; s <= (n - m) / 2; ++s)
+                    term.coefficient.push_back(((s % 2) ? -1.0 : 1.0) * factorial(n - s) /
+                                               (factorial(s) * factorial((n + m) / 2 - s) * factorial((n - m) / 2 - s)));
+                t.push_back(std::move(term));
+            }
+        return t;
+    }();
+    std::vector<std::complex<double>> z(terms.size(), 0.0);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            if (!mask[size_t(y) * size + x]) continue;
+            double dx = (x - cx) / rmax, dy = (y - cy) / rmax, rho = std::hypot(dx, dy);
+            if (rho > 1.0) continue;
+            double pw[11];
+            pw[0] = 1.0;
+            for (int k = 1; k <= 10; ++k) pw[k] = pw[k - 1] * rho;
+            std::complex<double> unit = rho > 0.0 ? std::complex<double>(dx / rho, -dy / rho) : std::complex<double>(1.0, 0.0);
+            std::complex<double> turn[11];
+            turn[0] = 1.0;
+            for (int k = 1; k <= 10; ++k) turn[k] = turn[k - 1] * unit;
+            for (size_t t = 0; t < terms.size(); ++t) {
+                double r = 0.0;
+                for (size_t s2 = 0; s2 < terms[t].coefficient.size(); ++s2) r += terms[t].coefficient[s2] * pw[terms[t].n - 2 * int(s2)];
+                z[t] += r * turn[terms[t].m];
+            }
         }
+    for (size_t t = 0; t < terms.size(); ++t) d.push_back(float(std::abs(z[t]) * (terms[t].n + 1) / (std::numbers::pi * count)));
     // Fourier descriptor of the silhouette's extent per direction from the centroid.
     const int rays = 64;
     std::vector<double> radius(rays, 0.0);
