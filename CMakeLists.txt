@@ -45,6 +45,7 @@ endif()
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(database)
+add_subdirectory(engine/retrieval)
 add_subdirectory(ui)
 
 if(S2D_BUILD_TESTS)

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(s2d_test_support STATIC support/gpu_test.cpp support/test_meshes.cpp support/image_compare.cpp)
-target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_database GTest::gtest)
+target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_database s2d_retrieval GTest::gtest)
 target_compile_definitions(s2d_test_support PUBLIC S2D_DATASETS_DIR="${S2D_DATASETS_DIR}")
 
 # One test program per stage; every test runs under the validation layer (support/gpu_test.h).
@@ -36,6 +36,7 @@ s2d_add_test(database_import_test)
 s2d_add_test(database_store_test)
 s2d_add_test(database_generator_test)
 s2d_add_test(render_shaded_test)
+s2d_add_test_program(retrieval_test)
 
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/xdg-runtime")
 file(CHMOD "${CMAKE_BINARY_DIR}/xdg-runtime" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)

@@ -1,0 +1,190 @@
+#include "engine/retrieval/retrieval.h"
+
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+
+namespace s2d::retrieval {
+namespace {
+
+index::SparseHistogram to_histogram(const std::vector<uint16_t>& words, const index::WordStatistics& stats) {
+    std::vector<uint32_t> w(words.begin(), words.end());
+    return index::tfidf_histogram(w, stats);
+}
+
+// Mean over the two common-view orientations of the cosine of matching orientations.
+double common_view_similarity(const index::SparseHistogram* a, const index::SparseHistogram* b) {
+    return 0.5 * (index::cosine_similarity(a[0], b[0]) + index::cosine_similarity(a[1], b[1]));
+}
+
+// theta_M(p'): the part of model m labelled like `label`, or -1.
+int part_labelled(const database::Model& m, const std::string& label) {
+    for (size_t i = 0; i < m.parts.size(); ++i)
+        if (m.parts[i].label == label) return int(i);
+    return -1;
+}
+
+void check(const RetrievalIndex& ix, const Query& q) {
+    const auto& labels = database::class_labels(q.object_class);
+    bool known = std::find(labels.begin(), labels.end(), q.label) != labels.end();
+    if (!known) throw std::invalid_argument("'" + q.label + "' is no " + std::string(database::class_name(q.object_class)) + " label");
+    if (q.view < 0 || q.view >= ix.views())
+        throw std::invalid_argument("view " + std::to_string(q.view) + " is outside the database's " + std::to_string(ix.views()) + " views");
+    for (const PartRef& p : q.placed)
+        if (p.model >= ix.db().models.size() || p.part >= ix.db().models[p.model].parts.size())
+            throw std::invalid_argument("placed part " + std::to_string(p.model) + ":" + std::to_string(p.part) + " does not exist");
+}
+
+bool is_candidate(const RetrievalIndex& ix, const Query& q, uint32_t id) {
+    const PartRef& r = ix.part(id);
+    const database::Model& m = ix.db().models[r.model];
+    return database::class_group(m.object_class) == database::class_group(q.object_class) &&
+           database::labels_compatible(q.label, m.parts[r.part].label);
+}
+
+void rank(std::vector<Candidate>& c, const RetrievalIndex& ix, size_t top) {
+    std::sort(c.begin(), c.end(), [&](const Candidate& a, const Candidate& b) {
+        return a.score != b.score ? a.score > b.score : ix.id_of(a.part) < ix.id_of(b.part);
+    });
+    if (c.size() > top) c.resize(top);
+}
+
+}  // namespace
+
+RetrievalIndex::RetrievalIndex(const database::Database& db) : db_(&db) {
+    if (!db.views) throw std::invalid_argument("the database has no views (build it with --views)");
+    const database::ViewData& v = *db.views;
+    views_ = v.params.views;
+    for (uint32_t m = 0; m < db.models.size(); ++m) {
+        first_part_.push_back(uint32_t(parts_.size()));
+        for (uint32_t p = 0; p < db.models[m].parts.size(); ++p) parts_.push_back({m, p});
+    }
+    // Word statistics of each term over its whole training set: every drawing of the database.
+    for (const auto& model : v.words)
+        for (const database::PartWords& w : model) {
+            for (const auto& s : w.sketch) stats_[0].add_image(std::vector<uint32_t>(s.begin(), s.end()));
+            for (const auto& s : w.detail) stats_[1].add_image(std::vector<uint32_t>(s.begin(), s.end()));
+            for (const auto& s : w.style) stats_[2].add_image(std::vector<uint32_t>(s.begin(), s.end()));
+        }
+    sketch_index_.resize(size_t(views_));
+    for (uint32_t id = 0; id < parts_.size(); ++id) {
+        const database::PartWords& w = v.words[parts_[id].model][parts_[id].part];
+        for (int view = 0; view < views_; ++view) {
+            sketch_.push_back(to_histogram(w.sketch[size_t(view)], stats_[0]));
+            sketch_index_[size_t(view)].add(id, sketch_.back());
+        }
+        for (int o = 0; o < 2; ++o) {
+            detail_.push_back(to_histogram(w.detail[size_t(o)], stats_[1]));
+            style_.push_back(to_histogram(w.style[size_t(o)], stats_[2]));
+            detail_index_.add(id * 2 + uint32_t(o), detail_.back());
+            style_index_.add(id * 2 + uint32_t(o), style_.back());
+        }
+    }
+}
+
+index::SparseHistogram RetrievalIndex::histogram(index::Term term, const std::vector<uint16_t>& words) const {
+    return to_histogram(words, stats_[size_t(term)]);
+}
+
+std::vector<uint32_t> RetrievalIndex::sketch_candidates(const index::SparseHistogram& h, int view) const {
+    return sketch_index_[size_t(view)].candidates(h);
+}
+
+std::vector<uint32_t> RetrievalIndex::common_view_candidates(index::Term term, uint32_t part) const {
+    const index::InvertedIndex& ix = term == index::Term::Detail ? detail_index_ : style_index_;
+    std::set<uint32_t> out;
+    for (int o = 0; o < 2; ++o) {
+        const index::SparseHistogram& h = term == index::Term::Detail ? detail(part, o) : style(part, o);
+        for (uint32_t image : ix.candidates(h))
+            if (image % 2 == uint32_t(o)) out.insert(image / 2);  // the same orientation only
+    }
+    return {out.begin(), out.end()};
+}
+
+Candidate score_candidate(const RetrievalIndex& ix, const Query& q, uint32_t id) {
+    const PartRef& r = ix.part(id);
+    const database::Model& m = ix.db().models[r.model];
+    Candidate c;
+    c.part = r;
+    c.sketch_term = index::cosine_similarity(q.sketch, ix.sketch(id, q.view));
+    // Omega: the placed parts whose label neighbours the candidate's in its own model.
+    std::set<std::string> adjacent;
+    for (int n : m.neighbours(int(r.part))) adjacent.insert(m.parts[size_t(n)].label);
+    double detail = 0.0, style = 0.0;
+    for (const PartRef& placed : q.placed) {
+        const std::string& label = ix.db().models[placed.model].parts[placed.part].label;
+        if (!adjacent.count(label)) continue;
+        ++c.context_size;
+        uint32_t pid = ix.id_of(placed);
+        detail += common_view_similarity(&ix.detail(pid, 0), &ix.detail(id, 0));
+        int theta = part_labelled(m, label);
+        if (theta >= 0) style += common_view_similarity(&ix.style(pid, 0), &ix.style(ix.id_of({r.model, uint32_t(theta)}), 0));
+    }
+    if (c.context_size > 0) {
+        c.detail_term = detail / c.context_size;
+        c.style_term = style / c.context_size;
+    }
+    c.score = c.sketch_term + q.lambda1 * c.detail_term + q.lambda2 * c.style_term;
+    return c;
+}
+
+std::vector<Candidate> retrieve(const RetrievalIndex& ix, const Query& q) {
+    check(ix, q);
+    // A1: parts sharing a word with the sketch in its view; A2, A3: parts sharing detail words
+    // with a placed part, parts whose counterpart of a placed part shares style words with it.
+    std::vector<std::vector<uint32_t>> sets;
+    if (!q.sketch.empty()) sets.push_back(ix.sketch_candidates(q.sketch, q.view));
+    if (!q.placed.empty()) {
+        std::set<uint32_t> a2, a3;
+        for (const PartRef& placed : q.placed) {
+            uint32_t pid = ix.id_of(placed);
+            for (uint32_t p : ix.common_view_candidates(index::Term::Detail, pid)) a2.insert(p);
+            const std::string& label = ix.db().models[placed.model].parts[placed.part].label;
+            for (uint32_t t : ix.common_view_candidates(index::Term::Style, pid)) {
+                const PartRef& tr = ix.part(t);
+                if (ix.db().models[tr.model].parts[tr.part].label != label) continue;
+                if (part_labelled(ix.db().models[tr.model], label) != int(tr.part)) continue;  // theta_M is the first such part
+                for (uint32_t k = 0; k < ix.db().models[tr.model].parts.size(); ++k) a3.insert(ix.id_of({tr.model, k}));
+            }
+        }
+        sets.push_back({a2.begin(), a2.end()});
+        sets.push_back({a3.begin(), a3.end()});
+    }
+    std::vector<uint32_t> space;
+    if (sets.empty()) {
+        for (uint32_t id = 0; id < ix.part_count(); ++id) space.push_back(id);
+    } else {
+        space = index::intersect_sorted(sets);
+    }
+    std::vector<Candidate> out;
+    for (uint32_t id : space)
+        if (is_candidate(ix, q, id)) out.push_back(score_candidate(ix, q, id));
+    rank(out, ix, q.top);
+    return out;
+}
+
+std::vector<Candidate> retrieve_brute_force(const RetrievalIndex& ix, const Query& q) {
+    check(ix, q);
+    std::vector<Candidate> out;
+    for (uint32_t id = 0; id < ix.part_count(); ++id) {
+        if (!is_candidate(ix, q, id)) continue;
+        // The same search space, decided from the similarities themselves.
+        bool in_a1 = q.sketch.empty() || index::cosine_similarity(q.sketch, ix.sketch(id, q.view)) > 0.0;
+        bool in_a2 = q.placed.empty(), in_a3 = q.placed.empty();
+        const PartRef& r = ix.part(id);
+        const database::Model& m = ix.db().models[r.model];
+        for (const PartRef& placed : q.placed) {
+            uint32_t pid = ix.id_of(placed);
+            for (int o = 0; o < 2; ++o) in_a2 = in_a2 || index::cosine_similarity(ix.detail(pid, o), ix.detail(id, o)) > 0.0;
+            int theta = part_labelled(m, ix.db().models[placed.model].parts[placed.part].label);
+            if (theta >= 0)
+                for (int o = 0; o < 2; ++o)
+                    in_a3 = in_a3 || index::cosine_similarity(ix.style(pid, o), ix.style(ix.id_of({r.model, uint32_t(theta)}), o)) > 0.0;
+        }
+        if (in_a1 && in_a2 && in_a3) out.push_back(score_candidate(ix, q, id));
+    }
+    rank(out, ix, q.top);
+    return out;
+}
+
+}  // namespace s2d::retrieval

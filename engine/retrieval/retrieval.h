@@ -1,0 +1,90 @@
+#pragma once
+// Context-based part retrieval: the relevance score of the paper's Eq. 1,
+//
+//   score(p) = s(c_user, c(p)) + 1/|Omega| sum_{p' in Omega} [ l1 s_detail(c(p'), c(p))
+//                                                             + l2 s(c(p'), c(theta_M(p'))) ]
+//
+// c(p) for the sketch term: p's drawing from the precomputed view nearest the user's; the
+// part-to-part terms compare drawings from the common view, averaged over its two
+// orientations (s_detail on the centre windows). Omega: the placed parts whose label is
+// adjacent to p's in p's source model M; theta_M(p'): the part of M labelled like p'.
+// Candidates: parts of a compatible label in the class group. The search space is the
+// intersection of the three terms' inverted-index candidate sets (E = A1 ∩ A2 ∩ A3), a term
+// without placed parts leaving the others unconstrained; retrieve() equals a brute-force
+// scoring of the same space (tests/retrieval_test.cpp).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "database/store.h"
+#include "engine/index/inverted_index.h"
+#include "engine/index/tfidf.h"
+
+namespace s2d::retrieval {
+
+struct PartRef {
+    uint32_t model = 0, part = 0;
+    bool operator==(const PartRef&) const = default;
+};
+
+// TF-IDF histograms and inverted indexes of a database's words, built at load time.
+class RetrievalIndex {
+public:
+    explicit RetrievalIndex(const database::Database& db);
+
+    const database::Database& db() const { return *db_; }
+    size_t part_count() const { return parts_.size(); }
+    const PartRef& part(uint32_t id) const { return parts_[id]; }
+    uint32_t id_of(PartRef p) const { return first_part_[p.model] + p.part; }
+    int views() const { return views_; }
+
+    // Histogram of a drawing's words in a term's vocabulary and statistics.
+    index::SparseHistogram histogram(index::Term term, const std::vector<uint16_t>& words) const;
+    const index::SparseHistogram& sketch(uint32_t part, int view) const { return sketch_[size_t(part) * views_ + view]; }
+    const index::SparseHistogram& detail(uint32_t part, int o) const { return detail_[size_t(part) * 2 + o]; }
+    const index::SparseHistogram& style(uint32_t part, int o) const { return style_[size_t(part) * 2 + o]; }
+
+    // Parts whose drawing shares a word with `h`: in view `view` of the sketch term, or in
+    // either common-view orientation of the detail/style terms.
+    std::vector<uint32_t> sketch_candidates(const index::SparseHistogram& h, int view) const;
+    std::vector<uint32_t> common_view_candidates(index::Term term, uint32_t part) const;
+
+private:
+    const database::Database* db_;
+    int views_ = 0;
+    std::vector<PartRef> parts_;
+    std::vector<uint32_t> first_part_;
+    std::array<index::WordStatistics, index::kTermCount> stats_;
+    std::vector<index::SparseHistogram> sketch_, detail_, style_;
+    std::vector<index::InvertedIndex> sketch_index_;  // one per view
+    index::InvertedIndex detail_index_, style_index_;  // image id = part * 2 + orientation
+};
+
+struct Query {
+    database::ObjectClass object_class = database::ObjectClass::Chair;
+    std::string label;                   // the part being sketched
+    index::SparseHistogram sketch;       // the user's sketch in the sketch vocabulary
+    int view = 0;                        // the precomputed view nearest the user's
+    std::vector<PartRef> placed;         // parts already in the design
+    double lambda1 = 0.5, lambda2 = 0.5;
+    size_t top = 10;
+};
+
+struct Candidate {
+    PartRef part;
+    double score = 0.0;
+    double sketch_term = 0.0;   // s(c_user, c(p))
+    double detail_term = 0.0;   // 1/|Omega| sum s_detail, before lambda1
+    double style_term = 0.0;    // 1/|Omega| sum s(c(p'), c(theta_M(p'))), before lambda2
+    int context_size = 0;       // |Omega|
+};
+
+// The ranked candidates (best first; ties by part id) over the reduced search space.
+std::vector<Candidate> retrieve(const RetrievalIndex& index, const Query& query);
+// Every candidate of the query's label and class group, scored by Eq. 1, restricted to the
+// same search space, ranked: what retrieve() must equal.
+std::vector<Candidate> retrieve_brute_force(const RetrievalIndex& index, const Query& query);
+// Eq. 1 for one candidate.
+Candidate score_candidate(const RetrievalIndex& index, const Query& query, uint32_t part);
+
+}  // namespace s2d::retrieval

@@ -1,0 +1,156 @@
+// Eq. 1 over a small generated database: the score by hand, its special cases, retrieval by
+// inverted index equal to brute force, a part finding itself, and bad queries.
+#include <gtest/gtest.h>
+
+#include "database/default_database.h"
+#include "database/view_features.h"
+#include "engine/retrieval/retrieval.h"
+
+namespace s2d {
+namespace {
+
+using retrieval::PartRef;
+
+const database::Database& db() {
+    static database::Database d = [] {
+        database::GeneratorParams g;
+        g.count = 20;  // 6 chairs, 4 tables, ... one or more of every class
+        database::Database out = database::build_default_database(g);
+        database::ViewBuildParams p;
+        p.views = 6;
+        p.normalize.size = 128;
+        p.contours.image_size = 128;
+        p.vocabulary_words = 40;
+        p.vocabulary_samples = 20000;
+        p.kmeans_iterations = 5;
+        out.views = database::build_view_data(out.models, p);
+        return out;
+    }();
+    return d;
+}
+
+const retrieval::RetrievalIndex& ix() {
+    static retrieval::RetrievalIndex i(db());
+    return i;
+}
+
+// The first part labelled `label` in a model of class c, as (model, part).
+PartRef find(database::ObjectClass c, const std::string& label, int skip = 0) {
+    for (uint32_t m = 0; m < db().models.size(); ++m) {
+        if (db().models[m].object_class != c) continue;
+        for (uint32_t p = 0; p < db().models[m].parts.size(); ++p)
+            if (db().models[m].parts[p].label == label && skip-- == 0) return {m, p};
+    }
+    ADD_FAILURE() << "no " << label;
+    return {};
+}
+
+retrieval::Query back_query(PartRef sketched, int view, std::vector<PartRef> placed) {
+    retrieval::Query q;
+    q.object_class = database::ObjectClass::Chair;
+    q.label = "back";
+    q.view = view;
+    q.sketch = ix().sketch(ix().id_of(sketched), view);
+    q.placed = std::move(placed);
+    q.top = 1000;
+    return q;
+}
+
+TEST(Retrieval, ScoreEqualsEquationOneByHand) {
+    PartRef seat = find(database::ObjectClass::Chair, "seat", 1);
+    PartRef sketched = find(database::ObjectClass::Chair, "back", 2);
+    retrieval::Query q = back_query(sketched, 3, {seat});
+    q.lambda1 = 0.3;
+    q.lambda2 = 0.7;
+    PartRef candidate = find(database::ObjectClass::Chair, "back", 4);
+    uint32_t id = ix().id_of(candidate), sid = ix().id_of(seat);
+    const database::Model& m = db().models[candidate.model];
+    // By hand: the candidate's back touches its seat, so Omega = {the placed seat}.
+    double s = index::cosine_similarity(q.sketch, ix().sketch(id, 3));
+    double detail = 0.5 * (index::cosine_similarity(ix().detail(sid, 0), ix().detail(id, 0)) +
+                           index::cosine_similarity(ix().detail(sid, 1), ix().detail(id, 1)));
+    uint32_t theta = ix().id_of({candidate.model, uint32_t(m.parts_labelled("seat")[0])});
+    double style = 0.5 * (index::cosine_similarity(ix().style(sid, 0), ix().style(theta, 0)) +
+                          index::cosine_similarity(ix().style(sid, 1), ix().style(theta, 1)));
+    retrieval::Candidate c = retrieval::score_candidate(ix(), q, id);
+    EXPECT_EQ(c.context_size, 1);
+    EXPECT_NEAR(c.score, s + 0.3 * detail + 0.7 * style, 1e-12);
+    EXPECT_NEAR(c.sketch_term, s, 1e-12);
+    EXPECT_GT(c.style_term, 0.0);
+}
+
+TEST(Retrieval, LambdasZeroOrNoContextLeaveTheSketchTermAlone) {
+    PartRef seat = find(database::ObjectClass::Chair, "seat", 0);
+    retrieval::Query q = back_query(find(database::ObjectClass::Chair, "back", 1), 2, {seat});
+    q.lambda1 = q.lambda2 = 0.0;
+    for (const retrieval::Candidate& c : retrieval::retrieve(ix(), q)) EXPECT_EQ(c.score, c.sketch_term);
+    retrieval::Query empty = back_query(find(database::ObjectClass::Chair, "back", 1), 2, {});
+    for (const retrieval::Candidate& c : retrieval::retrieve(ix(), empty)) {
+        EXPECT_EQ(c.context_size, 0);
+        EXPECT_EQ(c.score, c.sketch_term);
+    }
+}
+
+TEST(Retrieval, InvertedIndexEqualsBruteForce) {
+    int queries = 0;
+    for (int k = 0; k < 4; ++k)
+        for (int view : {0, 3, 5}) {
+            std::vector<PartRef> placed;
+            if (k % 2) placed.push_back(find(database::ObjectClass::Chair, "seat", k));
+            if (k == 3) placed.push_back(find(database::ObjectClass::Chair, "legs", 0));
+            retrieval::Query q = back_query(find(database::ObjectClass::Chair, "back", k), view, placed);
+            std::vector<retrieval::Candidate> a = retrieval::retrieve(ix(), q), b = retrieval::retrieve_brute_force(ix(), q);
+            ASSERT_EQ(a.size(), b.size()) << "query " << k << " view " << view;
+            for (size_t i = 0; i < a.size(); ++i) {
+                EXPECT_EQ(a[i].part, b[i].part);
+                EXPECT_EQ(a[i].score, b[i].score);
+            }
+            ++queries;
+        }
+    EXPECT_EQ(queries, 12);
+}
+
+TEST(Retrieval, APartsOwnDrawingRanksItFirstFromEveryView) {
+    for (int k = 0; k < 3; ++k) {
+        PartRef back = find(database::ObjectClass::Chair, "back", k);
+        for (int view = 0; view < ix().views(); ++view) {
+            retrieval::Query q = back_query(back, view, {});
+            std::vector<retrieval::Candidate> r = retrieval::retrieve(ix(), q);
+            ASSERT_FALSE(r.empty());
+            // Identical drawings tie at 1; the part is among the best, and it scores 1.
+            EXPECT_NEAR(r[0].score, 1.0, 1e-9);
+            bool found = false;
+            for (const auto& c : r) found |= c.part == back && std::abs(c.score - 1.0) < 1e-9;
+            EXPECT_TRUE(found) << "back " << k << " view " << view;
+        }
+    }
+}
+
+TEST(Retrieval, CandidatesAreOfACompatibleLabelInTheClassGroup) {
+    retrieval::Query q = back_query(find(database::ObjectClass::Chair, "back", 0), 1, {});
+    q.label = "seat";
+    q.sketch = ix().sketch(ix().id_of(find(database::ObjectClass::Chair, "seat", 0)), 1);
+    bool saw_top = false;
+    for (const auto& c : retrieval::retrieve(ix(), q)) {
+        const std::string& l = db().models[c.part.model].parts[c.part.part].label;
+        EXPECT_TRUE(l == "seat" || l == "top") << l;
+        saw_top |= l == "top";
+        EXPECT_EQ(database::class_group(db().models[c.part.model].object_class), 0);
+    }
+    EXPECT_TRUE(saw_top) << "a table top may stand in for a seat";
+}
+
+TEST(Retrieval, BadQueriesAreClearErrors) {
+    retrieval::Query q = back_query(find(database::ObjectClass::Chair, "back", 0), 1, {});
+    q.label = "cushion";
+    EXPECT_THROW(retrieval::retrieve(ix(), q), std::invalid_argument);
+    q.label = "back";
+    q.view = 99;
+    EXPECT_THROW(retrieval::retrieve(ix(), q), std::invalid_argument);
+    q.view = 0;
+    q.placed = {{999, 0}};
+    EXPECT_THROW(retrieval::retrieve(ix(), q), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace s2d
