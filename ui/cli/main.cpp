@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     s2d::cli::add_build_commands(app, action);
     s2d::cli::add_generate_command(app, action);
     s2d::cli::add_default_database_command(app, action);
+    s2d::cli::add_query_command(app, action);
     s2d::cli::add_features_command(app, global, action);
 
     try {

@@ -1,0 +1,143 @@
+// s2d query DB --class C --label L --sketch FILE --view AZ,EL [--placed MODEL:LABEL,...]:
+// the ranked candidates of Eq. 1 with their three terms, and a gallery PNG of the best.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "database/store.h"
+#include "engine/contours/view_sphere.h"
+#include "engine/features/galf.h"
+#include "engine/features/normalize.h"
+#include "engine/features/skeleton.h"
+#include "engine/features/strokes.h"
+#include "engine/image/png.h"
+#include "engine/index/vocabulary.h"
+#include "engine/render/shaded_cpu.h"
+#include "engine/retrieval/retrieval.h"
+#include "ui/cli/commands.h"
+
+namespace s2d::cli {
+namespace {
+
+struct QueryOptions {
+    std::string database;
+    std::string object_class;
+    std::string label;
+    std::string sketch;
+    std::string view = "0,0";
+    std::vector<std::string> placed;
+    double lambda1 = 0.5, lambda2 = 0.5;
+    size_t top = 10;
+    bool json = false;
+    std::string gallery;
+};
+
+features::LineImage sketch_image(const std::string& path, const features::NormalizeParams& normalize) {
+    if (std::filesystem::path(path).extension() == ".json") {
+        features::Sketch s = features::read_sketch(path);
+        features::check_not_empty(s, path);
+        return features::normalize_sketch(s, normalize);
+    }
+    image::Image8 im = image::read_image(path, 1);
+    double mean = 0.0;
+    for (uint8_t p : im.pixels) mean += p;
+    bool dark = mean / double(im.pixels.size()) > 127.0;
+    features::LineImage li(im.width, im.height);
+    for (size_t i = 0; i < im.pixels.size(); ++i) li.pixels[i] = (dark ? im.pixels[i] < 128 : im.pixels[i] >= 128) ? 255 : 0;
+    if (li.empty_of_lines()) throw std::runtime_error(path + ": the sketch is empty (no lines)");
+    return features::normalize_image(li, normalize);
+}
+
+retrieval::PartRef parse_placed(const database::Database& db, const std::string& spec) {
+    size_t colon = spec.rfind(':');
+    if (colon == std::string::npos) throw std::invalid_argument("--placed '" + spec + "': expected MODEL:LABEL");
+    std::string model = spec.substr(0, colon), label = spec.substr(colon + 1);
+    for (uint32_t m = 0; m < db.models.size(); ++m) {
+        if (db.models[m].name != model) continue;
+        for (uint32_t p = 0; p < db.models[m].parts.size(); ++p)
+            if (db.models[m].parts[p].label == label) return {m, p};
+        throw std::invalid_argument("--placed '" + spec + "': model " + model + " has no part labelled " + label);
+    }
+    throw std::invalid_argument("--placed '" + spec + "': no model named " + model);
+}
+
+int run(const QueryOptions& o) {
+    database::Database db = database::read_database(o.database);
+    if (!db.views) throw std::runtime_error(o.database + ": has no views to match sketches against (build it with --views N)");
+    auto c = database::parse_class(o.object_class);
+    if (!c) throw std::invalid_argument("unknown class '" + o.object_class + "'");
+    float az = 0.0f, el = 0.0f;
+    char comma = 0;
+    std::istringstream vs(o.view);
+    if (!(vs >> az >> comma >> el) || comma != ',' || !std::isfinite(az) || !std::isfinite(el) || el < -90.0f || el > 90.0f)
+        throw std::invalid_argument("--view '" + o.view + "': expected AZIMUTH,ELEVATION in degrees, elevation within -90..90");
+    retrieval::RetrievalIndex ix(db);
+    contours::ViewSphere sphere(ix.views());
+    contours::ViewFrame frame = contours::view_frame(contours::direction_from_angles(az, el));
+
+    features::NormalizeParams normalize;
+    normalize.size = db.views->params.normalize.size;
+    features::LineImage skeleton = features::skeletonize(sketch_image(o.sketch, normalize));
+    features::GalfExtractor galf(normalize.size);
+    std::vector<uint32_t> words = index::assign_words(db.views->vocabularies[0], galf.extract(skeleton).values);
+    retrieval::Query q;
+    q.object_class = *c;
+    q.label = o.label;
+    q.sketch = ix.histogram(index::Term::Sketch, std::vector<uint16_t>(words.begin(), words.end()));
+    q.view = sphere.nearest(frame.toward_camera);
+    for (const std::string& p : o.placed) q.placed.push_back(parse_placed(db, p));
+    q.lambda1 = o.lambda1;
+    q.lambda2 = o.lambda2;
+    q.top = o.top;
+    if (q.sketch.empty()) throw std::runtime_error(o.sketch + ": the sketch gives no visual words");
+    std::vector<retrieval::Candidate> result = retrieval::retrieve(ix, q);
+
+    nlohmann::json out = nlohmann::json::array();
+    for (size_t i = 0; i < result.size(); ++i) {
+        const retrieval::Candidate& r = result[i];
+        const database::Model& m = db.models[r.part.model];
+        if (o.json) {
+            out.push_back({{"rank", i + 1}, {"model", m.name}, {"label", m.parts[r.part.part].label}, {"score", r.score},
+                           {"sketch", r.sketch_term}, {"detail", r.detail_term}, {"style", r.style_term}, {"context", r.context_size}});
+        } else {
+            std::printf("%2zu  %-28s %-10s score %.4f = sketch %.4f + %.2f x detail %.4f + %.2f x style %.4f  (|Omega| %d)\n", i + 1,
+                        m.name.c_str(), m.parts[r.part.part].label.c_str(), r.score, r.sketch_term, q.lambda1, r.detail_term, q.lambda2,
+                        r.style_term, r.context_size);
+        }
+    }
+    if (o.json) std::printf("%s\n", out.dump(2).c_str());
+    if (result.empty()) std::fprintf(stderr, "s2d: no candidate shares a visual word with the sketch\n");
+    if (!o.gallery.empty() && !result.empty()) {
+        std::vector<image::Image8> tiles;
+        for (const retrieval::Candidate& r : result) {
+            const database::Part& p = db.models[r.part.model].parts[r.part.part];
+            tiles.push_back(render::render_shaded({{&p.mesh, render::label_color(p.label)}}, frame, 160));
+        }
+        image::write_png(o.gallery, image::tile_row_major(tiles, 5, 4));
+        if (!o.json) std::printf("gallery: %s\n", o.gallery.c_str());
+    }
+    return 0;
+}
+
+}  // namespace
+
+void add_query_command(CLI::App& app, Action& action) {
+    auto o = std::make_shared<QueryOptions>();
+    CLI::App* cmd = app.add_subcommand("query", "Rank a database's parts for a sketch in context (Eq. 1)");
+    cmd->add_option("database", o->database, ".s2db built with --views")->required();
+    cmd->add_option("--class", o->object_class, "class of the design (chair, table, airplane, bird, vase, lamp)")->required();
+    cmd->add_option("--label", o->label, "the part being sketched (seat, back, ...)")->required();
+    cmd->add_option("--sketch", o->sketch, "the sketch: strokes (.json) or a line drawing (.png)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--view", o->view, "the view sketched from: AZIMUTH,ELEVATION in degrees")->capture_default_str();
+    cmd->add_option("--placed", o->placed, "parts already placed, MODEL:LABEL")->delimiter(',');
+    cmd->add_option("--lambda1", o->lambda1, "weight of the detail term")->capture_default_str();
+    cmd->add_option("--lambda2", o->lambda2, "weight of the style term")->capture_default_str();
+    cmd->add_option("--top", o->top, "how many candidates")->capture_default_str();
+    cmd->add_flag("--json", o->json, "print JSON");
+    cmd->add_option("--gallery", o->gallery, "write the candidates, rendered from the query view, to this PNG");
+    cmd->callback([o, &action] { action = [o] { return run(*o); }; });
+}
+
+}  // namespace s2d::cli
