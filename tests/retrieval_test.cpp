@@ -1,5 +1,7 @@
 // Eq. 1 over a small generated database: the score by hand, its special cases, retrieval by
 // inverted index equal to brute force, a part finding itself, and bad queries.
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "database/default_database.h"
@@ -150,6 +152,46 @@ TEST(Retrieval, BadQueriesAreClearErrors) {
     q.view = 0;
     q.placed = {{999, 0}};
     EXPECT_THROW(retrieval::retrieve(ix(), q), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace s2d
+
+#include "engine/retrieval/suggestions.h"
+
+namespace s2d {
+namespace {
+
+TEST(Suggestions, DistinctAdjacentAndAtMostTheCountAsked) {
+    // The user placed a back: suggest what to add next.
+    retrieval::Query q = back_query(find(database::ObjectClass::Chair, "back", 0), 2, {});
+    std::vector<retrieval::Candidate> results = retrieval::retrieve(ix(), q);
+    ASSERT_GE(results.size(), 3u);
+    for (int count : {1, 2, 3}) {
+        retrieval::SuggestionParams p;
+        p.count = count;
+        p.top_k = 8;
+        std::vector<PartRef> s = retrieval::suggest_adjacent_parts(ix(), results, {}, p);
+        EXPECT_LE(s.size(), size_t(count));
+        EXPECT_FALSE(s.empty());
+        std::set<uint32_t> ids;
+        for (const PartRef& part : s) {
+            EXPECT_TRUE(ids.insert(ix().id_of(part)).second) << "duplicate suggestion";
+            const database::Model& m = db().models[part.model];
+            EXPECT_NE(m.parts[part.part].label, "back");
+            // Adjacent, in its own model, to one of the top results.
+            bool adjacent = false;
+            for (size_t i = 0; i < results.size() && i < p.top_k; ++i)
+                if (results[i].part.model == part.model) {
+                    std::vector<int> n = m.neighbours(int(results[i].part.part));
+                    adjacent |= std::find(n.begin(), n.end(), int(part.part)) != n.end();
+                }
+            EXPECT_TRUE(adjacent);
+        }
+    }
+    // Labels already in the design are not suggested again.
+    std::vector<PartRef> s = retrieval::suggest_adjacent_parts(ix(), results, {"seat"}, {});
+    for (const PartRef& part : s) EXPECT_NE(db().models[part.model].parts[part.part].label, "seat");
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "engine/index/vocabulary.h"
 #include "engine/render/shaded_cpu.h"
 #include "engine/retrieval/retrieval.h"
+#include "engine/retrieval/suggestions.h"
 #include "ui/cli/commands.h"
 
 namespace s2d::cli {
@@ -32,6 +33,7 @@ struct QueryOptions {
     size_t top = 10;
     bool json = false;
     std::string gallery;
+    int suggest = 0;
 };
 
 features::LineImage sketch_image(const std::string& path, const features::NormalizeParams& normalize) {
@@ -107,6 +109,21 @@ int run(const QueryOptions& o) {
                         r.style_term, r.context_size);
         }
     }
+    if (o.suggest > 0 && !result.empty()) {
+        // What to add next once the best candidate is placed (paper, "Suggesting adjacent parts").
+        std::vector<std::string> in_design;
+        for (const retrieval::PartRef& p : q.placed) in_design.push_back(db.models[p.model].parts[p.part].label);
+        retrieval::SuggestionParams sp;
+        sp.count = o.suggest;
+        std::vector<retrieval::PartRef> next = retrieval::suggest_adjacent_parts(ix, result, in_design, sp);
+        nlohmann::json js = nlohmann::json::array();
+        for (const retrieval::PartRef& p : next) {
+            const database::Model& m = db.models[p.model];
+            if (o.json) js.push_back({{"model", m.name}, {"label", m.parts[p.part].label}});
+            else std::printf("suggested next: %-28s %s\n", m.name.c_str(), m.parts[p.part].label.c_str());
+        }
+        if (o.json) out = {{"candidates", out}, {"suggestions", js}};
+    }
     if (o.json) std::printf("%s\n", out.dump(2).c_str());
     if (result.empty()) std::fprintf(stderr, "s2d: no candidate shares a visual word with the sketch\n");
     if (!o.gallery.empty() && !result.empty()) {
@@ -137,6 +154,7 @@ void add_query_command(CLI::App& app, Action& action) {
     cmd->add_option("--top", o->top, "how many candidates")->capture_default_str();
     cmd->add_flag("--json", o->json, "print JSON");
     cmd->add_option("--gallery", o->gallery, "write the candidates, rendered from the query view, to this PNG");
+    cmd->add_option("--suggest", o->suggest, "also suggest this many adjacent parts to add next");
     cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 }
 
