@@ -196,3 +196,65 @@ TEST(Suggestions, DistinctAdjacentAndAtMostTheCountAsked) {
 
 }  // namespace
 }  // namespace s2d
+
+#include "database/part_cutting.h"
+#include "engine/geometry/primitives.h"
+
+namespace s2d {
+namespace {
+
+// A chair of a seat and a back that touches it; the back is the same panel in every chair.
+database::Model chair_of(const geometry::Mesh& seat, const std::string& name) {
+    geometry::Mesh back = geometry::make_box({-0.22f, 0.50f, -0.24f}, {0.22f, 0.95f, -0.20f}, 4);
+    geometry::Mesh mesh = seat;
+    std::vector<std::string> labels(seat.faces.size(), "seat");
+    geometry::append(mesh, back);
+    labels.resize(mesh.faces.size(), "back");
+    return database::cut_into_parts(mesh, labels, database::ObjectClass::Chair, name, "test");
+}
+
+geometry::Mesh round_seat(float r) {
+    std::vector<glm::vec2> profile = {{r, 0.45f}, {r, 0.5f}};
+    return geometry::make_revolution(profile, 48);
+}
+
+TEST(Retrieval, ContextPrefersTheCandidateOfThePlacedPartsStyle) {
+    database::Database db;
+    db.models.push_back(chair_of(round_seat(0.25f), "round"));
+    db.models.push_back(chair_of(geometry::make_box({-0.25f, 0.45f, -0.25f}, {0.25f, 0.5f, 0.25f}, 4), "square"));
+    db.models.push_back(chair_of(round_seat(0.24f), "placed"));
+    database::ViewBuildParams p;
+    p.views = 4;
+    p.normalize.size = 128;
+    p.contours.image_size = 128;
+    p.vocabulary_words = 24;
+    p.vocabulary_samples = 20000;
+    p.kmeans_iterations = 5;
+    db.views = database::build_view_data(db.models, p);
+    retrieval::RetrievalIndex index(db);
+    auto back_of = [&](uint32_t m) { return PartRef{m, uint32_t(db.models[m].parts_labelled("back")[0])}; };
+    auto seat_of = [&](uint32_t m) { return PartRef{m, uint32_t(db.models[m].parts_labelled("seat")[0])}; };
+    retrieval::Query q;
+    q.object_class = database::ObjectClass::Chair;
+    q.label = "back";
+    q.view = 1;
+    q.sketch = index.sketch(index.id_of(back_of(0)), 1);
+    q.placed = {seat_of(2)};
+    auto score_of = [&](uint32_t m, double l) {
+        retrieval::Query qq = q;
+        qq.lambda1 = qq.lambda2 = l;
+        return retrieval::score_candidate(index, qq, index.id_of(back_of(m)));
+    };
+    // The two backs are the same panel: without context they tie.
+    EXPECT_EQ(score_of(0, 0.0).score, score_of(1, 0.0).score);
+    // With context the back whose own seat is round, like the placed one, wins.
+    retrieval::Candidate same = score_of(0, 0.5), other = score_of(1, 0.5);
+    EXPECT_GT(same.style_term, other.style_term);
+    EXPECT_GT(same.score, other.score);
+    // (Ranked through retrieve(), a candidate must also share detail words with the placed
+    // seat, as the paper's E = A1 ∩ A2 ∩ A3 asks; these plain panels need not, so the ranking
+    // is checked on the scores themselves.)
+}
+
+}  // namespace
+}  // namespace s2d
