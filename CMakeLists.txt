@@ -46,6 +46,7 @@ add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(database)
 add_subdirectory(engine/retrieval)
+add_subdirectory(engine/evaluation)
 add_subdirectory(ui)
 
 if(S2D_BUILD_TESTS)

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(s2d_test_support STATIC support/gpu_test.cpp support/test_meshes.cpp support/image_compare.cpp)
-target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_database s2d_retrieval GTest::gtest)
+target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_database s2d_retrieval s2d_evaluation GTest::gtest)
 target_compile_definitions(s2d_test_support PUBLIC S2D_DATASETS_DIR="${S2D_DATASETS_DIR}")
 
 # One test program per stage; every test runs under the validation layer (support/gpu_test.h).
@@ -86,6 +86,8 @@ s2d_cli_test(query_bad_label 1 "'cushion' is no chair label" query ${cli_out}/ge
 s2d_cli_test(query_bad_view 1 "--view '10,200': expected AZIMUTH,ELEVATION" query ${cli_out}/generated.s2db --class chair --label back --sketch ${fixtures}/chair_back_strokes.json --view 10,200)
 s2d_cli_test(query_bad_placed 1 "no model named generated/nothing" query ${cli_out}/generated.s2db --class chair --label back --sketch ${fixtures}/chair_back_strokes.json --placed generated/nothing:seat)
 s2d_cli_test(query_empty_sketch 1 "empty_strokes\\.json: the sketch is empty" query ${cli_out}/generated.s2db --class chair --label back --sketch ${fixtures}/empty_strokes.json)
+s2d_cli_test(eval_generated 0 "chairs\\+tables \\| [0-9]+ \\|" eval ${cli_out}/generated.s2db --scenarios 3 --out ${cli_out}/eval)
+set_tests_properties(cli.eval_generated PROPERTIES DEPENDS cli.build_generated)
 set_tests_properties(cli.query_generated cli.query_bad_label cli.query_bad_view cli.query_bad_placed cli.query_empty_sketch PROPERTIES DEPENDS cli.build_generated)
 set_tests_properties(cli.build_generated PROPERTIES DEPENDS cli.generate)
 s2d_cli_test(generate_bad_count 1 "--count must be at least 6" generate --count 2 --out ${cli_out}/x)

@@ -6,6 +6,8 @@
 
 #include "database/default_database.h"
 #include "database/view_features.h"
+#include "engine/contours/contour_cpu.h"
+#include "engine/features/normalize.h"
 #include "engine/retrieval/retrieval.h"
 
 namespace s2d {
@@ -254,6 +256,48 @@ TEST(Retrieval, ContextPrefersTheCandidateOfThePlacedPartsStyle) {
     // (Ranked through retrieve(), a candidate must also share detail words with the placed
     // seat, as the paper's E = A1 ∩ A2 ∩ A3 asks; these plain panels need not, so the ranking
     // is checked on the scores themselves.)
+}
+
+}  // namespace
+}  // namespace s2d
+
+#include "engine/evaluation/accuracy.h"
+
+namespace s2d {
+namespace {
+
+TEST(Evaluation, SimulatedSketchKeepsTheShapeAndLosesDetail) {
+    PartRef back = find(database::ObjectClass::Chair, "back", 0);
+    contours::ViewSphere sphere(6);
+    contours::ContourParams cp;
+    cp.image_size = 128;
+    contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(db().models[back.model].parts[back.part].mesh), {sphere[1]}, cp);
+    features::NormalizeParams n;
+    n.size = 128;
+    features::LineImage drawing = features::normalize_image(features::LineImage(128, 128, li.view(0)), n);
+    features::LineImage a = evaluation::simulate_sketch(drawing, {}, 1), b = evaluation::simulate_sketch(drawing, {}, 1),
+                        c = evaluation::simulate_sketch(drawing, {}, 2);
+    EXPECT_EQ(a.pixels, b.pixels);  // seeded
+    EXPECT_NE(a.pixels, c.pixels);
+    EXPECT_NE(a.pixels, drawing.pixels);
+    EXPECT_GT(a.line_pixels(), drawing.line_pixels() / 4);
+    features::PixelBox da = features::line_bounds(drawing), sa = features::line_bounds(features::normalize_image(a, n));
+    EXPECT_NEAR(sa.width(), da.width(), 0.25 * da.width());  // the large shape survives
+}
+
+TEST(Evaluation, AccuracyExperimentRunsAndGivesRates) {
+    evaluation::AccuracyParams p;
+    p.scenarios_per_group = 4;
+    p.lambdas = {{0, 0}, {0.5, 0.5}};
+    evaluation::AccuracyResult r = evaluation::evaluate_accuracy(ix(), p);
+    ASSERT_TRUE(r.rate.count(0)) << "chairs have scenarios";
+    EXPECT_GT(r.scenarios.at(0), 0);
+    for (const auto& [group, rates] : r.rate)
+        for (const auto& [l, rate] : rates) {
+            EXPECT_GE(rate, 0.0);
+            EXPECT_LE(rate, 1.0);
+        }
+    EXPECT_NE(evaluation::accuracy_markdown(r, p).find("chairs+tables"), std::string::npos);
 }
 
 }  // namespace

@@ -10,8 +10,9 @@ add_executable(s2d
   cli/cmd_generate.cpp
   cli/cmd_default_database.cpp
   cli/cmd_query.cpp
+  cli/cmd_eval.cpp
   cli/progress.cpp
 )
-target_link_libraries(s2d PRIVATE s2d_engine s2d_database s2d_retrieval)
+target_link_libraries(s2d PRIVATE s2d_engine s2d_database s2d_retrieval s2d_evaluation)
 target_compile_definitions(s2d PRIVATE S2D_VERSION="${PROJECT_VERSION}")
 s2d_set_warnings(s2d)

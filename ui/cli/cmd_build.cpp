@@ -12,6 +12,7 @@
 #include "database/import_labeled_off.h"
 #include "database/light_field.h"
 #include "database/store.h"
+#include "engine/io/json_file.h"
 #include "engine/contours/view_sphere.h"
 #include "engine/image/png.h"
 #include "engine/render/shaded_cpu.h"
@@ -65,6 +66,14 @@ int run_build(const BuildOptions& o) {
         } else if (std::filesystem::is_directory(source) && has_gltf(source)) {
             kind = "gltf-folder";
             models = database::import_gltf_folder(source, options, &report);
+            // A generated collection says which style each model has: keep it for evaluation.
+            std::filesystem::path manifest = std::filesystem::path(source) / "collection.json";
+            if (std::filesystem::exists(manifest)) {
+                nlohmann::json c = io::read_json_file(manifest);
+                if (!db.meta.contains("styles")) db.meta["styles"] = nlohmann::json::object();
+                for (const auto& entry : c.value("models", nlohmann::json::array()))
+                    db.meta["styles"][std::filesystem::path(entry.value("file", "")).stem().string()] = entry.value("style", nlohmann::json::object());
+            }
         } else {
             throw std::runtime_error(source + ": not a source s2d can build from (supported: Labeled PSB folders, "
                                               "<Category>/<id>.off with <id>_labels.txt; folders of labelled glTF models "
