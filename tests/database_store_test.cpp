@@ -11,6 +11,7 @@
 #include "engine/io/atomic_file.h"
 #include "engine/io/section_file.h"
 #include "tests/support/test_meshes.h"
+#include "tests/support/small_views.h"
 
 namespace s2d {
 namespace {
@@ -133,13 +134,7 @@ TEST(ViewData, CommonViewsAndWordsRoundTripThroughTheStore) {
     database::GeneratorParams g;
     g.count = 6;  // one model of each class
     database::Database db = database::build_default_database(g);
-    database::ViewBuildParams p;
-    p.views = 3;
-    p.normalize.size = 96;
-    p.contours.image_size = 96;
-    p.vocabulary_words = 16;
-    p.vocabulary_samples = 4000;
-    p.kmeans_iterations = 4;
+    database::ViewBuildParams p = testing::small_view_params(3, 96, 16, 4000, 4);
     db.views = database::build_view_data(db.models, p);
     // A seat or table top is flat: its outline shows best from above, so its common view is
     // vertical; a chair back stands upright facing front, so its view is along z.
@@ -174,13 +169,7 @@ TEST(ViewData, AKilledBuildResumesWithoutRedoingFinishedWork) {
     database::GeneratorParams g;
     g.count = 6;
     database::Database db = database::build_default_database(g);
-    database::ViewBuildParams p;
-    p.views = 2;
-    p.normalize.size = 96;
-    p.contours.image_size = 96;
-    p.vocabulary_words = 12;
-    p.vocabulary_samples = 3000;
-    p.kmeans_iterations = 3;
+    database::ViewBuildParams p = testing::small_view_params(2, 96, 12, 3000, 3);
     p.work_dir = temp("resume.partial");
     std::filesystem::remove_all(p.work_dir);
     database::ViewBuildReport first;

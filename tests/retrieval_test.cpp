@@ -9,6 +9,7 @@
 #include "engine/contours/contour_cpu.h"
 #include "engine/features/normalize.h"
 #include "engine/retrieval/retrieval.h"
+#include "tests/support/small_views.h"
 
 namespace s2d {
 namespace {
@@ -20,14 +21,7 @@ const database::Database& db() {
         database::GeneratorParams g;
         g.count = 20;  // 6 chairs, 4 tables, ... one or more of every class
         database::Database out = database::build_default_database(g);
-        database::ViewBuildParams p;
-        p.views = 6;
-        p.normalize.size = 128;
-        p.contours.image_size = 128;
-        p.vocabulary_words = 40;
-        p.vocabulary_samples = 20000;
-        p.kmeans_iterations = 5;
-        out.views = database::build_view_data(out.models, p);
+        out.views = database::build_view_data(out.models, testing::small_view_params(6, 128, 40, 20000, 5));
         return out;
     }();
     return d;
@@ -225,14 +219,7 @@ TEST(Retrieval, ContextPrefersTheCandidateOfThePlacedPartsStyle) {
     db.models.push_back(chair_of(round_seat(0.25f), "round"));
     db.models.push_back(chair_of(geometry::make_box({-0.25f, 0.45f, -0.25f}, {0.25f, 0.5f, 0.25f}, 4), "square"));
     db.models.push_back(chair_of(round_seat(0.24f), "placed"));
-    database::ViewBuildParams p;
-    p.views = 4;
-    p.normalize.size = 128;
-    p.contours.image_size = 128;
-    p.vocabulary_words = 24;
-    p.vocabulary_samples = 20000;
-    p.kmeans_iterations = 5;
-    db.views = database::build_view_data(db.models, p);
+    db.views = database::build_view_data(db.models, testing::small_view_params(4, 128, 24, 20000, 5));
     retrieval::RetrievalIndex index(db);
     auto back_of = [&](uint32_t m) { return PartRef{m, uint32_t(db.models[m].parts_labelled("back")[0])}; };
     auto seat_of = [&](uint32_t m) { return PartRef{m, uint32_t(db.models[m].parts_labelled("seat")[0])}; };
