@@ -10,3 +10,5 @@ endfunction()
 
 s2d_add_bench(contours_bench)
 s2d_add_bench(features_bench)
+s2d_add_bench(retrieval_bench)
+target_link_libraries(retrieval_bench PRIVATE s2d_evaluation)

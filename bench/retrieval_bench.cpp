@@ -1,0 +1,82 @@
+// Response time of one part retrieval (the paper's Table "Response time", retrieval column):
+// a sketch's thinning, GALF, word assignment and TF-IDF, then Eq. 1 over the reduced search
+// space, on a generated database the benchmark builds (seeded; --benchmark_filter as usual).
+// Settings: 150 models, 32 views, 600 words: the reduced evaluation database of
+// docs/evaluation-results.md.
+#include <benchmark/benchmark.h>
+
+#include "database/default_database.h"
+#include "database/view_features.h"
+#include "engine/contours/contour_cpu.h"
+#include "engine/evaluation/simulated_sketch.h"
+#include "engine/features/galf.h"
+#include "engine/features/normalize.h"
+#include "engine/features/skeleton.h"
+#include "engine/retrieval/retrieval.h"
+
+namespace {
+
+using namespace s2d;
+
+struct Fixture {
+    database::Database db;
+    std::unique_ptr<retrieval::RetrievalIndex> index;
+    std::vector<features::LineImage> sketches;  // simulated sketches of chair backs
+    std::vector<retrieval::PartRef> placed;     // a seat and legs to stand as context
+};
+
+Fixture& fixture() {
+    static Fixture f = [] {
+        Fixture x;
+        database::GeneratorParams g;
+        g.count = 150;
+        x.db = database::build_default_database(g);
+        database::ViewBuildParams p;
+        p.views = 32;
+        p.vocabulary_words = 600;
+        p.vocabulary_samples = 300000;
+        x.db.views = database::build_view_data(x.db.models, p);
+        x.index = std::make_unique<retrieval::RetrievalIndex>(x.db);
+        contours::ViewSphere sphere(32);
+        for (uint32_t m = 0; m < x.db.models.size() && x.sketches.size() < 16; ++m) {
+            const database::Model& model = x.db.models[m];
+            if (model.object_class != database::ObjectClass::Chair) continue;
+            for (uint32_t k = 0; k < model.parts.size(); ++k) {
+                if (model.parts[k].label != "back") continue;
+                contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(model.parts[k].mesh), {sphere[5]}, {});
+                features::LineImage d = features::normalize_image(features::LineImage(li.size, li.size, li.view(0)));
+                x.sketches.push_back(evaluation::simulate_sketch(d, {}, m));
+            }
+            if (x.placed.empty())
+                for (uint32_t k = 0; k < model.parts.size(); ++k)
+                    if (model.parts[k].label == "seat" || model.parts[k].label == "legs") x.placed.push_back({m, k});
+        }
+        return x;
+    }();
+    return f;
+}
+
+void BM_retrieve_part(benchmark::State& state, bool with_context) {
+    Fixture& f = fixture();
+    features::GalfExtractor galf(320);
+    size_t i = 0;
+    for (auto _ : state) {
+        const features::LineImage& sketch = f.sketches[i++ % f.sketches.size()];
+        features::LineImage skeleton = features::skeletonize(features::normalize_image(sketch));
+        std::vector<uint32_t> words = index::assign_words(f.db.views->vocabularies[0], galf.extract(skeleton).values);
+        retrieval::Query q;
+        q.object_class = database::ObjectClass::Chair;
+        q.label = "back";
+        q.view = 5;
+        q.sketch = f.index->histogram(index::Term::Sketch, std::vector<uint16_t>(words.begin(), words.end()));
+        if (with_context) q.placed = f.placed;
+        benchmark::DoNotOptimize(retrieval::retrieve(*f.index, q).data());
+    }
+    state.counters["parts"] = double(f.index->part_count());
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_retrieve_part, sketch_only, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_retrieve_part, with_seat_and_legs, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_MAIN();
