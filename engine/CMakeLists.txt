@@ -26,6 +26,7 @@ add_library(s2d_engine STATIC
   image/png.cpp
   render/shaded_cpu.cpp
   features/line_image.cpp
+  features/line_picture.cpp
   features/strokes.cpp
   features/normalize.cpp
   features/skeleton.cpp

@@ -10,6 +10,7 @@
 #include "engine/features/feature_backend.h"
 #include "engine/features/galf.h"
 #include "engine/features/galf_gpu.h"
+#include "engine/features/line_picture.h"
 #include "engine/features/skeleton_gpu.h"
 #include "engine/index/assign_gpu.h"
 #include "ui/cli/config.h"
@@ -35,20 +36,6 @@ struct FeaturesOptions {
     features::NormalizeParams normalize;
     features::GalfParams galf;
 };
-
-// A line image from a PNG (or any image stb reads): dark lines on a light ground, or light
-// lines on a dark one, whichever the picture is.
-features::LineImage read_line_image(const std::string& path) {
-    image::Image8 im = image::read_image(path, 1);
-    double mean = 0.0;
-    for (uint8_t p : im.pixels) mean += p;
-    mean /= double(im.pixels.size());
-    bool dark_lines = mean > 127.0;
-    features::LineImage out(im.width, im.height);
-    for (size_t i = 0; i < im.pixels.size(); ++i) out.pixels[i] = (dark_lines ? im.pixels[i] < 128 : im.pixels[i] >= 128) ? 255 : 0;
-    if (out.empty_of_lines()) throw std::runtime_error(path + ": the image has no lines");
-    return out;
-}
 
 // A small vocabulary from the contour drawings of the builtin meshes, for when no vocabulary
 // file is given: enough to show what word assignment does, deterministic.
@@ -114,7 +101,7 @@ int run(const FeaturesOptions& o, const GlobalOptions& global) {
         features::check_not_empty(sketch, o.input);
         normalized = features::normalize_sketch(sketch, o.normalize);
     } else {
-        normalized = features::normalize_image(read_line_image(o.input), o.normalize);
+        normalized = features::normalize_image(features::read_line_picture(o.input), o.normalize);
     }
     features::GalfExtractor galf(o.normalize.size, o.galf);
     index::Vocabulary vocabulary;

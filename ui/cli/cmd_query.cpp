@@ -9,6 +9,7 @@
 #include "database/store.h"
 #include "engine/contours/view_sphere.h"
 #include "engine/features/galf.h"
+#include "engine/features/line_picture.h"
 #include "engine/features/normalize.h"
 #include "engine/features/skeleton.h"
 #include "engine/features/strokes.h"
@@ -42,14 +43,7 @@ features::LineImage sketch_image(const std::string& path, const features::Normal
         features::check_not_empty(s, path);
         return features::normalize_sketch(s, normalize);
     }
-    image::Image8 im = image::read_image(path, 1);
-    double mean = 0.0;
-    for (uint8_t p : im.pixels) mean += p;
-    bool dark = mean / double(im.pixels.size()) > 127.0;
-    features::LineImage li(im.width, im.height);
-    for (size_t i = 0; i < im.pixels.size(); ++i) li.pixels[i] = (dark ? im.pixels[i] < 128 : im.pixels[i] >= 128) ? 255 : 0;
-    if (li.empty_of_lines()) throw std::runtime_error(path + ": the sketch is empty (no lines)");
-    return features::normalize_image(li, normalize);
+    return features::normalize_image(features::read_line_picture(path), normalize);
 }
 
 retrieval::PartRef parse_placed(const database::Database& db, const std::string& spec) {
