@@ -90,6 +90,8 @@ s2d_cli_test(eval_generated 0 "chairs\\+tables \\| [0-9]+ \\|" eval ${cli_out}/g
 set_tests_properties(cli.eval_generated PROPERTIES DEPENDS cli.build_generated)
 set_tests_properties(cli.query_generated cli.query_bad_label cli.query_bad_view cli.query_bad_placed cli.query_empty_sketch PROPERTIES DEPENDS cli.build_generated)
 set_tests_properties(cli.build_generated PROPERTIES DEPENDS cli.generate)
+s2d_cli_test(generate_unwritable 1 "cannot create output folder" generate --count 6 --out /proc/s2d-not-here)
+s2d_cli_test(features_unwritable 1 "cannot create output folder" features ${fixtures}/chair_back_strokes.json --out /proc/s2d-not-here)
 s2d_cli_test(generate_bad_count 1 "--count must be at least 6" generate --count 2 --out ${cli_out}/x)
 s2d_cli_test(build_unknown_source 1 "fixtures: not a source s2d can build from" build ${fixtures} --out ${cli_out}/x.s2db)
 s2d_cli_test(info_not_a_database 1 "chair_back_strokes\\.json: not an s2d S2DB file" info ${fixtures}/chair_back_strokes.json)

@@ -28,24 +28,11 @@ struct ContoursOptions {
     contours::ContourParams params;
 };
 
-void check_output_dir(const std::filesystem::path& dir) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw std::runtime_error(dir.string() + ": cannot create output folder (" + ec.message() + ")");
-    std::filesystem::path probe = dir / ".s2d-write-test";
-    if (FILE* f = std::fopen(probe.string().c_str(), "wb")) {
-        std::fclose(f);
-        std::filesystem::remove(probe, ec);
-    } else {
-        throw std::runtime_error(dir.string() + ": output folder is not writable");
-    }
-}
-
 int run(const ContoursOptions& o, const GlobalOptions& global) {
     if (o.views < 1 || o.views > 2048) throw std::invalid_argument("--views must be within 1..2048");
     if (o.view >= o.views) throw std::invalid_argument("--view " + std::to_string(o.view) + " is not below --views " + std::to_string(o.views));
     std::filesystem::path out_dir(o.out);
-    check_output_dir(out_dir);
+    prepare_output_dir(out_dir);
 
     geometry::Mesh mesh;
     if (auto builtin = builtin_mesh(o.mesh)) {

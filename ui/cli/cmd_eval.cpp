@@ -8,6 +8,7 @@
 #include "engine/evaluation/accuracy.h"
 #include "engine/io/atomic_file.h"
 #include "ui/cli/commands.h"
+#include "ui/cli/config.h"
 
 namespace s2d::cli {
 namespace {
@@ -22,9 +23,7 @@ int run(const EvalOptions& o) {
     database::Database db = database::read_database(o.database);
     if (!db.views) throw std::runtime_error(o.database + ": has no views (build it with --views N)");
     std::filesystem::path dir(o.out);
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw std::runtime_error(dir.string() + ": cannot create output folder (" + ec.message() + ")");
+    prepare_output_dir(dir);
     retrieval::RetrievalIndex ix(db);
     auto t0 = std::chrono::steady_clock::now();
     evaluation::AccuracyResult r = evaluation::evaluate_accuracy(ix, o.accuracy);

@@ -90,9 +90,7 @@ image::Image8 words_picture(const features::LineImage& skeleton, const features:
 
 int run(const FeaturesOptions& o, const GlobalOptions& global) {
     std::filesystem::path out_dir(o.out);
-    std::error_code ec;
-    std::filesystem::create_directories(out_dir, ec);
-    if (ec) throw std::runtime_error(out_dir.string() + ": cannot create output folder (" + ec.message() + ")");
+    prepare_output_dir(out_dir);
 
     features::LineImage normalized;
     bool is_strokes = std::filesystem::path(o.input).extension() == ".json";

@@ -10,6 +10,7 @@
 #include "engine/image/png.h"
 #include "engine/io/atomic_file.h"
 #include "ui/cli/commands.h"
+#include "ui/cli/config.h"
 
 namespace s2d::cli {
 namespace {
@@ -24,9 +25,7 @@ int run_generate(const GenerateOptions& o) {
     if (o.params.count < 6) throw std::invalid_argument("--count must be at least 6 (one model per class)");
     if (o.params.coherence < 0.0 || o.params.coherence > 1.0) throw std::invalid_argument("--coherence must be within 0..1");
     std::filesystem::path dir(o.out);
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw std::runtime_error(dir.string() + ": cannot create output folder (" + ec.message() + ")");
+    prepare_output_dir(dir);
     auto t0 = std::chrono::steady_clock::now();
     std::vector<database::GeneratedModel> models = database::generate_collection(o.params);
     nlohmann::json manifest = {{"format", "s2d-collection"}, {"version", 1}, {"seed", o.params.seed},

@@ -1,6 +1,8 @@
 #include "ui/cli/config.h"
 
+#include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 namespace s2d::cli {
@@ -17,6 +19,19 @@ gpu::ContextOptions context_options_from_environment(const std::string& device_f
 }  // namespace s2d::cli
 
 namespace s2d::cli {
+
+void prepare_output_dir(const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw std::runtime_error(dir.string() + ": cannot create output folder (" + ec.message() + ")");
+    std::filesystem::path probe = dir / ".s2d-write-test";
+    if (FILE* f = std::fopen(probe.string().c_str(), "wb")) {
+        std::fclose(f);
+        std::filesystem::remove(probe, ec);
+    } else {
+        throw std::runtime_error(dir.string() + ": output folder is not writable");
+    }
+}
 
 std::filesystem::path cache_directory() {
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "s2d";

@@ -11,6 +11,10 @@ namespace s2d::cli {
 
 gpu::ContextOptions context_options_from_environment(const std::string& device_flag);
 
+// Creates `dir` (and its parents) and checks that files can be written into it; throws
+// naming the folder otherwise, before any work is done.
+void prepare_output_dir(const std::filesystem::path& dir);
+
 // Where s2d caches what it builds: $XDG_CACHE_HOME/s2d, else $HOME/.cache/s2d.
 std::filesystem::path cache_directory();
 
