@@ -27,9 +27,10 @@ TEST(GpuDevices, ListIncludesCpuDevicesAndSelectorsWork) {
     std::vector<gpu::DeviceInfo> devices = gpu::list_devices();
     ASSERT_FALSE(devices.empty());
     // Choosing by index and by a name substring gives that device.
+    if (!devices.back().usable) GTEST_SKIP() << devices.back().name << " is not usable by s2d: " << devices.back().unusable_reason;
     gpu::ContextOptions by_index;
     by_index.device_selector = std::to_string(devices.back().index);
-    if (devices.back().usable) {
+    {
         gpu::Context c(by_index);
         EXPECT_EQ(c.device_info().name, devices.back().name);
         gpu::ContextOptions by_name;

@@ -158,15 +158,10 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
             vkCmdPushConstants(cmd, p.layout.get(), VK_SHADER_STAGE_ALL, 0, kPushSize, &push);
             vkCmdDispatch(cmd, x, y, 1);
         };
-        auto compute_to_compute = [&] {
-            gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-        };
         dispatch(perview_, groups(mesh.vertex_count(), 64), views);
-        compute_to_compute();
+        gpu::compute_to_compute_barrier(cmd);
         dispatch(segments_, groups(mesh.face_count() + mesh.boundary_count(), 64), views);
-        compute_to_compute();
+        gpu::compute_to_compute_barrier(cmd);
         dispatch(finish_, 1, 1);
         gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                             VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |

@@ -134,19 +134,13 @@ std::vector<std::vector<std::vector<float>>> GalfGpu::responses(const std::vecto
                                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
             s.timer.stamp(cmd, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
             check_vkfft(s2d_fft_append(s.forward, &cmd, 0), "forward transform");
-            gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+            gpu::compute_to_compute_barrier(cmd);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.filter_pipeline.pipeline.get());
             vkCmdPushConstants(cmd, s.filter_pipeline.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
             vkCmdDispatch(cmd, (s.m2 + 255) / 256, s.orientations, uint32_t(s.batch));
-            gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+            gpu::compute_to_compute_barrier(cmd);
             check_vkfft(s2d_fft_append(s.inverse, &cmd, 1), "inverse transform");
-            gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+            gpu::compute_to_compute_barrier(cmd);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.magnitude_pipeline.pipeline.get());
             vkCmdPushConstants(cmd, s.magnitude_pipeline.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
             vkCmdDispatch(cmd, (s.m2 * s.orientations * uint32_t(s.batch) + 255) / 256, 1, 1);

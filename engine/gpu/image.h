@@ -37,6 +37,10 @@ private:
 void memory_barrier(VkCommandBuffer commands, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
                     VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access);
 
+// Compute-shader storage writes made visible to later compute-shader reads and writes: the
+// barrier between two dependent dispatches.
+void compute_to_compute_barrier(VkCommandBuffer commands);
+
 // A layout transition of every layer of `image`.
 void image_barrier(VkCommandBuffer commands, const Image& image, VkImageLayout old_layout, VkImageLayout new_layout,
                    VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
