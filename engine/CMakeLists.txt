@@ -24,6 +24,7 @@ add_library(s2d_engine STATIC
   contours/contour_renderer.cpp
   contours/contour_backend.cpp
   image/png.cpp
+  image/text.cpp
   render/shaded_cpu.cpp
   features/line_image.cpp
   features/line_picture.cpp

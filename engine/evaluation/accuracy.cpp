@@ -11,6 +11,7 @@
 #include "engine/features/normalize.h"
 #include "engine/features/skeleton.h"
 #include "engine/image/png.h"
+#include "engine/image/text.h"
 #include "engine/index/vocabulary.h"
 
 namespace s2d::evaluation {
@@ -120,25 +121,55 @@ std::string accuracy_markdown(const AccuracyResult& r, const AccuracyParams& p) 
 }
 
 void write_accuracy_plot(const std::string& path, const AccuracyResult& r, const AccuracyParams& p) {
-    // Bars: one group of len(lambdas) per class group, height = rate; grey gridlines at 0.25.
-    const int bar = 10, gap = 24, height = 200;
-    int groups = int(r.rate.size());
-    int width = std::max(1, groups) * (int(p.lambdas.size()) * bar + gap) + gap;
-    image::Image8 im(width, height + 20, 3, 255);
-    for (int g = 1; g <= 4; ++g)
-        for (int x = 0; x < width; ++x) std::fill_n(im.at(x, height - g * height / 4), 3, uint8_t(220));
-    int x0 = gap;
+    // One group of bars per class group, one bar per (lambda1, lambda2); y from 0 to 1 with
+    // gridlines every 0.25; a legend of the lambdas below.
+    const int bar = 14, gap = 30, plot_h = 220, left = 44, top = 30, bottom = 40;
+    const int groups = std::max(1, int(r.rate.size()));
+    const int group_w = int(p.lambdas.size()) * bar;
+    const int width = left + groups * (group_w + gap) + gap;
+    const int legend_h = 16 * int((p.lambdas.size() + 2) / 3) + 8;
+    image::Image8 im(width, top + plot_h + bottom + legend_h, 3, 255);
+    const uint8_t ink[3] = {40, 40, 40}, grid[3] = {215, 215, 215};
+    auto colour = [](std::pair<double, double> l, uint8_t rgb[3]) {  // red grows with lambda1, blue with lambda2
+        rgb[0] = uint8_t(60 + 180 * l.first);
+        rgb[1] = 90;
+        rgb[2] = uint8_t(60 + 180 * l.second);
+    };
+    image::draw_text(im, left, 8, "retrieval accuracy (3+ of top 10 consistent)", 2, ink);
+    for (int g = 0; g <= 4; ++g) {
+        int y = top + plot_h - g * plot_h / 4;
+        for (int x = left; x < width - 4; ++x) std::copy(grid, grid + 3, im.at(x, y));
+        char label[8];
+        std::snprintf(label, sizeof label, "%.2f", double(g) / 4.0);
+        image::draw_text(im, 4, y - 6, label, 2, ink);
+    }
+    int x0 = left + gap;
     for (const auto& [group, rates] : r.rate) {
         int i = 0;
         for (auto l : p.lambdas) {
-            int h = int(rates.at(l) * height);
-            // Colour from the lambdas: red = lambda1, blue = lambda2.
-            uint8_t rgb[3] = {uint8_t(60 + 180 * l.first), 90, uint8_t(60 + 180 * l.second)};
-            for (int y = height - h; y < height; ++y)
-                for (int x = x0 + i * bar; x < x0 + (i + 1) * bar - 2; ++x) std::copy(rgb, rgb + 3, im.at(x, y));
+            int h = int(rates.at(l) * plot_h);
+            uint8_t rgb[3];
+            colour(l, rgb);
+            for (int y = top + plot_h - h; y < top + plot_h; ++y)
+                for (int x = x0 + i * bar; x < x0 + (i + 1) * bar - 3; ++x) std::copy(rgb, rgb + 3, im.at(x, y));
             ++i;
         }
-        x0 += int(p.lambdas.size()) * bar + gap;
+        std::string name = database::class_group_name(group);
+        image::draw_text(im, x0 + group_w / 2 - image::text_width(name, 1) / 2, top + plot_h + 8, name, 1, ink);
+        image::draw_text(im, x0, top + plot_h + 22, std::to_string(r.scenarios.at(group)) + " scenarios", 1, ink);
+        x0 += group_w + gap;
+    }
+    // Legend: the bars' order and colours.
+    int ly = top + plot_h + bottom;
+    for (size_t i = 0; i < p.lambdas.size(); ++i) {
+        int lx = left + int(i % 3) * 140, y = ly + int(i / 3) * 16;
+        uint8_t rgb[3];
+        colour(p.lambdas[i], rgb);
+        for (int yy = y; yy < y + 10; ++yy)
+            for (int xx = lx; xx < lx + 10; ++xx) std::copy(rgb, rgb + 3, im.at(xx, yy));
+        char label[48];
+        std::snprintf(label, sizeof label, "%zu: l1=%.1f l2=%.1f", i + 1, p.lambdas[i].first, p.lambdas[i].second);
+        image::draw_text(im, lx + 14, y, label, 1, ink);
     }
     image::write_png(path, im);
 }
