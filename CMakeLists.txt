@@ -46,6 +46,8 @@ add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(database)
 add_subdirectory(engine/retrieval)
+add_subdirectory(engine/assembly)
+add_subdirectory(engine/session)
 add_subdirectory(engine/evaluation)
 add_subdirectory(ui)
 

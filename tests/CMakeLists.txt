@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(s2d_test_support STATIC support/gpu_test.cpp support/test_meshes.cpp support/image_compare.cpp)
-target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_database s2d_retrieval s2d_evaluation GTest::gtest)
+target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_database s2d_retrieval s2d_assembly s2d_evaluation GTest::gtest)
 target_compile_definitions(s2d_test_support PUBLIC S2D_DATASETS_DIR="${S2D_DATASETS_DIR}")
 
 # One test program per stage; every test runs under the validation layer (support/gpu_test.h).
@@ -37,6 +37,7 @@ s2d_add_test(database_store_test)
 s2d_add_test(database_generator_test)
 s2d_add_test(render_shaded_test)
 s2d_add_test_program(retrieval_test)
+s2d_add_test_program(assembly_test)
 
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/xdg-runtime")
 file(CHMOD "${CMAKE_BINARY_DIR}/xdg-runtime" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)

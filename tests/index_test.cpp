@@ -127,6 +127,28 @@ TEST(TfIdf, FollowsThePapersFormula) {
     EXPECT_EQ(index::cosine_similarity(h, index::SparseHistogram{}), 0.0);
 }
 
+TEST(TfIdf, BatchBuilderGivesExactlyTheSameHistograms) {
+    // Few and many distinct words (the builder sorts the first, scans its table for the second),
+    // and a word never seen in training.
+    std::mt19937 rng(5);
+    index::WordStatistics stats;
+    std::vector<std::vector<uint16_t>> images;
+    for (int i = 0; i < 60; ++i) {
+        std::vector<uint16_t> w(size_t(1 + rng() % (i % 2 ? 400 : 8)));
+        for (auto& x : w) x = uint16_t(rng() % 300);
+        images.push_back(w);
+        if (i < 50) stats.add_image(std::span<const uint16_t>(w));
+    }
+    images.push_back({299, 299, 1000});
+    index::HistogramBuilder build(stats);
+    for (const auto& w : images) {
+        index::SparseHistogram a = index::tfidf_histogram(std::span<const uint16_t>(w), stats), b = build(w);
+        ASSERT_EQ(a.words, b.words);
+        ASSERT_EQ(a.weights, b.weights);
+        ASSERT_EQ(a.norm, b.norm);
+    }
+}
+
 TEST(InvertedIndex, IdenticalImagesScoreOneAndEachRetrievesItselfFirst) {
     const Trained& t = trained();
     ASSERT_GE(t.histograms.size(), 2000u);

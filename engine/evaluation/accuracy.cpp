@@ -7,12 +7,10 @@
 
 #include "engine/contours/contour_cpu.h"
 #include "engine/contours/contour_mesh.h"
-#include "engine/features/galf.h"
 #include "engine/features/normalize.h"
-#include "engine/features/skeleton.h"
 #include "engine/image/png.h"
 #include "engine/image/text.h"
-#include "engine/index/vocabulary.h"
+#include "engine/retrieval/sketch_encoder.h"
 
 namespace s2d::evaluation {
 namespace {
@@ -36,7 +34,7 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
     normalize.size = db.views->params.normalize.size;
     contours::ContourParams cp = db.views->params.contours;
     cp.image_size = normalize.size;
-    features::GalfExtractor galf(normalize.size);
+    retrieval::SketchEncoder encoder(ix);
     AccuracyResult result;
 
     std::map<int, std::vector<uint32_t>> models_by_group;
@@ -73,13 +71,11 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
             contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(t.parts[queried].mesh),
                                                                     {sphere[view]}, cp);
             features::LineImage drawing = features::normalize_image(features::LineImage(li.size, li.size, li.view(0)), normalize);
-            features::LineImage sketch = features::skeletonize(features::normalize_image(simulate_sketch(drawing, p.sketch, rng()), normalize));
-            std::vector<uint32_t> words = index::assign_words(db.views->vocabularies[0], galf.extract(sketch).values);
             retrieval::Query q;
             q.object_class = t.object_class;
             q.label = label;
             q.view = view;
-            q.sketch = ix.histogram(index::Term::Sketch, std::vector<uint16_t>(words.begin(), words.end()));
+            q.sketch = encoder.encode_picture(simulate_sketch(drawing, p.sketch, rng()));
             q.placed = placed;
             q.top = size_t(p.top) + t.parts.size();
             ++count;

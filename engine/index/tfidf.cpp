@@ -6,6 +6,14 @@
 
 namespace s2d::index {
 
+void WordStatistics::add_image(std::span<const uint16_t> words) {
+    for (uint16_t w : words) {
+        if (w >= occurrences.size()) occurrences.resize(size_t(w) + 1, 0.0);
+        occurrences[w] += 1.0;
+    }
+    total += double(words.size());
+}
+
 void WordStatistics::add_image(std::span<const uint32_t> words) {
     for (uint32_t w : words) {
         if (w >= occurrences.size()) occurrences.resize(size_t(w) + 1, 0.0);
@@ -19,17 +27,72 @@ double WordStatistics::idf(uint32_t word) const {
     return std::log(total / occurrences[word]);
 }
 
+namespace {
+
+// Counts runs of equal words in a sorted list (cheaper than a map for the ~100 words of a drawing).
+SparseHistogram histogram_of_sorted(const std::vector<uint32_t>& sorted, const WordStatistics& stats) {
+    SparseHistogram h;
+    if (sorted.empty()) return h;
+    const double total = double(sorted.size());
+    double norm2 = 0.0;
+    for (size_t i = 0; i < sorted.size();) {
+        size_t j = i;
+        while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
+        double weight = (double(j - i) / total) * stats.idf(sorted[i]);
+        if (weight != 0.0) {
+            h.words.push_back(sorted[i]);
+            h.weights.push_back(float(weight));
+            norm2 += double(float(weight)) * double(float(weight));
+        }
+        i = j;
+    }
+    h.norm = std::sqrt(norm2);
+    return h;
+}
+
+}  // namespace
+
 SparseHistogram tfidf_histogram(std::span<const uint32_t> image_words, const WordStatistics& stats) {
+    std::vector<uint32_t> sorted(image_words.begin(), image_words.end());
+    std::sort(sorted.begin(), sorted.end());
+    return histogram_of_sorted(sorted, stats);
+}
+
+SparseHistogram tfidf_histogram(std::span<const uint16_t> image_words, const WordStatistics& stats) {
+    std::vector<uint32_t> sorted(image_words.begin(), image_words.end());
+    std::sort(sorted.begin(), sorted.end());
+    return histogram_of_sorted(sorted, stats);
+}
+
+HistogramBuilder::HistogramBuilder(const WordStatistics& stats) {
+    idf_.resize(stats.occurrences.size());
+    for (size_t w = 0; w < idf_.size(); ++w) idf_[w] = stats.idf(uint32_t(w));
+    counts_.assign(idf_.size(), 0);
+}
+
+SparseHistogram HistogramBuilder::operator()(std::span<const uint16_t> image_words) {
     SparseHistogram h;
     if (image_words.empty()) return h;
-    std::map<uint32_t, int> counts;
-    for (uint32_t w : image_words) ++counts[w];
+    touched_.clear();
+    for (uint16_t w : image_words) {
+        if (w >= counts_.size()) continue;  // never seen in training: IDF 0, no weight
+        if (counts_[w]++ == 0) touched_.push_back(w);
+    }
+    // Words in ascending order: sorted when few, read off the table in order when many.
+    if (touched_.size() * 16 < counts_.size()) {
+        std::sort(touched_.begin(), touched_.end());
+    } else {
+        touched_.clear();
+        for (uint32_t w = 0; w < counts_.size(); ++w)
+            if (counts_[w]) touched_.push_back(w);
+    }
     const double total = double(image_words.size());
     double norm2 = 0.0;
-    for (auto [word, count] : counts) {
-        double weight = (double(count) / total) * stats.idf(word);
+    for (uint32_t w : touched_) {
+        double weight = (double(counts_[w]) / total) * idf_[w];
+        counts_[w] = 0;
         if (weight == 0.0) continue;
-        h.words.push_back(word);
+        h.words.push_back(w);
         h.weights.push_back(float(weight));
         norm2 += double(float(weight)) * double(float(weight));
     }

@@ -25,17 +25,19 @@ glm::vec3 label_color(const std::string& label) {
 }
 
 image::Image8 render_shaded(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size) {
-    image::Image8 out(size, size, 3, 255);
-    geometry::Mesh all;
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (const ColoredMesh& m : meshes)
         for (const glm::vec3& p : m.mesh->positions) {
             lo = glm::min(lo, p);
             hi = glm::max(hi, p);
         }
-    if (lo.x > hi.x) return out;
-    glm::vec3 centre = 0.5f * (lo + hi);
-    float radius = 0.5f * glm::length(hi - lo) * 1.05f;
+    if (lo.x > hi.x) return image::Image8(size, size, 3, 255);
+    return render_shaded_framed(meshes, view, size, 0.5f * (lo + hi), 0.5f * glm::length(hi - lo) * 1.05f);
+}
+
+image::Image8 render_shaded_framed(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
+                                   glm::vec3 centre, float radius) {
+    image::Image8 out(size, size, 3, 255);
     std::vector<float> depth(size_t(size) * size, std::numeric_limits<float>::max());
     const glm::vec3 light = glm::normalize(view.toward_camera + 0.5f * view.up - 0.4f * view.right);
     auto screen = [&](glm::vec3 p) {

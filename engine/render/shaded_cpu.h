@@ -20,6 +20,9 @@ struct ColoredMesh {
 
 // Renders into a size x size RGB image on white, framing the meshes' joint bounding sphere.
 image::Image8 render_shaded(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size);
+// The same with a fixed framing: `centre` in the middle, `radius` from it to the image edge.
+image::Image8 render_shaded_framed(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
+                                   glm::vec3 centre, float radius);
 
 // A distinct, stable colour for a label (hashing its name into a pleasant palette).
 glm::vec3 label_color(const std::string& label);

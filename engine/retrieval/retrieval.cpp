@@ -1,6 +1,7 @@
 #include "engine/retrieval/retrieval.h"
 
 #include <algorithm>
+#include <array>
 #include <set>
 #include <stdexcept>
 
@@ -8,8 +9,7 @@ namespace s2d::retrieval {
 namespace {
 
 index::SparseHistogram to_histogram(const std::vector<uint16_t>& words, const index::WordStatistics& stats) {
-    std::vector<uint32_t> w(words.begin(), words.end());
-    return index::tfidf_histogram(w, stats);
+    return index::tfidf_histogram(std::span<const uint16_t>(words), stats);
 }
 
 // Mean over the two common-view orientations of the cosine of matching orientations.
@@ -62,24 +62,39 @@ RetrievalIndex::RetrievalIndex(const database::Database& db) : db_(&db) {
     // Word statistics of each term over its whole training set: every drawing of the database.
     for (const auto& model : v.words)
         for (const database::PartWords& w : model) {
-            for (const auto& s : w.sketch) stats_[0].add_image(std::vector<uint32_t>(s.begin(), s.end()));
-            for (const auto& s : w.detail) stats_[1].add_image(std::vector<uint32_t>(s.begin(), s.end()));
-            for (const auto& s : w.style) stats_[2].add_image(std::vector<uint32_t>(s.begin(), s.end()));
+            for (const auto& s : w.sketch) stats_[0].add_image(std::span<const uint16_t>(s));
+            for (const auto& s : w.detail) stats_[1].add_image(std::span<const uint16_t>(s));
+            for (const auto& s : w.style) stats_[2].add_image(std::span<const uint16_t>(s));
         }
-    sketch_index_.resize(size_t(views_));
-    for (uint32_t id = 0; id < parts_.size(); ++id) {
-        const database::PartWords& w = v.words[parts_[id].model][parts_[id].part];
-        for (int view = 0; view < views_; ++view) {
-            sketch_.push_back(to_histogram(w.sketch[size_t(view)], stats_[0]));
-            sketch_index_[size_t(view)].add(id, sketch_.back());
-        }
-        for (int o = 0; o < 2; ++o) {
-            detail_.push_back(to_histogram(w.detail[size_t(o)], stats_[1]));
-            style_.push_back(to_histogram(w.style[size_t(o)], stats_[2]));
-            detail_index_.add(id * 2 + uint32_t(o), detail_.back());
-            style_index_.add(id * 2 + uint32_t(o), style_.back());
+    // The histograms in parallel (a default database has 200 000), then one inverted index per
+    // view in parallel; the indexes add parts in id order, as a sequential build would.
+    const size_t n = parts_.size();
+    sketch_.resize(n * size_t(views_));
+    detail_.resize(n * 2);
+    style_.resize(n * 2);
+#pragma omp parallel
+    {
+        index::HistogramBuilder sketch(stats_[0]), detail(stats_[1]), style(stats_[2]);
+#pragma omp for schedule(dynamic, 4)
+        for (long long i = 0; i < (long long)n; ++i) {
+            size_t id = size_t(i);
+            const database::PartWords& w = v.words[parts_[id].model][parts_[id].part];
+            for (int view = 0; view < views_; ++view) sketch_[id * size_t(views_) + size_t(view)] = sketch(w.sketch[size_t(view)]);
+            for (int o = 0; o < 2; ++o) {
+                detail_[id * 2 + size_t(o)] = detail(w.detail[size_t(o)]);
+                style_[id * 2 + size_t(o)] = style(w.style[size_t(o)]);
+            }
         }
     }
+    sketch_index_.resize(size_t(views_));
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int view = 0; view < views_; ++view)
+        for (uint32_t id = 0; id < n; ++id) sketch_index_[size_t(view)].add(id, sketch_[size_t(id) * size_t(views_) + size_t(view)]);
+    for (uint32_t id = 0; id < n; ++id)
+        for (int o = 0; o < 2; ++o) {
+            detail_index_.add(id * 2 + uint32_t(o), detail_[size_t(id) * 2 + size_t(o)]);
+            style_index_.add(id * 2 + uint32_t(o), style_[size_t(id) * 2 + size_t(o)]);
+        }
 }
 
 index::SparseHistogram RetrievalIndex::histogram(index::Term term, const std::vector<uint16_t>& words) const {
@@ -128,44 +143,77 @@ Candidate score_candidate(const RetrievalIndex& ix, const Query& q, uint32_t id)
     return c;
 }
 
+namespace {
+
+// The search space from membership of each candidate in A1, A2, A3: E = A1 ∩ A2 ∩ A3 as the
+// paper reduces it, as long as that leaves a full page of results; the context sets are
+// word-sharing tests between drawings of different labels (a seat and a back), which with
+// large vocabularies can share no word at all, and a context that empties the list would
+// leave the user with nothing to pick. Then A1 ∩ (A2 ∪ A3), then A1: the sketch decides who
+// is in, the context only reorders.
+std::vector<uint32_t> choose_space(const std::vector<uint32_t>& ids, const std::vector<std::array<bool, 3>>& in, size_t top) {
+    std::vector<uint32_t> all, some, sketch;
+    for (size_t i = 0; i < ids.size(); ++i) {
+        if (!in[i][0]) continue;
+        sketch.push_back(ids[i]);
+        if (in[i][1] || in[i][2]) some.push_back(ids[i]);
+        if (in[i][1] && in[i][2]) all.push_back(ids[i]);
+    }
+    if (all.size() >= top) return all;
+    if (some.size() >= top) return some;
+    return sketch;
+}
+
+}  // namespace
+
 std::vector<Candidate> retrieve(const RetrievalIndex& ix, const Query& q) {
     check(ix, q);
     // A1: parts sharing a word with the sketch in its view; A2, A3: parts sharing detail words
     // with a placed part, parts whose counterpart of a placed part shares style words with it.
-    std::vector<std::vector<uint32_t>> sets;
-    if (!q.sketch.empty()) sets.push_back(ix.sketch_candidates(q.sketch, q.view));
-    if (!q.placed.empty()) {
-        std::set<uint32_t> a2, a3;
+    std::vector<uint32_t> a1, a2, a3;
+    bool any_sketch = !q.sketch.empty(), any_placed = !q.placed.empty();
+    if (any_sketch) a1 = ix.sketch_candidates(q.sketch, q.view);
+    if (any_placed) {
+        std::set<uint32_t> s2, s3;
         for (const PartRef& placed : q.placed) {
             uint32_t pid = ix.id_of(placed);
-            for (uint32_t p : ix.common_view_candidates(index::Term::Detail, pid)) a2.insert(p);
+            for (uint32_t p : ix.common_view_candidates(index::Term::Detail, pid)) s2.insert(p);
             const std::string& label = ix.db().models[placed.model].parts[placed.part].label;
             for (uint32_t t : ix.common_view_candidates(index::Term::Style, pid)) {
                 const PartRef& tr = ix.part(t);
                 if (ix.db().models[tr.model].parts[tr.part].label != label) continue;
                 if (part_labelled(ix.db().models[tr.model], label) != int(tr.part)) continue;  // theta_M is the first such part
-                for (uint32_t k = 0; k < ix.db().models[tr.model].parts.size(); ++k) a3.insert(ix.id_of({tr.model, k}));
+                for (uint32_t k = 0; k < ix.db().models[tr.model].parts.size(); ++k) s3.insert(ix.id_of({tr.model, k}));
             }
         }
-        sets.push_back({a2.begin(), a2.end()});
-        sets.push_back({a3.begin(), a3.end()});
+        a2.assign(s2.begin(), s2.end());
+        a3.assign(s3.begin(), s3.end());
     }
-    std::vector<uint32_t> space;
-    if (sets.empty()) {
-        for (uint32_t id = 0; id < ix.part_count(); ++id) space.push_back(id);
+    // Only the candidates of the query's label and group take part; the sets are sorted.
+    std::vector<uint32_t> ids;
+    std::vector<std::array<bool, 3>> in;
+    auto member = [](const std::vector<uint32_t>& set, uint32_t id) { return std::binary_search(set.begin(), set.end(), id); };
+    auto consider = [&](uint32_t id) {
+        if (!is_candidate(ix, q, id)) return;
+        ids.push_back(id);
+        in.push_back({true, !any_placed || member(a2, id), !any_placed || member(a3, id)});
+    };
+    // Without a sketch every part is in A1.
+    if (any_sketch) {
+        for (uint32_t id : a1) consider(id);
     } else {
-        space = index::intersect_sorted(sets);
+        for (uint32_t id = 0; id < ix.part_count(); ++id) consider(id);
     }
     std::vector<Candidate> out;
-    for (uint32_t id : space)
-        if (is_candidate(ix, q, id)) out.push_back(score_candidate(ix, q, id));
+    for (uint32_t id : choose_space(ids, in, q.top)) out.push_back(score_candidate(ix, q, id));
     rank(out, ix, q.top);
     return out;
 }
 
 std::vector<Candidate> retrieve_brute_force(const RetrievalIndex& ix, const Query& q) {
     check(ix, q);
-    std::vector<Candidate> out;
+    std::vector<uint32_t> ids;
+    std::vector<std::array<bool, 3>> in;
     for (uint32_t id = 0; id < ix.part_count(); ++id) {
         if (!is_candidate(ix, q, id)) continue;
         // The same search space, decided from the similarities themselves.
@@ -181,8 +229,12 @@ std::vector<Candidate> retrieve_brute_force(const RetrievalIndex& ix, const Quer
                 for (int o = 0; o < 2; ++o)
                     in_a3 = in_a3 || index::cosine_similarity(ix.style(pid, o), ix.style(ix.id_of({r.model, uint32_t(theta)}), o)) > 0.0;
         }
-        if (in_a1 && in_a2 && in_a3) out.push_back(score_candidate(ix, q, id));
+        if (!in_a1) continue;
+        ids.push_back(id);
+        in.push_back({in_a1, in_a2, in_a3});
     }
+    std::vector<Candidate> out;
+    for (uint32_t id : choose_space(ids, in, q.top)) out.push_back(score_candidate(ix, q, id));
     rank(out, ix, q.top);
     return out;
 }

@@ -10,8 +10,9 @@
 // adjacent to p's in p's source model M; theta_M(p'): the part of M labelled like p'.
 // Candidates: parts of a compatible label in the class group. The search space is the
 // intersection of the three terms' inverted-index candidate sets (E = A1 ∩ A2 ∩ A3), a term
-// without placed parts leaving the others unconstrained; retrieve() equals a brute-force
-// scoring of the same space (tests/retrieval_test.cpp).
+// without placed parts leaving the others unconstrained; when E holds fewer than `top`
+// parts, A1 ∩ (A2 ∪ A3), and then A1 (retrieval.cpp says why). retrieve() equals a
+// brute-force scoring of the same space (tests/retrieval_test.cpp).
 #include <array>
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
-// s2d build SOURCE... --out FILE.s2db: the offline preprocessing into one database file, and
-// s2d info FILE.s2db. So far a build imports and analyses the models (parts, pieces,
-// symmetry, OBBs, contacts); contour views, features and indexes are the next stages.
+// s2d build SOURCE... --out FILE.s2db: the offline preprocessing into one database file (import
+// and analysis: parts, pieces, symmetry, OBBs, contacts, D2, light fields and representatives;
+// then the views: contours, features, vocabularies), and s2d info FILE.s2db.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +18,7 @@
 #include "engine/render/shaded_cpu.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/progress.h"
+#include "ui/cli/view_build.h"
 
 namespace s2d::cli {
 namespace {
@@ -97,44 +98,9 @@ int run_build(const BuildOptions& o) {
     auto t_lfd = std::chrono::steady_clock::now();
     db.meta["representatives"] = database::representatives_json(db.models);
     db.meta["stages"]["light_fields_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_lfd).count();
-    if (o.views.views > 0) {
-        // Finished work waits beside the output until the database is written, so a killed build
-        // run again picks up where it stopped.
-        database::ViewBuildParams view_params = o.views;
-        view_params.work_dir = std::filesystem::path(o.out).string() + ".partial";
-        database::ViewBuildReport view_report;
-        // One progress bar per stage of the view build.
-        std::unique_ptr<ProgressReporter> progress;
-        std::string current;
-        auto t1 = std::chrono::steady_clock::now();
-        db.views = database::build_view_data(db.models, view_params, [&](const std::string& stage, size_t d, size_t n) {
-            if (stage != current) {
-                if (progress) progress->finish();
-                progress = std::make_unique<ProgressReporter>(stage);
-                current = stage;
-            }
-            progress->update(d, n);
-        }, &view_report);
-        if (progress) progress->finish();
-        if (view_report.parts_reused)
-            std::printf("resumed: %zu parts and %d vocabularies from %s\n", view_report.parts_reused,
-                        3 - view_report.vocabularies_trained, view_params.work_dir.string().c_str());
-        double view_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-        db.meta["stages"]["views_features_vocabularies_seconds"] = view_seconds;
-        db.meta["views"] = {{"views", o.views.views},
-                            {"image_size", o.views.normalize.size},
-                            {"vocabulary_words", o.views.vocabulary_words},
-                            {"vocabulary_samples", o.views.vocabulary_samples},
-                            {"kmeans_iterations", o.views.kmeans_iterations},
-                            {"line_width_px", o.views.contours.line_width_px},
-                            {"sc_threshold", o.views.contours.sc_threshold}};
-        std::printf("views, features and vocabularies %.1f s\n", view_seconds);
-    }
+    if (o.views.views > 0) build_views_with_progress(db, o.views, o.out);
     database::write_database(o.out, db);
-    if (o.views.views > 0) {
-        std::error_code ec;
-        std::filesystem::remove_all(std::filesystem::path(o.out).string() + ".partial", ec);
-    }
+    if (o.views.views > 0) finish_view_build(o.out);
     std::printf("import and analysis %.1f s; wrote %s\n", seconds, o.out.c_str());
     return 0;
 }

@@ -1,22 +1,37 @@
-// s2d default-database [--rebuild]: the embedded default database, built from the generator on
-// first use (with progress) and cached; later runs load the cached file.
+// s2d default-database [--rebuild] [--views N]: the embedded default database, built from the
+// generator on first use (with progress; resumable after a kill) and cached; later runs load
+// the cached file. Built with the paper's parameters (169 views, 2500 words) unless told
+// otherwise; a cached database built with other view parameters is rebuilt.
 #include <chrono>
 #include <cstdio>
 
 #include "database/default_database.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/config.h"
+#include "ui/cli/default_database.h"
 #include "ui/cli/progress.h"
+#include "ui/cli/view_build.h"
 
 namespace s2d::cli {
 
 std::filesystem::path default_database_path() { return cache_directory() / "default.s2db"; }
 
-database::Database load_or_build_default_database(bool rebuild) {
+namespace {
+bool built_with(const database::Database& db, const database::ViewBuildParams& views) {
+    if (views.views == 0) return true;
+    if (!db.views) return false;
+    const database::ViewBuildParams& p = db.views->params;
+    return p.views == views.views && p.vocabulary_words == views.vocabulary_words && p.normalize.size == views.normalize.size;
+}
+}  // namespace
+
+database::Database load_or_build_default_database(bool rebuild, const database::ViewBuildParams& views) {
     std::filesystem::path path = default_database_path();
     if (!rebuild && std::filesystem::exists(path)) {
         try {
-            return database::read_database(path);
+            database::Database db = database::read_database(path);
+            if (built_with(db, views)) return db;
+            std::fprintf(stderr, "s2d: the cached default database was built with other view parameters; rebuilding it\n");
         } catch (const std::exception& e) {
             std::fprintf(stderr, "s2d: the cached default database is unusable (%s); rebuilding it\n", e.what());
         }
@@ -30,18 +45,23 @@ database::Database load_or_build_default_database(bool rebuild) {
     progress.finish();
     db.meta["created_by"] = std::string("s2d ") + S2D_VERSION;
     db.meta["stages"] = {{"import_and_analysis_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+    if (views.views > 0) build_views_with_progress(db, views, path);
     database::write_database(path, db);
+    if (views.views > 0) finish_view_build(path);
     return db;
 }
 
 void add_default_database_command(CLI::App& app, Action& action) {
     auto rebuild = std::make_shared<bool>(false);
+    auto views = std::make_shared<database::ViewBuildParams>();
     CLI::App* cmd = app.add_subcommand("default-database", "Build (on first use) and describe the embedded default database");
     cmd->add_flag("--rebuild", *rebuild, "build it again even when cached");
-    cmd->callback([rebuild, &action] {
-        action = [rebuild] {
+    cmd->add_option("--views", views->views, "view-sphere directions per part (0: models only)")->capture_default_str();
+    cmd->add_option("--vocab", views->vocabulary_words, "words per vocabulary")->capture_default_str();
+    cmd->callback([rebuild, views, &action] {
+        action = [rebuild, views] {
             auto t0 = std::chrono::steady_clock::now();
-            database::Database db = load_or_build_default_database(*rebuild);
+            database::Database db = load_or_build_default_database(*rebuild, *views);
             double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
             std::printf("%s  ready in %.0f ms\n", database::describe(db, default_database_path()).c_str(), ms);
             return 0;

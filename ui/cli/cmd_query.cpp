@@ -8,15 +8,13 @@
 
 #include "database/store.h"
 #include "engine/contours/view_sphere.h"
-#include "engine/features/galf.h"
 #include "engine/features/line_picture.h"
 #include "engine/features/normalize.h"
-#include "engine/features/skeleton.h"
 #include "engine/features/strokes.h"
 #include "engine/image/png.h"
-#include "engine/index/vocabulary.h"
 #include "engine/render/shaded_cpu.h"
 #include "engine/retrieval/retrieval.h"
+#include "engine/retrieval/sketch_encoder.h"
 #include "engine/retrieval/suggestions.h"
 #include "ui/cli/commands.h"
 
@@ -73,15 +71,11 @@ int run(const QueryOptions& o) {
     contours::ViewSphere sphere(ix.views());
     contours::ViewFrame frame = contours::view_frame(contours::direction_from_angles(az, el));
 
-    features::NormalizeParams normalize;
-    normalize.size = db.views->params.normalize.size;
-    features::LineImage skeleton = features::skeletonize(sketch_image(o.sketch, normalize));
-    features::GalfExtractor galf(normalize.size);
-    std::vector<uint32_t> words = index::assign_words(db.views->vocabularies[0], galf.extract(skeleton).values);
+    retrieval::SketchEncoder encoder(ix);
     retrieval::Query q;
     q.object_class = *c;
     q.label = o.label;
-    q.sketch = ix.histogram(index::Term::Sketch, std::vector<uint16_t>(words.begin(), words.end()));
+    q.sketch = encoder.encode_normalized(sketch_image(o.sketch, encoder.normalize()));
     q.view = sphere.nearest(frame.toward_camera);
     for (const std::string& p : o.placed) q.placed.push_back(parse_placed(db, p));
     q.lambda1 = o.lambda1;

@@ -1,0 +1,91 @@
+#pragma once
+// A design session: a history of steps, each a small JSON object, and the state after each.
+//
+// Steps ("op" names the kind): class, view, label, stroke, erase_stroke, clear_sketch, lambda,
+// top, choose (a candidate), suggestion (accept one), remove (a design part). Every step is
+// recorded in a canonical form that says everything needed to apply it again (a chosen
+// candidate also names the part it resolved to), so the state is a pure function of the
+// database and the steps: a saved session is its steps, and loading replays them.
+// Undo and redo move through the history without recomputing: the state after every step is
+// kept. A new step after an undo drops the steps that could have been redone.
+//
+// File (JSON, written atomically): {"format": "s2d-session", "version": 1, "database":
+// {"models": N, "fingerprint": HEX}, "steps": [...], "cursor": K, "checksum": HEX} where the
+// checksum is XXH3-64 of the file's canonical JSON without it. A damaged, truncated, newer or
+// foreign-database file is refused with a message saying which; if an autosave of the same
+// session exists (FILE.autosave) the message offers it.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/assembly/assemble.h"
+#include "engine/retrieval/sketch_encoder.h"
+#include "engine/session/session_state.h"
+
+namespace s2d::session {
+
+inline constexpr int kSessionFormatVersion = 1;
+
+class SessionError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct SessionOptions {
+    assembly::AssemblyParams assembly;
+    int suggestions = 5;
+    std::filesystem::path autosave;  // written after every change when not empty
+};
+
+class Session {
+public:
+    Session(const retrieval::RetrievalIndex& index, SessionOptions options = {});
+
+    // Applies `step` and records it; returns the canonical form recorded. Throws SessionError
+    // naming what is wrong with the step (the state is then unchanged).
+    const nlohmann::json& apply(const nlohmann::json& step);
+    bool undo();
+    bool redo();
+    bool can_undo() const { return cursor_ > 0; }
+    bool can_redo() const { return cursor_ < steps_.size(); }
+
+    const SessionState& state() const { return states_[cursor_]; }
+    const std::vector<nlohmann::json>& steps() const { return steps_; }
+    size_t cursor() const { return cursor_; }
+    const retrieval::RetrievalIndex& index() const { return *index_; }
+    const database::Database& db() const { return index_->db(); }
+
+    // The session file's text (canonical: the same session always gives the same bytes).
+    std::string to_json_text() const;
+    void save(const std::filesystem::path& path) const;
+    // Replays a session file against this database. Throws SessionError.
+    static Session load(const std::filesystem::path& path, const retrieval::RetrievalIndex& index, SessionOptions options = {});
+
+private:
+    SessionState execute(const SessionState& before, nlohmann::json& step) const;
+    void refresh_candidates(SessionState& s) const;
+    void autosave() const;
+
+    const retrieval::RetrievalIndex* index_;
+    SessionOptions options_;
+    std::unique_ptr<retrieval::SketchEncoder> encoder_;
+    std::vector<nlohmann::json> steps_;
+    std::vector<SessionState> states_;  // states_[i]: after the first i steps
+    size_t cursor_ = 0;
+};
+
+// A stamp of the database's models (names and part labels), so a session is replayed only
+// against the database it was made with.
+std::string database_fingerprint(const database::Database& db);
+
+// The canvas view of a state.
+assembly::CanvasView canvas_of(const SessionState& s);
+
+// Parts of the design as retrieval context (the mirrored counterparts are R3's doing, not
+// the user's choice, and are left out).
+std::vector<retrieval::PartRef> placed_parts(const SessionState& s);
+
+}  // namespace s2d::session
