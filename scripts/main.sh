@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, and run the most complete s2d job there is.
-# Today: build (on first run) and describe the embedded default database; write the generated
-# collection with a contact sheet; build a small database with its views (36 models, 24 views,
-# 200 words) and query it with a bundled sketch of a chair back, writing the gallery of
-# candidates and suggestions; draw suggestive contours of bundled meshes from all 169
-# view-sphere directions. Everything goes under ./s2d-output/.
-# (The studio and the headless design session will take over this script as they land.)
+# The main job: install what is missing, build, and design with s2d on the embedded default
+# database. With a display this will open the studio (issue 7, not built yet); without one it
+# runs the bundled design scripts headlessly through `s2d design`: a chair, a table, an
+# airplane, a vase, a lamp and a bird, each sketched part by part over the class's reference
+# model, retrieved in context, assembled and exported as glb, gltf and OBJ with pictures of
+# every step. The default database is built on first run (about 15 minutes on 2 cores, with a
+# progress bar; resumable) and cached under ${XDG_CACHE_HOME:-~/.cache}/s2d.
+# Everything goes under ./s2d-output/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
@@ -16,12 +17,7 @@ out=${S2D_OUTPUT_DIR:-$root/s2d-output}
 "$s2d" devices
 "$s2d" default-database
 "$s2d" generate --out "$out/collection"
-"$s2d" generate --count 36 --no-sheet --out "$out/demo-collection"
-"$s2d" build "$out/demo-collection" --views 24 --vocab 200 --vocab-samples 100000 --out "$out/demo.s2db"
-"$s2d" info "$out/demo.s2db" --sheet "$out/demo-models.png"
-"$s2d" query "$out/demo.s2db" --class chair --label back --sketch "$root/ui/demos/sketch-chair-back.json" \
-  --view 20,15 --top 10 --gallery "$out/query-gallery.png" --suggest 3
-for mesh in builtin:vase builtin:torus; do
-  "$s2d" contours "$mesh" --out "$out/contours-${mesh#builtin:}"
+for demo in chair table airplane vase lamp bird; do
+  "$s2d" design default --script "$root/ui/demos/demo-$demo.json" --out "$out/design-$demo"
 done
-echo "main: collection sheet $out/collection/contact_sheet.png, query gallery $out/query-gallery.png, contour sheets in $out/contours-*/"
+echo "main: designs in $out/design-*/ (design.glb, design-shaded.png, steps/*.png); collection sheet $out/collection/contact_sheet.png"

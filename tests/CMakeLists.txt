@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(s2d_test_support STATIC support/gpu_test.cpp support/test_meshes.cpp support/image_compare.cpp)
-target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_database s2d_retrieval s2d_assembly s2d_evaluation GTest::gtest)
+target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_database s2d_retrieval s2d_assembly s2d_session s2d_evaluation GTest::gtest)
 target_compile_definitions(s2d_test_support PUBLIC S2D_DATASETS_DIR="${S2D_DATASETS_DIR}")
 
 # One test program per stage; every test runs under the validation layer (support/gpu_test.h).
@@ -38,6 +38,7 @@ s2d_add_test(database_generator_test)
 s2d_add_test(render_shaded_test)
 s2d_add_test_program(retrieval_test)
 s2d_add_test_program(assembly_test)
+s2d_add_test_program(session_test)
 
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/xdg-runtime")
 file(CHMOD "${CMAKE_BINARY_DIR}/xdg-runtime" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
@@ -102,6 +103,21 @@ s2d_cli_test(features_auto 0 "backends: thin (cpu|vulkan) \\(cpu [0-9.]+, vulkan
 s2d_cli_test(features_empty_strokes 1 "empty_strokes\\.json: the sketch is empty" features ${fixtures}/empty_strokes.json --out ${cli_out}/x)
 s2d_cli_test(features_nan_strokes 1 "nan_strokes\\.json: stroke 1, point 2: coordinates must be numbers" features ${fixtures}/nan_strokes.json --out ${cli_out}/x)
 s2d_cli_test(features_nan_literal 1 "nan_literal_strokes\\.json: not valid JSON.*line 1, column" features ${fixtures}/nan_literal_strokes.json --out ${cli_out}/x)
+s2d_cli_test(design_script 0 "design: [0-9]+ parts; wrote" design ${cli_out}/generated.s2db --script ${fixtures}/design_script.json --out ${cli_out}/design)
+s2d_cli_test(design_replay 0 "design: [0-9]+ parts; wrote" design ${cli_out}/generated.s2db --script ${cli_out}/design/session.json --out ${cli_out}/design-replay --no-pictures)
+add_test(NAME cli.design_replay_identical COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_out}/design/session.json ${cli_out}/design-replay/session.json)
+s2d_cli_test(design_not_a_script 1 "chair_back_strokes\\.json: not a design script" design ${cli_out}/generated.s2db --script ${fixtures}/chair_back_strokes.json --out ${cli_out}/x)
+s2d_cli_test(design_bad_step 1 "script step 2 \\(label\\): 'wings' is no chair label" design ${cli_out}/generated.s2db --script ${fixtures}/bad_design_script.json --out ${cli_out}/x)
+s2d_cli_test(design_unwritable 1 "cannot create output folder" design ${cli_out}/generated.s2db --script ${fixtures}/design_script.json --out /proc/s2d-not-here)
+set_tests_properties(cli.design_script cli.design_not_a_script cli.design_bad_step PROPERTIES DEPENDS cli.build_generated)
+set_tests_properties(cli.design_replay PROPERTIES DEPENDS cli.design_script)
+set_tests_properties(cli.design_replay_identical PROPERTIES DEPENDS cli.design_replay)
+# The exported glTF files against the Khronos glTF Validator (installed by scripts/install-test-tools.sh).
+set(S2D_GLTF_VALIDATOR_DIR "${CMAKE_SOURCE_DIR}/.cache/gltf-validator" CACHE PATH "where npm installed gltf-validator")
+add_test(NAME gltf_validator COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_gltf.sh" ${cli_out}/design/chair.glb ${cli_out}/design/chair.gltf
+                                     ${cli_out}/design/design.glb)
+set_tests_properties(gltf_validator PROPERTIES DEPENDS cli.design_script SKIP_RETURN_CODE 77
+                     ENVIRONMENT "S2D_GLTF_VALIDATOR_DIR=${S2D_GLTF_VALIDATOR_DIR}")
 s2d_cli_test(features_bad_image 1 "not_an_image\\.png: cannot read image" features ${fixtures}/not_an_image.png --out ${cli_out}/x)
 s2d_cli_test(features_blank_image 1 "blank\\.png: the image has no lines" features ${fixtures}/blank.png --out ${cli_out}/x)
 add_test(NAME cli.no_vulkan_driver COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=no Vulkan (driver|device)"

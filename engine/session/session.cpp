@@ -252,6 +252,14 @@ SessionState Session::execute(const SessionState& before, json& step) const {
         retrieval::SuggestionParams sp;
         sp.count = options_.suggestions;
         s.suggestions = retrieval::suggest_adjacent_parts(*index_, context, design_labels(s), sp);
+        // Nothing new next to this part (an armrest, once seat and back are there): what is
+        // still missing next to any part of the design.
+        if (s.suggestions.empty()) {
+            std::vector<retrieval::Candidate> all;
+            for (const retrieval::PartRef& p : placed_parts(s)) all.push_back({p});
+            sp.top_k = all.size();
+            s.suggestions = retrieval::suggest_adjacent_parts(*index_, all, design_labels(s), sp);
+        }
         s.sketch.strokes.clear();
         s.candidates.clear();
         s.label.clear();

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# What the tests need beyond the build: Node.js and the Khronos glTF Validator (npm package
+# gltf-validator, pinned), installed into .cache/gltf-validator of the checkout.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+validator_version=2.0.0-dev.3.10
+dir=${S2D_GLTF_VALIDATOR_DIR:-$root/.cache/gltf-validator}
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  echo "install-test-tools: installing nodejs npm"
+  export DEBIAN_FRONTEND=noninteractive
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -q
+  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends nodejs npm
+fi
+if [[ "$(node -p "try{require('$dir/node_modules/gltf-validator/package.json').version}catch(e){''}" 2>/dev/null)" != "$validator_version" ]]; then
+  echo "install-test-tools: installing gltf-validator $validator_version into $dir"
+  mkdir -p "$dir"
+  npm install --silent --no-audit --no-fund --prefix "$dir" "gltf-validator@$validator_version"
+else
+  echo "install-test-tools: gltf-validator $validator_version present"
+fi

@@ -1,0 +1,311 @@
+// Design sessions over a small generated database: every kind of step undone returns the exact
+// earlier state and redone the exact later one; save, load, save gives identical bytes and the
+// same state; damaged, truncated, newer and foreign files are refused, offering the autosave;
+// bad steps are refused without changing anything; exports load back with the same parts.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "database/default_database.h"
+#include "engine/geometry/gltf_io.h"
+#include "engine/geometry/mesh_io.h"
+#include "engine/geometry/primitives.h"
+#include "engine/io/atomic_file.h"
+#include "engine/session/export.h"
+#include "engine/session/line_drawing.h"
+#include "engine/session/script.h"
+#include "tests/support/small_views.h"
+
+namespace s2d {
+namespace {
+
+using nlohmann::json;
+
+const database::Database& db() {
+    static database::Database d = [] {
+        database::GeneratorParams g;
+        g.count = 24;
+        database::Database out = database::build_default_database(g);
+        out.views = database::build_view_data(out.models, testing::small_view_params(6, 128, 40, 20000, 5));
+        return out;
+    }();
+    return d;
+}
+
+const retrieval::RetrievalIndex& ix() {
+    static retrieval::RetrievalIndex i(db());
+    return i;
+}
+
+std::filesystem::path temp_dir() {
+    std::filesystem::path d = std::filesystem::temp_directory_path() / ("s2d-session-test-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+// Everything a state holds, as bytes: equal digests mean equal states.
+std::string digest(const session::SessionState& s) {
+    json j = {{"class", s.has_class ? int(s.object_class) : -1}, {"ref", s.reference_model}, {"az", s.azimuth}, {"el", s.elevation},
+              {"label", s.label}, {"l1", s.lambda1}, {"l2", s.lambda2}, {"top", s.top}};
+    for (const auto& st : s.sketch.strokes) {
+        json pts = json::array();
+        for (glm::vec2 p : st.points) pts.push_back({p.x, p.y});
+        j["strokes"].push_back({pts, st.pressure});
+    }
+    for (const auto& c : s.candidates) j["candidates"].push_back({c.part.model, c.part.part, c.score});
+    for (const auto& p : s.suggestions) j["suggestions"].push_back({p.model, p.part});
+    std::string out = j.dump();
+    for (const auto& p : s.design.parts) {
+        out += p.label + std::to_string(p.source.model) + ":" + std::to_string(p.source.part) + ":" + std::to_string(p.mirror_of);
+        out.append(reinterpret_cast<const char*>(p.mesh.positions.data()), p.mesh.positions.size() * sizeof(glm::vec3));
+        out.append(reinterpret_cast<const char*>(p.mesh.faces.data()), p.mesh.faces.size() * sizeof(glm::uvec3));
+    }
+    return out;
+}
+
+// Applies a step, checks that undo restores the state before it exactly and redo the state after.
+void apply_undo_redo(session::Session& s, const json& step) {
+    std::string before = digest(s.state());
+    s.apply(step);
+    std::string after = digest(s.state());
+    ASSERT_TRUE(s.undo());
+    EXPECT_EQ(digest(s.state()), before) << "undo of " << step.dump().substr(0, 80);
+    ASSERT_TRUE(s.redo());
+    EXPECT_EQ(digest(s.state()), after) << "redo of " << step.dump().substr(0, 80);
+}
+
+std::vector<json> traced_strokes(const session::Session& s, const std::string& label) {
+    const database::Model& ref = db().models[s.state().reference_model];
+    geometry::Mesh mesh;
+    for (int p : ref.parts_labelled(label)) geometry::append(mesh, ref.parts[size_t(p)].mesh);
+    features::Sketch sk = session::trace_strokes(session::canvas_line_drawing(mesh, session::canvas_of(s.state())));
+    std::vector<json> out;
+    for (const auto& st : sk.strokes) {
+        json pts = json::array();
+        for (glm::vec2 p : st.points) pts.push_back({p.x, p.y});
+        out.push_back({{"op", "stroke"}, {"points", pts}});
+    }
+    return out;
+}
+
+// A chair with seat, back and a suggestion, touching every kind of step.
+session::Session chair_session(session::SessionOptions options = {}) {
+    session::Session s(ix(), options);
+    apply_undo_redo(s, {{"op", "class"}, {"class", "chair"}});
+    apply_undo_redo(s, {{"op", "view"}, {"azimuth", 30}, {"elevation", 20}});
+    apply_undo_redo(s, {{"op", "label"}, {"label", "seat"}});
+    for (const json& st : traced_strokes(s, "seat")) apply_undo_redo(s, st);
+    apply_undo_redo(s, {{"op", "lambda"}, {"lambda1", 0.3}, {"lambda2", 0.7}});
+    apply_undo_redo(s, {{"op", "top"}, {"top", 12}});
+    EXPECT_FALSE(s.state().candidates.empty());
+    apply_undo_redo(s, {{"op", "choose"}, {"rank", 0}});
+    apply_undo_redo(s, {{"op", "label"}, {"label", "back"}});
+    std::vector<json> back = traced_strokes(s, "back");
+    for (const json& st : back) apply_undo_redo(s, st);
+    apply_undo_redo(s, {{"op", "stroke"}, {"points", {{10, 10}, {20, 25}}}, {"pressure", {0.2, 0.9}}});
+    apply_undo_redo(s, {{"op", "erase_stroke"}, {"index", back.size()}});
+    apply_undo_redo(s, {{"op", "choose"}, {"rank", 1}});
+    EXPECT_FALSE(s.state().suggestions.empty());
+    apply_undo_redo(s, {{"op", "suggestion"}, {"index", 0}});
+    apply_undo_redo(s, {{"op", "clear_sketch"}});
+    return s;
+}
+
+TEST(Session, EveryStepUndoesAndRedoesExactly) {
+    session::Session s = chair_session();
+    EXPECT_GE(s.state().design.parts.size(), 3u);
+    apply_undo_redo(s, {{"op", "remove"}, {"index", 1}});
+    // Undo all the way back to the empty session, and forward again.
+    std::string last = digest(s.state());
+    size_t n = s.steps().size();
+    while (s.undo()) {}
+    EXPECT_EQ(s.cursor(), 0u);
+    EXPECT_FALSE(s.state().has_class);
+    while (s.redo()) {}
+    EXPECT_EQ(s.cursor(), n);
+    EXPECT_EQ(digest(s.state()), last);
+    // A new step after an undo drops what could have been redone.
+    s.undo();
+    s.apply({{"op", "view"}, {"azimuth", 0}, {"elevation", 0}});
+    EXPECT_FALSE(s.can_redo());
+    EXPECT_EQ(s.steps().size(), n);
+}
+
+TEST(Session, SaveLoadSaveIsByteIdenticalAndRestoresTheState) {
+    std::filesystem::path dir = temp_dir();
+    session::Session s = chair_session();
+    s.undo();  // the cursor is saved too
+    s.save(dir / "a.json");
+    session::Session loaded = session::Session::load(dir / "a.json", ix());
+    loaded.save(dir / "b.json");
+    EXPECT_EQ(io::read_file(dir / "a.json"), io::read_file(dir / "b.json"));
+    EXPECT_EQ(digest(loaded.state()), digest(s.state()));
+    EXPECT_EQ(loaded.cursor(), s.cursor());
+    ASSERT_TRUE(loaded.redo());
+    ASSERT_TRUE(s.redo());
+    EXPECT_EQ(digest(loaded.state()), digest(s.state()));
+}
+
+TEST(Session, AutosavesAfterEveryChange) {
+    std::filesystem::path dir = temp_dir();
+    session::SessionOptions o;
+    o.autosave = dir / "auto.json.autosave";
+    session::Session s(ix(), o);
+    s.apply({{"op", "class"}, {"class", "table"}});
+    EXPECT_EQ(json::parse(io::read_file(o.autosave))["steps"].size(), 1u);
+    s.apply({{"op", "view"}, {"azimuth", 10}, {"elevation", 5}});
+    s.undo();
+    json a = json::parse(io::read_file(o.autosave));
+    EXPECT_EQ(a["steps"].size(), 2u);
+    EXPECT_EQ(a["cursor"], 1);
+}
+
+void expect_refused(const std::filesystem::path& path, const std::string& why) {
+    try {
+        session::Session::load(path, ix());
+        ADD_FAILURE() << path << " was not refused";
+    } catch (const session::SessionError& e) {
+        std::string msg = e.what();
+        EXPECT_NE(msg.find(path.string()), std::string::npos) << msg;
+        EXPECT_NE(msg.find(why), std::string::npos) << msg;
+    }
+}
+
+TEST(Session, DamagedFilesAreRefusedAndTheAutosaveOffered) {
+    std::filesystem::path dir = temp_dir();
+    session::Session s = chair_session();
+    std::string text = s.to_json_text();
+    auto write = [&](const std::string& name, const std::string& body) {
+        std::ofstream(dir / name, std::ios::binary) << body;
+        return dir / name;
+    };
+    // A flipped digit inside the steps.
+    std::string flipped = text;
+    size_t at = flipped.find("\"azimuth\": 30");
+    ASSERT_NE(at, std::string::npos);
+    flipped[at + 11] = '4';
+    expect_refused(write("flipped.json", flipped), "checksum mismatch");
+    expect_refused(write("truncated.json", text.substr(0, text.size() / 2)), "damaged or truncated");
+    json newer = json::parse(text);
+    newer["version"] = session::kSessionFormatVersion + 1;
+    expect_refused(write("newer.json", newer.dump()), "newer s2d");
+    json foreign = json::parse(text);
+    foreign["database"]["fingerprint"] = "0000000000000000";
+    foreign.erase("checksum");
+    foreign["checksum"] = "x";
+    expect_refused(write("foreign.json", foreign.dump()), "checksum");
+    expect_refused(write("notes.json", "{\"format\": \"something\"}"), "not an s2d session file");
+    // With an autosave beside it, the refusal offers it.
+    write("truncated.json.autosave", text);
+    expect_refused(dir / "truncated.json", "truncated.json.autosave (" + std::to_string(s.steps().size()) + " steps) can be opened instead");
+    EXPECT_NO_THROW(session::Session::load(dir / "truncated.json.autosave", ix()));
+}
+
+TEST(Session, SessionOfAnotherDatabaseIsRefused) {
+    std::filesystem::path dir = temp_dir();
+    session::Session s(ix());
+    s.apply({{"op", "class"}, {"class", "chair"}});
+    json j = json::parse(s.to_json_text());
+    j["database"]["fingerprint"] = "0123456789abcdef";
+    j.erase("checksum");
+    // Re-sign it, so only the fingerprint is wrong.
+    std::string body = j.dump();
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(io::checksum(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(body.data()), body.size()))));
+    j["checksum"] = hex;
+    std::ofstream(dir / "other.json") << j.dump();
+    expect_refused(dir / "other.json", "made with another database");
+}
+
+TEST(Session, BadStepsAreRefusedAndChangeNothing) {
+    session::Session s(ix());
+    auto refused = [&](const json& step, const std::string& why) {
+        std::string before = digest(s.state());
+        size_t n = s.steps().size();
+        try {
+            s.apply(step);
+            ADD_FAILURE() << step.dump() << " was accepted";
+        } catch (const session::SessionError& e) {
+            EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+        }
+        EXPECT_EQ(digest(s.state()), before);
+        EXPECT_EQ(s.steps().size(), n);
+    };
+    refused({{"op", "label"}, {"label", "seat"}}, "pick a class first");
+    s.apply({{"op", "class"}, {"class", "chair"}});
+    refused({{"op", "fly"}}, "unknown step 'fly'");
+    refused({{"op", "class"}, {"class", "sofa"}}, "unknown class 'sofa'");
+    refused({{"op", "label"}, {"label", "wings"}}, "'wings' is no chair label");
+    refused({{"op", "view"}, {"azimuth", 0}, {"elevation", 120}}, "within -90..90");
+    refused({{"op", "stroke"}, {"points", json::array()}}, "non-empty array");
+    refused({{"op", "stroke"}, {"points", {{1, 2}, {"a", 3}}}}, "point 1 must be [x, y]");
+    refused({{"op", "choose"}, {"rank", 0}}, "there is no candidate 0");
+    refused({{"op", "suggestion"}, {"index", 2}}, "there is no suggestion 2");
+    refused({{"op", "remove"}, {"index", 0}}, "the design has no part 0");
+    refused({{"op", "choose"}, {"part", {{"model", "nowhere"}, {"part", 0}}}}, "no model named nowhere");
+    refused({{"op", "lambda"}, {"lambda1", -1}, {"lambda2", 0}}, "must not be negative");
+}
+
+TEST(Session, ExportsLoadBackWithTheSameParts) {
+    std::filesystem::path dir = temp_dir();
+    session::Session s = chair_session();
+    const assembly::Design& d = s.state().design;
+    session::export_all(s, dir, "chair");
+    for (const char* ext : {".glb", ".gltf"}) {
+        geometry::GltfScene scene = geometry::read_gltf(dir / (std::string("chair") + ext));
+        ASSERT_EQ(scene.nodes.size(), d.parts.size()) << ext;
+        for (size_t i = 0; i < d.parts.size(); ++i) {
+            EXPECT_EQ(scene.nodes[i].name, session::part_node_name(db(), d.parts[i]));
+            EXPECT_EQ(scene.nodes[i].mesh.faces.size(), d.parts[i].mesh.faces.size());
+            EXPECT_EQ(scene.nodes[i].extras["label"], d.parts[i].label);
+            EXPECT_EQ(scene.nodes[i].extras["source_model"], db().models[d.parts[i].source.model].name);
+        }
+    }
+    geometry::Mesh obj = geometry::read_obj(dir / "chair.obj");
+    ASSERT_EQ(obj.group_names.size(), d.parts.size());
+    size_t faces = 0;
+    for (size_t i = 0; i < d.parts.size(); ++i) {
+        EXPECT_EQ(obj.group_names[i], session::part_node_name(db(), d.parts[i]));
+        faces += d.parts[i].mesh.faces.size();
+    }
+    EXPECT_EQ(obj.faces.size(), faces);
+    for (const char* png : {"chair-shaded.png", "chair-lines.png"}) EXPECT_TRUE(std::filesystem::exists(dir / png));
+}
+
+TEST(Session, CanvasDrawingSharesTheCanvasFraming) {
+    // A smooth sphere off centre: its drawn outline is its projection (creased parts draw their
+    // silhouette a little inside the crease, where smoothed normals turn; see docs/architecture.md).
+    assembly::CanvasView canvas = assembly::canvas_view(30.0f, 20.0f, session::kCanvasSize);
+    geometry::Mesh sphere = geometry::make_icosphere(0.15f, 4);
+    for (glm::vec3& v : sphere.positions) v += glm::vec3(0.1f, 0.2f, -0.05f);
+    features::PixelBox lines = features::line_bounds(session::canvas_line_drawing(sphere, canvas));
+    assembly::Rect truth = assembly::projected_rect(sphere, canvas);
+    glm::vec2 lo = canvas.to_pixel({truth.lo.x, truth.hi.y}), hi = canvas.to_pixel({truth.hi.x, truth.lo.y});
+    EXPECT_NEAR(float(lines.x0), lo.x, 3.0f);
+    EXPECT_NEAR(float(lines.x1), hi.x, 3.0f);
+    EXPECT_NEAR(float(lines.y0), lo.y, 3.0f);
+    EXPECT_NEAR(float(lines.y1), hi.y, 3.0f);
+}
+
+TEST(Session, TracedStrokesFollowTheDrawing) {
+    const database::Model& m = db().models[0];
+    assembly::CanvasView canvas = assembly::canvas_view(30.0f, 20.0f, session::kCanvasSize);
+    for (const database::Part& part : m.parts) {
+        features::LineImage drawing = session::canvas_line_drawing(part.mesh, canvas);
+        features::PixelBox lines = features::line_bounds(drawing);
+        features::Sketch sk = session::trace_strokes(drawing);
+        ASSERT_FALSE(sk.strokes.empty()) << part.label;
+        glm::vec2 lo(1e9f), hi(-1e9f);
+        for (const auto& st : sk.strokes)
+            for (glm::vec2 p : st.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        EXPECT_NEAR(lo.x, float(lines.x0), 4.0f) << part.label;
+        EXPECT_NEAR(hi.x, float(lines.x1), 4.0f) << part.label;
+        EXPECT_NEAR(lo.y, float(lines.y0), 4.0f) << part.label;
+        EXPECT_NEAR(hi.y, float(lines.y1), 4.0f) << part.label;
+    }
+}
+
+}  // namespace
+}  // namespace s2d
