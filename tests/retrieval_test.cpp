@@ -9,6 +9,7 @@
 #include "engine/contours/contour_cpu.h"
 #include "engine/features/normalize.h"
 #include "engine/retrieval/retrieval.h"
+#include "engine/retrieval/whole_object.h"
 #include "tests/support/small_views.h"
 
 namespace s2d {
@@ -285,6 +286,27 @@ TEST(Evaluation, AccuracyExperimentRunsAndGivesRates) {
             EXPECT_LE(rate, 1.0);
         }
     EXPECT_NE(evaluation::accuracy_markdown(r, p).find("chairs+tables"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace s2d
+
+namespace s2d {
+namespace {
+
+TEST(WholeObject, AModelsOwnDrawingFindsItFirstWithinItsGroup) {
+    retrieval::WholeObjectIndex whole(ix());
+    for (uint32_t m = 0; m < db().models.size(); m += 3) {
+        const auto& h = whole.view_histograms(2)[m];
+        ASSERT_FALSE(h.empty()) << db().models[m].name;
+        std::vector<retrieval::ModelMatch> r = whole.rank(db().models[m].object_class, h, 2, 5);
+        ASSERT_FALSE(r.empty());
+        EXPECT_EQ(r[0].model, m) << db().models[m].name;
+        EXPECT_NEAR(r[0].score, 1.0, 1e-9);
+        for (const auto& x : r)
+            EXPECT_EQ(database::class_group(db().models[x.model].object_class), database::class_group(db().models[m].object_class));
+    }
+    EXPECT_THROW(whole.rank(database::ObjectClass::Chair, whole.view_histograms(0)[0], 99, 5), std::invalid_argument);
 }
 
 }  // namespace

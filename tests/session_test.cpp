@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "database/default_database.h"
+#include "engine/evaluation/rebuild.h"
 #include "engine/geometry/gltf_io.h"
 #include "engine/geometry/mesh_io.h"
 #include "engine/geometry/primitives.h"
@@ -305,6 +306,40 @@ TEST(Session, TracedStrokesFollowTheDrawing) {
         EXPECT_NEAR(lo.y, float(lines.y0), 4.0f) << part.label;
         EXPECT_NEAR(hi.y, float(lines.y1), 4.0f) << part.label;
     }
+}
+
+TEST(Rebuild, CloseEnoughIsAGeometricTest) {
+    const database::Model& m = db().models[0];
+    evaluation::RebuildParams p;
+    for (const database::Part& part : m.parts) EXPECT_TRUE(evaluation::close_enough(part, part, p)) << part.label;
+    const database::Part& seat = m.parts[size_t(m.parts_labelled("seat").at(0))];
+    const database::Part& legs = m.parts[size_t(m.parts_labelled("legs").at(0))];
+    EXPECT_FALSE(evaluation::close_enough(legs, seat, p)) << "another label";
+    database::Part thin = seat;
+    thin.obb.half_extent.y *= 4.0f;  // same D2 (a copy), other proportions
+    EXPECT_FALSE(evaluation::close_enough(thin, seat, p));
+}
+
+TEST(Rebuild, SimulatedUserCountsClicksAndTimesEveryPart) {
+    evaluation::RebuildParams p;
+    p.designs_per_class = 1;
+    evaluation::RebuildResult r = evaluation::evaluate_rebuilds(ix(), p);
+    ASSERT_TRUE(r.clicks.count(database::ObjectClass::Chair));
+    for (const auto& [c, by_lambda] : r.clicks) {
+        EXPECT_EQ(by_lambda.size(), p.lambdas.size());
+        for (const auto& [l, clicks] : by_lambda) {
+            // At least one look per sketched part, at most `browse`.
+            EXPECT_GE(clicks, 1.0) << database::class_name(c);
+            EXPECT_LE(clicks, double(p.browse) * double(r.parts.at(c))) << database::class_name(c);
+        }
+    }
+    for (const auto& [group, ms] : r.retrieval_ms) {
+        EXPECT_EQ(int(ms.size()), r.group_parts.at(group));
+        for (double t : ms) EXPECT_GT(t, 0.0);
+    }
+    std::string clicks = evaluation::clicks_markdown(r, p), times = evaluation::timing_markdown(r, db());
+    EXPECT_NE(clicks.find("| chair | 1 |"), std::string::npos) << clicks;
+    EXPECT_NE(times.find("chairs+tables"), std::string::npos) << times;
 }
 
 }  // namespace

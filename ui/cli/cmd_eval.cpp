@@ -1,11 +1,15 @@
-// s2d eval DB --out DIR: the paper's retrieval-accuracy experiment on a generated collection
-// (docs/evaluation.md), written as report.md and accuracy.png.
+// s2d eval DB --out DIR: the paper's experiments (docs/evaluation.md): retrieval accuracy (on a
+// generated collection, whose styles give the consistent lists), average clicks per design and
+// response times (on any database), written as report.md and accuracy.png.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 
+#include <omp.h>
+
 #include "database/store.h"
 #include "engine/evaluation/accuracy.h"
+#include "engine/evaluation/rebuild.h"
 #include "engine/io/atomic_file.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/config.h"
@@ -17,6 +21,7 @@ struct EvalOptions {
     std::string database;
     std::string out;
     evaluation::AccuracyParams accuracy;
+    evaluation::RebuildParams rebuild;
 };
 
 int run(const EvalOptions& o) {
@@ -25,20 +30,38 @@ int run(const EvalOptions& o) {
     std::filesystem::path dir(o.out);
     prepare_output_dir(dir);
     retrieval::RetrievalIndex ix(db);
+    std::string report = "# s2d evaluation\n\nDatabase: `" + o.database + "` (" + std::to_string(db.models.size()) + " models, " +
+                         std::to_string(db.views->params.views) + " views, " + std::to_string(db.views->vocabularies[0].size()) +
+                         " words).\n\n";
     auto t0 = std::chrono::steady_clock::now();
-    evaluation::AccuracyResult r = evaluation::evaluate_accuracy(ix, o.accuracy);
-    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::string table = evaluation::accuracy_markdown(r, o.accuracy);
-    std::string report = "# s2d evaluation\n\nDatabase: `" + o.database + "` (" + std::to_string(db.models.size()) +
-                         " models, " + std::to_string(db.views->params.views) + " views, " +
-                         std::to_string(db.views->vocabularies[0].size()) + " words).\n\n## Retrieval accuracy\n\n"
-                         "Share of scenarios with 3 or more of the top 10 in the consistent list (docs/evaluation.md), "
-                         "per lambda1, lambda2:\n\n" + table + "\n![accuracy](accuracy.png)\n\nComputed in " +
-                         std::to_string(int(s)) + " s.\n";
+    if (db.meta.contains("styles")) {
+        evaluation::AccuracyResult r = evaluation::evaluate_accuracy(ix, o.accuracy);
+        std::string table = evaluation::accuracy_markdown(r, o.accuracy);
+        report += "## Retrieval accuracy\n\nShare of scenarios with 3 or more of the top 10 in the consistent list "
+                  "(docs/evaluation.md), per lambda1, lambda2:\n\n" + table + "\n![accuracy](accuracy.png)\n\n";
+        evaluation::write_accuracy_plot((dir / "accuracy.png").string(), r, o.accuracy);
+        std::printf("%s\n", table.c_str());
+    } else {
+        report += "## Retrieval accuracy\n\nNot run: the database records no generator styles, which the consistent lists "
+                  "come from (docs/evaluation.md).\n\n";
+        std::printf("retrieval accuracy: not run (no generator styles in the database)\n");
+    }
+    double accuracy_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    t0 = std::chrono::steady_clock::now();
+    evaluation::RebuildResult rebuild = evaluation::evaluate_rebuilds(ix, o.rebuild);
+    double rebuild_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::string clicks = evaluation::clicks_markdown(rebuild, o.rebuild), timing = evaluation::timing_markdown(rebuild, db);
+    report += "## Average clicks per design\n\nA simulated user rebuilds held-out models part by part and selects candidates "
+              "until one is close enough to the target's part (docs/evaluation.md):\n\n" + clicks +
+              "\n## Response time\n\nPer part, over the rebuilds with the last lambdas; retrieval is the last stroke's "
+              "sketch encoding and Eq. 1, assembly is fit, placement, snapping and stitching:\n\n" + timing + "\n";
+    char tail[160];
+    std::snprintf(tail, sizeof tail, "Computed in %.0f s (accuracy) and %.0f s (rebuilds), on %d threads.\n", accuracy_s, rebuild_s,
+                  omp_get_max_threads());
+    report += tail;
     io::write_file_atomically(dir / "report.md", report);
-    evaluation::write_accuracy_plot((dir / "accuracy.png").string(), r, o.accuracy);
-    std::printf("%s", table.c_str());
-    std::printf("wrote %s and %s\n", (dir / "report.md").string().c_str(), (dir / "accuracy.png").string().c_str());
+    std::printf("%s\n%s", clicks.c_str(), timing.c_str());
+    std::printf("wrote %s\n", (dir / "report.md").string().c_str());
     return 0;
 }
 
@@ -46,11 +69,13 @@ int run(const EvalOptions& o) {
 
 void add_eval_command(CLI::App& app, Action& action) {
     auto o = std::make_shared<EvalOptions>();
-    CLI::App* cmd = app.add_subcommand("eval", "Run the paper's retrieval-accuracy experiment on a generated database");
-    cmd->add_option("database", o->database, ".s2db built from the generator, with --views")->required();
+    CLI::App* cmd = app.add_subcommand("eval", "Run the paper's experiments: retrieval accuracy, clicks per design, response times");
+    cmd->add_option("database", o->database, ".s2db built with --views (from the generator for the accuracy experiment)")->required();
     cmd->add_option("--out", o->out, "report folder")->required();
     cmd->add_option("--scenarios", o->accuracy.scenarios_per_group, "scenarios per class group")->capture_default_str();
     cmd->add_option("--seed", o->accuracy.seed, "random seed")->capture_default_str();
+    cmd->add_option("--designs", o->rebuild.designs_per_class, "held-out models rebuilt per class (clicks, response times)")
+        ->capture_default_str();
     cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 }
 

@@ -1,5 +1,6 @@
 // s2d query DB --class C --label L --sketch FILE --view AZ,EL [--placed MODEL:LABEL,...]:
 // the ranked candidates of Eq. 1 with their three terms, and a gallery PNG of the best.
+// With --whole instead of --label: a sketch of the whole object ranks the models.
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "engine/render/shaded_cpu.h"
 #include "engine/retrieval/retrieval.h"
 #include "engine/retrieval/sketch_encoder.h"
+#include "engine/retrieval/whole_object.h"
 #include "engine/retrieval/suggestions.h"
 #include "ui/cli/commands.h"
 
@@ -33,6 +35,7 @@ struct QueryOptions {
     bool json = false;
     std::string gallery;
     int suggest = 0;
+    bool whole = false;
 };
 
 features::LineImage sketch_image(const std::string& path, const features::NormalizeParams& normalize) {
@@ -57,6 +60,33 @@ retrieval::PartRef parse_placed(const database::Database& db, const std::string&
     throw std::invalid_argument("--placed '" + spec + "': no model named " + model);
 }
 
+// A sketch of the whole object: the class group's models ranked against their whole drawings.
+int run_whole(const QueryOptions& o, const retrieval::RetrievalIndex& ix, const retrieval::SketchEncoder& encoder, database::ObjectClass c,
+              const contours::ViewFrame& frame, int view) {
+    index::SparseHistogram sketch = encoder.encode_normalized(sketch_image(o.sketch, encoder.normalize()));
+    if (sketch.empty()) throw std::runtime_error(o.sketch + ": the sketch gives no visual words");
+    retrieval::WholeObjectIndex whole(ix);
+    std::vector<retrieval::ModelMatch> result = whole.rank(c, sketch, view, o.top);
+    nlohmann::json out = nlohmann::json::array();
+    for (size_t i = 0; i < result.size(); ++i) {
+        const database::Model& m = ix.db().models[result[i].model];
+        if (o.json) out.push_back({{"rank", i + 1}, {"model", m.name}, {"class", database::class_name(m.object_class)}, {"score", result[i].score}});
+        else std::printf("%2zu  %-28s %-9s score %.4f\n", i + 1, m.name.c_str(), database::class_name(m.object_class), result[i].score);
+    }
+    if (o.json) std::printf("%s\n", out.dump(2).c_str());
+    if (!o.gallery.empty() && !result.empty()) {
+        std::vector<image::Image8> tiles;
+        for (const retrieval::ModelMatch& r : result) {
+            std::vector<render::ColoredMesh> parts;
+            for (const database::Part& p : ix.db().models[r.model].parts) parts.push_back({&p.mesh, render::label_color(p.label)});
+            tiles.push_back(render::render_shaded(parts, frame, 160));
+        }
+        image::write_png(o.gallery, image::tile_row_major(tiles, 5, 4));
+        if (!o.json) std::printf("gallery: %s\n", o.gallery.c_str());
+    }
+    return 0;
+}
+
 int run(const QueryOptions& o) {
     database::Database db = database::read_database(o.database);
     if (!db.views) throw std::runtime_error(o.database + ": has no views to match sketches against (build it with --views N)");
@@ -72,6 +102,8 @@ int run(const QueryOptions& o) {
     contours::ViewFrame frame = contours::view_frame(contours::direction_from_angles(az, el));
 
     retrieval::SketchEncoder encoder(ix);
+    if (o.whole) return run_whole(o, ix, encoder, *c, frame, sphere.nearest(frame.toward_camera));
+    if (o.label.empty()) throw std::invalid_argument("--label is needed (or --whole for a sketch of the whole object)");
     retrieval::Query q;
     q.object_class = *c;
     q.label = o.label;
@@ -133,7 +165,8 @@ void add_query_command(CLI::App& app, Action& action) {
     CLI::App* cmd = app.add_subcommand("query", "Rank a database's parts for a sketch in context (Eq. 1)");
     cmd->add_option("database", o->database, ".s2db built with --views")->required();
     cmd->add_option("--class", o->object_class, "class of the design (chair, table, airplane, bird, vase, lamp)")->required();
-    cmd->add_option("--label", o->label, "the part being sketched (seat, back, ...)")->required();
+    cmd->add_option("--label", o->label, "the part being sketched (seat, back, ...)");
+    cmd->add_flag("--whole", o->whole, "the sketch is of the whole object: rank the class group's models");
     cmd->add_option("--sketch", o->sketch, "the sketch: strokes (.json) or a line drawing (.png)")->required()->check(CLI::ExistingFile);
     cmd->add_option("--view", o->view, "the view sketched from: AZIMUTH,ELEVATION in degrees")->capture_default_str();
     cmd->add_option("--placed", o->placed, "parts already placed, MODEL:LABEL")->delimiter(',');

@@ -1,0 +1,35 @@
+#pragma once
+// Whole-object sketches: people sometimes draw the whole object rather than one part. Such a
+// sketch ranks the models of the class group by the same sketch-term similarity, against each
+// model's whole contour drawing from the precomputed view nearest the user's. The database
+// stores drawings of parts only, so a view's whole-model drawings are made (contours of all
+// parts together, thinned, GALF, words, TF-IDF in the sketch term's statistics) the first time
+// that view is asked for, and kept.
+#include <map>
+#include <vector>
+
+#include "engine/retrieval/retrieval.h"
+#include "engine/retrieval/sketch_encoder.h"
+
+namespace s2d::retrieval {
+
+struct ModelMatch {
+    uint32_t model = 0;
+    double score = 0.0;  // s(c_user, c(M)), the sketch term's cosine
+};
+
+class WholeObjectIndex {
+public:
+    explicit WholeObjectIndex(const RetrievalIndex& index);
+    // Models of `c`'s class group, best first (ties by model index), at most `top`.
+    std::vector<ModelMatch> rank(database::ObjectClass c, const index::SparseHistogram& sketch, int view, size_t top) const;
+    // The whole-model histograms of one view (built on first use).
+    const std::vector<index::SparseHistogram>& view_histograms(int view) const;
+
+private:
+    const RetrievalIndex* index_;
+    SketchEncoder encoder_;
+    mutable std::map<int, std::vector<index::SparseHistogram>> by_view_;
+};
+
+}  // namespace s2d::retrieval
