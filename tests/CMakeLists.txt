@@ -121,6 +121,27 @@ add_test(NAME gltf_validator COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_g
                                      ${cli_out}/design/design.glb)
 set_tests_properties(gltf_validator PROPERTIES DEPENDS cli.design_script SKIP_RETURN_CODE 77
                      ENVIRONMENT "S2D_GLTF_VALIDATOR_DIR=${S2D_GLTF_VALIDATOR_DIR}")
+# The studio in a real window under Xvfb, validation layer on: a scripted session
+# (tests/fixtures/studio_input.json) with screenshots, exports and the session file; then its
+# screenshots checked, its glb validated, and its session replayed headlessly to the same file.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME studio.session COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_REGEX=studio: [0-9]+ frames, median [0-9.]+ ms, [1-9][0-9]* swapchain rebuilds"
+         "-DCOMMAND=${XVFB_RUN};-a;-s;-screen 0 1400x900x24;$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db;--input;${fixtures}/studio_input.json;--out;${cli_out}/studio;--frame-stats;${cli_out}/studio/frames.json"
+         -P "${expect}")
+set_tests_properties(studio.session PROPERTIES DEPENDS cli.build_generated ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1")
+add_executable(studio_screenshots_test studio_screenshots_test.cpp)
+target_link_libraries(studio_screenshots_test PRIVATE s2d_test_support GTest::gtest_main)
+s2d_set_warnings(studio_screenshots_test)
+add_test(NAME studio.screenshots COMMAND studio_screenshots_test)
+set_tests_properties(studio.screenshots PROPERTIES DEPENDS studio.session ENVIRONMENT "S2D_STUDIO_OUT=${cli_out}/studio")
+s2d_cli_test(studio_replay 0 "design: [0-9]+ parts; wrote" design ${cli_out}/generated.s2db --script ${cli_out}/studio/studio-session.json --out ${cli_out}/studio-replay --no-pictures)
+set_tests_properties(cli.studio_replay PROPERTIES DEPENDS studio.session)
+add_test(NAME studio.replay_identical COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_out}/studio/studio-session.json ${cli_out}/studio-replay/session.json)
+set_tests_properties(studio.replay_identical PROPERTIES DEPENDS cli.studio_replay)
+add_test(NAME studio.gltf_validator COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_gltf.sh" ${cli_out}/studio/studio-design.glb ${cli_out}/studio/studio-design.gltf)
+set_tests_properties(studio.gltf_validator PROPERTIES DEPENDS studio.session SKIP_RETURN_CODE 77 ENVIRONMENT "S2D_GLTF_VALIDATOR_DIR=${S2D_GLTF_VALIDATOR_DIR}")
+add_test(NAME cli.studio_no_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
+         ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=no display.*s2d design default --script" "-DCOMMAND=$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db" -P "${expect}")
 s2d_cli_test(features_bad_image 1 "not_an_image\\.png: cannot read image" features ${fixtures}/not_an_image.png --out ${cli_out}/x)
 s2d_cli_test(features_blank_image 1 "blank\\.png: the image has no lines" features ${fixtures}/blank.png --out ${cli_out}/x)
 add_test(NAME cli.no_vulkan_driver COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=no Vulkan (driver|device)"

@@ -1,4 +1,12 @@
-# The s2d command-line tool. (The studio, GLFW + Dear ImGui, will live beside it.)
+# The studio: GLFW + Dear ImGui (Debian's libimgui-dev, with its GLFW and Vulkan backends) on
+# the engine's Vulkan device.
+pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(s2d_studio STATIC studio/vulkan_window.cpp studio/texture.cpp studio/image_pipeline.cpp studio/input_script.cpp studio/retrieval_worker.cpp studio/studio.cpp)
+target_link_libraries(s2d_studio PUBLIC s2d_session PkgConfig::GLFW3 PkgConfig::IMGUI)
+s2d_set_warnings(s2d_studio)
+
+# The s2d command-line tool.
 add_executable(s2d
   cli/main.cpp
   cli/config.cpp
@@ -13,8 +21,9 @@ add_executable(s2d
   cli/cmd_query.cpp
   cli/cmd_eval.cpp
   cli/cmd_design.cpp
+  cli/cmd_studio.cpp
   cli/progress.cpp
 )
-target_link_libraries(s2d PRIVATE s2d_engine s2d_database s2d_retrieval s2d_evaluation s2d_session)
+target_link_libraries(s2d PRIVATE s2d_engine s2d_database s2d_retrieval s2d_evaluation s2d_session s2d_studio)
 target_compile_definitions(s2d PRIVATE S2D_VERSION="${PROJECT_VERSION}")
 s2d_set_warnings(s2d)

@@ -198,7 +198,9 @@ void Context::create_instance(const ContextOptions& options) {
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
-    if (options.surface_support) {
+    if (options.surface_support && !options.surface_extensions.empty()) {
+        for (const std::string& e : options.surface_extensions) extensions.push_back(e.c_str());
+    } else if (options.surface_support) {
         extensions.push_back("VK_KHR_surface");
         extensions.push_back("VK_KHR_xcb_surface");
         extensions.push_back("VK_KHR_xlib_surface");

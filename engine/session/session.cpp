@@ -110,7 +110,16 @@ Session::Session(const retrieval::RetrievalIndex& index, SessionOptions options)
 
 void Session::refresh_candidates(SessionState& s) const {
     s.candidates.clear();
-    if (!s.has_class || s.label.empty() || s.sketch.strokes.empty()) return;
+    if (options_.defer_retrieval) {
+        s.retrieval_pending = s.has_class && !s.label.empty() && !s.sketch.strokes.empty();
+        return;
+    }
+    std::vector<retrieval::Candidate> c = compute_candidates(s, &s.last_retrieval_ms);
+    s.candidates = std::move(c);
+}
+
+std::vector<retrieval::Candidate> Session::compute_candidates(const SessionState& s, double* ms) const {
+    if (!s.has_class || s.label.empty() || s.sketch.strokes.empty()) return {};
     auto t0 = std::chrono::steady_clock::now();
     retrieval::Query q;
     q.object_class = s.object_class;
@@ -122,13 +131,26 @@ void Session::refresh_candidates(SessionState& s) const {
     q.lambda1 = s.lambda1;
     q.lambda2 = s.lambda2;
     q.top = s.top;
-    if (!q.sketch.empty()) s.candidates = retrieval::retrieve(*index_, q);
-    s.last_retrieval_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<retrieval::Candidate> out;
+    if (!q.sketch.empty()) out = retrieval::retrieve(*index_, q);
+    if (ms) *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
+bool Session::offer_candidates(uint64_t serial, std::vector<retrieval::Candidate> candidates, double ms) {
+    SessionState& s = states_[cursor_];
+    if (s.serial != serial || !s.retrieval_pending) return false;  // the state moved on: stale
+    s.candidates = std::move(candidates);
+    s.retrieval_pending = false;
+    s.last_retrieval_ms = ms;
+    return true;
 }
 
 SessionState Session::execute(const SessionState& before, json& step) const {
     const database::Database& d = db();
     SessionState s = before;
+    s.serial = ++serial_;
+    s.retrieval_pending = false;
     if (!step.is_object()) throw SessionError("a step must be a JSON object");
     std::string op = text(step, "op");
     json canonical = {{"op", op}};

@@ -38,6 +38,9 @@ struct SessionOptions {
     assembly::AssemblyParams assembly;
     int suggestions = 5;
     std::filesystem::path autosave;  // written after every change when not empty
+    // Leave the candidates to the caller (the studio retrieves off its UI thread): steps mark
+    // the state retrieval_pending instead, and offer_candidates() fills it in.
+    bool defer_retrieval = false;
 };
 
 class Session {
@@ -58,6 +61,13 @@ public:
     const retrieval::RetrievalIndex& index() const { return *index_; }
     const database::Database& db() const { return index_->db(); }
 
+    // Eq. 1 for a state's sketch (thread-safe against the session: reads `s` and the index only,
+    // with the session's one sketch encoder, so one caller at a time).
+    std::vector<retrieval::Candidate> compute_candidates(const SessionState& s, double* ms = nullptr) const;
+    // Fills in the candidates of the current state if it is still state `serial`; false (and
+    // nothing changes) when the state has moved on.
+    bool offer_candidates(uint64_t serial, std::vector<retrieval::Candidate> candidates, double ms);
+
     // The session file's text (canonical: the same session always gives the same bytes).
     std::string to_json_text() const;
     void save(const std::filesystem::path& path) const;
@@ -75,6 +85,7 @@ private:
     std::vector<nlohmann::json> steps_;
     std::vector<SessionState> states_;  // states_[i]: after the first i steps
     size_t cursor_ = 0;
+    mutable uint64_t serial_ = 0;
 };
 
 // A stamp of the database's models (names and part labels), so a session is replayed only

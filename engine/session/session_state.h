@@ -27,6 +27,10 @@ struct SessionState {
     std::vector<retrieval::Candidate> candidates;  // for the sketch, best first
     std::vector<retrieval::PartRef> suggestions;   // adjacent parts to add next
     double last_retrieval_ms = 0.0;
+    // With deferred retrieval (the studio): the candidates are still to be computed for this
+    // state, which `serial` names (unique within a session).
+    bool retrieval_pending = false;
+    uint64_t serial = 0;
 };
 
 }  // namespace s2d::session

@@ -1,0 +1,776 @@
+#include "ui/studio/studio.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <tuple>
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/gpu/check.h"
+#include "engine/io/atomic_file.h"
+#include "engine/render/shaded_cpu.h"
+#include "engine/session/export.h"
+#include "engine/session/line_drawing.h"
+#include "engine/session/script.h"
+#include "ui/studio/image_pipeline.h"
+#include "ui/studio/input_script.h"
+#include "ui/studio/retrieval_worker.h"
+#include "ui/studio/texture.h"
+#include "ui/studio/vulkan_window.h"
+
+namespace s2d::studio {
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kCanvas = session::kCanvasSize;
+constexpr int kThumb = 112;
+constexpr int kThumbs = 12;
+
+void check_vk(VkResult r) {
+    if (r != VK_SUCCESS) throw std::runtime_error(std::string("Dear ImGui's Vulkan backend: ") + gpu::result_name(r));
+}
+
+// A thick segment stamped into an RGBA picture (the strokes are drawn once, as they come).
+void stamp_segment(uint8_t* rgba, int w, int h, glm::vec2 a, glm::vec2 b, float radius, const uint8_t color[3]) {
+    glm::vec2 lo = glm::min(a, b) - radius - 1.0f, hi = glm::max(a, b) + radius + 1.0f;
+    int x0 = std::max(0, int(lo.x)), y0 = std::max(0, int(lo.y)), x1 = std::min(w - 1, int(hi.x)), y1 = std::min(h - 1, int(hi.y));
+    glm::vec2 ab = b - a;
+    float len2 = std::max(glm::dot(ab, ab), 1e-6f);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
+            float t = std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f);
+            if (glm::distance(p, a + t * ab) > radius) continue;
+            uint8_t* px = rgba + (size_t(y) * size_t(w) + size_t(x)) * 4;
+            px[0] = color[0], px[1] = color[1], px[2] = color[2];
+        }
+}
+
+const uint8_t kStrokeColor[3] = {20, 60, 200};
+
+struct Rect {
+    ImVec2 lo, hi;
+    ImVec2 centre() const { return {(lo.x + hi.x) * 0.5f, (lo.y + hi.y) * 0.5f}; }
+};
+
+class Studio {
+public:
+    Studio(const StudioOptions& o, GLFWwindow* window, gpu::Context& context)
+        : o_(o), window_(window), context_(context), vk_(context, window), index_(*o.db) {
+        session::SessionOptions so;
+        so.defer_retrieval = true;
+        so.autosave = o.out_dir / "studio-session.json.autosave";
+        session_ = std::make_unique<session::Session>(index_, so);
+        worker_ = std::make_unique<RetrievalWorker>(*session_);
+        textures_ = std::make_unique<TextureSet>(context, 2 + kThumbs + 2);
+        canvas_tex_ = std::make_unique<Texture>(*textures_, kCanvas, kCanvas);
+        design_tex_ = std::make_unique<Texture>(*textures_, kCanvas, kCanvas);
+        for (int i = 0; i < kThumbs; ++i) thumbs_.push_back(std::make_unique<Texture>(*textures_, kThumb, kThumb));
+        init_imgui();
+        images_ = std::make_unique<ImagePipeline>(context, *textures_, vk_.render_pass());
+        if (!o.input.empty()) script_ = read_input_script(o.input);
+        glfwSetWindowUserPointer(window, this);
+        glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int sc, int action, int mods) {
+            ImGui_ImplGlfw_KeyCallback(w, key, sc, action, mods);
+            if (action == GLFW_PRESS && !ImGui::GetIO().WantTextInput) static_cast<Studio*>(glfwGetWindowUserPointer(w))->shortcut(key, mods);
+        });
+        apply({{"op", "class"}, {"class", "chair"}});
+        if (o.bench_strokes > 0) add_bench_content();
+    }
+
+    ~Studio() {
+        vk_.wait_idle();
+        ImGui_ImplVulkan_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+
+    int run() {
+        while (!glfwWindowShouldClose(window_) && !quit_) {
+            glfwPollEvents();
+            frame();
+            if (o_.bench_frames > 0 && frames_ >= o_.bench_frames) break;
+        }
+        vk_.wait_idle();
+        write_frame_stats();
+        std::vector<double> v = frame_ms_;
+        std::sort(v.begin(), v.end());
+        std::printf("studio: %d frames, median %.1f ms, %d swapchain rebuilds; session at step %zu of %zu (autosave %s)\n", frames_,
+                    v.empty() ? 0.0 : v[v.size() / 2], vk_.swapchain_rebuilds(), session_->cursor(), session_->steps().size(),
+                    (o_.out_dir / "studio-session.json.autosave").string().c_str());
+        return script_error_.empty() ? 0 : 1;
+    }
+
+    const std::string& script_error() const { return script_error_; }
+
+private:
+    // ---- session -------------------------------------------------------------------------
+    void apply(const json& step) {
+        try {
+            session_->apply(step);
+            status_ = "";
+        } catch (const session::SessionError& e) {
+            status_ = e.what();
+        }
+        state_changed();
+    }
+
+    void state_changed() {
+        const session::SessionState& s = session_->state();
+        if (s.retrieval_pending) worker_->request(s);
+        canvas_dirty_ = design_dirty_ = gallery_dirty_ = true;
+        preview_.reset();
+    }
+
+    void undo() {
+        if (session_->undo()) state_changed();
+    }
+    void redo() {
+        if (session_->redo()) state_changed();
+    }
+
+    void poll_retrieval() {
+        if (std::optional<RetrievalResult> r = worker_->take_result()) {
+            last_retrieval_ms_ = r->ms;
+            if (session_->offer_candidates(r->serial, std::move(r->candidates), r->ms)) gallery_dirty_ = true;
+            else if (session_->state().retrieval_pending) worker_->request(session_->state());  // stale: ask again
+        }
+    }
+
+    // The label the user is drawing: the one picked, else a guess from where the stroke lies
+    // over the reference model (the part whose projected box overlaps the stroke's most).
+    std::string guess_label(const std::vector<glm::vec2>& stroke) const {
+        const session::SessionState& s = session_->state();
+        assembly::CanvasView canvas = session::canvas_of(s);
+        glm::vec2 lo(1e9f), hi(-1e9f);
+        for (glm::vec2 p : stroke) {
+            glm::vec2 q = canvas.to_plane(p);
+            lo = glm::min(lo, q), hi = glm::max(hi, q);
+        }
+        std::string best = database::class_labels(s.object_class).front();
+        float best_overlap = -1.0f;
+        for (const database::Part& p : index_.db().models[s.reference_model].parts) {
+            assembly::Rect r = assembly::projected_rect(p.mesh, canvas);
+            glm::vec2 a = glm::max(lo, r.lo), b = glm::min(hi, r.hi);
+            float overlap = std::max(0.0f, b.x - a.x) * std::max(0.0f, b.y - a.y);
+            // A stroke inside no part: the nearest part's centre wins.
+            if (overlap <= 0.0f) overlap = -glm::distance(0.5f * (lo + hi), r.centre()) * 1e-3f;
+            if (overlap > best_overlap) best_overlap = overlap, best = p.label;
+        }
+        return best;
+    }
+
+    void finish_stroke() {
+        if (stroke_.size() < 2) {
+            stroke_.clear();
+            return;
+        }
+        if (session_->state().label.empty()) apply({{"op", "label"}, {"label", guess_label(stroke_)}});
+        json pts = json::array();
+        for (glm::vec2 p : stroke_) pts.push_back({p.x, p.y});
+        stroke_.clear();
+        apply({{"op", "stroke"}, {"points", pts}});
+        canvas_dirty_ = false;  // the stroke is already on the canvas; nothing to redraw
+        stroke_incremental_ok_ = true;
+    }
+
+    void erase_near(glm::vec2 p) {
+        const auto& strokes = session_->state().sketch.strokes;
+        int best = -1;
+        float best_d = 12.0f;
+        for (size_t i = 0; i < strokes.size(); ++i)
+            for (glm::vec2 q : strokes[i].points)
+                if (float d = glm::distance(p, q); d < best_d) best_d = d, best = int(i);
+        if (best >= 0) apply({{"op", "erase_stroke"}, {"index", best}});
+    }
+
+    void choose_candidate(size_t i) {
+        const session::SessionState& s = session_->state();
+        if (i >= s.candidates.size()) return;
+        const retrieval::PartRef& p = s.candidates[i].part;
+        auto t0 = Clock::now();
+        apply({{"op", "choose"}, {"rank", i}, {"part", {{"model", index_.db().models[p.model].name}, {"part", p.part}}}});
+        last_assembly_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    }
+
+    void accept_suggestion(size_t i) {
+        const session::SessionState& s = session_->state();
+        if (i >= s.suggestions.size()) return;
+        const retrieval::PartRef& p = s.suggestions[i];
+        auto t0 = Clock::now();
+        apply({{"op", "suggestion"}, {"index", i}, {"part", {{"model", index_.db().models[p.model].name}, {"part", p.part}}}});
+        last_assembly_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    }
+
+    void export_design() {
+        if (session_->state().design.parts.empty()) {
+            status_ = "nothing to export yet";
+            return;
+        }
+        session::export_all(*session_, o_.out_dir, "studio-design");
+        status_ = "exported " + (o_.out_dir / "studio-design").string() + ".{glb,gltf,obj,png}";
+    }
+
+    void save_session() {
+        session_->save(o_.out_dir / "studio-session.json");
+        status_ = "saved " + (o_.out_dir / "studio-session.json").string();
+    }
+
+    void shortcut(int key, int mods) {
+        bool ctrl = (mods & GLFW_MOD_CONTROL) != 0, shift = (mods & GLFW_MOD_SHIFT) != 0;
+        if (ctrl && key == GLFW_KEY_Z && !shift) undo();
+        else if (ctrl && (key == GLFW_KEY_Y || (key == GLFW_KEY_Z && shift))) redo();
+        else if (ctrl && key == GLFW_KEY_S) save_session();
+        else if (ctrl && key == GLFW_KEY_E) export_design();
+        else if (key == GLFW_KEY_E) eraser_ = !eraser_;
+        else if (key == GLFW_KEY_C) apply({{"op", "clear_sketch"}});
+        else if (key == GLFW_KEY_F1) help_ = !help_;
+        else if (key == GLFW_KEY_ESCAPE) quit_ = true;
+        else if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) {
+            size_t i = size_t(key - GLFW_KEY_1);
+            if (!session_->state().candidates.empty()) choose_candidate(i);
+            else accept_suggestion(i);
+        }
+    }
+
+    void script_shortcut(const std::string& name) {
+        std::string k = name;
+        int mods = 0;
+        if (k.rfind("ctrl+", 0) == 0) mods |= GLFW_MOD_CONTROL, k = k.substr(5);
+        if (k.rfind("shift+", 0) == 0) mods |= GLFW_MOD_SHIFT, k = k.substr(6);
+        static const std::map<std::string, int> keys = {{"z", GLFW_KEY_Z}, {"y", GLFW_KEY_Y}, {"s", GLFW_KEY_S}, {"e", GLFW_KEY_E},
+                                                       {"c", GLFW_KEY_C}, {"f1", GLFW_KEY_F1}, {"escape", GLFW_KEY_ESCAPE}};
+        if (k.size() == 1 && k[0] >= '1' && k[0] <= '9') return shortcut(GLFW_KEY_1 + (k[0] - '1'), mods);
+        auto it = keys.find(k);
+        if (it == keys.end()) throw std::runtime_error("unknown key '" + name + "'");
+        shortcut(it->second, mods);
+    }
+
+    // ---- pictures --------------------------------------------------------------------------
+    void redraw_canvas() {
+        const session::SessionState& s = session_->state();
+        assembly::CanvasView canvas = session::canvas_of(s);
+        if (shadow_key_ != std::make_tuple(s.reference_model, s.azimuth, s.elevation)) {
+            geometry::Mesh reference;
+            for (const database::Part& p : index_.db().models[s.reference_model].parts) geometry::append(reference, p.mesh);
+            shadow_ = session::canvas_line_drawing(reference, canvas);
+            shadow_key_ = {s.reference_model, s.azimuth, s.elevation};
+        }
+        geometry::Mesh placed;
+        for (const assembly::PlacedPart& p : s.design.parts) geometry::append(placed, p.mesh);
+        features::LineImage design = session::canvas_line_drawing(placed, canvas);
+        uint8_t* px = canvas_tex_->pixels();
+        for (int y = 0; y < kCanvas; ++y)
+            for (int x = 0; x < kCanvas; ++x) {
+                uint8_t* p = px + (size_t(y) * kCanvas + size_t(x)) * 4;
+                uint8_t v = shadow_.at(x, y) ? 205 : 255;
+                p[0] = p[1] = p[2] = v;
+                p[3] = 255;
+                if (design.at(x, y)) p[0] = 120, p[1] = 130, p[2] = 150;
+            }
+        for (const features::Stroke& st : s.sketch.strokes)
+            for (size_t i = 1; i < st.points.size(); ++i) stamp_segment(px, kCanvas, kCanvas, st.points[i - 1], st.points[i], 1.4f, kStrokeColor);
+        canvas_tex_->mark_dirty();
+    }
+
+    void redraw_design() {
+        const session::SessionState& s = session_->state();
+        assembly::CanvasView view = assembly::canvas_view(s.azimuth + orbit_.x, std::clamp(s.elevation + orbit_.y, -89.0f, 89.0f), kCanvas);
+        view.half_extent /= zoom_;
+        const assembly::Design& d = preview_ ? *preview_ : s.design;
+        design_tex_->update(session::render_design_shaded(d, view));
+    }
+
+    void redraw_gallery() {
+        const session::SessionState& s = session_->state();
+        contours::ViewFrame frame = session::canvas_of(s).frame;
+        for (size_t i = 0; i < size_t(kThumbs); ++i) {
+            const database::Part* part = nullptr;
+            if (!s.candidates.empty() && i < s.candidates.size()) part = &index_.db().models[s.candidates[i].part.model].parts[s.candidates[i].part.part];
+            else if (s.candidates.empty() && i < s.suggestions.size()) part = &index_.db().models[s.suggestions[i].model].parts[s.suggestions[i].part];
+            if (!part) continue;
+            thumbs_[i]->update(render::render_shaded({{&part->mesh, render::label_color(part->label)}}, frame, kThumb));
+        }
+    }
+
+    // Hovering a candidate shows it assembled into the design, without changing the session.
+    void preview(std::optional<size_t> hovered) {
+        if (hovered == preview_index_) return;
+        preview_index_ = hovered;
+        preview_.reset();
+        const session::SessionState& s = session_->state();
+        if (hovered) {
+            retrieval::PartRef p = !s.candidates.empty() ? s.candidates[*hovered].part : s.suggestions[*hovered];
+            preview_ = s.design;
+            std::optional<assembly::Rect> rect = !s.candidates.empty() ? assembly::sketch_rect(s.sketch, session::canvas_of(s)) : std::nullopt;
+            assembly::add_part(*preview_, index_.db().models, {p.model, p.part}, session::canvas_of(s), rect);
+        }
+        design_dirty_ = true;
+    }
+
+    // ---- frame -----------------------------------------------------------------------------
+    void frame() {
+        auto t0 = Clock::now();
+        poll_retrieval();
+        ImGui_ImplVulkan_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        play_script();
+        ImGui::NewFrame();
+        build_ui();
+        ImGui::Render();
+        if (canvas_dirty_) redraw_canvas(), canvas_dirty_ = false;
+        if (design_dirty_) redraw_design(), design_dirty_ = false;
+        if (gallery_dirty_) redraw_gallery(), gallery_dirty_ = false;
+        std::filesystem::path shot = pending_screenshot_;
+        pending_screenshot_.clear();
+        bool drawn = vk_.draw(
+            [&](VkCommandBuffer cmd) {
+                canvas_tex_->record_upload(cmd);
+                design_tex_->record_upload(cmd);
+                for (auto& t : thumbs_) t->record_upload(cmd);
+            },
+            [&](VkCommandBuffer cmd) {
+                images_->begin_frame(cmd);
+                ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
+            },
+            shot);
+        if (!drawn && !shot.empty()) pending_screenshot_ = shot;  // minimised: take it when there is a frame again
+        if (!drawn) glfwWaitEventsTimeout(0.05);
+        ++frames_;
+        double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        frame_ms_.push_back(ms);
+        recent_ms_.push_back(ms);
+        if (recent_ms_.size() > 120) recent_ms_.pop_front();
+    }
+
+    void register_widget(const std::string& name) { widgets_[name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
+
+    void build_ui() {
+        const session::SessionState& s = session_->state();
+        ImGuiIO& io = ImGui::GetIO();
+        const float W = io.DisplaySize.x, H = io.DisplaySize.y;
+        const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+        // Toolbar.
+        ImGui::SetNextWindowPos({0, 0});
+        ImGui::SetNextWindowSize({W, 64});
+        ImGui::Begin("toolbar", nullptr, fixed | ImGuiWindowFlags_NoTitleBar);
+        for (database::ObjectClass c : database::kAllClasses) {
+            std::string name = database::class_name(c);
+            bool current = s.has_class && s.object_class == c;
+            if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.2f, 0.5f, 0.9f, 1.0f));
+            if (ImGui::Button(name.c_str())) apply({{"op", "class"}, {"class", name}});
+            if (current) ImGui::PopStyleColor();
+            register_widget("class:" + name);
+            ImGui::SameLine();
+        }
+        ImGui::TextUnformatted("  drawing:");
+        for (const std::string& label : database::class_labels(s.object_class)) {
+            ImGui::SameLine();
+            bool current = s.label == label;
+            if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.2f, 0.6f, 0.3f, 1.0f));
+            if (ImGui::SmallButton(label.c_str())) apply({{"op", "label"}, {"label", label}});
+            if (current) ImGui::PopStyleColor();
+            register_widget("label:" + label);
+        }
+        if (ImGui::Button("undo")) undo();
+        register_widget("undo");
+        ImGui::SameLine();
+        if (ImGui::Button("redo")) redo();
+        register_widget("redo");
+        ImGui::SameLine();
+        if (ImGui::Button("clear")) apply({{"op", "clear_sketch"}});
+        register_widget("clear");
+        ImGui::SameLine();
+        if (ImGui::Checkbox("eraser", &eraser_)) {}
+        register_widget("eraser");
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(110);
+        float l1 = float(s.lambda1), l2 = float(s.lambda2);
+        bool changed = ImGui::SliderFloat("lambda1", &l1, 0.0f, 1.0f, "%.2f");
+        bool released1 = ImGui::IsItemDeactivatedAfterEdit();
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(110);
+        changed |= ImGui::SliderFloat("lambda2", &l2, 0.0f, 1.0f, "%.2f");
+        bool released2 = ImGui::IsItemDeactivatedAfterEdit();
+        if (changed) pending_lambdas_ = {l1, l2};
+        if ((released1 || released2) && pending_lambdas_)
+            apply({{"op", "lambda"}, {"lambda1", pending_lambdas_->x}, {"lambda2", pending_lambdas_->y}}), pending_lambdas_.reset();
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(90);
+        int top = int(s.top);
+        if (ImGui::SliderInt("top", &top, 4, 12) && ImGui::IsItemDeactivatedAfterEdit()) apply({{"op", "top"}, {"top", top}});
+        if (ImGui::IsItemDeactivatedAfterEdit() && size_t(top) != s.top) apply({{"op", "top"}, {"top", top}});
+        ImGui::SameLine();
+        if (ImGui::Button("save session")) save_session();
+        register_widget("save");
+        ImGui::SameLine();
+        if (ImGui::Button("export")) export_design();
+        register_widget("export");
+        ImGui::SameLine();
+        if (ImGui::Button("help (F1)")) help_ = !help_;
+        register_widget("help");
+        ImGui::End();
+
+        const float top_y = 68, panel = float(kCanvas);
+        // Canvas.
+        ImGui::SetNextWindowPos({4, top_y});
+        ImGui::SetNextWindowSize({panel + 16, panel + 40});
+        ImGui::Begin("canvas (sketch here)", nullptr, fixed);
+        ImVec2 origin = ImGui::GetCursorScreenPos();
+        images_->image(*canvas_tex_, {panel, panel});
+        register_widget("canvas");
+        canvas_origin_ = origin;
+        bool hovered = ImGui::IsItemHovered();
+        glm::vec2 mouse(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
+        if (hovered && ImGui::IsMouseClicked(0)) {
+            if (eraser_) erase_near(mouse);
+            else drawing_ = true, stroke_.clear();
+        }
+        if (drawing_ && io.MouseDown[0]) {
+            glm::vec2 p = glm::clamp(mouse, glm::vec2(0.0f), glm::vec2(panel - 1));
+            if (stroke_.empty() || glm::distance(stroke_.back(), p) >= 1.5f) {
+                // Incremental: only the new segment is drawn into the canvas texture.
+                if (!stroke_.empty()) {
+                    stamp_segment(canvas_tex_->pixels(), kCanvas, kCanvas, stroke_.back(), p, 1.4f, kStrokeColor);
+                    canvas_tex_->mark_dirty();
+                }
+                stroke_.push_back(p);
+            }
+        }
+        if (drawing_ && !io.MouseDown[0]) drawing_ = false, finish_stroke();
+        ImGui::End();
+
+        // Design.
+        ImGui::SetNextWindowPos({panel + 24, top_y});
+        ImGui::SetNextWindowSize({panel + 16, panel + 40});
+        ImGui::Begin("design (drag to orbit, wheel to zoom)", nullptr, fixed);
+        images_->image(*design_tex_, {panel, panel});
+        register_widget("design");
+        if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) zoom_ = std::clamp(zoom_ * std::pow(1.1f, io.MouseWheel), 0.5f, 4.0f), design_dirty_ = true;
+        if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(0)) orbiting_ = true;
+        if (orbiting_ && io.MouseDown[0]) {
+            if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) orbit_ += glm::vec2(io.MouseDelta.x, io.MouseDelta.y) * 0.4f, design_dirty_ = true;
+        }
+        if (orbiting_ && !io.MouseDown[0]) {
+            orbiting_ = false;
+            if (orbit_ != glm::vec2(0.0f)) {
+                float az = std::fmod(s.azimuth + orbit_.x + 360.0f, 360.0f), el = std::clamp(s.elevation + orbit_.y, -89.0f, 89.0f);
+                orbit_ = glm::vec2(0.0f);
+                apply({{"op", "view"}, {"azimuth", std::round(az)}, {"elevation", std::round(el)}});
+            }
+        }
+        ImGui::End();
+
+        // Gallery.
+        const session::SessionState& st = session_->state();
+        bool candidates = !st.candidates.empty();
+        size_t n = std::min<size_t>(kThumbs, candidates ? st.candidates.size() : st.suggestions.size());
+        ImGui::SetNextWindowPos({2 * panel + 44, top_y});
+        ImGui::SetNextWindowSize({std::max(W - 2 * panel - 48, 2.0f * kThumb + 40), panel + 40});
+        ImGui::Begin(candidates ? "candidates (click to place)" : "suggestions (click to add)", nullptr, fixed);
+        if (st.retrieval_pending || worker_->busy()) ImGui::TextUnformatted("retrieving...");
+        std::optional<size_t> hover;
+        for (size_t i = 0; i < n; ++i) {
+            ImGui::PushID(int(i));
+            ImGui::BeginGroup();
+            bool clicked = images_->image_button("thumb", *thumbs_[i], {float(kThumb), float(kThumb)});
+            register_widget((candidates ? "candidate:" : "suggestion:") + std::to_string(i));
+            if (ImGui::IsItemHovered()) hover = i;
+            if (candidates) ImGui::Text("%zu  %.3f", i + 1, st.candidates[i].score);
+            else ImGui::Text("%zu  %s", i + 1, index_.db().models[st.suggestions[i].model].parts[st.suggestions[i].part].label.c_str());
+            ImGui::EndGroup();
+            ImGui::PopID();
+            if (i % 2 == 0) ImGui::SameLine();
+            if (clicked) {
+                ImGui::End();
+                preview_index_.reset();
+                if (candidates) choose_candidate(i);
+                else accept_suggestion(i);
+                return;
+            }
+        }
+        ImGui::End();
+        if (!drawing_ && !orbiting_) preview(hover);
+
+        // Design parts: removal.
+        ImGui::SetNextWindowPos({4, top_y + panel + 44});
+        ImGui::SetNextWindowSize({2 * panel + 36, std::max(H - top_y - panel - 70, 40.0f)});
+        ImGui::Begin("parts", nullptr, fixed | ImGuiWindowFlags_NoTitleBar);
+        ImGui::Text("design: %zu parts", st.design.parts.size());
+        for (size_t i = 0; i < st.design.parts.size(); ++i) {
+            const assembly::PlacedPart& p = st.design.parts[i];
+            if (p.mirror_of >= 0) continue;
+            ImGui::SameLine();
+            std::string label = "x " + p.label + "##" + std::to_string(i);
+            if (ImGui::SmallButton(label.c_str())) {
+                ImGui::End();
+                apply({{"op", "remove"}, {"index", i}});
+                return;
+            }
+            register_widget("remove:" + std::to_string(i));
+        }
+        ImGui::End();
+
+        // Status line.
+        std::vector<double> recent(recent_ms_.begin(), recent_ms_.end());
+        std::sort(recent.begin(), recent.end());
+        double median = recent.empty() ? 0.0 : recent[recent.size() / 2];
+        ImGui::SetNextWindowPos({0, H - 24});
+        ImGui::SetNextWindowSize({W, 24});
+        ImGui::Begin("status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar);
+        ImGui::Text("frame %.1f ms | retrieval %.1f ms | assembly %.1f ms | %zu strokes | step %zu of %zu | %s", median, last_retrieval_ms_,
+                    last_assembly_ms_, st.sketch.strokes.size(), session_->cursor(), session_->steps().size(),
+                    status_.empty() ? (eraser_ ? "eraser on" : "") : status_.c_str());
+        ImGui::End();
+
+        if (help_) {
+            ImGui::SetNextWindowPos({W * 0.5f - 200, H * 0.5f - 130}, ImGuiCond_Appearing);
+            ImGui::Begin("help", &help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+            ImGui::TextUnformatted(
+                "Pick a class, then sketch a part over the grey reference drawing.\n"
+                "The gallery fills with candidates as you draw; click one to place it.\n"
+                "After a placement the gallery suggests parts to add next.\n\n"
+                "Ctrl+Z undo          Ctrl+Y or Ctrl+Shift+Z redo\n"
+                "E  eraser on/off     C  clear the sketch\n"
+                "1-9  choose candidate or suggestion N\n"
+                "Ctrl+S  save session Ctrl+E  export glb/gltf/OBJ/PNG\n"
+                "Drag the design to orbit (the canvas turns with it), wheel to zoom.\n"
+                "F1  this help        Esc  quit");
+            ImGui::End();
+        }
+    }
+
+    // ---- scripted input -------------------------------------------------------------------
+    void play_script() {
+        ImGuiIO& io = ImGui::GetIO();
+        if (script_.empty() && synthetic_.empty()) return;
+        if (synthetic_.empty()) {
+            if (script_pos_ >= script_.size()) return;
+            if (!expand(script_[script_pos_])) return;  // still waiting
+            ++script_pos_;
+            if (synthetic_.empty()) return;
+        }
+        // One synthetic mouse state per frame, overriding the platform's.
+        MouseState m = synthetic_.front();
+        synthetic_.pop_front();
+        io.MousePos = {m.pos.x, m.pos.y};
+        io.MouseDown[0] = m.down;
+    }
+
+    struct MouseState {
+        glm::vec2 pos;
+        bool down;
+    };
+
+    // Turns a script event into frames of mouse states, or acts on it; false while waiting.
+    bool expand(const InputEvent& e) {
+        try {
+            switch (e.kind) {
+                case InputEvent::Kind::Click: {
+                    auto it = widgets_.find(e.name);
+                    if (it == widgets_.end()) {
+                        if (++wait_frames_ < 120) return false;  // the widget may appear in a frame or two
+                        throw std::runtime_error("no widget named '" + e.name + "'");
+                    }
+                    wait_frames_ = 0;
+                    glm::vec2 c(it->second.centre().x, it->second.centre().y);
+                    synthetic_.push_back({c, false});
+                    synthetic_.push_back({c, true});
+                    synthetic_.push_back({c, false});
+                    synthetic_.push_back({c + glm::vec2(0.0f, 0.0f), false});
+                    return true;
+                }
+                case InputEvent::Kind::Draw: {
+                    glm::vec2 o(canvas_origin_.x, canvas_origin_.y);
+                    synthetic_.push_back({o + e.points.front(), false});
+                    for (glm::vec2 p : e.points) synthetic_.push_back({o + p, true});
+                    synthetic_.push_back({o + e.points.back(), false});
+                    return true;
+                }
+                case InputEvent::Kind::DragDesign: {
+                    auto it = widgets_.find("design");
+                    if (it == widgets_.end()) return false;
+                    glm::vec2 c(it->second.centre().x, it->second.centre().y);
+                    synthetic_.push_back({c, false});
+                    for (int i = 0; i <= 10; ++i) synthetic_.push_back({c + e.delta * (float(i) / 10.0f), true});
+                    synthetic_.push_back({c + e.delta, false});
+                    return true;
+                }
+                case InputEvent::Kind::Key: script_shortcut(e.name); return true;
+                case InputEvent::Kind::Wait: {
+                    const session::SessionState& s = session_->state();
+                    bool ready = !s.retrieval_pending && !worker_->busy() && !s.candidates.empty() && !gallery_dirty_;
+                    if (!ready && ++wait_frames_ > 3000) throw std::runtime_error("the gallery did not fill in 3000 frames");
+                    if (ready) wait_frames_ = 0;
+                    return ready;
+                }
+                case InputEvent::Kind::WaitFrames:
+                    if (++wait_frames_ < e.frames) return false;
+                    wait_frames_ = 0;
+                    return true;
+                case InputEvent::Kind::Screenshot: pending_screenshot_ = o_.out_dir / (e.name + ".png"); return true;
+                case InputEvent::Kind::Resize: glfwSetWindowSize(window_, e.size.x, e.size.y); return true;
+                case InputEvent::Kind::Minimize: glfwIconifyWindow(window_); return true;
+                case InputEvent::Kind::Restore: glfwRestoreWindow(window_); return true;
+                case InputEvent::Kind::Quit: quit_ = true; return true;
+            }
+        } catch (const std::exception& ex) {
+            script_error_ = "input script event " + std::to_string(script_pos_ + 1) + ": " + ex.what();
+            std::fprintf(stderr, "s2d studio: %s\n", script_error_.c_str());
+            quit_ = true;
+        }
+        return true;
+    }
+
+    // ---- measurement ------------------------------------------------------------------------
+    // A canvas with `bench_strokes` strokes and a design of several parts, for frame timing.
+    void add_bench_content() {
+        const session::SessionState& s = session_->state();
+        const database::Model& ref = index_.db().models[s.reference_model];
+        for (size_t i = 0; i < ref.parts.size() && session_->state().design.parts.size() < 6; ++i)
+            if (ref.parts[i].counterpart < 0 || size_t(ref.parts[i].counterpart) > i)
+                apply({{"op", "choose"}, {"rank", 0}, {"part", {{"model", ref.name}, {"part", i}}}});
+        apply({{"op", "label"}, {"label", ref.parts[0].label}});
+        std::mt19937 rng(1);
+        std::uniform_real_distribution<float> u(20.0f, float(kCanvas) - 20.0f);
+        for (int i = 0; i < o_.bench_strokes; ++i) {
+            glm::vec2 a(u(rng), u(rng));
+            json pts = json::array();
+            for (int k = 0; k < 12; ++k) pts.push_back({a.x + 3.0f * float(k), a.y + 8.0f * std::sin(float(k) * 0.6f)});
+            session_->apply({{"op", "stroke"}, {"points", pts}});
+        }
+        state_changed();
+    }
+
+    void write_frame_stats() {
+        if (o_.frame_stats.empty() || frame_ms_.size() < 3) return;
+        // The first frames build pictures and pipelines; leave them out.
+        std::vector<double> v(frame_ms_.begin() + std::min<size_t>(frame_ms_.size() / 10, 30), frame_ms_.end());
+        std::sort(v.begin(), v.end());
+        auto at = [&](double q) { return v[size_t(q * double(v.size() - 1))]; };
+        json j = {{"frames", v.size()},        {"median_ms", at(0.5)},
+                  {"p99_ms", at(0.99)},        {"max_ms", v.back()},
+                  {"fps_median", 1000.0 / at(0.5)}, {"strokes", session_->state().sketch.strokes.size()},
+                  {"design_parts", session_->state().design.parts.size()}, {"width", vk_.extent().width},
+                  {"height", vk_.extent().height},   {"device", context_.device_info().name},
+                  {"swapchain_rebuilds", vk_.swapchain_rebuilds()}};
+        io::write_file_atomically(o_.frame_stats, j.dump(1) + "\n");
+    }
+
+    void init_imgui() {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;
+        ImGui::StyleColorsLight();
+        ImGui_ImplGlfw_InitForVulkan(window_, true);
+        VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16}};
+        VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+        pi.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+        pi.maxSets = 16;
+        pi.poolSizeCount = 1;
+        pi.pPoolSizes = sizes;
+        VkDescriptorPool pool = VK_NULL_HANDLE;
+        S2D_VK_CHECK(vkCreateDescriptorPool(context_.device(), &pi, nullptr, &pool));
+        imgui_pool_ = UniqueDescriptorPool(context_.device(), pool);
+        ImGui_ImplVulkan_InitInfo info{};
+        info.Instance = context_.instance();
+        info.PhysicalDevice = context_.physical_device();
+        info.Device = context_.device();
+        info.QueueFamily = context_.queue_family();
+        info.Queue = context_.queue();
+        info.DescriptorPool = pool;
+        info.MinImageCount = 2;
+        info.ImageCount = std::max(2u, vk_.image_count());
+        info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+        info.CheckVkResultFn = check_vk;
+        ImGui_ImplVulkan_Init(&info, vk_.render_pass());
+        context_.submit_and_wait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+        ImGui_ImplVulkan_DestroyFontUploadObjects();
+    }
+
+    const StudioOptions& o_;
+    GLFWwindow* window_;
+    gpu::Context& context_;
+    VulkanWindow vk_;
+    retrieval::RetrievalIndex index_;
+    std::unique_ptr<session::Session> session_;
+    std::unique_ptr<RetrievalWorker> worker_;
+    UniqueDescriptorPool imgui_pool_;
+    std::unique_ptr<TextureSet> textures_;
+    std::unique_ptr<ImagePipeline> images_;
+    std::unique_ptr<Texture> canvas_tex_, design_tex_;
+    std::vector<std::unique_ptr<Texture>> thumbs_;
+    features::LineImage shadow_;
+    std::tuple<uint32_t, float, float> shadow_key_{UINT32_MAX, 0.0f, 0.0f};
+    bool canvas_dirty_ = true, design_dirty_ = true, gallery_dirty_ = true;
+    bool stroke_incremental_ok_ = false;
+    std::vector<glm::vec2> stroke_;
+    bool drawing_ = false, orbiting_ = false, eraser_ = false, help_ = false, quit_ = false;
+    glm::vec2 orbit_{0.0f};
+    float zoom_ = 1.0f;
+    std::optional<glm::vec2> pending_lambdas_;
+    std::optional<assembly::Design> preview_;
+    std::optional<size_t> preview_index_;
+    ImVec2 canvas_origin_{0, 0};
+    std::map<std::string, Rect> widgets_;
+    std::vector<InputEvent> script_;
+    size_t script_pos_ = 0;
+    std::deque<MouseState> synthetic_;
+    int wait_frames_ = 0;
+    std::string script_error_;
+    std::filesystem::path pending_screenshot_;
+    std::string status_;
+    double last_retrieval_ms_ = 0.0, last_assembly_ms_ = 0.0;
+    int frames_ = 0;
+    std::vector<double> frame_ms_;
+    std::deque<double> recent_ms_;
+};
+
+}  // namespace
+
+int run_studio(const StudioOptions& o) {
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((!display || !*display) && (!wayland || !*wayland))
+        throw std::runtime_error("no display (neither DISPLAY nor WAYLAND_DISPLAY is set): the studio needs a window. Without one, "
+                                 "design headlessly: s2d design default --script ui/demos/demo-chair.json --out DIR");
+    if (!glfwInit()) throw std::runtime_error("cannot open the display " + std::string(display ? display : wayland) + " (glfwInit failed)");
+    struct Terminate {
+        ~Terminate() { glfwTerminate(); }
+    } terminate;
+    if (!glfwVulkanSupported()) throw std::runtime_error("GLFW finds no Vulkan loader for windows");
+    uint32_t n = 0;
+    const char** required = glfwGetRequiredInstanceExtensions(&n);
+    gpu::ContextOptions co = o.context;
+    co.surface_support = true;
+    for (uint32_t i = 0; i < n; ++i) co.surface_extensions.push_back(required[i]);
+    gpu::Context context(co);
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    GLFWwindow* window = glfwCreateWindow(o.width, o.height, "s2d studio", nullptr, nullptr);
+    if (!window) throw std::runtime_error("cannot create a window on the display");
+    int code = 0;
+    {
+        Studio studio(o, window, context);
+        code = studio.run();
+    }
+    glfwDestroyWindow(window);
+    return code;
+}
+
+}  // namespace s2d::studio

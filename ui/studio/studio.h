@@ -1,0 +1,32 @@
+#pragma once
+// The interactive studio (paper, Figure "interface"): GLFW + Dear ImGui on the engine's Vulkan
+// device. Left, the canvas: the class's reference model as a light line drawing to sketch
+// over, and the strokes; middle, the design, shaded, orbited by dragging (which also turns
+// the canvas and the view the sketch is matched from); right, the gallery: candidates while
+// sketching (retrieved off the UI thread as the user draws), suggestions after a placement.
+// Everything the user does is a session step (engine/session), so undo and redo cover all of
+// it, the session autosaves, and a saved session replays through `s2d design`.
+#include <filesystem>
+#include <string>
+
+#include "database/store.h"
+#include "engine/gpu/context.h"
+
+namespace s2d::studio {
+
+struct StudioOptions {
+    const database::Database* db = nullptr;  // built with views
+    gpu::ContextOptions context;       // device choice and validation (surface support is added)
+    std::filesystem::path out_dir;     // exports, saved sessions, screenshots
+    std::filesystem::path input;       // scripted input (input_script.h); empty: interactive
+    std::filesystem::path frame_stats; // write frame-time statistics (JSON) here at exit
+    int width = 1280, height = 800;
+    int bench_strokes = 0;             // start with this many strokes on the canvas (frame-rate measurement)
+    int bench_frames = 0;              // with bench_strokes: quit after this many frames
+};
+
+// Returns the process exit code. Throws std::runtime_error for a missing display and other
+// start-up failures, with a message that says what to do.
+int run_studio(const StudioOptions& options);
+
+}  // namespace s2d::studio

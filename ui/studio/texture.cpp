@@ -1,0 +1,146 @@
+#include "ui/studio/texture.h"
+
+#include <cstring>
+#include <stdexcept>
+
+#include "engine/gpu/check.h"
+
+namespace s2d::studio {
+
+TextureSet::TextureSet(gpu::Context& context, uint32_t max_textures) : context_(context) {
+    VkDevice d = context.device();
+    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    si.magFilter = si.minFilter = VK_FILTER_LINEAR;
+    si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    si.maxLod = 1.0f;
+    VkSampler s = VK_NULL_HANDLE;
+    S2D_VK_CHECK(vkCreateSampler(d, &si, nullptr, &s));
+    sampler_ = UniqueSampler(d, s);
+    VkDescriptorSetLayoutBinding b{};
+    b.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    b.descriptorCount = 1;
+    b.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
+    VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    li.bindingCount = 1;
+    li.pBindings = &b;
+    VkDescriptorSetLayout l = VK_NULL_HANDLE;
+    S2D_VK_CHECK(vkCreateDescriptorSetLayout(d, &li, nullptr, &l));
+    layout_ = UniqueDescriptorSetLayout(d, l);
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, max_textures};
+    VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pi.maxSets = max_textures;
+    pi.poolSizeCount = 1;
+    pi.pPoolSizes = &size;
+    VkDescriptorPool p = VK_NULL_HANDLE;
+    S2D_VK_CHECK(vkCreateDescriptorPool(d, &pi, nullptr, &p));
+    pool_ = UniqueDescriptorPool(d, p);
+}
+
+VkDescriptorSet TextureSet::allocate() {
+    VkDescriptorSetLayout l = layout_.get();
+    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    ai.descriptorPool = pool_.get();
+    ai.descriptorSetCount = 1;
+    ai.pSetLayouts = &l;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    S2D_VK_CHECK(vkAllocateDescriptorSets(context_.device(), &ai, &set));
+    return set;
+}
+
+Texture::Texture(TextureSet& set, int width, int height) : context_(set.context()), width_(width), height_(height) {
+    VkDevice d = context_.device();
+    VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    ii.imageType = VK_IMAGE_TYPE_2D;
+    ii.format = VK_FORMAT_R8G8B8A8_UNORM;
+    ii.extent = {uint32_t(width), uint32_t(height), 1};
+    ii.mipLevels = ii.arrayLayers = 1;
+    ii.samples = VK_SAMPLE_COUNT_1_BIT;
+    ii.tiling = VK_IMAGE_TILING_OPTIMAL;
+    ii.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    VkImage image = VK_NULL_HANDLE;
+    S2D_VK_CHECK(vkCreateImage(d, &ii, nullptr, &image));
+    image_ = gpu::UniqueImage(d, image);
+    VkMemoryRequirements req{};
+    vkGetImageMemoryRequirements(d, image, &req);
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = context_.find_memory_type(req.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    VkDeviceMemory m = VK_NULL_HANDLE;
+    S2D_VK_CHECK(vkAllocateMemory(d, &ai, nullptr, &m));
+    memory_ = gpu::UniqueMemory(d, m);
+    S2D_VK_CHECK(vkBindImageMemory(d, image, m, 0));
+    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vi.image = image;
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.format = ii.format;
+    vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkImageView view = VK_NULL_HANDLE;
+    S2D_VK_CHECK(vkCreateImageView(d, &vi, nullptr, &view));
+    view_ = gpu::UniqueImageView(d, view);
+
+    VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    bi.size = VkDeviceSize(width) * height * 4;
+    bi.usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+    VkBuffer b = VK_NULL_HANDLE;
+    S2D_VK_CHECK(vkCreateBuffer(d, &bi, nullptr, &b));
+    staging_ = gpu::UniqueBuffer(d, b);
+    vkGetBufferMemoryRequirements(d, b, &req);
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = context_.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    S2D_VK_CHECK(vkAllocateMemory(d, &ai, nullptr, &m));
+    staging_memory_ = gpu::UniqueMemory(d, m);
+    S2D_VK_CHECK(vkBindBufferMemory(d, b, m, 0));
+    S2D_VK_CHECK(vkMapMemory(d, m, 0, VK_WHOLE_SIZE, 0, &mapped_));
+    std::memset(mapped_, 255, size_t(width) * height * 4);
+
+    set_ = set.allocate();
+    VkDescriptorImageInfo info{set.sampler(), view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = set_;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w.pImageInfo = &info;
+    vkUpdateDescriptorSets(d, 1, &w, 0, nullptr);
+}
+
+void Texture::update(const image::Image8& picture) {
+    if (picture.width != width_ || picture.height != height_) throw std::invalid_argument("texture update of another size");
+    uint8_t* dst = pixels();
+    for (size_t i = 0; i < size_t(width_) * height_; ++i) {
+        const uint8_t* s = picture.pixels.data() + i * size_t(picture.channels);
+        dst[i * 4 + 0] = s[0];
+        dst[i * 4 + 1] = picture.channels >= 3 ? s[1] : s[0];
+        dst[i * 4 + 2] = picture.channels >= 3 ? s[2] : s[0];
+        dst[i * 4 + 3] = 255;
+    }
+    dirty_ = true;
+}
+
+void Texture::record_upload(VkCommandBuffer commands) {
+    if (!dirty_) return;
+    VkImageMemoryBarrier to_dst{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    to_dst.srcAccessMask = initialised_ ? VK_ACCESS_SHADER_READ_BIT : 0;
+    to_dst.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    to_dst.oldLayout = initialised_ ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED;
+    to_dst.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    to_dst.srcQueueFamilyIndex = to_dst.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    to_dst.image = image_.get();
+    to_dst.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(commands, initialised_ ? VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT : VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+                         VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &to_dst);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {uint32_t(width_), uint32_t(height_), 1};
+    vkCmdCopyBufferToImage(commands, staging_.get(), image_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    VkImageMemoryBarrier to_read = to_dst;
+    to_read.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    to_read.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+    to_read.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    to_read.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 1,
+                         &to_read);
+    dirty_ = false;
+    initialised_ = true;
+}
+
+}  // namespace s2d::studio

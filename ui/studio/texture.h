@@ -1,0 +1,66 @@
+#pragma once
+// Pictures the studio shows through Dear ImGui (the canvas, the design, the gallery's
+// thumbnails): an RGBA image on the device, a persistently mapped staging buffer the CPU
+// writes into, and a descriptor set laid out as ImGui's Vulkan backend expects (one combined
+// image sampler for the fragment shader), so the set is the ImTextureID. Updates are recorded
+// into the frame's command buffer before its render pass.
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "engine/gpu/context.h"
+#include "engine/gpu/handle.h"
+#include "engine/image/png.h"
+
+namespace s2d::studio {
+
+using UniqueSampler = gpu::DeviceHandle<VkSampler, vkDestroySampler>;
+using UniqueDescriptorPool = gpu::DeviceHandle<VkDescriptorPool, vkDestroyDescriptorPool>;
+using UniqueDescriptorSetLayout = gpu::DeviceHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
+
+// What every texture shares: the sampler, the set layout and a pool for their sets.
+class TextureSet {
+public:
+    TextureSet(gpu::Context& context, uint32_t max_textures);
+    gpu::Context& context() { return context_; }
+    VkSampler sampler() const { return sampler_.get(); }
+    VkDescriptorSetLayout layout() const { return layout_.get(); }
+    VkDescriptorSet allocate();
+
+private:
+    gpu::Context& context_;
+    UniqueSampler sampler_;
+    UniqueDescriptorSetLayout layout_;
+    UniqueDescriptorPool pool_;
+};
+
+class Texture {
+public:
+    Texture(TextureSet& set, int width, int height);
+    int width() const { return width_; }
+    int height() const { return height_; }
+    void* imgui_id() const { return reinterpret_cast<void*>(set_); }
+    VkDescriptorSet descriptor_set() const { return set_; }
+    // Copies an RGB or RGBA picture of the texture's size into the staging buffer.
+    void update(const image::Image8& picture);
+    // Direct access to the staging pixels (RGBA), for incremental drawing; call mark_dirty() after.
+    uint8_t* pixels() { return static_cast<uint8_t*>(mapped_); }
+    void mark_dirty() { dirty_ = true; }
+    // Records the upload if the pixels changed since the last one.
+    void record_upload(VkCommandBuffer commands);
+
+private:
+    gpu::Context& context_;
+    int width_, height_;
+    gpu::UniqueImage image_;
+    gpu::UniqueMemory memory_;
+    gpu::UniqueImageView view_;
+    gpu::UniqueBuffer staging_;
+    gpu::UniqueMemory staging_memory_;
+    void* mapped_ = nullptr;
+    VkDescriptorSet set_ = VK_NULL_HANDLE;
+    bool dirty_ = true;
+    bool initialised_ = false;
+};
+
+}  // namespace s2d::studio
