@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build, and design with s2d on the embedded default
-# database. With a display this will open the studio (issue 7, not built yet); without one it
-# runs the bundled design scripts headlessly through `s2d design`: a chair, a table, an
+# database. With a display it opens the studio (`s2d studio`); without one it runs the
+# bundled design scripts headlessly through `s2d design`: a chair, a table, an
 # airplane, a vase, a lamp and a bird, each sketched part by part over the class's reference
 # model, retrieved in context, assembled and exported as glb, gltf and OBJ with pictures of
 # every step. The default database is built on first run (about 15 minutes on 2 cores, with a
@@ -16,6 +16,9 @@ s2d="${S2D_BUILD_DIR:-$root/build}/ui/s2d"
 out=${S2D_OUTPUT_DIR:-$root/s2d-output}
 "$s2d" devices
 "$s2d" default-database
+if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]]; then
+  exec "$s2d" studio default --out "$out/studio"
+fi
 "$s2d" generate --out "$out/collection"
 for demo in chair table airplane vase lamp bird; do
   "$s2d" design default --script "$root/ui/demos/demo-$demo.json" --out "$out/design-$demo"

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -185,6 +186,7 @@ private:
         for (glm::vec2 p : stroke_) pts.push_back({p.x, p.y});
         stroke_.clear();
         apply({{"op", "stroke"}, {"points", pts}});
+        stroke_ended_ = Clock::now();
         canvas_dirty_ = false;  // the stroke is already on the canvas; nothing to redraw
         stroke_incremental_ok_ = true;
     }
@@ -333,9 +335,20 @@ private:
         ImGui::NewFrame();
         build_ui();
         ImGui::Render();
+        std::vector<std::function<void()>> actions = std::move(deferred_);
+        deferred_.clear();
+        for (auto& a : actions) a();
         if (canvas_dirty_) redraw_canvas(), canvas_dirty_ = false;
         if (design_dirty_) redraw_design(), design_dirty_ = false;
-        if (gallery_dirty_) redraw_gallery(), gallery_dirty_ = false;
+        if (gallery_dirty_) {
+            redraw_gallery();
+            gallery_dirty_ = false;
+            // From the end of a stroke to its candidates on screen (this frame shows them).
+            if (stroke_ended_ && !session_->state().candidates.empty()) {
+                gallery_ms_.push_back(std::chrono::duration<double, std::milli>(Clock::now() - *stroke_ended_).count());
+                stroke_ended_.reset();
+            }
+        }
         std::filesystem::path shot = pending_screenshot_;
         pending_screenshot_.clear();
         bool drawn = vk_.draw(
@@ -360,6 +373,10 @@ private:
 
     void register_widget(const std::string& name) { widgets_[name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
 
+    // Widgets only queue what they do (later()); it runs after the frame's UI is built, so no
+    // step changes the session while the UI still reads the state it started from.
+    void later(std::function<void()> action) { deferred_.push_back(std::move(action)); }
+
     void build_ui() {
         const session::SessionState& s = session_->state();
         ImGuiIO& io = ImGui::GetIO();
@@ -374,7 +391,7 @@ private:
             std::string name = database::class_name(c);
             bool current = s.has_class && s.object_class == c;
             if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.2f, 0.5f, 0.9f, 1.0f));
-            if (ImGui::Button(name.c_str())) apply({{"op", "class"}, {"class", name}});
+            if (ImGui::Button(name.c_str())) later([this, name] { apply({{"op", "class"}, {"class", name}}); });
             if (current) ImGui::PopStyleColor();
             register_widget("class:" + name);
             ImGui::SameLine();
@@ -384,17 +401,17 @@ private:
             ImGui::SameLine();
             bool current = s.label == label;
             if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.2f, 0.6f, 0.3f, 1.0f));
-            if (ImGui::SmallButton(label.c_str())) apply({{"op", "label"}, {"label", label}});
+            if (ImGui::SmallButton(label.c_str())) later([this, label] { apply({{"op", "label"}, {"label", label}}); });
             if (current) ImGui::PopStyleColor();
             register_widget("label:" + label);
         }
-        if (ImGui::Button("undo")) undo();
+        if (ImGui::Button("undo")) later([this] { undo(); });
         register_widget("undo");
         ImGui::SameLine();
-        if (ImGui::Button("redo")) redo();
+        if (ImGui::Button("redo")) later([this] { redo(); });
         register_widget("redo");
         ImGui::SameLine();
-        if (ImGui::Button("clear")) apply({{"op", "clear_sketch"}});
+        if (ImGui::Button("clear")) later([this] { apply({{"op", "clear_sketch"}}); });
         register_widget("clear");
         ImGui::SameLine();
         if (ImGui::Checkbox("eraser", &eraser_)) {}
@@ -410,17 +427,17 @@ private:
         bool released2 = ImGui::IsItemDeactivatedAfterEdit();
         if (changed) pending_lambdas_ = {l1, l2};
         if ((released1 || released2) && pending_lambdas_)
-            apply({{"op", "lambda"}, {"lambda1", pending_lambdas_->x}, {"lambda2", pending_lambdas_->y}}), pending_lambdas_.reset();
+            later([this, l = *pending_lambdas_] { apply({{"op", "lambda"}, {"lambda1", l.x}, {"lambda2", l.y}}); }), pending_lambdas_.reset();
         ImGui::SameLine();
         ImGui::SetNextItemWidth(90);
         int top = int(s.top);
-        if (ImGui::SliderInt("top", &top, 4, 12) && ImGui::IsItemDeactivatedAfterEdit()) apply({{"op", "top"}, {"top", top}});
-        if (ImGui::IsItemDeactivatedAfterEdit() && size_t(top) != s.top) apply({{"op", "top"}, {"top", top}});
+        ImGui::SliderInt("top", &top, 4, 12);
+        if (ImGui::IsItemDeactivatedAfterEdit() && size_t(top) != s.top) later([this, top] { apply({{"op", "top"}, {"top", top}}); });
         ImGui::SameLine();
-        if (ImGui::Button("save session")) save_session();
+        if (ImGui::Button("save session")) later([this] { save_session(); });
         register_widget("save");
         ImGui::SameLine();
-        if (ImGui::Button("export")) export_design();
+        if (ImGui::Button("export")) later([this] { export_design(); });
         register_widget("export");
         ImGui::SameLine();
         if (ImGui::Button("help (F1)")) help_ = !help_;
@@ -439,7 +456,7 @@ private:
         bool hovered = ImGui::IsItemHovered();
         glm::vec2 mouse(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
         if (hovered && ImGui::IsMouseClicked(0)) {
-            if (eraser_) erase_near(mouse);
+            if (eraser_) later([this, mouse] { erase_near(mouse); });
             else drawing_ = true, stroke_.clear();
         }
         if (drawing_ && io.MouseDown[0]) {
@@ -453,7 +470,7 @@ private:
                 stroke_.push_back(p);
             }
         }
-        if (drawing_ && !io.MouseDown[0]) drawing_ = false, finish_stroke();
+        if (drawing_ && !io.MouseDown[0]) drawing_ = false, later([this] { finish_stroke(); });
         ImGui::End();
 
         // Design.
@@ -472,13 +489,13 @@ private:
             if (orbit_ != glm::vec2(0.0f)) {
                 float az = std::fmod(s.azimuth + orbit_.x + 360.0f, 360.0f), el = std::clamp(s.elevation + orbit_.y, -89.0f, 89.0f);
                 orbit_ = glm::vec2(0.0f);
-                apply({{"op", "view"}, {"azimuth", std::round(az)}, {"elevation", std::round(el)}});
+                later([this, az, el] { apply({{"op", "view"}, {"azimuth", std::round(az)}, {"elevation", std::round(el)}}); });
             }
         }
         ImGui::End();
 
         // Gallery.
-        const session::SessionState& st = session_->state();
+        const session::SessionState& st = s;
         bool candidates = !st.candidates.empty();
         size_t n = std::min<size_t>(kThumbs, candidates ? st.candidates.size() : st.suggestions.size());
         ImGui::SetNextWindowPos({2 * panel + 44, top_y});
@@ -497,16 +514,14 @@ private:
             ImGui::EndGroup();
             ImGui::PopID();
             if (i % 2 == 0) ImGui::SameLine();
-            if (clicked) {
-                ImGui::End();
+            if (clicked) later([this, i, candidates] {
                 preview_index_.reset();
                 if (candidates) choose_candidate(i);
                 else accept_suggestion(i);
-                return;
-            }
+            });
         }
         ImGui::End();
-        if (!drawing_ && !orbiting_) preview(hover);
+        if (!drawing_ && !orbiting_) later([this, hover] { preview(hover); });
 
         // Design parts: removal.
         ImGui::SetNextWindowPos({4, top_y + panel + 44});
@@ -518,11 +533,7 @@ private:
             if (p.mirror_of >= 0) continue;
             ImGui::SameLine();
             std::string label = "x " + p.label + "##" + std::to_string(i);
-            if (ImGui::SmallButton(label.c_str())) {
-                ImGui::End();
-                apply({{"op", "remove"}, {"index", i}});
-                return;
-            }
+            if (ImGui::SmallButton(label.c_str())) later([this, i] { apply({{"op", "remove"}, {"index", i}}); });
             register_widget("remove:" + std::to_string(i));
         }
         ImGui::End();
@@ -646,6 +657,13 @@ private:
         for (size_t i = 0; i < ref.parts.size() && session_->state().design.parts.size() < 6; ++i)
             if (ref.parts[i].counterpart < 0 || size_t(ref.parts[i].counterpart) > i)
                 apply({{"op", "choose"}, {"rank", 0}, {"part", {{"model", ref.name}, {"part", i}}}});
+        // Fill up to six parts from the class's other models.
+        for (uint32_t m = 0; m < index_.db().models.size() && session_->state().design.parts.size() < 6; ++m) {
+            const database::Model& other = index_.db().models[m];
+            if (m == s.reference_model || other.object_class != s.object_class) continue;
+            for (size_t i = 0; i < other.parts.size() && session_->state().design.parts.size() < 6; ++i)
+                if (other.parts[i].counterpart < 0) apply({{"op", "choose"}, {"rank", 0}, {"part", {{"model", other.name}, {"part", i}}}});
+        }
         apply({{"op", "label"}, {"label", ref.parts[0].label}});
         std::mt19937 rng(1);
         std::uniform_real_distribution<float> u(20.0f, float(kCanvas) - 20.0f);
@@ -670,6 +688,11 @@ private:
                   {"design_parts", session_->state().design.parts.size()}, {"width", vk_.extent().width},
                   {"height", vk_.extent().height},   {"device", context_.device_info().name},
                   {"swapchain_rebuilds", vk_.swapchain_rebuilds()}};
+        if (!gallery_ms_.empty()) {
+            std::vector<double> g = gallery_ms_;
+            std::sort(g.begin(), g.end());
+            j["gallery_after_stroke_ms"] = {{"strokes", g.size()}, {"median", g[g.size() / 2]}, {"max", g.back()}};
+        }
         io::write_file_atomically(o_.frame_stats, j.dump(1) + "\n");
     }
 
@@ -739,6 +762,9 @@ private:
     double last_retrieval_ms_ = 0.0, last_assembly_ms_ = 0.0;
     int frames_ = 0;
     std::vector<double> frame_ms_;
+    std::vector<std::function<void()>> deferred_;
+    std::optional<Clock::time_point> stroke_ended_;
+    std::vector<double> gallery_ms_;  // stroke end to gallery shown
     std::deque<double> recent_ms_;
 };
 
