@@ -7,6 +7,7 @@
 
 #include "engine/contours/contour_cpu.h"
 #include "engine/contours/contour_mesh.h"
+#include "engine/evaluation/part_similarity.h"
 #include "engine/features/normalize.h"
 #include "engine/image/png.h"
 #include "engine/image/text.h"
@@ -26,8 +27,9 @@ int style_agreement(const nlohmann::json& a, const nlohmann::json& b) {
 
 AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const AccuracyParams& p) {
     const database::Database& db = ix.db();
-    if (!db.meta.contains("styles")) throw std::invalid_argument("the database records no generator styles (meta.styles)");
-    const nlohmann::json& styles = db.meta["styles"];
+    // The generator's styles when the database has them; geometry alone otherwise.
+    const bool by_style = db.meta.contains("styles");
+    const nlohmann::json styles = by_style ? db.meta["styles"] : nlohmann::json::object();
     std::mt19937_64 rng(p.seed);
     contours::ViewSphere sphere(ix.views());
     features::NormalizeParams normalize;
@@ -39,7 +41,7 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
 
     std::map<int, std::vector<uint32_t>> models_by_group;
     for (uint32_t m = 0; m < db.models.size(); ++m)
-        if (int(db.models[m].parts.size()) > p.min_context && styles.contains(db.models[m].name))
+        if (int(db.models[m].parts.size()) > p.min_context && (!by_style || styles.contains(db.models[m].name)))
             models_by_group[database::class_group(db.models[m].object_class)].push_back(m);
 
     for (auto& [group, models] : models_by_group) {
@@ -55,13 +57,20 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
                 if (t.parts[k].label != label) placed.push_back({target, k});
             if (int(placed.size()) < p.min_context) continue;
             // The consistent list: parts of the label in other models, by style agreement.
-            std::vector<std::pair<int, uint32_t>> ranked;
+            std::vector<std::pair<float, uint32_t>> ranked;
+            std::vector<std::string> placed_labels;
+            for (const retrieval::PartRef& pr : placed) placed_labels.push_back(t.parts[pr.part].label);
             for (uint32_t id = 0; id < ix.part_count(); ++id) {
                 const retrieval::PartRef& r = ix.part(id);
                 const database::Model& m = db.models[r.model];
                 if (r.model == target || database::class_group(m.object_class) != group) continue;
-                if (!database::labels_compatible(label, m.parts[r.part].label) || !styles.contains(m.name)) continue;
-                ranked.push_back({-style_agreement(styles[t.name], styles[m.name]), id});
+                if (!database::labels_compatible(label, m.parts[r.part].label)) continue;
+                if (by_style) {
+                    if (!styles.contains(m.name)) continue;
+                    ranked.push_back({-float(style_agreement(styles[t.name], styles[m.name])), id});
+                } else {
+                    ranked.push_back({model_shape_distance(t, m, placed_labels), id});
+                }
             }
             std::sort(ranked.begin(), ranked.end());
             std::set<uint32_t> consistent;

@@ -3,9 +3,11 @@
 // reproduced on a generated collection (docs/evaluation.md): scenarios drawn from models with
 // enough parts, each querying one part by a simulated sketch with the model's other parts
 // placed as context (at least `min_context`); the model itself is held out of the results.
-// The "consistent list" comes from the generator's styles, not from the retrieval code: the
-// ten parts of the queried label whose models share most style attributes with the scenario's
-// model. A scenario is accurate when 3 or more of the top 10 are in it.
+// The "consistent list" is made without the retrieval code: on a generated collection, the ten
+// parts of the queried label whose models share most of the generator's style attributes with
+// the scenario's model; on real data (no styles recorded), the ten whose models' parts of the
+// placed labels are geometrically most alike the scenario model's (part_similarity.h). A
+// scenario is accurate when 3 or more of the top 10 are in it.
 #include <map>
 #include <string>
 #include <utility>
@@ -32,7 +34,7 @@ struct AccuracyResult {
     std::map<int, int> scenarios;
 };
 
-// Needs a database with views and the generator's styles in its meta ("styles").
+// Needs a database with views; uses the generator's styles (meta "styles") when present.
 AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& index, const AccuracyParams& params);
 
 // The report: a Markdown table, and a bar chart PNG of the rates.

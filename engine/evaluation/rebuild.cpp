@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 
+#include "engine/evaluation/part_similarity.h"
 #include "engine/geometry/shape_distribution.h"
 #include "engine/session/line_drawing.h"
 #include "engine/session/session.h"
@@ -13,18 +14,6 @@ namespace s2d::evaluation {
 namespace {
 
 using nlohmann::json;
-
-// Box proportions: half extents, longest first, over the longest.
-glm::vec3 proportions(const database::Part& p) {
-    glm::vec3 e = p.obb.half_extent;
-    float v[3] = {e.x, e.y, e.z};
-    std::sort(v, v + 3, [](float a, float b) { return a > b; });
-    return v[0] > 0.0f ? glm::vec3(1.0f, v[1] / v[0], v[2] / v[0]) : glm::vec3(0.0f);
-}
-
-float shape_distance(const database::Part& a, const database::Part& b) {
-    return geometry::d2_distance(a.d2, b.d2) + glm::length(proportions(a) - proportions(b));
-}
 
 double percentile(std::vector<double> v, double q) {
     if (v.empty()) return 0.0;
@@ -43,7 +32,7 @@ json stroke_step(const features::Stroke& s) {
 bool close_enough(const database::Part& candidate, const database::Part& target, const RebuildParams& p) {
     if (!database::labels_compatible(target.label, candidate.label)) return false;
     if (candidate.d2.size() != target.d2.size()) return false;
-    glm::vec3 d = glm::abs(proportions(candidate) - proportions(target));
+    glm::vec3 d = glm::abs(box_proportions(candidate) - box_proportions(target));
     return geometry::d2_distance(candidate.d2, target.d2) <= p.d2_tolerance && d.y <= p.shape_tolerance && d.z <= p.shape_tolerance;
 }
 
@@ -88,7 +77,7 @@ RebuildResult evaluate_rebuilds(const retrieval::RetrievalIndex& ix, const Rebui
                             chosen = cand.part;
                             break;
                         }
-                        float d = shape_distance(cp, part);
+                        float d = part_shape_distance(cp, part);
                         if (d < closest_d) closest_d = d, closest = cand.part;
                     }
                     if (!chosen) chosen = closest;

@@ -44,10 +44,10 @@ void export_design(const std::filesystem::path& path, const database::Database& 
     }
 }
 
-image::Image8 render_design_shaded(const assembly::Design& design, const assembly::CanvasView& canvas) {
+image::Image8 render_design_shaded(const assembly::Design& design, const assembly::CanvasView& canvas, glm::vec3 centre) {
     std::vector<render::ColoredMesh> meshes;
     for (const assembly::PlacedPart& p : design.parts) meshes.push_back({&p.mesh, render::label_color(p.label)});
-    return render::render_shaded_framed(meshes, canvas.frame, canvas.size, glm::vec3(0.0f), canvas.half_extent);
+    return render::render_shaded_framed(meshes, canvas.frame, canvas.size, centre, canvas.half_extent);
 }
 
 image::Image8 render_design_lines(const assembly::Design& design, const assembly::CanvasView& canvas) {

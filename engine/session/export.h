@@ -20,7 +20,8 @@ std::string part_node_name(const database::Database& db, const assembly::PlacedP
 void export_design(const std::filesystem::path& path, const database::Database& db, const assembly::Design& design);
 
 // The design from `canvas`'s view with the canvas's framing, so pictures of successive steps line up.
-image::Image8 render_design_shaded(const assembly::Design& design, const assembly::CanvasView& canvas);
+// `centre`: the point shown in the middle (the studio pans by moving it).
+image::Image8 render_design_shaded(const assembly::Design& design, const assembly::CanvasView& canvas, glm::vec3 centre = glm::vec3(0.0f));
 image::Image8 render_design_lines(const assembly::Design& design, const assembly::CanvasView& canvas);
 
 }  // namespace s2d::session

@@ -34,17 +34,14 @@ int run(const EvalOptions& o) {
                          std::to_string(db.views->params.views) + " views, " + std::to_string(db.views->vocabularies[0].size()) +
                          " words).\n\n";
     auto t0 = std::chrono::steady_clock::now();
-    if (db.meta.contains("styles")) {
+    {
         evaluation::AccuracyResult r = evaluation::evaluate_accuracy(ix, o.accuracy);
         std::string table = evaluation::accuracy_markdown(r, o.accuracy);
-        report += "## Retrieval accuracy\n\nShare of scenarios with 3 or more of the top 10 in the consistent list "
-                  "(docs/evaluation.md), per lambda1, lambda2:\n\n" + table + "\n![accuracy](accuracy.png)\n\n";
+        std::string source = db.meta.contains("styles") ? "the generator's styles" : "geometry alone (D2 and box proportions of the placed labels' parts)";
+        report += "## Retrieval accuracy\n\nShare of scenarios with 3 or more of the top 10 in the consistent list, made from " + source +
+                  " (docs/evaluation.md), per lambda1, lambda2:\n\n" + table + "\n![accuracy](accuracy.png)\n\n";
         evaluation::write_accuracy_plot((dir / "accuracy.png").string(), r, o.accuracy);
-        std::printf("%s\n", table.c_str());
-    } else {
-        report += "## Retrieval accuracy\n\nNot run: the database records no generator styles, which the consistent lists "
-                  "come from (docs/evaluation.md).\n\n";
-        std::printf("retrieval accuracy: not run (no generator styles in the database)\n");
+        std::printf("consistent lists from %s\n%s\n", source.c_str(), table.c_str());
     }
     double accuracy_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     t0 = std::chrono::steady_clock::now();
@@ -70,7 +67,7 @@ int run(const EvalOptions& o) {
 void add_eval_command(CLI::App& app, Action& action) {
     auto o = std::make_shared<EvalOptions>();
     CLI::App* cmd = app.add_subcommand("eval", "Run the paper's experiments: retrieval accuracy, clicks per design, response times");
-    cmd->add_option("database", o->database, ".s2db built with --views (from the generator for the accuracy experiment)")->required();
+    cmd->add_option("database", o->database, ".s2db built with --views")->required();
     cmd->add_option("--out", o->out, "report folder")->required();
     cmd->add_option("--scenarios", o->accuracy.scenarios_per_group, "scenarios per class group")->capture_default_str();
     cmd->add_option("--seed", o->accuracy.seed, "random seed")->capture_default_str();

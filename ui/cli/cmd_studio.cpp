@@ -14,6 +14,7 @@ struct StudioCliOptions {
     std::string database = "default";
     std::string out;
     std::string input;
+    std::string session;
     std::string frame_stats;
     std::string size = "1280x800";
     int bench_strokes = 0, bench_frames = 0;
@@ -26,6 +27,7 @@ int run(const StudioCliOptions& o, const GlobalOptions& global) {
     so.out_dir = o.out.empty() ? cache_directory() / "studio" : std::filesystem::path(o.out);
     prepare_output_dir(so.out_dir);
     so.input = o.input;
+    so.session = o.session;
     so.frame_stats = o.frame_stats;
     so.bench_strokes = o.bench_strokes;
     so.bench_frames = o.bench_frames;
@@ -46,6 +48,7 @@ void add_studio_command(CLI::App& app, const GlobalOptions& global, Action& acti
     cmd->add_option("database", o->database, ".s2db built with views, or \"default\"")->capture_default_str();
     cmd->add_option("--out", o->out, "folder for exports, saved sessions and screenshots (default: the cache folder)");
     cmd->add_option("--input", o->input, "play a scripted input (s2d-studio-input) into the window")->check(CLI::ExistingFile);
+    cmd->add_option("--session", o->session, "open a saved session (studio or s2d design)")->check(CLI::ExistingFile);
     cmd->add_option("--frame-stats", o->frame_stats, "write frame-time statistics (JSON) here at exit");
     cmd->add_option("--size", o->size, "window size")->capture_default_str();
     cmd->add_option("--bench-strokes", o->bench_strokes, "start with this many strokes and a design of the reference's parts");

@@ -90,7 +90,8 @@ public:
             ImGui_ImplGlfw_KeyCallback(w, key, sc, action, mods);
             if (action == GLFW_PRESS && !ImGui::GetIO().WantTextInput) static_cast<Studio*>(glfwGetWindowUserPointer(w))->shortcut(key, mods);
         });
-        apply({{"op", "class"}, {"class", "chair"}});
+        if (!o.session.empty()) open_session(o.session);
+        if (o.session.empty() || session_->steps().empty()) apply({{"op", "class"}, {"class", "chair"}});
         if (o.bench_strokes > 0) add_bench_content();
     }
 
@@ -228,6 +229,24 @@ private:
         status_ = "exported " + (o_.out_dir / "studio-design").string() + ".{glb,gltf,obj,png}";
     }
 
+    // Opens a saved session (the one this studio saves, or --session): replayed into a fresh
+    // session; on failure the message says why and names the autosave to open instead.
+    void open_session(const std::filesystem::path& path) {
+        try {
+            session::SessionOptions so;
+            so.defer_retrieval = true;
+            so.autosave = o_.out_dir / "studio-session.json.autosave";
+            session::Session loaded = session::Session::load(path, index_, so);
+            worker_.reset();  // joins: nothing may use the old session's encoder while it goes
+            *session_ = std::move(loaded);
+            worker_ = std::make_unique<RetrievalWorker>(*session_);
+            status_ = "opened " + path.string();
+            state_changed();
+        } catch (const std::exception& e) {
+            status_ = e.what();
+        }
+    }
+
     void save_session() {
         session_->save(o_.out_dir / "studio-session.json");
         status_ = "saved " + (o_.out_dir / "studio-session.json").string();
@@ -238,6 +257,7 @@ private:
         if (ctrl && key == GLFW_KEY_Z && !shift) undo();
         else if (ctrl && (key == GLFW_KEY_Y || (key == GLFW_KEY_Z && shift))) redo();
         else if (ctrl && key == GLFW_KEY_S) save_session();
+        else if (ctrl && key == GLFW_KEY_O) open_session(o_.out_dir / "studio-session.json");
         else if (ctrl && key == GLFW_KEY_E) export_design();
         else if (key == GLFW_KEY_E) eraser_ = !eraser_;
         else if (key == GLFW_KEY_C) apply({{"op", "clear_sketch"}});
@@ -256,7 +276,7 @@ private:
         if (k.rfind("ctrl+", 0) == 0) mods |= GLFW_MOD_CONTROL, k = k.substr(5);
         if (k.rfind("shift+", 0) == 0) mods |= GLFW_MOD_SHIFT, k = k.substr(6);
         static const std::map<std::string, int> keys = {{"z", GLFW_KEY_Z}, {"y", GLFW_KEY_Y}, {"s", GLFW_KEY_S}, {"e", GLFW_KEY_E},
-                                                       {"c", GLFW_KEY_C}, {"f1", GLFW_KEY_F1}, {"escape", GLFW_KEY_ESCAPE}};
+                                                       {"c", GLFW_KEY_C}, {"o", GLFW_KEY_O}, {"f1", GLFW_KEY_F1}, {"escape", GLFW_KEY_ESCAPE}};
         if (k.size() == 1 && k[0] >= '1' && k[0] <= '9') return shortcut(GLFW_KEY_1 + (k[0] - '1'), mods);
         auto it = keys.find(k);
         if (it == keys.end()) throw std::runtime_error("unknown key '" + name + "'");
@@ -295,7 +315,8 @@ private:
         assembly::CanvasView view = assembly::canvas_view(s.azimuth + orbit_.x, std::clamp(s.elevation + orbit_.y, -89.0f, 89.0f), kCanvas);
         view.half_extent /= zoom_;
         const assembly::Design& d = preview_ ? *preview_ : s.design;
-        design_tex_->update(session::render_design_shaded(d, view));
+        glm::vec3 centre = pan_.x * view.frame.right + pan_.y * view.frame.up;
+        design_tex_->update(session::render_design_shaded(d, view, centre));
     }
 
     void redraw_gallery() {
@@ -440,6 +461,9 @@ private:
         if (ImGui::Button("export")) later([this] { export_design(); });
         register_widget("export");
         ImGui::SameLine();
+        if (ImGui::Button("open session")) later([this] { open_session(o_.out_dir / "studio-session.json"); });
+        register_widget("open");
+        ImGui::SameLine();
         if (ImGui::Button("help (F1)")) help_ = !help_;
         register_widget("help");
         ImGui::End();
@@ -481,6 +505,12 @@ private:
         register_widget("design");
         if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) zoom_ = std::clamp(zoom_ * std::pow(1.1f, io.MouseWheel), 0.5f, 4.0f), design_dirty_ = true;
         if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(0)) orbiting_ = true;
+        // Right or middle drag pans (the view of the design only; the session's view is unchanged).
+        if (ImGui::IsItemHovered() && (io.MouseDown[1] || io.MouseDown[2]) && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+            float units_per_pixel = 2.0f * assembly::CanvasView{}.half_extent / zoom_ / panel;
+            pan_ += glm::vec2(-io.MouseDelta.x, io.MouseDelta.y) * units_per_pixel;
+            design_dirty_ = true;
+        }
         if (orbiting_ && io.MouseDown[0]) {
             if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) orbit_ += glm::vec2(io.MouseDelta.x, io.MouseDelta.y) * 0.4f, design_dirty_ = true;
         }
@@ -560,8 +590,10 @@ private:
                 "Ctrl+Z undo          Ctrl+Y or Ctrl+Shift+Z redo\n"
                 "E  eraser on/off     C  clear the sketch\n"
                 "1-9  choose candidate or suggestion N\n"
-                "Ctrl+S  save session Ctrl+E  export glb/gltf/OBJ/PNG\n"
-                "Drag the design to orbit (the canvas turns with it), wheel to zoom.\n"
+                "Ctrl+S  save session Ctrl+O  open the saved session\n"
+                "Ctrl+E  export glb/gltf/OBJ/PNG\n"
+                "Drag the design to orbit (the canvas turns with it), wheel to zoom,\n"
+                "right or middle drag to pan.\n"
                 "F1  this help        Esc  quit");
             ImGui::End();
         }
@@ -701,6 +733,13 @@ private:
         ImGui::CreateContext();
         ImGui::GetIO().IniFilename = nullptr;
         ImGui::StyleColorsLight();
+        // High-DPI screens: scale the interface by the window's content scale.
+        float sx = 1.0f, sy = 1.0f;
+        glfwGetWindowContentScale(window_, &sx, &sy);
+        if (sx > 1.0f) {
+            ImGui::GetIO().FontGlobalScale = sx;
+            ImGui::GetStyle().ScaleAllSizes(sx);
+        }
         ImGui_ImplGlfw_InitForVulkan(window_, true);
         VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16}};
         VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -745,7 +784,7 @@ private:
     bool stroke_incremental_ok_ = false;
     std::vector<glm::vec2> stroke_;
     bool drawing_ = false, orbiting_ = false, eraser_ = false, help_ = false, quit_ = false;
-    glm::vec2 orbit_{0.0f};
+    glm::vec2 orbit_{0.0f}, pan_{0.0f};
     float zoom_ = 1.0f;
     std::optional<glm::vec2> pending_lambdas_;
     std::optional<assembly::Design> preview_;

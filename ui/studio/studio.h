@@ -19,6 +19,7 @@ struct StudioOptions {
     gpu::ContextOptions context;       // device choice and validation (surface support is added)
     std::filesystem::path out_dir;     // exports, saved sessions, screenshots
     std::filesystem::path input;       // scripted input (input_script.h); empty: interactive
+    std::filesystem::path session;     // open this saved session at start
     std::filesystem::path frame_stats; // write frame-time statistics (JSON) here at exit
     int width = 1280, height = 800;
     int bench_strokes = 0;             // start with this many strokes on the canvas (frame-rate measurement)
