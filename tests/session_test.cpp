@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "database/default_database.h"
+#include "engine/evaluation/accuracy.h"
+#include "engine/evaluation/part_similarity.h"
 #include "engine/evaluation/rebuild.h"
 #include "engine/geometry/gltf_io.h"
 #include "engine/geometry/mesh_io.h"
@@ -340,6 +342,33 @@ TEST(Rebuild, SimulatedUserCountsClicksAndTimesEveryPart) {
     std::string clicks = evaluation::clicks_markdown(r, p), times = evaluation::timing_markdown(r, db());
     EXPECT_NE(clicks.find("| chair | 1 |"), std::string::npos) << clicks;
     EXPECT_NE(times.find("chairs+tables"), std::string::npos) << times;
+}
+
+TEST(Accuracy, GeometricConsistentListsWithoutGeneratorStyles) {
+    const database::Model& a = db().models[0];
+    std::vector<std::string> labels;
+    for (const database::Part& p : a.parts) labels.push_back(p.label);
+    EXPECT_EQ(evaluation::model_shape_distance(a, a, labels), 0.0f);
+    for (const database::Model& b : db().models) {
+        if (b.object_class != a.object_class) {
+            EXPECT_GT(evaluation::model_shape_distance(a, b, labels), 0.5f) << b.name;
+        }
+    }
+    // The same experiment on a database that records no styles (as one built from real data).
+    database::Database plain = db();
+    plain.meta.erase("styles");
+    ASSERT_FALSE(plain.meta.contains("styles"));
+    retrieval::RetrievalIndex index(plain);
+    evaluation::AccuracyParams p;
+    p.scenarios_per_group = 3;
+    p.lambdas = {{0.0, 0.0}, {0.5, 0.5}};
+    evaluation::AccuracyResult r = evaluation::evaluate_accuracy(index, p);
+    ASSERT_FALSE(r.rate.empty());
+    for (const auto& [group, rates] : r.rate)
+        for (const auto& [l, rate] : rates) {
+            EXPECT_GE(rate, 0.0);
+            EXPECT_LE(rate, 1.0);
+        }
 }
 
 }  // namespace
