@@ -20,9 +20,11 @@ UniqueShaderModule create_module(Context& context, std::string_view name) {
     return UniqueShaderModule(context.device(), handle);
 }
 
-UniquePipelineLayout create_layout(Context& context, uint32_t push_size) {
+UniquePipelineLayout create_layout(Context& context, uint32_t push_size, const std::vector<VkDescriptorSetLayout>& sets = {}) {
     VkPushConstantRange range{VK_SHADER_STAGE_ALL, 0, push_size};
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    info.setLayoutCount = uint32_t(sets.size());
+    info.pSetLayouts = sets.data();
     info.pushConstantRangeCount = push_size ? 1 : 0;
     info.pPushConstantRanges = &range;
     VkPipelineLayout layout;
@@ -50,7 +52,7 @@ Pipeline create_compute_pipeline(Context& context, std::string_view module_name,
 
 Pipeline create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc) {
     Pipeline result;
-    result.layout = create_layout(context, desc.push_size);
+    result.layout = create_layout(context, desc.push_size, desc.set_layouts);
 
     std::vector<UniqueShaderModule> modules;
     std::vector<VkPipelineShaderStageCreateInfo> stages;
@@ -66,6 +68,10 @@ Pipeline create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& 
     if (!desc.fragment_module.empty()) add_stage(desc.fragment_module, VK_SHADER_STAGE_FRAGMENT_BIT);
 
     VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    vertex_input.vertexBindingDescriptionCount = uint32_t(desc.vertex_bindings.size());
+    vertex_input.pVertexBindingDescriptions = desc.vertex_bindings.data();
+    vertex_input.vertexAttributeDescriptionCount = uint32_t(desc.vertex_attributes.size());
+    vertex_input.pVertexAttributeDescriptions = desc.vertex_attributes.data();
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = desc.topology;
     VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
@@ -88,7 +94,7 @@ Pipeline create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& 
                                                  : 0;
     if (desc.blend) {
         attachment.blendEnable = VK_TRUE;
-        attachment.srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
+        attachment.srcColorBlendFactor = desc.straight_alpha ? VK_BLEND_FACTOR_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
         attachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
         attachment.colorBlendOp = VK_BLEND_OP_ADD;
         attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
@@ -96,7 +102,7 @@ Pipeline create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& 
         attachment.alphaBlendOp = VK_BLEND_OP_ADD;
     }
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    bool has_color = desc.color_format != VK_FORMAT_UNDEFINED;
+    bool has_color = desc.color_format != VK_FORMAT_UNDEFINED || desc.render_pass != VK_NULL_HANDLE;
     blend.attachmentCount = has_color ? 1 : 0;
     blend.pAttachments = &attachment;
 
@@ -111,7 +117,8 @@ Pipeline create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& 
     rendering.pColorAttachmentFormats = &desc.color_format;
     rendering.depthAttachmentFormat = desc.depth_format;
 
-    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, desc.render_pass ? nullptr : &rendering};
+    info.renderPass = desc.render_pass;
     info.stageCount = uint32_t(stages.size());
     info.pStages = stages.data();
     info.pVertexInputState = &vertex_input;

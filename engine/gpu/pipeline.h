@@ -1,8 +1,11 @@
 #pragma once
 // Compute and graphics pipelines built from embedded SPIR-V modules (shaders/registry.h).
-// Shaders reach their buffers through device addresses in push constants, so no pipeline
-// has descriptor sets: a pipeline is its module(s), its fixed state and a push-constant size.
+// Shaders reach their buffers through device addresses in push constants, so the engine's
+// pipelines have no descriptor sets: a pipeline is its module(s), its fixed state and a
+// push-constant size. (The studio's picture pipeline adds a vertex layout and one sampled
+// image set, and draws in a classic render pass.)
 #include <string_view>
+#include <vector>
 #include <vulkan/vulkan.h>
 
 #include "engine/gpu/context.h"
@@ -28,12 +31,17 @@ struct GraphicsPipelineDesc {
     bool depth_write = false;
     VkCompareOp depth_compare = VK_COMPARE_OP_LESS;
     bool blend = false;          // premultiplied-alpha blending of the colour output
+    bool straight_alpha = false; // with blend: the source is not premultiplied
     bool dynamic_cull = false;   // cull mode set with vkCmdSetCullMode; otherwise none
     VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     uint32_t push_size = 0;
+    std::vector<VkVertexInputBindingDescription> vertex_bindings;      // none: vertices from buffers by address
+    std::vector<VkVertexInputAttributeDescription> vertex_attributes;
+    std::vector<VkDescriptorSetLayout> set_layouts;
+    VkRenderPass render_pass = VK_NULL_HANDLE;  // set: draws in this render pass's subpass 0 instead of dynamic rendering
 };
 
-// A pipeline for dynamic rendering; viewport and scissor are dynamic state.
+// A pipeline for dynamic rendering (or desc.render_pass); viewport and scissor are dynamic state.
 Pipeline create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc);
 
 }  // namespace s2d::gpu

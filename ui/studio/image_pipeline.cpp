@@ -4,99 +4,28 @@
 #include <stdexcept>
 
 #include "engine/gpu/check.h"
-#include "shaders/registry.h"
+#include "engine/gpu/pipeline.h"
 
 namespace s2d::studio {
-namespace {
-
-gpu::UniqueShaderModule module(VkDevice d, const char* name) {
-    const shaders::Module* m = shaders::find(name);
-    if (!m) throw std::logic_error(std::string("shader module ") + name + " is not embedded");
-    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    info.codeSize = m->words.size_bytes();
-    info.pCode = m->words.data();
-    VkShaderModule sm = VK_NULL_HANDLE;
-    S2D_VK_CHECK(vkCreateShaderModule(d, &info, nullptr, &sm));
-    return gpu::UniqueShaderModule(d, sm);
-}
-
-}  // namespace
 
 ImagePipeline::ImagePipeline(gpu::Context& context, const TextureSet& set, VkRenderPass render_pass) {
-    VkDevice d = context.device();
-    VkDescriptorSetLayout set_layout = set.layout();
-    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, 4 * sizeof(float)};
-    VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    li.setLayoutCount = 1;
-    li.pSetLayouts = &set_layout;
-    li.pushConstantRangeCount = 1;
-    li.pPushConstantRanges = &push;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    S2D_VK_CHECK(vkCreatePipelineLayout(d, &li, nullptr, &layout));
-    layout_ = gpu::UniquePipelineLayout(d, layout);
-
-    gpu::UniqueShaderModule vs = module(d, "studio_image.vert"), fs = module(d, "studio_image.frag");
-    VkPipelineShaderStageCreateInfo stages[2]{{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}, {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = vs.get();
-    stages[0].pName = "main";
-    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = fs.get();
-    stages[1].pName = "main";
-    VkVertexInputBindingDescription binding{0, sizeof(ImDrawVert), VK_VERTEX_INPUT_RATE_VERTEX};
-    VkVertexInputAttributeDescription attributes[3] = {
+    gpu::GraphicsPipelineDesc desc;
+    desc.vertex_module = "studio_image.vert";
+    desc.fragment_module = "studio_image.frag";
+    desc.blend = true;
+    desc.straight_alpha = true;  // ImGui's vertex colours are not premultiplied
+    desc.push_size = 4 * sizeof(float);
+    desc.vertex_bindings = {{0, sizeof(ImDrawVert), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertex_attributes = {
         {0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, pos)},
         {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, uv)},
         {2, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(ImDrawVert, col)},
     };
-    VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vi.vertexBindingDescriptionCount = 1;
-    vi.pVertexBindingDescriptions = &binding;
-    vi.vertexAttributeDescriptionCount = 3;
-    vi.pVertexAttributeDescriptions = attributes;
-    VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-    vp.viewportCount = vp.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    rs.polygonMode = VK_POLYGON_MODE_FILL;
-    rs.cullMode = VK_CULL_MODE_NONE;
-    rs.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineColorBlendAttachmentState blend{};
-    blend.blendEnable = VK_TRUE;
-    blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-    blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blend.colorBlendOp = VK_BLEND_OP_ADD;
-    blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blend.alphaBlendOp = VK_BLEND_OP_ADD;
-    blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-    VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    cb.attachmentCount = 1;
-    cb.pAttachments = &blend;
-    VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    VkDynamicState dyn[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dy.dynamicStateCount = 2;
-    dy.pDynamicStates = dyn;
-    VkGraphicsPipelineCreateInfo pi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-    pi.stageCount = 2;
-    pi.pStages = stages;
-    pi.pVertexInputState = &vi;
-    pi.pInputAssemblyState = &ia;
-    pi.pViewportState = &vp;
-    pi.pRasterizationState = &rs;
-    pi.pMultisampleState = &ms;
-    pi.pDepthStencilState = &ds;
-    pi.pColorBlendState = &cb;
-    pi.pDynamicState = &dy;
-    pi.layout = layout;
-    pi.renderPass = render_pass;
-    VkPipeline p = VK_NULL_HANDLE;
-    S2D_VK_CHECK(vkCreateGraphicsPipelines(d, VK_NULL_HANDLE, 1, &pi, nullptr, &p));
-    pipeline_ = gpu::UniquePipeline(d, p);
+    desc.set_layouts = {set.layout()};
+    desc.render_pass = render_pass;
+    gpu::Pipeline p = gpu::create_graphics_pipeline(context, desc);
+    layout_ = std::move(p.layout);
+    pipeline_ = std::move(p.pipeline);
 }
 
 void ImagePipeline::bind(const ImDrawList*, const ImDrawCmd* cmd) {
@@ -110,7 +39,7 @@ void ImagePipeline::bind(const ImDrawList*, const ImDrawCmd* cmd) {
     float t[4] = {2.0f / dd->DisplaySize.x, 2.0f / dd->DisplaySize.y, 0.0f, 0.0f};
     t[2] = -1.0f - dd->DisplayPos.x * t[0];
     t[3] = -1.0f - dd->DisplayPos.y * t[1];
-    vkCmdPushConstants(self.commands_, self.layout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof t, t);
+    vkCmdPushConstants(self.commands_, self.layout_.get(), VK_SHADER_STAGE_ALL, 0, sizeof t, t);
 }
 
 void ImagePipeline::add(ImDrawList* list, Texture& texture, ImVec2 lo, ImVec2 hi) {

@@ -78,19 +78,8 @@ Texture::Texture(TextureSet& set, int width, int height) : context_(set.context(
     S2D_VK_CHECK(vkCreateImageView(d, &vi, nullptr, &view));
     view_ = gpu::UniqueImageView(d, view);
 
-    VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    bi.size = VkDeviceSize(width) * height * 4;
-    bi.usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
-    VkBuffer b = VK_NULL_HANDLE;
-    S2D_VK_CHECK(vkCreateBuffer(d, &bi, nullptr, &b));
-    staging_ = gpu::UniqueBuffer(d, b);
-    vkGetBufferMemoryRequirements(d, b, &req);
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = context_.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    S2D_VK_CHECK(vkAllocateMemory(d, &ai, nullptr, &m));
-    staging_memory_ = gpu::UniqueMemory(d, m);
-    S2D_VK_CHECK(vkBindBufferMemory(d, b, m, 0));
-    S2D_VK_CHECK(vkMapMemory(d, m, 0, VK_WHOLE_SIZE, 0, &mapped_));
+    staging_ = gpu::Buffer(context_, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryKind::Upload);
+    mapped_ = staging_.mapped();
     std::memset(mapped_, 255, size_t(width) * height * 4);
 
     set_ = set.allocate();
@@ -131,7 +120,7 @@ void Texture::record_upload(VkCommandBuffer commands) {
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {uint32_t(width_), uint32_t(height_), 1};
-    vkCmdCopyBufferToImage(commands, staging_.get(), image_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    vkCmdCopyBufferToImage(commands, staging_.handle(), image_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     VkImageMemoryBarrier to_read = to_dst;
     to_read.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     to_read.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;

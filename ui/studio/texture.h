@@ -8,6 +8,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "engine/gpu/buffer.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/handle.h"
 #include "engine/image/png.h"
@@ -55,8 +56,7 @@ private:
     gpu::UniqueImage image_;
     gpu::UniqueMemory memory_;
     gpu::UniqueImageView view_;
-    gpu::UniqueBuffer staging_;
-    gpu::UniqueMemory staging_memory_;
+    gpu::Buffer staging_;
     void* mapped_ = nullptr;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
     bool dirty_ = true;

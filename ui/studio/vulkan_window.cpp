@@ -211,26 +211,7 @@ bool VulkanWindow::draw(const std::function<void(VkCommandBuffer)>& before_pass,
     bool capture = !screenshot.empty() && can_capture_;
     if (capture) {
         VkDeviceSize size = VkDeviceSize(extent_.width) * extent_.height * 4;
-        if (size > readback_size_) {
-            readback_ = {};
-            readback_memory_ = {};
-            VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-            bi.size = size;
-            bi.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-            VkBuffer b = VK_NULL_HANDLE;
-            S2D_VK_CHECK(vkCreateBuffer(d, &bi, nullptr, &b));
-            readback_ = gpu::UniqueBuffer(d, b);
-            VkMemoryRequirements req{};
-            vkGetBufferMemoryRequirements(d, b, &req);
-            VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-            ai.allocationSize = req.size;
-            ai.memoryTypeIndex = context_.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-            VkDeviceMemory m = VK_NULL_HANDLE;
-            S2D_VK_CHECK(vkAllocateMemory(d, &ai, nullptr, &m));
-            readback_memory_ = gpu::UniqueMemory(d, m);
-            S2D_VK_CHECK(vkBindBufferMemory(d, b, m, 0));
-            readback_size_ = size;
-        }
+        if (size > readback_.size()) readback_ = gpu::Buffer(context_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryKind::Readback);
         VkImageMemoryBarrier to_copy{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
         to_copy.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
         to_copy.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
@@ -244,7 +225,7 @@ bool VulkanWindow::draw(const std::function<void(VkCommandBuffer)>& before_pass,
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {extent_.width, extent_.height, 1};
-        vkCmdCopyImageToBuffer(commands_, images_[index], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.get(), 1, &region);
+        vkCmdCopyImageToBuffer(commands_, images_[index], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
         VkImageMemoryBarrier back = to_copy;
         back.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
         back.dstAccessMask = 0;
@@ -282,14 +263,13 @@ bool VulkanWindow::draw(const std::function<void(VkCommandBuffer)>& before_pass,
 void VulkanWindow::save_screenshot(const std::filesystem::path& path) {
     VkFence fence = frame_done_.get();
     S2D_VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
-    void* mapped = nullptr;
-    S2D_VK_CHECK(vkMapMemory(context_.device(), readback_memory_.get(), 0, VK_WHOLE_SIZE, 0, &mapped));
+    readback_.invalidate();
+    const void* mapped = readback_.mapped();
     image::Image8 img(int(extent_.width), int(extent_.height), 3);
     const uint8_t* src = static_cast<const uint8_t*>(mapped);
     bool bgr = format_.format == VK_FORMAT_B8G8R8A8_UNORM || format_.format == VK_FORMAT_B8G8R8A8_SRGB;
     for (size_t i = 0; i < size_t(extent_.width) * extent_.height; ++i)
         for (int c = 0; c < 3; ++c) img.pixels[i * 3 + size_t(c)] = src[i * 4 + size_t(bgr ? 2 - c : c)];
-    vkUnmapMemory(context_.device(), readback_memory_.get());
     image::write_png(path, img);
 }
 

@@ -11,6 +11,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "engine/gpu/buffer.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/handle.h"
 #include "engine/image/png.h"
@@ -67,9 +68,7 @@ private:
     bool can_capture_ = false;
     int rebuilds_ = 0;
     // Screenshots: the frame is copied here before it is presented.
-    gpu::UniqueBuffer readback_;
-    gpu::UniqueMemory readback_memory_;
-    VkDeviceSize readback_size_ = 0;
+    gpu::Buffer readback_;
 };
 
 }  // namespace s2d::studio
