@@ -26,13 +26,7 @@ namespace {
 using nlohmann::json;
 
 const database::Database& db() {
-    static database::Database d = [] {
-        database::GeneratorParams g;
-        g.count = 24;
-        database::Database out = database::build_default_database(g);
-        out.views = database::build_view_data(out.models, testing::small_view_params(6, 128, 40, 20000, 5));
-        return out;
-    }();
+    static database::Database d = testing::small_generated_database(24);
     return d;
 }
 
