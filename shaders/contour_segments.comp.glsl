@@ -1,7 +1,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Per (face or boundary edge, view): the line segments of one view.
-// Silhouettes: zero crossings of n.v. Suggestive contours: zero crossings of kr on front-facing
+// Per (face, boundary edge or crease edge, view): the line segments of one view.
+// Silhouettes: zero crossings of n.v, where at a vertex on a sharp crease each face uses its
+// own normal; and crease edges between a front- and a back-facing face
+// (engine/contours/contour_mesh.h says why). Suggestive contours: zero crossings of kr on front-facing
 // faces, kept where D_w kr > threshold and trimmed at the point where the test fails
 // (DeCarlo et al. 2004). Boundary edges of open meshes are drawn as they are.
 #include "shared/contour_refs.glsl"
@@ -32,10 +34,32 @@ bool zero_crossing(float f0, float f1, float f2, out uvec2 ea, out float ta, out
     return true;
 }
 
+vec3 face_normal(uint f) {
+    vec3 a = pc.vertices.v[pc.faces.i[3u * f]].position_k1.xyz;
+    vec3 b = pc.vertices.v[pc.faces.i[3u * f + 1u]].position_k1.xyz;
+    vec3 c = pc.vertices.v[pc.faces.i[3u * f + 2u]].position_k1.xyz;
+    vec3 n = cross(b - a, c - a);
+    float len = length(n);
+    return len > 0.0 ? n / len : vec3(0.0);
+}
+
 void main() {
     uint item = gl_GlobalInvocationID.x;
     uint view = gl_GlobalInvocationID.y;
-    if (view >= pc.view_count || item >= pc.face_count + pc.boundary_count) return;
+    uint crease_count = pc.creases.i[0];
+    if (view >= pc.view_count || item >= pc.face_count + pc.boundary_count + crease_count) return;
+    vec3 toward_camera = pc.views.v[view].toward_camera.xyz;
+
+    if (item >= pc.face_count + pc.boundary_count) {
+        if (pc.draw_silhouettes == 0u) return;
+        uint c = 1u + 4u * (item - pc.face_count - pc.boundary_count);
+        bool front_a = dot(face_normal(pc.creases.i[c + 2u]), toward_camera) >= 0.0;
+        bool front_b = dot(face_normal(pc.creases.i[c + 3u]), toward_camera) >= 0.0;
+        if (front_a == front_b) return;
+        emit(pc.vertices.v[pc.creases.i[c]].position_k1.xyz, pc.vertices.v[pc.creases.i[c + 1u]].position_k1.xyz, view,
+             S2D_SEGMENT_SILHOUETTE);
+        return;
+    }
 
     if (item >= pc.face_count) {
         if (pc.draw_boundaries == 0u) return;
@@ -49,14 +73,24 @@ void main() {
     uint idx[3] = uint[3](pc.faces.i[3u * item], pc.faces.i[3u * item + 1u], pc.faces.i[3u * item + 2u]);
     vec3 p[3];
     vec4 q[3];
+    float s[3];  // n.v for the silhouette test: the face's own normal at crease vertices
+    bool on_crease[3];
     for (int c = 0; c < 3; ++c) {
         p[c] = pc.vertices.v[idx[c]].position_k1.xyz;
         q[c] = pc.perview.v[view * pc.vertex_count + idx[c]].values;
+        on_crease[c] = pc.vertices.v[idx[c]].dir1.w > 0.5;
+        s[c] = q[c].x;
+    }
+    if (on_crease[0] || on_crease[1] || on_crease[2]) {
+        vec3 n = cross(p[1] - p[0], p[2] - p[0]);
+        float own = length(n) > 0.0 ? dot(normalize(n), toward_camera) : 0.0;
+        for (int c = 0; c < 3; ++c)
+            if (on_crease[c]) s[c] = own;
     }
 
     uvec2 ea, eb;
     float ta, tb;
-    if (pc.draw_silhouettes != 0u && zero_crossing(q[0].x, q[1].x, q[2].x, ea, ta, eb, tb)) {
+    if (pc.draw_silhouettes != 0u && zero_crossing(s[0], s[1], s[2], ea, ta, eb, tb)) {
         emit(mix(p[ea.x], p[ea.y], ta), mix(p[eb.x], p[eb.y], tb), view, S2D_SEGMENT_SILHOUETTE);
     }
 

@@ -286,13 +286,34 @@ TEST(Session, CanvasDrawingSharesTheCanvasFraming) {
     EXPECT_NEAR(float(lines.y1), hi.y, 3.0f);
 }
 
+TEST(Session, CreasedPartsAreOutlinedWhereTheyEnd) {
+    // A box and a flat disc (sharp rims), from a three-quarter view above: the outline is the
+    // projection, not a few pixels inside it (contour_mesh.h, crease silhouettes).
+    assembly::CanvasView canvas = assembly::canvas_view(30.0f, 20.0f, session::kCanvasSize);
+    geometry::Mesh box = geometry::make_box({-0.2f, -0.05f, -0.15f}, {0.2f, 0.05f, 0.15f}, 4);
+    geometry::Mesh disc = geometry::make_cylinder(0.2f, 0.04f, 48, 2, true);
+    for (const geometry::Mesh* m : {&box, &disc}) {
+        features::PixelBox lines = features::line_bounds(session::canvas_line_drawing(*m, canvas));
+        assembly::Rect truth = assembly::projected_rect(*m, canvas);
+        glm::vec2 lo = canvas.to_pixel({truth.lo.x, truth.hi.y}), hi = canvas.to_pixel({truth.hi.x, truth.lo.y});
+        EXPECT_NEAR(float(lines.x0), lo.x, 3.0f);
+        EXPECT_NEAR(float(lines.x1), hi.x, 3.0f);
+        EXPECT_NEAR(float(lines.y0), lo.y, 3.0f);
+        EXPECT_NEAR(float(lines.y1), hi.y, 3.0f);
+    }
+}
+
 TEST(Session, TracedStrokesFollowTheDrawing) {
     const database::Model& m = db().models[0];
     assembly::CanvasView canvas = assembly::canvas_view(30.0f, 20.0f, session::kCanvasSize);
     for (const database::Part& part : m.parts) {
         features::LineImage drawing = session::canvas_line_drawing(part.mesh, canvas);
         features::PixelBox lines = features::line_bounds(drawing);
-        features::Sketch sk = session::trace_strokes(drawing);
+        // Every piece traced (a person's sketch leaves short ones out; here none may be missed).
+        session::TraceParams all;
+        all.min_chain_px = 1;
+        all.drop_fraction = 0.0f;
+        features::Sketch sk = session::trace_strokes(drawing, all);
         ASSERT_FALSE(sk.strokes.empty()) << part.label;
         glm::vec2 lo(1e9f), hi(-1e9f);
         for (const auto& st : sk.strokes)

@@ -90,6 +90,13 @@ void rasterize(glm::vec3 a, glm::vec3 b, glm::vec3 c, int size, Visit&& visit) {
         }
 }
 
+// dot(unit face normal, v): how a face itself faces the camera.
+float face_facing(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 toward_camera) {
+    glm::vec3 n = glm::cross(b - a, c - a);
+    float len = glm::length(n);
+    return len > 0.0f ? glm::dot(n / len, toward_camera) : 0.0f;
+}
+
 }  // namespace
 
 std::vector<Segment> extract_segments(const ContourMesh& mesh, const ViewFrame& view, const ContourParams& params) {
@@ -107,7 +114,15 @@ std::vector<Segment> extract_segments(const ContourMesh& mesh, const ViewFrame& 
             q[c] = pv[idx[c]];
         }
         Crossing x;
+        // At a vertex on a sharp crease the face tests its own normal (contour_mesh.h).
         float ndotv[3] = {q[0].ndotv, q[1].ndotv, q[2].ndotv};
+        bool crease[3];
+        for (int c = 0; c < 3; ++c) crease[c] = mesh.vertices[idx[c]].dir1.w > 0.5f;
+        if (crease[0] || crease[1] || crease[2]) {
+            float own = face_facing(p[0], p[1], p[2], view.toward_camera);
+            for (int c = 0; c < 3; ++c)
+                if (crease[c]) ndotv[c] = own;
+        }
         if (params.silhouettes && zero_crossing(ndotv, x))
             segments.push_back({mix(p[x.a0], p[x.a1], x.ta), mix(p[x.b0], p[x.b1], x.tb), S2D_SEGMENT_SILHOUETTE});
 
@@ -126,6 +141,16 @@ std::vector<Segment> extract_segments(const ContourMesh& mesh, const ViewFrame& 
         else if (gb <= 0.0f) b = mix(b, a, gb / (gb - ga));
         segments.push_back({a, b, S2D_SEGMENT_SUGGESTIVE});
     }
+    // Crease edges between a front- and a back-facing face are silhouettes.
+    if (params.silhouettes)
+        for (uint32_t c = 0; c < mesh.crease_count(); ++c) {
+            const uint32_t* e = &mesh.creases[4 * size_t(c)];
+            auto corner = [&](uint32_t f, int k) { return glm::vec3(mesh.vertices[mesh.indices[3 * size_t(f) + size_t(k)]].position_k1); };
+            bool front_a = face_facing(corner(e[2], 0), corner(e[2], 1), corner(e[2], 2), view.toward_camera) >= 0.0f;
+            bool front_b = face_facing(corner(e[3], 0), corner(e[3], 1), corner(e[3], 2), view.toward_camera) >= 0.0f;
+            if (front_a != front_b)
+                segments.push_back({glm::vec3(mesh.vertices[e[0]].position_k1), glm::vec3(mesh.vertices[e[1]].position_k1), S2D_SEGMENT_SILHOUETTE});
+        }
     if (params.boundaries)
         for (uint32_t e = 0; e < mesh.boundary_count(); ++e)
             segments.push_back({glm::vec3(mesh.vertices[mesh.boundary[2 * e]].position_k1),

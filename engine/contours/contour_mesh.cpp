@@ -1,8 +1,38 @@
 #include "engine/contours/contour_mesh.h"
 
+#include <cmath>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace s2d::contours {
+
+namespace {
+
+// Edges shared by exactly two faces whose normals differ by more than the crease angle.
+void find_creases(const geometry::Mesh& mesh, ContourMesh& out) {
+    std::unordered_map<uint64_t, std::vector<uint32_t>> faces_of_edge;
+    auto key = [](uint32_t a, uint32_t b) { return (uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
+    for (uint32_t f = 0; f < mesh.faces.size(); ++f)
+        for (int e = 0; e < 3; ++e) faces_of_edge[key(mesh.faces[f][e], mesh.faces[f][(e + 1) % 3])].push_back(f);
+    auto normal = [&](uint32_t f) {
+        const glm::uvec3& t = mesh.faces[f];
+        glm::vec3 n = glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]);
+        float len = glm::length(n);
+        return len > 0.0f ? n / len : glm::vec3(0.0f);
+    };
+    const float cos_limit = std::cos(glm::radians(kCreaseAngleDegrees));
+    for (const auto& [k, faces] : faces_of_edge) {
+        if (faces.size() != 2) continue;
+        glm::vec3 na = normal(faces[0]), nb = normal(faces[1]);
+        if (glm::length(na) == 0.0f || glm::length(nb) == 0.0f || glm::dot(na, nb) >= cos_limit) continue;
+        uint32_t a = uint32_t(k >> 32), b = uint32_t(k & 0xffffffffu);
+        out.creases.insert(out.creases.end(), {a, b, faces[0], faces[1]});
+        out.vertices[a].dir1.w = 1.0f;
+        out.vertices[b].dir1.w = 1.0f;
+    }
+}
+
+}  // namespace
 
 ContourMesh prepare_contour_mesh(const geometry::Mesh& mesh) {
     return prepare_contour_mesh(mesh, geometry::estimate_curvature(mesh));
@@ -22,6 +52,7 @@ ContourMesh prepare_contour_mesh(const geometry::Mesh& mesh, const geometry::Cur
     out.indices.reserve(mesh.faces.size() * 3);
     for (const glm::uvec3& f : mesh.faces) out.indices.insert(out.indices.end(), {f.x, f.y, f.z});
     for (const glm::uvec2& e : geometry::boundary_edges(mesh)) out.boundary.insert(out.boundary.end(), {e.x, e.y});
+    find_creases(mesh, out);
     out.center = geometry::bounds(mesh).center();
     out.radius = geometry::bounding_radius(mesh, out.center);
     if (!(out.radius > 0.0f)) out.radius = 1.0f;

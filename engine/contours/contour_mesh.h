@@ -17,6 +17,9 @@ struct ContourMesh {
     std::vector<gpu_layout::ContourVertex> vertices;  // #V
     std::vector<uint32_t> indices;                    // #F by 3
     std::vector<uint32_t> boundary;                   // #B by 2, open-border edges
+    // Sharp edges (faces meeting at more than kCreaseAngleDegrees): #C by 4, the edge's two
+    // vertices and its two faces. Their vertices carry dir1.w = 1 (ContourVertex).
+    std::vector<uint32_t> creases;
     glm::vec3 center{0.0f};                           // centre of the bounding box
     float radius = 1.0f;                              // bounding radius about `center`
     float feature_size = 1.0f;                        // median edge length
@@ -25,7 +28,15 @@ struct ContourMesh {
     uint32_t vertex_count() const { return uint32_t(vertices.size()); }
     uint32_t face_count() const { return uint32_t(indices.size() / 3); }
     uint32_t boundary_count() const { return uint32_t(boundary.size() / 2); }
+    uint32_t crease_count() const { return uint32_t(creases.size() / 4); }
 };
+
+// Silhouettes at sharp creases. Smoothed vertex normals turn round a crease, so the zero of n.v
+// they interpolate falls inside the faces beside it, not on it: a box's outline drawn a few
+// pixels inside, a disc's rim seen from above missed. So at a vertex on a crease each face
+// tests its own normal, and a crease edge between a front- and a back-facing face is a
+// silhouette itself.
+inline constexpr float kCreaseAngleDegrees = 60.0f;
 
 // Computes curvature (Rusinkiewicz 2004) and packs everything. Throws on an empty mesh.
 ContourMesh prepare_contour_mesh(const geometry::Mesh& mesh);

@@ -20,6 +20,10 @@ enum class ViewBatching {
     Layers,  // one layer of a 2D array image per view (gl_Layer)
 };
 
+// Which drawing rules made a database's drawings; raised when they change, so a cached
+// database drawn by older rules is rebuilt. 2: silhouettes at sharp creases (contour_mesh.h).
+inline constexpr int kDrawingVersion = 2;
+
 struct ContourParams {
     int image_size = 320;           // square images, the paper's 320 x 320
     float line_width_px = 1.5f;     // drawn line width in pixels

@@ -92,17 +92,23 @@ LineImages ContourRenderer::render(const ContourMesh& mesh, const std::vector<Vi
     ensure_buffer(vertex_buffer_, mesh.vertices.size() * sizeof(gpu_layout::ContourVertex), 0, gpu::MemoryKind::Upload);
     ensure_buffer(index_buffer_, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, gpu::MemoryKind::Upload);
     ensure_buffer(boundary_buffer_, mesh.boundary.size() * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
+    ensure_buffer(crease_buffer_, (1 + mesh.creases.size()) * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
     ensure_buffer(view_buffer_, views.size() * sizeof(gpu_layout::ContourView), 0, gpu::MemoryKind::Upload);
     ensure_buffer(perview_buffer_, VkDeviceSize(mesh.vertices.size()) * views.size() * sizeof(gpu_layout::ContourPerView), 0,
                   gpu::MemoryKind::DeviceLocal);
     std::memcpy(vertex_buffer_.mapped(), mesh.vertices.data(), mesh.vertices.size() * sizeof(gpu_layout::ContourVertex));
     std::memcpy(index_buffer_.mapped(), mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
     if (!mesh.boundary.empty()) std::memcpy(boundary_buffer_.mapped(), mesh.boundary.data(), mesh.boundary.size() * sizeof(uint32_t));
+    // The crease list starts with its count (the push block has no room for another field).
+    auto* creases = static_cast<uint32_t*>(crease_buffer_.mapped());
+    creases[0] = mesh.crease_count();
+    if (!mesh.creases.empty()) std::memcpy(creases + 1, mesh.creases.data(), mesh.creases.size() * sizeof(uint32_t));
     auto* gpu_views = static_cast<gpu_layout::ContourView*>(view_buffer_.mapped());
     for (size_t i = 0; i < views.size(); ++i) gpu_views[i] = to_gpu(views[i]);
 
     // A first guess at the segment count: silhouettes grow like sqrt(#F) per view.
-    uint32_t capacity = uint32_t(n_views) * (uint32_t(16.0 * std::sqrt(double(mesh.face_count()))) + mesh.boundary_count()) + 1024;
+    uint32_t capacity =
+        uint32_t(n_views) * (uint32_t(16.0 * std::sqrt(double(mesh.face_count()))) + mesh.boundary_count() + mesh.crease_count() / 2) + 1024;
     LineImages out;
     uint32_t emitted = 0;
     timings_ = {};
@@ -128,7 +134,7 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
     push.boundary = boundary_buffer_.address();
     push.segments = segment_buffer_.address();
     push.counters = counter_buffer_.address();
-    push.unused = 0;
+    push.creases = crease_buffer_.address();
     push.center_radius = setup.center_radius;
     push.vertex_count = mesh.vertex_count();
     push.face_count = mesh.face_count();
@@ -160,7 +166,7 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
         };
         dispatch(perview_, groups(mesh.vertex_count(), 64), views);
         gpu::compute_to_compute_barrier(cmd);
-        dispatch(segments_, groups(mesh.face_count() + mesh.boundary_count(), 64), views);
+        dispatch(segments_, groups(mesh.face_count() + mesh.boundary_count() + mesh.crease_count(), 64), views);
         gpu::compute_to_compute_barrier(cmd);
         dispatch(finish_, 1, 1);
         gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,

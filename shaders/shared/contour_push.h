@@ -17,7 +17,7 @@ struct ContourPush {
     S2D_REF(IndexRef) boundary;     // #B by 2 vertex indices of open-border edges
     S2D_REF(SegmentRef) segments;   // capacity ContourSegment
     S2D_REF(CounterRef) counters;   // one ContourCounters
-    S2D_REF(IndexRef) unused;       // keeps the vec4 below 16-byte aligned
+    S2D_REF(IndexRef) creases;      // [0]: #C; then #C by 4: the sharp edges' two vertices and two faces
     vec4 center_radius;             // xyz: centre of the image; w: object-space half extent of the image
     uint vertex_count;
     uint face_count;

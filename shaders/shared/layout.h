@@ -20,7 +20,7 @@ using uint = uint32_t;
 struct ContourVertex {
     vec4 position_k1;  // xyz position, w: first principal curvature
     vec4 normal_k2;    // xyz unit normal, w: second principal curvature
-    vec4 dir1;         // xyz first principal direction (dir2 = normal x dir1), w unused
+    vec4 dir1;         // xyz first principal direction (dir2 = normal x dir1), w: 1 on a sharp crease, else 0
     vec4 dcurv;        // curvature derivative tensor (a, b, c, d) in the (dir1, dir2) frame
 };
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "database/default_database.h"
+#include "engine/contours/contour_params.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/config.h"
 #include "ui/cli/default_database.h"
@@ -21,7 +22,9 @@ bool built_with(const database::Database& db, const database::ViewBuildParams& v
     if (views.views == 0) return true;
     if (!db.views) return false;
     const database::ViewBuildParams& p = db.views->params;
-    return p.views == views.views && p.vocabulary_words == views.vocabulary_words && p.normalize.size == views.normalize.size;
+    int drawing_version = db.meta.contains("views") ? db.meta["views"].value("drawing_version", 1) : 1;
+    return p.views == views.views && p.vocabulary_words == views.vocabulary_words && p.normalize.size == views.normalize.size &&
+           drawing_version == contours::kDrawingVersion;
 }
 }  // namespace
 
@@ -31,7 +34,7 @@ database::Database load_or_build_default_database(bool rebuild, const database::
         try {
             database::Database db = database::read_database(path);
             if (built_with(db, views)) return db;
-            std::fprintf(stderr, "s2d: the cached default database was built with other view parameters; rebuilding it\n");
+            std::fprintf(stderr, "s2d: the cached default database was drawn with other view parameters or drawing rules; rebuilding it\n");
         } catch (const std::exception& e) {
             std::fprintf(stderr, "s2d: the cached default database is unusable (%s); rebuilding it\n", e.what());
         }

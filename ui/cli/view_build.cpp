@@ -39,7 +39,8 @@ void build_views_with_progress(database::Database& db, const database::ViewBuild
                         {"vocabulary_samples", params.vocabulary_samples},
                         {"kmeans_iterations", params.kmeans_iterations},
                         {"line_width_px", params.contours.line_width_px},
-                        {"sc_threshold", params.contours.sc_threshold}};
+                        {"sc_threshold", params.contours.sc_threshold},
+                        {"drawing_version", contours::kDrawingVersion}};
     std::printf("views, features and vocabularies %.1f s\n", seconds);
 }
 
