@@ -4,7 +4,11 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
-"$root/scripts/install-test-tools.sh"
+# The glTF Validator comes from npm: without a network its tests are skipped, except in CI.
+if ! "$root/scripts/install-test-tools.sh"; then
+  [[ "${CI:-}" == true ]] && exit 1
+  echo "test: the glTF validator could not be installed; its tests will be skipped"
+fi
 "$root/scripts/build.sh" -DS2D_WERROR=ON
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
 cd "${S2D_BUILD_DIR:-$root/build}"
