@@ -183,6 +183,12 @@ TEST(Suggestions, DistinctAdjacentAndAtMostTheCountAsked) {
     // Labels already in the design are not suggested again.
     std::vector<PartRef> s = retrieval::suggest_adjacent_parts(ix(), results, {"seat"}, {});
     for (const PartRef& part : s) EXPECT_NE(db().models[part.model].parts[part.part].label, "seat");
+    // Nor what can stand in for them: a table top serving as the seat rules out seats.
+    EXPECT_FALSE(retrieval::suggest_adjacent_parts(ix(), results, {}, {}).empty());
+    for (const PartRef& part : retrieval::suggest_adjacent_parts(ix(), results, {"top"}, {})) {
+        EXPECT_NE(db().models[part.model].parts[part.part].label, "seat");
+        EXPECT_NE(db().models[part.model].parts[part.part].label, "top");
+    }
 }
 
 }  // namespace

@@ -23,8 +23,12 @@ std::vector<PartRef> suggest_adjacent_parts(const RetrievalIndex& index, const s
             if (seen.insert(index.id_of(q)).second) pool.push_back(q);
         }
     }
-    pool.erase(std::remove_if(pool.begin(), pool.end(),
-                              [&](const PartRef& p) { return excluded.count(db.models[p.model].parts[p.part].label) != 0; }),
+    // Nothing the design has already, nor what stands in for it (a seat once a table top
+    // serves as the seat).
+    auto in_design = [&](const std::string& label) {
+        return std::any_of(excluded.begin(), excluded.end(), [&](const std::string& e) { return database::labels_compatible(e, label); });
+    };
+    pool.erase(std::remove_if(pool.begin(), pool.end(), [&](const PartRef& p) { return in_design(db.models[p.model].parts[p.part].label); }),
                pool.end());
     if (pool.size() <= size_t(params.count)) return pool;
 

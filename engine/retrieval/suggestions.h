@@ -17,7 +17,8 @@ struct SuggestionParams {
 
 // `results`: the ranked candidates the placed part was chosen from. Returns at most `count`
 // distinct parts, none of the placed part's own label, each adjacent (in its model) to one of
-// the top K results; `exclude_labels` (labels already in the design) are skipped too.
+// the top K results; `exclude_labels` (labels already in the design) are skipped too, with
+// the labels compatible with them (no seat once a table top serves as the seat).
 std::vector<PartRef> suggest_adjacent_parts(const RetrievalIndex& index, const std::vector<Candidate>& results,
                                             const std::vector<std::string>& exclude_labels, const SuggestionParams& params = {});
 
