@@ -271,14 +271,10 @@ TEST(Session, ExportsLoadBackWithTheSameParts) {
     for (const char* png : {"chair-shaded.png", "chair-lines.png"}) EXPECT_TRUE(std::filesystem::exists(dir / png));
 }
 
-TEST(Session, CanvasDrawingSharesTheCanvasFraming) {
-    // A smooth sphere off centre: its drawn outline is its projection (creased parts draw their
-    // silhouette a little inside the crease, where smoothed normals turn; see docs/architecture.md).
-    assembly::CanvasView canvas = assembly::canvas_view(30.0f, 20.0f, session::kCanvasSize);
-    geometry::Mesh sphere = geometry::make_icosphere(0.15f, 4);
-    for (glm::vec3& v : sphere.positions) v += glm::vec3(0.1f, 0.2f, -0.05f);
-    features::PixelBox lines = features::line_bounds(session::canvas_line_drawing(sphere, canvas));
-    assembly::Rect truth = assembly::projected_rect(sphere, canvas);
+// The mesh's drawn outline on the canvas spans its projection, within 3 pixels.
+void expect_outline_is_projection(const geometry::Mesh& mesh, const assembly::CanvasView& canvas) {
+    features::PixelBox lines = features::line_bounds(session::canvas_line_drawing(mesh, canvas));
+    assembly::Rect truth = assembly::projected_rect(mesh, canvas);
     glm::vec2 lo = canvas.to_pixel({truth.lo.x, truth.hi.y}), hi = canvas.to_pixel({truth.hi.x, truth.lo.y});
     EXPECT_NEAR(float(lines.x0), lo.x, 3.0f);
     EXPECT_NEAR(float(lines.x1), hi.x, 3.0f);
@@ -286,21 +282,19 @@ TEST(Session, CanvasDrawingSharesTheCanvasFraming) {
     EXPECT_NEAR(float(lines.y1), hi.y, 3.0f);
 }
 
+TEST(Session, CanvasDrawingSharesTheCanvasFraming) {
+    // A smooth sphere off centre: its drawn outline is its projection.
+    geometry::Mesh sphere = geometry::make_icosphere(0.15f, 4);
+    for (glm::vec3& v : sphere.positions) v += glm::vec3(0.1f, 0.2f, -0.05f);
+    expect_outline_is_projection(sphere, assembly::canvas_view(30.0f, 20.0f, session::kCanvasSize));
+}
+
 TEST(Session, CreasedPartsAreOutlinedWhereTheyEnd) {
     // A box and a flat disc (sharp rims), from a three-quarter view above: the outline is the
     // projection, not a few pixels inside it (contour_mesh.h, crease silhouettes).
     assembly::CanvasView canvas = assembly::canvas_view(30.0f, 20.0f, session::kCanvasSize);
-    geometry::Mesh box = geometry::make_box({-0.2f, -0.05f, -0.15f}, {0.2f, 0.05f, 0.15f}, 4);
-    geometry::Mesh disc = geometry::make_cylinder(0.2f, 0.04f, 48, 2, true);
-    for (const geometry::Mesh* m : {&box, &disc}) {
-        features::PixelBox lines = features::line_bounds(session::canvas_line_drawing(*m, canvas));
-        assembly::Rect truth = assembly::projected_rect(*m, canvas);
-        glm::vec2 lo = canvas.to_pixel({truth.lo.x, truth.hi.y}), hi = canvas.to_pixel({truth.hi.x, truth.lo.y});
-        EXPECT_NEAR(float(lines.x0), lo.x, 3.0f);
-        EXPECT_NEAR(float(lines.x1), hi.x, 3.0f);
-        EXPECT_NEAR(float(lines.y0), lo.y, 3.0f);
-        EXPECT_NEAR(float(lines.y1), hi.y, 3.0f);
-    }
+    expect_outline_is_projection(geometry::make_box({-0.2f, -0.05f, -0.15f}, {0.2f, 0.05f, 0.15f}, 4), canvas);
+    expect_outline_is_projection(geometry::make_cylinder(0.2f, 0.04f, 48, 2, true), canvas);
 }
 
 TEST(Session, TracedStrokesFollowTheDrawing) {

@@ -38,14 +38,20 @@ Image::Image(Context& context, const ImageDesc& desc) : desc_(desc) {
     memory_ = UniqueMemory(device, memory);
     S2D_VK_CHECK(vkBindImageMemory(device, image, memory, 0));
 
-    VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    view_info.image = image;
-    view_info.viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
-    view_info.format = desc.format;
-    view_info.subresourceRange = {aspect(), 0, 1, 0, desc.layers};
+    view_ = create_image_view(device, image, desc.format, desc.array_view ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D, aspect(),
+                              desc.layers);
+}
+
+UniqueImageView create_image_view(VkDevice device, VkImage image, VkFormat format, VkImageViewType type, VkImageAspectFlags aspect,
+                                  uint32_t layers) {
+    VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    info.image = image;
+    info.viewType = type;
+    info.format = format;
+    info.subresourceRange = {aspect, 0, 1, 0, layers};
     VkImageView view;
-    S2D_VK_CHECK(vkCreateImageView(device, &view_info, nullptr, &view));
-    view_ = UniqueImageView(device, view);
+    S2D_VK_CHECK(vkCreateImageView(device, &info, nullptr, &view));
+    return UniqueImageView(device, view);
 }
 
 VkImageAspectFlags Image::aspect() const {

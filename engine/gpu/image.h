@@ -12,7 +12,12 @@ struct ImageDesc {
     uint32_t height = 1;
     uint32_t layers = 1;
     VkImageUsageFlags usage = 0;
+    bool array_view = true;  // the view is 2D_ARRAY (the contour targets); false: a plain 2D view (sampled pictures)
 };
+
+// A view of `layers` layers of `image` (the engine's images, and the studio's swapchain images).
+UniqueImageView create_image_view(VkDevice device, VkImage image, VkFormat format, VkImageViewType type, VkImageAspectFlags aspect,
+                                  uint32_t layers = 1);
 
 class Image {
 public:

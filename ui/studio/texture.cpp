@@ -49,41 +49,19 @@ VkDescriptorSet TextureSet::allocate() {
 
 Texture::Texture(TextureSet& set, int width, int height) : context_(set.context()), width_(width), height_(height) {
     VkDevice d = context_.device();
-    VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    ii.imageType = VK_IMAGE_TYPE_2D;
-    ii.format = VK_FORMAT_R8G8B8A8_UNORM;
-    ii.extent = {uint32_t(width), uint32_t(height), 1};
-    ii.mipLevels = ii.arrayLayers = 1;
-    ii.samples = VK_SAMPLE_COUNT_1_BIT;
-    ii.tiling = VK_IMAGE_TILING_OPTIMAL;
-    ii.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    VkImage image = VK_NULL_HANDLE;
-    S2D_VK_CHECK(vkCreateImage(d, &ii, nullptr, &image));
-    image_ = gpu::UniqueImage(d, image);
-    VkMemoryRequirements req{};
-    vkGetImageMemoryRequirements(d, image, &req);
-    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = context_.find_memory_type(req.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VkDeviceMemory m = VK_NULL_HANDLE;
-    S2D_VK_CHECK(vkAllocateMemory(d, &ai, nullptr, &m));
-    memory_ = gpu::UniqueMemory(d, m);
-    S2D_VK_CHECK(vkBindImageMemory(d, image, m, 0));
-    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    vi.image = image;
-    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    vi.format = ii.format;
-    vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkImageView view = VK_NULL_HANDLE;
-    S2D_VK_CHECK(vkCreateImageView(d, &vi, nullptr, &view));
-    view_ = gpu::UniqueImageView(d, view);
-
+    gpu::ImageDesc desc;
+    desc.format = VK_FORMAT_R8G8B8A8_UNORM;
+    desc.width = uint32_t(width);
+    desc.height = uint32_t(height);
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    desc.array_view = false;  // ImGui's and the studio's shaders sample a sampler2D
+    image_ = gpu::Image(context_, desc);
     staging_ = gpu::Buffer(context_, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryKind::Upload);
     mapped_ = staging_.mapped();
     std::memset(mapped_, 255, size_t(width) * height * 4);
 
     set_ = set.allocate();
-    VkDescriptorImageInfo info{set.sampler(), view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkDescriptorImageInfo info{set.sampler(), image_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set_;
     w.descriptorCount = 1;
@@ -113,14 +91,14 @@ void Texture::record_upload(VkCommandBuffer commands) {
     to_dst.oldLayout = initialised_ ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED;
     to_dst.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
     to_dst.srcQueueFamilyIndex = to_dst.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    to_dst.image = image_.get();
+    to_dst.image = image_.handle();
     to_dst.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     vkCmdPipelineBarrier(commands, initialised_ ? VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT : VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
                          VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &to_dst);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {uint32_t(width_), uint32_t(height_), 1};
-    vkCmdCopyBufferToImage(commands, staging_.handle(), image_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    vkCmdCopyBufferToImage(commands, staging_.handle(), image_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     VkImageMemoryBarrier to_read = to_dst;
     to_read.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     to_read.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;

@@ -10,6 +10,7 @@
 
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/context.h"
+#include "engine/gpu/image.h"
 #include "engine/gpu/handle.h"
 #include "engine/image/png.h"
 
@@ -53,9 +54,7 @@ public:
 private:
     gpu::Context& context_;
     int width_, height_;
-    gpu::UniqueImage image_;
-    gpu::UniqueMemory memory_;
-    gpu::UniqueImageView view_;
+    gpu::Image image_;
     gpu::Buffer staging_;
     void* mapped_ = nullptr;
     VkDescriptorSet set_ = VK_NULL_HANDLE;

@@ -8,6 +8,7 @@
 #include <GLFW/glfw3.h>
 
 #include "engine/gpu/check.h"
+#include "engine/gpu/image.h"
 
 namespace s2d::studio {
 
@@ -132,14 +133,8 @@ void VulkanWindow::create_swapchain() {
         render_pass_ = UniqueRenderPass(d, pass);
     }
     for (VkImage image : images_) {
-        VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-        vi.image = image;
-        vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
-        vi.format = format_.format;
-        vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        VkImageView view = VK_NULL_HANDLE;
-        S2D_VK_CHECK(vkCreateImageView(d, &vi, nullptr, &view));
-        views_.emplace_back(d, view);
+        views_.push_back(gpu::create_image_view(d, image, format_.format, VK_IMAGE_VIEW_TYPE_2D, VK_IMAGE_ASPECT_COLOR_BIT));
+        VkImageView view = views_.back().get();
         VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
         fb.renderPass = render_pass_.get();
         fb.attachmentCount = 1;
