@@ -189,7 +189,6 @@ private:
         apply({{"op", "stroke"}, {"points", pts}});
         stroke_ended_ = Clock::now();
         canvas_dirty_ = false;  // the stroke is already on the canvas; nothing to redraw
-        stroke_incremental_ok_ = true;
     }
 
     void erase_near(glm::vec2 p) {
@@ -781,7 +780,6 @@ private:
     features::LineImage shadow_;
     std::tuple<uint32_t, float, float> shadow_key_{UINT32_MAX, 0.0f, 0.0f};
     bool canvas_dirty_ = true, design_dirty_ = true, gallery_dirty_ = true;
-    bool stroke_incremental_ok_ = false;
     std::vector<glm::vec2> stroke_;
     bool drawing_ = false, orbiting_ = false, eraser_ = false, help_ = false, quit_ = false;
     glm::vec2 orbit_{0.0f}, pan_{0.0f};
