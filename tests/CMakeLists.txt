@@ -110,7 +110,7 @@ s2d_cli_test(design_script 0 "design: [0-9]+ parts; wrote" design ${cli_out}/gen
 s2d_cli_test(design_replay 0 "design: [0-9]+ parts; wrote" design ${cli_out}/generated.s2db --script ${cli_out}/design/session.json --out ${cli_out}/design-replay --no-pictures)
 add_test(NAME cli.design_replay_identical COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_out}/design/session.json ${cli_out}/design-replay/session.json)
 s2d_cli_test(design_not_a_script 1 "chair_back_strokes\\.json: not a design script" design ${cli_out}/generated.s2db --script ${fixtures}/chair_back_strokes.json --out ${cli_out}/x)
-s2d_cli_test(design_bad_step 1 "script step 2 \\(label\\): 'wings' is no chair label" design ${cli_out}/generated.s2db --script ${fixtures}/bad_design_script.json --out ${cli_out}/x)
+s2d_cli_test(design_bad_step 1 "bad_design_script\\.json: script step 2 \\(label\\): 'wings' is no chair label" design ${cli_out}/generated.s2db --script ${fixtures}/bad_design_script.json --out ${cli_out}/x)
 s2d_cli_test(design_unwritable 1 "cannot create output folder" design ${cli_out}/generated.s2db --script ${fixtures}/design_script.json --out /proc/s2d-not-here)
 set_tests_properties(cli.design_script cli.design_not_a_script cli.design_bad_step PROPERTIES DEPENDS cli.build_generated)
 set_tests_properties(cli.design_replay PROPERTIES DEPENDS cli.design_script)

@@ -38,7 +38,12 @@ int run_design(const DesignOptions& o) {
     so.out_dir = out;
     so.step_pictures = !o.no_pictures;
     so.log = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
-    session::run_script(s, steps, std::filesystem::path(o.script).parent_path(), so);
+    try {
+        session::run_script(s, steps, std::filesystem::path(o.script).parent_path(), so);
+    } catch (const session::SessionError& e) {
+        // Name the script; what was done up to the failing step is in the autosave.
+        throw std::runtime_error(o.script + ": " + e.what() + " (the session up to there is in " + options.autosave.string() + ")");
+    }
     s.save(out / "session.json");
     if (!s.state().design.parts.empty()) session::export_all(s, out, "design");
     std::printf("design: %zu parts; wrote %s/design.{glb,gltf,obj}, design-shaded.png, design-lines.png, session.json%s\n",

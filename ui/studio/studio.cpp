@@ -673,7 +673,7 @@ private:
                 case InputEvent::Kind::Quit: quit_ = true; return true;
             }
         } catch (const std::exception& ex) {
-            script_error_ = "input script event " + std::to_string(script_pos_ + 1) + ": " + ex.what();
+            script_error_ = o_.input.string() + ": event " + std::to_string(script_pos_ + 1) + ": " + ex.what();
             std::fprintf(stderr, "s2d studio: %s\n", script_error_.c_str());
             quit_ = true;
         }
