@@ -44,6 +44,7 @@ endif()
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
+add_subdirectory(engine/database)
 add_subdirectory(database)
 add_subdirectory(engine/retrieval)
 add_subdirectory(engine/assembly)

@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "database/default_database.h"
-#include "database/view_features.h"
+#include "database/view_build.h"
 #include "engine/contours/contour_cpu.h"
 #include "engine/evaluation/simulated_sketch.h"
 #include "engine/features/galf.h"

@@ -1,17 +1,19 @@
-# The part database: data model, importers, analysis (and, next, the generator, the offline
-# build and the .s2db store).
-add_library(s2d_database STATIC
-  labels.cpp
-  model.cpp
+# The offline build: label mappings, importers of every source kind, orientation, part
+# analysis, the generator, light fields, drawing and describing the views, and the build
+# driver that writes a .s2db. Nothing online links it: retrieval, assembly, sessions and the
+# studio see only engine/database.
+add_library(s2d_build STATIC
+  label_mapping.cpp
   orientation.cpp
   part_cutting.cpp
   import_labeled_off.cpp
-  store.cpp
-  generator.cpp
   import_gltf.cpp
+  generator.cpp
   default_database.cpp
-  view_features.cpp
   light_field.cpp
+  sources.cpp
+  view_build.cpp
+  build.cpp
 )
-target_link_libraries(s2d_database PUBLIC s2d_engine)
-s2d_set_warnings(s2d_database)
+target_link_libraries(s2d_build PUBLIC s2d_part_database)
+s2d_set_warnings(s2d_build)

@@ -1,6 +1,6 @@
 #include "database/default_database.h"
 
-#include "database/light_field.h"
+#include "database/build.h"
 
 namespace s2d::database {
 
@@ -18,27 +18,32 @@ Model analyse_generated(const GeneratedModel& g, const AnalysisParams& analysis)
     return m;
 }
 
-Database build_default_database(const GeneratorParams& generator, const AnalysisParams& analysis, const Progress& progress) {
+GeneratedCollection analyse_generated_collection(const GeneratorParams& generator, const AnalysisParams& analysis, const Progress& progress) {
     std::vector<GeneratedModel> models = generate_collection(generator);
-    Database db;
-    db.models.resize(models.size());
+    GeneratedCollection out;
+    out.models.resize(models.size());
     size_t done = 0;
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < int(models.size()); ++i) {
-        db.models[size_t(i)] = analyse_generated(models[size_t(i)], analysis);
+        out.models[size_t(i)] = analyse_generated(models[size_t(i)], analysis);
 #pragma omp critical
         {
             ++done;
             if (progress) progress(done, models.size());
         }
     }
-    nlohmann::json styles = nlohmann::json::object();
-    for (const GeneratedModel& g : models) styles[g.name] = g.style;
-    db.meta["format"] = "s2d-database";
-    db.meta["sources"] = {{{"kind", "generator"}, {"seed", generator.seed}, {"count", generator.count}, {"coherence", generator.coherence}}};
-    db.meta["styles"] = styles;  // the generator's truth, for evaluation
-    db.meta["representatives"] = representatives_json(db.models);
-    return db;
+    for (const GeneratedModel& g : models) out.styles[g.name] = g.style;
+    return out;
+}
+
+Database build_default_database(const GeneratorParams& generator, const AnalysisParams& analysis, const Progress& progress) {
+    BuildRequest request;
+    request.sources.push_back({.generator = generator});
+    request.analysis = analysis;
+    request.views.views = 0;
+    return build_database(request, {}, [&](const std::string&, size_t done, size_t total) {
+        if (progress) progress(done, total);
+    });
 }
 
 }  // namespace s2d::database

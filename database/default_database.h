@@ -3,19 +3,28 @@
 // on first use and cached (XDG cache folder), so a fresh machine needs no download.
 #include <filesystem>
 #include <functional>
+#include <map>
 
 #include "database/generator.h"
 #include "database/part_cutting.h"
-#include "database/store.h"
+#include "engine/database/store.h"
 
 namespace s2d::database {
 
 // Called after each model: (models done, models in all).
 using Progress = std::function<void(size_t, size_t)>;
 
-// Generates and analyses the collection (no files written).
-Database build_default_database(const GeneratorParams& generator, const AnalysisParams& analysis = {},
-                                const Progress& progress = {});
+struct GeneratedCollection {
+    std::vector<Model> models;
+    std::map<std::string, nlohmann::json> styles;  // by model name: the generator's truth
+};
+
+// Generates and analyses the collection, in parallel (no files written).
+GeneratedCollection analyse_generated_collection(const GeneratorParams& generator, const AnalysisParams& analysis = {},
+                                                 const Progress& progress = {});
+
+// The collection as a database without views, through the build driver (database/build.h).
+Database build_default_database(const GeneratorParams& generator, const AnalysisParams& analysis = {}, const Progress& progress = {});
 
 // One generated model as a database model (its pieces merged, labels from node names).
 Model analyse_generated(const GeneratedModel& g, const AnalysisParams& analysis);

@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "database/labels.h"
+#include "engine/database/labels.h"
 #include "engine/geometry/gltf_io.h"
 
 namespace s2d::database {

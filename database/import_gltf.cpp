@@ -60,7 +60,7 @@ Model import_gltf_model(const std::filesystem::path& path, std::optional<ObjectC
     return finish(std::move(mesh), std::move(labels), *c, key, file, scene.extras.value("s2d_frame", "") == "y-up z-front", options);
 }
 
-Model import_obj_model(const std::filesystem::path& path, ObjectClass c, const ImportOptions& options, ImportReport*) {
+Model import_obj_model(const std::filesystem::path& path, ObjectClass c, const ImportOptions& options, ImportReport*, const std::string& key) {
     const std::string file = path.string();
     geometry::Mesh mesh = geometry::read_obj(path);
     if (mesh.group_names.empty()) throw std::runtime_error(file + ": has no groups ('g' or 'o' lines), so no part labels");
@@ -72,7 +72,7 @@ Model import_obj_model(const std::filesystem::path& path, ObjectClass c, const I
         if (g.empty()) throw std::runtime_error(file + ": faces before the first group have no label");
         labels[f] = label_for(g, c, options, file);
     }
-    return finish(std::move(mesh), std::move(labels), c, path.stem().string(), file, false, options);
+    return finish(std::move(mesh), std::move(labels), c, key.empty() ? path.stem().string() : key, file, false, options);
 }
 
 std::vector<Model> import_gltf_folder(const std::filesystem::path& dir, const ImportOptions& options, ImportReport* report) {

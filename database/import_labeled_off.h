@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "database/labels.h"
-#include "database/model.h"
+#include "database/label_mapping.h"
+#include "engine/database/model.h"
 #include "database/orientation.h"
 #include "database/part_cutting.h"
 

@@ -154,12 +154,12 @@ std::map<ObjectClass, size_t> representatives(const std::vector<Model>& models, 
 
 namespace s2d::database {
 
-nlohmann::json representatives_json(const std::vector<Model>& models) {
+std::map<ObjectClass, std::string> class_representatives(const std::vector<Model>& models) {
     std::vector<LightField> fields(models.size());
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < int(models.size()); ++i) fields[size_t(i)] = light_field(models[size_t(i)]);
-    nlohmann::json out = nlohmann::json::object();
-    for (auto [c, index] : representatives(models, fields)) out[class_name(c)] = models[index].name;
+    std::map<ObjectClass, std::string> out;
+    for (auto [c, index] : representatives(models, fields)) out[c] = models[index].name;
     return out;
 }
 

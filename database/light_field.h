@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "database/model.h"
+#include "engine/database/model.h"
 
 namespace s2d::database {
 
@@ -32,8 +32,8 @@ float light_field_distance(const LightField& a, const LightField& b);
 // others of its class.
 std::map<ObjectClass, size_t> representatives(const std::vector<Model>& models, const std::vector<LightField>& fields);
 
-// The light fields of every model (in parallel), then their representatives, as the
-// database's meta records them: {"chair": "generated/chair-0012", ...}.
-nlohmann::json representatives_json(const std::vector<Model>& models);
+// The light fields of every model (in parallel), then each class's representative model by
+// name, as the database's meta records them.
+std::map<ObjectClass, std::string> class_representatives(const std::vector<Model>& models);
 
 }  // namespace s2d::database

@@ -12,7 +12,7 @@
 
 #include <glm/glm.hpp>
 
-#include "database/labels.h"
+#include "engine/database/labels.h"
 #include "engine/geometry/mesh.h"
 
 namespace s2d::database {

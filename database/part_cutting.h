@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "database/model.h"
+#include "engine/database/model.h"
 
 namespace s2d::database {
 

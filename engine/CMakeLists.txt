@@ -34,6 +34,7 @@ add_library(s2d_engine STATIC
   features/skeleton_gpu.cpp
   features/galf.cpp
   features/feature_backend.cpp
+  features/describe.cpp
   features/galf_gpu.cpp
   features/vkfft_glue.cpp
   index/vocabulary.cpp

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(s2d_test_support STATIC support/gpu_test.cpp support/test_meshes.cpp support/image_compare.cpp)
-target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_database s2d_retrieval s2d_assembly s2d_session s2d_evaluation GTest::gtest)
+target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_build s2d_retrieval s2d_assembly s2d_session s2d_evaluation GTest::gtest)
 target_compile_definitions(s2d_test_support PUBLIC S2D_DATASETS_DIR="${S2D_DATASETS_DIR}")
 
 # One test program per stage; every test runs under the validation layer (support/gpu_test.h).
@@ -35,6 +35,8 @@ s2d_add_test(index_gpu_test)
 s2d_add_test(database_import_test)
 s2d_add_test(database_store_test)
 s2d_add_test(database_generator_test)
+s2d_add_test(database_sources_test)
+s2d_add_test_program(describe_test)
 s2d_add_test(render_shaded_test)
 s2d_add_test_program(retrieval_test)
 s2d_add_test_program(assembly_test)
@@ -79,6 +81,34 @@ if(EXISTS "${S2D_DATASETS_DIR}/labeled-psb")
   s2d_cli_test(info_psb 0 "chair \\(chairs\\+tables\\): 2 models" info ${cli_out}/psb.s2db)
   set_tests_properties(cli.info_psb PROPERTIES DEPENDS cli.build_psb)
 endif()
+# The sources a user has: the real COSEG sample, and a Labeled PSB folder with only Chair/ and
+# Table/ (links made here to the real category folders).
+if(EXISTS "${S2D_DATASETS_DIR}/coseg-chairs-sample")
+  s2d_cli_test(build_coseg 0 "coseg-chairs-sample: 5 models \\(coseg\\).*wrote .*coseg\\.s2db" build ${S2D_DATASETS_DIR}/coseg-chairs-sample --out ${cli_out}/coseg.s2db --views 12 --vocab 64)
+  s2d_cli_test(info_coseg 0 "chair \\(chairs\\+tables\\): 5 models; parts:.* back 4 legs 5 seat 5.*vocabularies: sketch 64" info ${cli_out}/coseg.s2db)
+  set_tests_properties(cli.info_coseg PROPERTIES DEPENDS cli.build_coseg)
+endif()
+if(EXISTS "${S2D_DATASETS_DIR}/labeled-psb")
+  set(psb_subset "${CMAKE_BINARY_DIR}/psb-chair-table")
+  file(MAKE_DIRECTORY "${psb_subset}")
+  foreach(category Chair Table)
+    if(NOT EXISTS "${psb_subset}/${category}")
+      file(CREATE_LINK "${S2D_DATASETS_DIR}/labeled-psb/${category}" "${psb_subset}/${category}" SYMBOLIC)
+    endif()
+  endforeach()
+  s2d_cli_test(build_psb_subset 0 "psb-chair-table: 4 models \\(labeled-psb\\)" build ${psb_subset} --limit 2 --views 0 --out ${cli_out}/psb-subset.s2db)
+  s2d_cli_test(info_psb_subset 0 "chair \\(chairs\\+tables\\): 2 models.*table \\(chairs\\+tables\\): 2 models" info ${cli_out}/psb-subset.s2db)
+  set_tests_properties(cli.info_psb_subset PROPERTIES DEPENDS cli.build_psb_subset)
+  s2d_cli_test(build_psb_missing_category 1 "Airplane: no such category folder \\(present: Chair, Table\\)" build ${psb_subset} --categories Airplane --views 0 --out ${cli_out}/x.s2db)
+endif()
+s2d_cli_test(build_class_unknown 1 "--class 'sofa': no such class" build ${fixtures} --class sofa --out ${cli_out}/x.s2db)
+
+# The tiers (docs/architecture.md): the real tree is clean, and the check catches a tree that is not.
+add_test(NAME layering.tree COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
+add_test(NAME layering.catches_violations COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1
+         "-DEXPECT_REGEX=engine/retrieval/bad.cpp:2: engine/ includes a header of database/.*database/bad.cpp:1: reads the environment.*the studio links s2d_build.*4 layering violation"
+         "-DCOMMAND=${CMAKE_COMMAND};-DROOT=${fixtures}/layering_violation;-P;${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake" -P "${expect}")
+
 s2d_cli_test(generate 0 "generated 12 models" generate --count 12 --out ${cli_out}/generated)
 s2d_cli_test(build_generated 0 "views, features and vocabularies" build ${cli_out}/generated --views 4 --size 128 --vocab 24 --out ${cli_out}/generated.s2db)
 s2d_cli_test(info_generated 0 "vocabularies: sketch 24, detail 24, style 24 words" info ${cli_out}/generated.s2db --sheet ${cli_out}/generated-sheet.png)

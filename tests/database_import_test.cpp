@@ -12,6 +12,8 @@
 namespace s2d {
 namespace {
 
+using testing::error_of;
+
 using database::Model;
 
 std::filesystem::path psb() { return *testing::datasets_dir() / "labeled-psb"; }
@@ -149,15 +151,6 @@ std::filesystem::path write(const std::string& name, const std::string& text) {
     std::filesystem::path p = testing::scratch_dir() / name;
     std::ofstream(p) << text;
     return p;
-}
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-    return "";
 }
 
 TEST(ImportPsb, BadLabelFilesGiveClearErrors) {

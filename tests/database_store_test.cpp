@@ -6,7 +6,7 @@
 
 #include "database/import_labeled_off.h"
 #include "database/part_cutting.h"
-#include "database/store.h"
+#include "engine/database/store.h"
 #include "engine/geometry/primitives.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/section_file.h"
@@ -28,8 +28,11 @@ database::Database small_database() {
     database::normalize_into_frame(mesh, glm::mat3(1.0f));
     database::Database db;
     db.models.push_back(database::cut_into_parts(mesh, labels, database::ObjectClass::Chair, "test/stool", "made by the test"));
-    db.meta["format"] = "s2d-database";
-    db.meta["note"] = "test";
+    db.meta.created_by = "test";
+    db.meta.sources.push_back({"some/folder", "labeled-psb", 1, {{"note", "test"}}});
+    db.meta.stage_seconds["import_and_analysis"] = 1.5;
+    db.meta.representatives[database::ObjectClass::Chair] = "psb/Chair/101";
+    db.meta.styles["psb/Chair/101"] = {{"family", 2}};
     return db;
 }
 
@@ -86,7 +89,7 @@ TEST(Store, DamageIsRefusedWithItsOwnMessage) {
     EXPECT_NE(with(good.substr(0, good.size() - 100), "truncated.s2db").find("truncated: section"), std::string::npos);
     std::string future = good;
     future[4] = 42;
-    EXPECT_NE(with(future, "future.s2db").find("format version 42 is newer than this s2d reads (2)"), std::string::npos);
+    EXPECT_NE(with(future, "future.s2db").find("format version 42 is newer than this s2d reads (3)"), std::string::npos);
     // A well-formed file of an older format version (as an older s2d wrote it).
     io::SectionFile sections = io::SectionFile::read(p, "S2DB", database::kDatabaseFormatVersion);
     std::filesystem::path older = temp("older.s2db");
@@ -114,18 +117,18 @@ TEST(Store, AnInterruptedWriteLeavesTheOldFileIntact) {
     std::filesystem::path blocker = p;
     blocker += ".tmp-" + std::to_string(::getpid());
     std::filesystem::create_directories(blocker);
-    db.meta["note"] = "changed";
+    db.meta.created_by = "changed";
     EXPECT_THROW(database::write_database(p, db), io::FileError);
     std::filesystem::remove_all(blocker);
     EXPECT_EQ(io::read_file(p), before);
-    EXPECT_EQ(database::read_database(p).meta["note"], "test");
+    EXPECT_EQ(database::read_database(p).meta.created_by, "test");
 }
 
 }  // namespace
 }  // namespace s2d
 
 #include "database/default_database.h"
-#include "database/view_features.h"
+#include "database/view_build.h"
 
 namespace s2d {
 namespace {
@@ -170,21 +173,21 @@ TEST(ViewData, AKilledBuildResumesWithoutRedoingFinishedWork) {
     g.count = 6;
     database::Database db = database::build_default_database(g);
     database::ViewBuildParams p = testing::small_view_params(2, 96, 12, 3000, 3);
-    p.work_dir = temp("resume.partial");
-    std::filesystem::remove_all(p.work_dir);
+    std::filesystem::path work = temp("resume.partial");
+    std::filesystem::remove_all(work);
     database::ViewBuildReport first;
-    database::ViewData full = database::build_view_data(db.models, p, {}, &first);
+    database::ViewData full = database::build_view_data(db.models, p, work, {}, &first);
     EXPECT_EQ(first.parts_reused, 0u);
     EXPECT_EQ(first.vocabularies_trained, 3);
     // As if killed part way: some parts' work is gone.
     size_t removed = 0;
-    for (const auto& e : std::filesystem::directory_iterator(p.work_dir))
+    for (const auto& e : std::filesystem::directory_iterator(work))
         if (e.path().extension() == ".words" && removed < 5) {
             std::filesystem::remove(e.path());
             ++removed;
         }
     database::ViewBuildReport second;
-    database::ViewData again = database::build_view_data(db.models, p, {}, &second);
+    database::ViewData again = database::build_view_data(db.models, p, work, {}, &second);
     EXPECT_EQ(second.vocabularies_trained, 0);
     EXPECT_EQ(second.parts_described, removed);
     EXPECT_EQ(second.parts_reused, first.parts_described - removed);
@@ -192,7 +195,7 @@ TEST(ViewData, AKilledBuildResumesWithoutRedoingFinishedWork) {
     // Other parameters: the folder's contents are not reused.
     p.vocabulary_words = 10;
     database::ViewBuildReport third;
-    database::build_view_data(db.models, p, {}, &third);
+    database::build_view_data(db.models, p, work, {}, &third);
     EXPECT_EQ(third.parts_reused, 0u);
     EXPECT_EQ(third.vocabularies_trained, 3);
 }

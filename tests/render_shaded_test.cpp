@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "database/labels.h"
+#include "engine/database/labels.h"
 #include "engine/geometry/primitives.h"
 #include "engine/render/shaded_cpu.h"
 

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "database/default_database.h"
-#include "database/view_features.h"
+#include "database/view_build.h"
 #include "engine/contours/contour_cpu.h"
 #include "engine/features/normalize.h"
 #include "engine/retrieval/retrieval.h"

@@ -365,8 +365,8 @@ TEST(Accuracy, GeometricConsistentListsWithoutGeneratorStyles) {
     }
     // The same experiment on a database that records no styles (as one built from real data).
     database::Database plain = db();
-    plain.meta.erase("styles");
-    ASSERT_FALSE(plain.meta.contains("styles"));
+    plain.meta.styles.clear();
+    ASSERT_FALSE(plain.meta.has_styles());
     retrieval::RetrievalIndex index(plain);
     evaluation::AccuracyParams p;
     p.scenarios_per_group = 3;

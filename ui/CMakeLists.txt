@@ -15,7 +15,6 @@ add_executable(s2d
   cli/cmd_devices.cpp
   cli/cmd_features.cpp
   cli/cmd_build.cpp
-  cli/view_build.cpp
   cli/cmd_generate.cpp
   cli/cmd_default_database.cpp
   cli/cmd_query.cpp
@@ -24,6 +23,6 @@ add_executable(s2d
   cli/cmd_studio.cpp
   cli/progress.cpp
 )
-target_link_libraries(s2d PRIVATE s2d_engine s2d_database s2d_retrieval s2d_evaluation s2d_session s2d_studio)
+target_link_libraries(s2d PRIVATE s2d_engine s2d_build s2d_retrieval s2d_evaluation s2d_session s2d_studio)
 target_compile_definitions(s2d PRIVATE S2D_VERSION="${PROJECT_VERSION}")
 s2d_set_warnings(s2d)

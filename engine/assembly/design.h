@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "database/model.h"
+#include "engine/database/model.h"
 #include "engine/assembly/part_transform.h"
 
 namespace s2d::assembly {

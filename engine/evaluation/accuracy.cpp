@@ -28,20 +28,15 @@ int style_agreement(const nlohmann::json& a, const nlohmann::json& b) {
 AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const AccuracyParams& p) {
     const database::Database& db = ix.db();
     // The generator's styles when the database has them; geometry alone otherwise.
-    const bool by_style = db.meta.contains("styles");
-    const nlohmann::json styles = by_style ? db.meta["styles"] : nlohmann::json::object();
+    const bool by_style = db.meta.has_styles();
     std::mt19937_64 rng(p.seed);
     contours::ViewSphere sphere(ix.views());
-    features::NormalizeParams normalize;
-    normalize.size = db.views->params.normalize.size;
-    contours::ContourParams cp = db.views->params.contours;
-    cp.image_size = normalize.size;
     retrieval::SketchEncoder encoder(ix);
     AccuracyResult result;
 
     std::map<int, std::vector<uint32_t>> models_by_group;
     for (uint32_t m = 0; m < db.models.size(); ++m)
-        if (int(db.models[m].parts.size()) > p.min_context && (!by_style || styles.contains(db.models[m].name)))
+        if (int(db.models[m].parts.size()) > p.min_context && (!by_style || db.meta.style(db.models[m].name)))
             models_by_group[database::class_group(db.models[m].object_class)].push_back(m);
 
     for (auto& [group, models] : models_by_group) {
@@ -66,8 +61,8 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
                 if (r.model == target || database::class_group(m.object_class) != group) continue;
                 if (!database::labels_compatible(label, m.parts[r.part].label)) continue;
                 if (by_style) {
-                    if (!styles.contains(m.name)) continue;
-                    ranked.push_back({-float(style_agreement(styles[t.name], styles[m.name])), id});
+                    if (!db.meta.style(m.name)) continue;
+                    ranked.push_back({-float(style_agreement(*db.meta.style(t.name), *db.meta.style(m.name))), id});
                 } else {
                     ranked.push_back({model_shape_distance(t, m, placed_labels), id});
                 }
@@ -77,9 +72,7 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
             for (size_t i = 0; i < ranked.size() && i < size_t(p.top); ++i) consistent.insert(ranked[i].second);
             // The simulated sketch of the queried part from a random view.
             int view = int(rng() % uint64_t(ix.views()));
-            contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(t.parts[queried].mesh),
-                                                                    {sphere[view]}, cp);
-            features::LineImage drawing = features::normalize_image(features::LineImage(li.size, li.size, li.view(0)), normalize);
+            features::LineImage drawing = encoder.describer().draw(t.parts[queried].mesh, {sphere[view]}).front();
             retrieval::Query q;
             q.object_class = t.object_class;
             q.label = label;

@@ -4,7 +4,7 @@
 // proportions of the parts' boxes. Never used by retrieval itself.
 #include <glm/glm.hpp>
 
-#include "database/model.h"
+#include "engine/database/model.h"
 
 namespace s2d::evaluation {
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "database/store.h"
+#include "engine/database/store.h"
 #include "engine/index/inverted_index.h"
 #include "engine/index/tfidf.h"
 

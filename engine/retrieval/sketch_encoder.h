@@ -1,10 +1,11 @@
 #pragma once
-// A sketch as the sketch term of Eq. 1 sees it: normalised, thinned, described by GALF and
-// quantised into the database's sketch vocabulary, exactly as the build drew its parts
-// (same image size, same Gabor bank), then weighted by TF-IDF.
+// A sketch as the sketch term of Eq. 1 sees it: described by the database's own describe
+// pipeline (features::Describer with the parameters and vocabularies the database stores), so
+// it is normalised, thinned, described and quantised exactly as the build did its drawings,
+// then weighted by TF-IDF.
 #include <memory>
 
-#include "engine/features/galf.h"
+#include "engine/features/describe.h"
 #include "engine/features/strokes.h"
 #include "engine/retrieval/retrieval.h"
 
@@ -15,16 +16,21 @@ public:
     // Throws when the index's database has no views.
     explicit SketchEncoder(const RetrievalIndex& index);
 
-    // `normalized`: a line drawing already normalised to the database's drawing size.
+    // The words of a drawing already normalised by describer().
+    features::Words words_of_normalized(const features::LineImage& normalized) const;
+    // Any line picture (a scan, a contour render), normalised first.
+    features::Words words_of_picture(const features::LineImage& picture) const;
+
     index::SparseHistogram encode_normalized(const features::LineImage& normalized) const;
     index::SparseHistogram encode(const features::Sketch& sketch) const;
     index::SparseHistogram encode_picture(const features::LineImage& picture) const;
-    const features::NormalizeParams& normalize() const { return normalize_; }
+
+    const features::Describer& describer() const { return *describer_; }
+    const features::NormalizeParams& normalize() const { return describer_->params().normalize; }
 
 private:
     const RetrievalIndex* index_;
-    features::NormalizeParams normalize_;
-    std::unique_ptr<features::GalfExtractor> galf_;
+    std::unique_ptr<features::Describer> describer_;
 };
 
 }  // namespace s2d::retrieval

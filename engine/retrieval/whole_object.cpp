@@ -2,10 +2,7 @@
 
 #include <algorithm>
 
-#include "engine/contours/contour_cpu.h"
-#include "engine/contours/contour_mesh.h"
 #include "engine/contours/view_sphere.h"
-#include "engine/features/normalize.h"
 
 namespace s2d::retrieval {
 
@@ -16,8 +13,6 @@ const std::vector<index::SparseHistogram>& WholeObjectIndex::view_histograms(int
     if (it != by_view_.end()) return it->second;
     const database::Database& db = index_->db();
     contours::ViewSphere sphere(index_->views());
-    contours::ContourParams cp = db.views->params.contours;
-    cp.image_size = encoder_.normalize().size;
     std::vector<index::SparseHistogram> out(db.models.size());
     // Drawings in parallel; the encoder's Gabor bank is read-only, so each thread gets its own.
 #pragma omp parallel
@@ -28,10 +23,9 @@ const std::vector<index::SparseHistogram>& WholeObjectIndex::view_histograms(int
             geometry::Mesh whole;
             for (const database::Part& p : db.models[size_t(i)].parts) geometry::append(whole, p.mesh);
             if (whole.faces.empty()) continue;
-            contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(whole), {sphere[view]}, cp);
-            features::LineImage drawing(li.size, li.size, li.view(0));
+            features::LineImage drawing = encoder.describer().draw(whole, {sphere[view]}).front();
             if (drawing.empty_of_lines()) continue;
-            out[size_t(i)] = encoder.encode_picture(drawing);
+            out[size_t(i)] = encoder.encode_normalized(drawing);
         }
     }
     return by_view_.emplace(view, std::move(out)).first->second;

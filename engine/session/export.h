@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "database/store.h"
+#include "engine/database/store.h"
 #include "engine/assembly/canvas.h"
 #include "engine/assembly/design.h"
 #include "engine/image/png.h"

@@ -60,9 +60,7 @@ retrieval::PartRef part_from_json(const database::Database& db, const json& j) {
 }
 
 uint32_t reference_model(const database::Database& db, database::ObjectClass c) {
-    std::string wanted;
-    if (db.meta.contains("representatives") && db.meta["representatives"].contains(database::class_name(c)))
-        wanted = db.meta["representatives"][database::class_name(c)].get<std::string>();
+    std::string wanted = db.meta.representative(c).value_or("");
     int first = -1;
     for (uint32_t m = 0; m < db.models.size(); ++m) {
         if (db.models[m].object_class != c) continue;

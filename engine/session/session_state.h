@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "database/labels.h"
+#include "engine/database/labels.h"
 #include "engine/assembly/design.h"
 #include "engine/features/strokes.h"
 #include "engine/retrieval/retrieval.h"

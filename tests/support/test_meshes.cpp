@@ -29,4 +29,13 @@ std::filesystem::path scratch_dir() {
     return dir;
 }
 
+std::string error_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "";
+}
+
 }  // namespace s2d::testing

@@ -2,7 +2,9 @@
 // Meshes the tests share: analytic surfaces, and real models from ../shared/datasets when
 // that folder is present (tests that need them skip otherwise).
 #include <filesystem>
+#include <functional>
 #include <optional>
+#include <string>
 
 #include "engine/geometry/mesh.h"
 
@@ -16,5 +18,8 @@ std::optional<geometry::Mesh> labeled_psb(const std::string& category, int id);
 
 // A scratch folder for this test program, emptied at first use.
 std::filesystem::path scratch_dir();
+
+// The message of what `f` throws, or "" when it throws nothing.
+std::string error_of(const std::function<void()>& f);
 
 }  // namespace s2d::testing

@@ -1,24 +1,18 @@
-// s2d build SOURCE... --out FILE.s2db: the offline preprocessing into one database file (import
-// and analysis: parts, pieces, symmetry, OBBs, contacts, D2, light fields and representatives;
-// then the views: contours, features, vocabularies), and s2d info FILE.s2db.
+// s2d build SOURCE... --out FILE.s2db: the offline preprocessing into one database file
+// (database/build.h does the work: import and analysis of every source, representatives, the
+// views' drawings, features and vocabularies); and s2d info FILE.s2db.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <sstream>
 
-#include "database/import_gltf.h"
-#include "database/import_labeled_off.h"
-#include "database/light_field.h"
-#include "database/store.h"
-#include "engine/io/json_file.h"
+#include "database/build.h"
 #include "engine/contours/view_sphere.h"
 #include "engine/image/png.h"
 #include "engine/render/shaded_cpu.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/progress.h"
-#include "ui/cli/view_build.h"
 
 namespace s2d::cli {
 namespace {
@@ -26,82 +20,54 @@ namespace {
 struct BuildOptions {
     std::vector<std::string> sources;
     std::string out;
-    std::vector<std::string> categories = {"Chair", "Table", "Airplane", "Bird", "Vase"};
+    std::vector<std::string> categories;
+    std::vector<std::string> classes;
+    std::vector<std::string> mappings;
     size_t limit = 0;
-    std::string mapping;
     std::string overrides;
     database::ViewBuildParams views;
 };
 
-bool is_labeled_psb_folder(const std::filesystem::path& dir) {
-    if (!std::filesystem::is_directory(dir)) return false;
-    for (const auto& category : std::filesystem::directory_iterator(dir)) {
-        if (!category.is_directory()) continue;
-        for (const auto& f : std::filesystem::directory_iterator(category.path()))
-            if (f.path().filename().string().ends_with("_labels.txt")) return true;
-    }
-    return false;
-}
-
-bool has_gltf(const std::filesystem::path& dir) {
-    for (const auto& f : std::filesystem::directory_iterator(dir))
-        if (f.path().extension() == ".glb" || f.path().extension() == ".gltf") return true;
-    return false;
+// An option given once applies to every source; given once per source, to each in order.
+std::string per_source(const std::vector<std::string>& values, size_t i, size_t sources, const char* option) {
+    if (values.empty()) return "";
+    if (values.size() == 1) return values[0];
+    if (values.size() != sources)
+        throw std::invalid_argument(std::string(option) + " is given " + std::to_string(values.size()) + " times for " + std::to_string(sources) +
+                                    " sources: give it once for all, or once per source");
+    return values[i];
 }
 
 int run_build(const BuildOptions& o) {
-    database::ImportOptions options;
-    if (!o.mapping.empty()) options.mapping = database::read_label_mapping(o.mapping);
-    if (!o.overrides.empty()) options.overrides = database::read_orientation_overrides(o.overrides);
-    database::Database db;
-    database::ImportReport report;
-    auto t0 = std::chrono::steady_clock::now();
-    nlohmann::json sources = nlohmann::json::array();
-    for (const std::string& source : o.sources) {
-        if (!std::filesystem::exists(source)) throw std::runtime_error(source + ": no such file or folder");
-        std::vector<database::Model> models;
-        std::string kind;
-        if (is_labeled_psb_folder(source)) {
-            kind = "labeled-psb";
-            models = database::import_labeled_psb(source, o.categories, options, o.limit, &report);
-        } else if (std::filesystem::is_directory(source) && has_gltf(source)) {
-            kind = "gltf-folder";
-            models = database::import_gltf_folder(source, options, &report);
-            // A generated collection says which style each model has: keep it for evaluation.
-            std::filesystem::path manifest = std::filesystem::path(source) / "collection.json";
-            if (std::filesystem::exists(manifest)) {
-                nlohmann::json c = io::read_json_file(manifest);
-                if (!db.meta.contains("styles")) db.meta["styles"] = nlohmann::json::object();
-                for (const auto& entry : c.value("models", nlohmann::json::array()))
-                    db.meta["styles"][std::filesystem::path(entry.value("file", "")).stem().string()] = entry.value("style", nlohmann::json::object());
-            }
-        } else {
-            throw std::runtime_error(source + ": not a source s2d can build from (supported: Labeled PSB folders, "
-                                              "<Category>/<id>.off with <id>_labels.txt; folders of labelled glTF models "
-                                              "such as s2d generate writes)");
+    database::BuildRequest request;
+    for (size_t i = 0; i < o.sources.size(); ++i) {
+        database::SourceRequest source;
+        source.path = o.sources[i];
+        source.categories = o.categories;
+        source.limit = o.limit;
+        source.mapping = per_source(o.mappings, i, o.sources.size(), "--mapping");
+        if (std::string c = per_source(o.classes, i, o.sources.size(), "--class"); !c.empty()) {
+            source.object_class = database::parse_class(c);
+            if (!source.object_class) throw std::invalid_argument("--class '" + c + "': no such class (chair, table, airplane, bird, vase, lamp)");
         }
-        std::printf("%s: %zu models\n", source.c_str(), models.size());
-        sources.push_back({{"path", source}, {"kind", kind}, {"models", models.size()}});
-        for (auto& m : models) db.models.push_back(std::move(m));
+        request.sources.push_back(source);
     }
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    request.overrides = o.overrides;
+    request.views = o.views;
+    request.created_by = std::string("s2d ") + S2D_VERSION;
+    request.out = o.out;
+    database::BuildReport report;
+    StageProgress progress;
+    database::Database db = database::build(request, std::ref(progress), &report);
+    progress.finish();
     for (const std::string& w : report.warnings) std::fprintf(stderr, "s2d: warning: %s\n", w.c_str());
-    if (db.models.empty()) throw std::runtime_error("no models found in the sources");
-    db.meta["format"] = "s2d-database";
-    db.meta["created_by"] = std::string("s2d ") + S2D_VERSION;
-    db.meta["sources"] = sources;
-    db.meta["analysis"] = {{"model_samples", options.analysis.model_samples},
-                           {"part_samples", options.analysis.part_samples},
-                           {"symmetry_threshold", options.analysis.symmetry_threshold},
-                           {"contact_distance", options.analysis.contact_distance}};
-    db.meta["stages"] = {{"import_and_analysis_seconds", seconds}};
-    auto t_lfd = std::chrono::steady_clock::now();
-    db.meta["representatives"] = database::representatives_json(db.models);
-    db.meta["stages"]["light_fields_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_lfd).count();
-    if (o.views.views > 0) build_views_with_progress(db, o.views, o.out);
-    database::write_database(o.out, db);
-    if (o.views.views > 0) finish_view_build(o.out);
-    std::printf("import and analysis %.1f s; wrote %s\n", seconds, o.out.c_str());
+    for (const database::SourceRecord& s : report.sources) std::printf("%s: %zu models (%s)\n", s.path.c_str(), s.models, s.kind.c_str());
+    if (!report.resumed_from.empty())
+        std::printf("resumed: %zu parts and %d vocabularies from %s\n", report.views.parts_reused, index::kTermCount - report.views.vocabularies_trained,
+                    report.resumed_from.string().c_str());
+    const auto& stages = db.meta.stage_seconds;
+    if (stages.count("views")) std::printf("views, features and vocabularies %.1f s\n", stages.at("views"));
+    std::printf("import and analysis %.1f s; wrote %s\n", stages.at("import_and_analysis"), o.out.c_str());
     return 0;
 }
 
@@ -110,14 +76,19 @@ int run_build(const BuildOptions& o) {
 void add_build_commands(CLI::App& app, Action& action) {
     auto o = std::make_shared<BuildOptions>();
     CLI::App* build = app.add_subcommand("build", "Build a part database (.s2db) from labelled model collections");
-    build->add_option("sources", o->sources, "Labeled PSB folders, or folders of labelled glTF models")->required();
+    build->add_option("sources", o->sources,
+                      "folders: Labeled PSB, COSEG (shapes/ + gt/), OBJ files with groups, glTF files with named nodes; mixable")
+        ->required();
     build->add_option("--out", o->out, "database file to write (atomically)")->required();
-    build->add_option("--categories", o->categories, "categories to import")->delimiter(',')->capture_default_str();
-    build->add_option("--limit", o->limit, "at most this many models per category (0: all)");
-    build->add_option("--mapping", o->mapping, "label mapping file (JSON), instead of the Labeled PSB's");
+    build->add_option("--categories", o->categories, "Labeled PSB categories to import (default: every one present)")->delimiter(',');
+    build->add_option("--class", o->classes, "class of a source whose folder name does not say it (once, or once per source)");
+    build->add_option("--limit", o->limit, "at most this many models per category or class (0: all)");
+    build->add_option("--mapping", o->mappings, "label mapping file (JSON), instead of the format's own (once, or once per source)");
     build->add_option("--overrides", o->overrides, "orientation overrides (JSON)");
     build->add_option("--views", o->views.views, "view-sphere directions per part (0: models only)")->capture_default_str();
-    build->add_option("--size", o->views.normalize.size, "drawing size in pixels")->capture_default_str();
+    build->add_option("--size", o->views.describe.normalize.size, "matching size of the drawings in pixels")->capture_default_str();
+    build->add_option("--line-width", o->views.describe.contours.line_width_px, "contour line width in pixels")->capture_default_str();
+    build->add_option("--sc-threshold", o->views.describe.contours.sc_threshold, "suggestive-contour threshold")->capture_default_str();
     build->add_option("--vocab", o->views.vocabulary_words, "words per vocabulary")->capture_default_str();
     build->add_option("--vocab-samples", o->views.vocabulary_samples, "features sampled to train a vocabulary")->capture_default_str();
     build->add_option("--kmeans-iterations", o->views.kmeans_iterations, "Lloyd iterations")->capture_default_str();

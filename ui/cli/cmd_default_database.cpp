@@ -5,35 +5,24 @@
 #include <chrono>
 #include <cstdio>
 
-#include "database/default_database.h"
-#include "engine/contours/contour_params.h"
+#include "database/build.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/config.h"
 #include "ui/cli/default_database.h"
 #include "ui/cli/progress.h"
-#include "ui/cli/view_build.h"
 
 namespace s2d::cli {
 
 std::filesystem::path default_database_path() { return cache_directory() / "default.s2db"; }
-
-namespace {
-bool built_with(const database::Database& db, const database::ViewBuildParams& views) {
-    if (views.views == 0) return true;
-    if (!db.views) return false;
-    const database::ViewBuildParams& p = db.views->params;
-    int drawing_version = db.meta.contains("views") ? db.meta["views"].value("drawing_version", 1) : 1;
-    return p.views == views.views && p.vocabulary_words == views.vocabulary_words && p.normalize.size == views.normalize.size &&
-           drawing_version == contours::kDrawingVersion;
-}
-}  // namespace
 
 database::Database load_or_build_default_database(bool rebuild, const database::ViewBuildParams& views) {
     std::filesystem::path path = default_database_path();
     if (!rebuild && std::filesystem::exists(path)) {
         try {
             database::Database db = database::read_database(path);
-            if (built_with(db, views)) return db;
+            // Every parameter of the drawings is stored, so any difference is seen (drawing
+            // rules, view count, vocabularies, Gabor bank, ...).
+            if (views.views == 0 || (db.views && db.views->params == views)) return db;
             std::fprintf(stderr, "s2d: the cached default database was drawn with other view parameters or drawing rules; rebuilding it\n");
         } catch (const std::exception& e) {
             std::fprintf(stderr, "s2d: the cached default database is unusable (%s); rebuilding it\n", e.what());
@@ -42,15 +31,18 @@ database::Database load_or_build_default_database(bool rebuild, const database::
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
     if (ec) throw std::runtime_error(path.parent_path().string() + ": cannot create the cache folder (" + ec.message() + ")");
-    ProgressReporter progress("building the default database");
-    auto t0 = std::chrono::steady_clock::now();
-    database::Database db = database::build_default_database({}, {}, [&](size_t d, size_t n) { progress.update(d, n); });
+    database::BuildRequest request;
+    request.sources.push_back({.generator = database::GeneratorParams{}});
+    request.views = views;
+    request.created_by = std::string("s2d ") + S2D_VERSION;
+    request.out = path;
+    StageProgress progress;
+    database::BuildReport report;
+    database::Database db = database::build(request, std::ref(progress), &report);
     progress.finish();
-    db.meta["created_by"] = std::string("s2d ") + S2D_VERSION;
-    db.meta["stages"] = {{"import_and_analysis_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
-    if (views.views > 0) build_views_with_progress(db, views, path);
-    database::write_database(path, db);
-    if (views.views > 0) finish_view_build(path);
+    if (!report.resumed_from.empty())
+        std::printf("resumed: %zu parts and %d vocabularies from %s\n", report.views.parts_reused, index::kTermCount - report.views.vocabularies_trained,
+                    report.resumed_from.string().c_str());
     return db;
 }
 

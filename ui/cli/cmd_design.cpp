@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "database/store.h"
+#include "engine/database/store.h"
 #include "engine/session/script.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/config.h"

@@ -7,7 +7,7 @@
 
 #include <omp.h>
 
-#include "database/store.h"
+#include "engine/database/store.h"
 #include "engine/evaluation/accuracy.h"
 #include "engine/evaluation/rebuild.h"
 #include "engine/io/atomic_file.h"
@@ -37,7 +37,7 @@ int run(const EvalOptions& o) {
     {
         evaluation::AccuracyResult r = evaluation::evaluate_accuracy(ix, o.accuracy);
         std::string table = evaluation::accuracy_markdown(r, o.accuracy);
-        std::string source = db.meta.contains("styles") ? "the generator's styles" : "geometry alone (D2 and box proportions of the placed labels' parts)";
+        std::string source = db.meta.has_styles() ? "the generator's styles" : "geometry alone (D2 and box proportions of the placed labels' parts)";
         report += "## Retrieval accuracy\n\nShare of scenarios with 3 or more of the top 10 in the consistent list, made from " + source +
                   " (docs/evaluation.md), per lambda1, lambda2:\n\n" + table + "\n![accuracy](accuracy.png)\n\n";
         evaluation::write_accuracy_plot((dir / "accuracy.png").string(), r, o.accuracy);

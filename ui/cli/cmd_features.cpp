@@ -6,16 +6,11 @@
 #include <filesystem>
 #include <memory>
 
-#include "engine/contours/contour_cpu.h"
 #include "engine/features/feature_backend.h"
+#include "engine/features/describe.h"
 #include "engine/features/galf.h"
-#include "engine/features/galf_gpu.h"
 #include "engine/features/line_picture.h"
-#include "engine/features/skeleton_gpu.h"
-#include "engine/index/assign_gpu.h"
 #include "ui/cli/config.h"
-#include "engine/features/normalize.h"
-#include "engine/features/skeleton.h"
 #include "engine/features/strokes.h"
 #include "engine/geometry/primitives.h"
 #include "engine/image/png.h"
@@ -39,20 +34,15 @@ struct FeaturesOptions {
 
 // A small vocabulary from the contour drawings of the builtin meshes, for when no vocabulary
 // file is given: enough to show what word assignment does, deterministic.
-index::Vocabulary demo_vocabulary(const features::GalfExtractor& galf, const features::NormalizeParams& normalize) {
+index::Vocabulary demo_vocabulary(const features::Describer& describer) {
     std::vector<float> values;
     contours::ViewSphere sphere(24);
-    for (const std::string& name : builtin_names()) {
-        contours::ContourMesh m = contours::prepare_contour_mesh(*builtin_mesh(name));
-        contours::LineImages li = contours::render_contours_cpu(m, sphere.frames(), contours::ContourParams{});
-        for (int v = 0; v < li.views; ++v) {
-            features::LineImage im = features::skeletonize(
-                features::normalize_image(features::LineImage(li.size, li.size, li.view(v)), normalize));
-            features::GalfFeatures f = galf.extract(im);
+    for (const std::string& name : builtin_names())
+        for (const features::LineImage& drawing : describer.draw(*builtin_mesh(name), sphere.frames())) {
+            features::GalfFeatures f = describer.features(drawing);
             values.insert(values.end(), f.values.begin(), f.values.end());
         }
-    }
-    return index::train_vocabulary(values, galf.params().dims(), {.words = 64, .max_iterations = 15, .seed = 1});
+    return index::train_vocabulary(values, describer.params().galf.dims(), {.words = 64, .max_iterations = 15, .seed = 1});
 }
 
 // A response map (on the coarser response grid) shown at the image's size, darker = stronger.
@@ -92,17 +82,20 @@ int run(const FeaturesOptions& o, const GlobalOptions& global) {
     std::filesystem::path out_dir(o.out);
     prepare_output_dir(out_dir);
 
+    features::DescribeParams params;
+    params.normalize = o.normalize;
+    params.galf = o.galf;
+    features::Vocabularies vocabularies;
+    index::Vocabulary& vocabulary = vocabularies[size_t(index::Term::Sketch)];
+    features::Describer cpu(params, &vocabularies);
     features::LineImage normalized;
-    bool is_strokes = std::filesystem::path(o.input).extension() == ".json";
-    if (is_strokes) {
+    if (std::filesystem::path(o.input).extension() == ".json") {
         features::Sketch sketch = features::read_sketch(o.input);
         features::check_not_empty(sketch, o.input);
-        normalized = features::normalize_sketch(sketch, o.normalize);
+        normalized = cpu.normalize_sketch(sketch);
     } else {
-        normalized = features::normalize_image(features::read_line_picture(o.input), o.normalize);
+        normalized = cpu.normalize_picture(features::read_line_picture(o.input));
     }
-    features::GalfExtractor galf(o.normalize.size, o.galf);
-    index::Vocabulary vocabulary;
     if (!o.vocab.empty()) {
         vocabulary = index::read_vocabulary(o.vocab);
         if (vocabulary.dims != o.galf.dims())
@@ -110,30 +103,26 @@ int run(const FeaturesOptions& o, const GlobalOptions& global) {
                                      std::to_string(o.galf.dims()) + "-d");
     } else {
         std::printf("no --vocab given: training a 64-word demonstration vocabulary on the builtin meshes' contours\n");
-        vocabulary = demo_vocabulary(galf, o.normalize);
+        vocabulary = demo_vocabulary(cpu);
     }
     if (!o.vocab_out.empty()) index::write_vocabulary(o.vocab_out, vocabulary);
 
-    // Each stage on the device the backend choice gives it (for one image, "auto" spends far
-    // longer measuring than working; it is there to show what a long job would pick).
+    // The words through the backends chosen for each stage (for one image, "auto" spends far
+    // longer measuring than working; it is there to show what a long job would pick). The
+    // pictures of the stages come from the CPU path, which the GPU path matches (thinning
+    // bit-identical, responses within 1e-4: tests/features_test).
     features::FeatureBackend requested = features::parse_feature_backend(o.backend);
     std::unique_ptr<gpu::Context> context;
     if (requested != features::FeatureBackend::Cpu) context = std::make_unique<gpu::Context>(context_options_from_environment(global.device));
     features::FeatureBackendChoice choice = features::choose_feature_backends(requested, context.get(), {normalized}, vocabulary);
     std::printf("backends: %s\n", choice.summary().c_str());
-    std::vector<features::LineImage> one{normalized};
-    features::LineImage skeleton = choice.thin.on_gpu ? features::SkeletonGpu(*context).skeletonize(one)[0]
-                                                      : features::skeletonize(normalized);
-    std::vector<std::vector<float>> maps;
-    if (choice.gabor.on_gpu) {
-        features::GalfGpu gpu_galf(*context, o.normalize.size, o.galf, 1);
-        maps = gpu_galf.responses({skeleton})[0];
-    } else {
-        maps = galf.responses(skeleton);
-    }
-    features::GalfFeatures f = galf.describe(skeleton, maps);
-    std::vector<uint32_t> words = choice.assign.on_gpu && f.count() > 0 ? index::WordAssignerGpu(*context, vocabulary).assign(f.values)
-                                                                        : index::assign_words(vocabulary, f.values);
+    features::Describer describer(params, &vocabularies, {context.get(), choice});
+    features::Words narrow_words = describer.words(index::Term::Sketch, std::vector<features::LineImage>{normalized}).front();
+    std::vector<uint32_t> words(narrow_words.begin(), narrow_words.end());
+    features::LineImage skeleton = cpu.thin(normalized);
+    std::vector<std::vector<float>> maps = cpu.galf().responses(skeleton);
+    features::GalfFeatures f = cpu.galf().describe(skeleton, maps);
+    const features::GalfExtractor& galf = cpu.galf();
 
     auto mask = [](const features::LineImage& im) { return image::mask_to_drawing(im.pixels, im.width); };
     std::vector<image::Image8> stages;  // in the order of the overview
@@ -144,7 +133,7 @@ int run(const FeaturesOptions& o, const GlobalOptions& global) {
     emit("normalized.png", mask(normalized));
     emit("skeleton.png", mask(skeleton));
     for (size_t i = 0; i < maps.size(); ++i) emit("gabor_" + std::to_string(i) + ".png", response_picture(maps[i], galf.response_size(), o.normalize.size));
-    emit("centre_window.png", mask(features::centre_window_image(normalized, o.normalize)));
+    emit("centre_window.png", mask(cpu.detail_window(normalized)));
     emit("words.png", words_picture(skeleton, f, words, o.galf.grid));
     image::write_png(out_dir / "overview.png", image::tile_row_major(stages, 4, 4));
 

@@ -3,7 +3,7 @@
 // first use with the given view parameters (the paper's by default).
 #include <filesystem>
 
-#include "database/store.h"
+#include "engine/database/store.h"
 
 namespace s2d::cli {
 

@@ -30,4 +30,18 @@ void ProgressReporter::finish() {
     if (terminal_) std::fprintf(stderr, "\n");
 }
 
+void StageProgress::operator()(const std::string& stage, size_t done, size_t total) {
+    if (stage != current_ || !bar_) {
+        finish();
+        bar_ = std::make_unique<ProgressReporter>(stage);
+        current_ = stage;
+    }
+    bar_->update(done, total);
+}
+
+void StageProgress::finish() {
+    if (bar_) bar_->finish();
+    bar_.reset();
+}
+
 }  // namespace s2d::cli

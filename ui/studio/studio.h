@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "database/store.h"
+#include "engine/database/store.h"
 #include "engine/gpu/context.h"
 
 namespace s2d::studio {

@@ -1,4 +1,4 @@
-#include "database/model.h"
+#include "engine/database/model.h"
 
 namespace s2d::database {
 

@@ -1,5 +1,6 @@
-#include "database/store.h"
+#include "engine/database/store.h"
 
+#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -118,7 +119,7 @@ std::vector<Model> decode_models(const std::vector<uint8_t>& bytes, const std::s
 
 void write_database(const std::filesystem::path& path, const Database& db) {
     io::SectionFile file;
-    std::string meta = db.meta.dump(2);
+    std::string meta = meta_to_json(db.meta).dump(2);
     file.set("meta", std::vector<uint8_t>(meta.begin(), meta.end()));
     file.set("models", encode_models(db.models));
     if (db.views) file.set("views", encode_view_data(*db.views));
@@ -130,14 +131,17 @@ Database read_database(const std::filesystem::path& path) {
     io::SectionFile file = io::SectionFile::read(path, kMagic, kDatabaseFormatVersion, &version);
     if (version < kDatabaseFormatVersion)
         throw io::FileError(path.string() + ": format version " + std::to_string(version) + " was written by an older s2d (this one reads " +
-                            std::to_string(kDatabaseFormatVersion) + "); build the database again");
+                            std::to_string(kDatabaseFormatVersion) + ", which stores every drawing parameter); build it again from its "
+                            "sources with `s2d build SOURCES --out " + path.string() + "`, or `s2d default-database --rebuild` for the default database");
     Database db;
     const std::vector<uint8_t>& meta = file.get("meta");
+    nlohmann::json meta_json;
     try {
-        db.meta = nlohmann::json::parse(meta.begin(), meta.end());
+        meta_json = nlohmann::json::parse(meta.begin(), meta.end());
     } catch (const nlohmann::json::parse_error& e) {
         throw io::FileError(path.string() + ": section meta is not valid JSON (" + e.what() + ")");
     }
+    db.meta = meta_from_json(meta_json, path.string());
     db.models = decode_models(file.get("models"), path.string());
     if (file.has("views")) {
         db.views = decode_view_data(file.get("views"), path.string());
@@ -165,9 +169,9 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
         for (const auto& [label, count] : parts[c]) out << " " << label << " " << count;
         out << "\n";
     }
-    if (db.meta.contains("representatives")) {
+    if (!db.meta.representatives.empty()) {
         out << "  representatives (light-field centres):";
-        for (auto& [c, name] : db.meta["representatives"].items()) out << " " << c << " " << name.get<std::string>();
+        for (const auto& [c, name] : db.meta.representatives) out << " " << class_name(c) << " " << name;
         out << "\n";
     }
     if (db.views) {
@@ -178,17 +182,32 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
                 for (const Words& w : p.sketch) words += w.size();
             }
         out << "  views: " << db.views->params.views << " per part + 2 common views; " << drawings << " drawings of "
-            << db.views->params.normalize.size << "x" << db.views->params.normalize.size << ", " << words << " sketch-term words\n";
+            << db.views->params.describe.normalize.size << "x" << db.views->params.describe.normalize.size << ", " << words << " sketch-term words\n";
         out << "  vocabularies: sketch " << db.views->vocabularies[0].size() << ", detail " << db.views->vocabularies[1].size()
             << ", style " << db.views->vocabularies[2].size() << " words; common views of " << db.views->common_view.size()
             << " labels\n";
     } else {
         out << "  views, features, vocabularies: not built (build with --views N to add them)\n";
     }
-    nlohmann::json shown = db.meta;
-    if (shown.contains("styles")) shown["styles"] = std::to_string(db.meta["styles"].size()) + " model styles (the generator's truth)";
-    shown.erase("representatives");
-    out << "  build: " << shown.dump() << "\n";
+    if (db.views) {
+        const ViewBuildParams& p = db.views->params;
+        const features::DescribeParams& d = p.describe;
+        out << "  drawing: rules v" << d.drawing_version << ", rendered at " << d.contours.image_size << " px, lines "
+            << d.contours.line_width_px << " px, suggestive-contour threshold " << d.contours.sc_threshold << "; Gabor f0 "
+            << d.galf.peak_frequency << ", line width " << d.galf.line_width << ", bandwidth " << d.galf.bandwidth_ratio
+            << "; GALF " << d.galf.grid << "x" << d.galf.grid << " keypoints, patch " << d.galf.feature_size << "; vocabularies from "
+            << p.vocabulary_samples << " samples, " << p.kmeans_iterations << " k-means iterations, seed " << p.seed << "\n";
+    }
+    out << "  built by " << (db.meta.created_by.empty() ? "?" : db.meta.created_by) << " from";
+    for (const SourceRecord& s : db.meta.sources) out << " " << (s.path.empty() ? s.kind : s.path + " (" + s.kind + ")") << " " << s.models << " models;";
+    out << "\n";
+    if (!db.meta.stage_seconds.empty()) {
+        out << "  stages:";
+        for (const auto& [stage, seconds] : db.meta.stage_seconds) out << " " << stage << " " << std::fixed << std::setprecision(1) << seconds << " s;";
+        out << std::defaultfloat;
+        out << "\n";
+    }
+    if (db.meta.has_styles()) out << "  styles: " << db.meta.styles.size() << " models (the generator's truth, for evaluation)\n";
     return out.str();
 }
 

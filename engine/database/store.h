@@ -2,30 +2,32 @@
 // The .s2db database file (engine/io/section_file.h): one file, magic "S2DB", a format version,
 // zstd-compressed sections with a checksum each, written atomically.
 //
-// Sections: "meta" (JSON: what built it and with which parameters), "models" (every model's
-// parts, pieces, OBBs, counterparts, contacts and mirror plane), and, once built, "views"
-// (common views, the three vocabularies, every part's words per drawing; the TF-IDF histograms
-// and inverted indexes are rebuilt from these at load time).
+// Sections: "meta" (JSON: what built it, from which sources, stage times, representatives,
+// styles; engine/database/meta.h), "models" (every model's parts, pieces, OBBs, counterparts,
+// contacts and mirror plane), and, once built, "views" (every drawing parameter, common views,
+// the three vocabularies, every part's words per drawing; the TF-IDF histograms and inverted
+// indexes are rebuilt from these at load time; engine/database/view_data.h).
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include <optional>
 
-#include "database/model.h"
-#include "database/view_features.h"
+#include "engine/database/meta.h"
+#include "engine/database/model.h"
+#include "engine/database/view_data.h"
 
 namespace s2d::database {
 
-// Version 2: parts carry their D2 distribution. Files of older versions are refused (the
-// build is cheap to run again); files of newer ones too.
-inline constexpr uint32_t kDatabaseFormatVersion = 2;
+// Version 3: the views section stores every drawing parameter (contours, normalisation, GALF,
+// the drawing rules' version) and the meta section has named fields. Version 2 kept only some
+// of them, so its drawings cannot be described again exactly: files of older versions are
+// refused with how to rebuild them; files of newer ones too.
+inline constexpr uint32_t kDatabaseFormatVersion = 3;
 
 struct Database {
     std::vector<Model> models;
-    nlohmann::json meta = nlohmann::json::object();  // build parameters, sources, s2d version
+    BuildMeta meta;
     std::optional<ViewData> views;                    // the matching data, once built
 };
 

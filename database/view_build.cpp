@@ -1,68 +1,23 @@
-#include "database/view_features.h"
+#include "database/view_build.h"
 
 #include <algorithm>
+#include <cstring>
+#include <optional>
 #include <random>
 
-#include "engine/contours/contour_cpu.h"
-#include "engine/contours/contour_mesh.h"
-#include "engine/features/skeleton.h"
 #include "engine/geometry/obb.h"
 #include "engine/geometry/sampling.h"
 #include "engine/index/vocabulary_file.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/byte_stream.h"
 
-#include <cstring>
-#include <optional>
-
 namespace s2d::database {
 namespace {
-
-// The drawings of one part: the view sphere's, then the two common-view orientations.
-struct PartDrawings {
-    std::vector<features::LineImage> sphere;  // normalised and thinned
-    std::array<features::LineImage, 2> style, detail;
-};
-
-PartDrawings draw_part(const Part& part, const std::vector<contours::ViewFrame>& sphere, glm::vec3 common, const ViewBuildParams& p) {
-    contours::ContourMesh mesh = contours::prepare_contour_mesh(part.mesh);
-    std::vector<contours::ViewFrame> frames = sphere;
-    frames.push_back(contours::view_frame(common));
-    frames.push_back(contours::view_frame(-common));
-    contours::LineImages li = contours::render_contours_cpu(mesh, frames, p.contours);
-    PartDrawings d;
-    auto prepare = [&](int v) {
-        return features::normalize_image(features::LineImage(li.size, li.size, li.view(v)), p.normalize);
-    };
-    for (size_t v = 0; v < sphere.size(); ++v) d.sphere.push_back(features::skeletonize(prepare(int(v))));
-    for (int o = 0; o < 2; ++o) {
-        features::LineImage n = prepare(int(sphere.size()) + o);
-        d.style[size_t(o)] = features::skeletonize(n);
-        d.detail[size_t(o)] = features::skeletonize(features::centre_window_image(n, p.normalize));
-    }
-    return d;
-}
-
-Words to_words(const std::vector<uint32_t>& w) { return Words(w.begin(), w.end()); }
 
 // What the work folder's contents depend on: any change of parameters or models starts over.
 std::string fingerprint(const std::vector<Model>& models, const ViewBuildParams& p) {
     io::ByteWriter w;
-    w.u32(uint32_t(p.views));
-    w.u32(uint32_t(p.normalize.size));
-    w.f32(p.normalize.margin);
-    w.u32(uint32_t(p.vocabulary_words));
-    w.u64(p.vocabulary_samples);
-    w.u32(uint32_t(p.kmeans_iterations));
-    w.u64(p.seed);
-    w.u32(uint32_t(p.contours.image_size));
-    w.f32(p.contours.line_width_px);
-    w.f32(p.contours.sc_threshold);
-    w.f32(p.galf.peak_frequency);
-    w.f32(p.galf.line_width);
-    w.f32(p.galf.bandwidth_ratio);
-    w.f32(p.galf.feature_size);
-    w.u32(uint32_t(p.galf.grid));
+    write_view_params(w, p);
     for (const Model& m : models) {
         w.string(m.name);
         for (const Part& part : m.parts) {
@@ -106,6 +61,8 @@ std::optional<PartWords> load_part_words(const std::filesystem::path& file) {
     }
 }
 
+void append(std::vector<float>& to, const features::GalfFeatures& f) { to.insert(to.end(), f.values.begin(), f.values.end()); }
+
 }  // namespace
 
 std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models) {
@@ -113,7 +70,6 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models) 
     // share the model frame, so they are aligned); its least-spread axis is the view that
     // shows the parts' outline best.
     std::map<std::string, glm::dmat3> moments;
-    std::map<std::string, int> counts;
     for (const Model& m : models)
         for (const Part& part : m.parts) {
             std::vector<glm::vec3> pts = geometry::sample_surface(part.mesh, 400, 7);
@@ -125,7 +81,6 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models) 
             double trace = c[0][0] + c[1][1] + c[2][2];
             if (trace > 0.0) c /= trace;  // every part counts the same, whatever its size
             moments[part.label] += c;
-            ++counts[part.label];
         }
     std::map<std::string, glm::vec3> out;
     for (auto& [label, c] : moments) {
@@ -140,30 +95,30 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models) 
     return out;
 }
 
-ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const BuildProgress& progress,
-                         ViewBuildReport* report) {
+ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir,
+                         const BuildProgress& progress, ViewBuildReport* report) {
     ViewBuildReport local;
     ViewBuildReport& rep = report ? *report : local;
     rep = {};
-    const bool keep = !params.work_dir.empty();
+    const bool keep = !work_dir.empty();
     if (keep) {
-        std::filesystem::create_directories(params.work_dir);
+        std::filesystem::create_directories(work_dir);
         std::string print = fingerprint(models, params);
-        std::filesystem::path stamp = params.work_dir / "fingerprint";
+        std::filesystem::path stamp = work_dir / "fingerprint";
         bool same = std::filesystem::exists(stamp) && io::read_file(stamp) == print;
         if (!same) {  // another build's leftovers: start this one afresh
-            for (const auto& e : std::filesystem::directory_iterator(params.work_dir)) std::filesystem::remove_all(e.path());
+            for (const auto& e : std::filesystem::directory_iterator(work_dir)) std::filesystem::remove_all(e.path());
             io::write_file_atomically(stamp, print);
         }
     }
-    auto vocab_file = [&](int t) { return params.work_dir / ("vocabulary-" + std::to_string(t) + ".s2dv"); };
-    auto part_file = [&](size_t m, size_t p) { return params.work_dir / ("part-" + std::to_string(m) + "-" + std::to_string(p) + ".words"); };
+    auto vocab_file = [&](int t) { return work_dir / ("vocabulary-" + std::to_string(t) + ".s2dv"); };
+    auto part_file = [&](size_t m, size_t p) { return work_dir / ("part-" + std::to_string(m) + "-" + std::to_string(p) + ".words"); };
     ViewData data;
     data.params = params;
     data.common_view = common_views(models);
     contours::ViewSphere sphere(params.views);
-    features::GalfExtractor galf(params.normalize.size, params.galf);
-    const int dims = params.galf.dims();
+    features::Describer describer(params.describe, &data.vocabularies);
+    const int dims = params.describe.galf.dims();
 
     std::vector<std::pair<size_t, size_t>> parts;  // (model, part)
     for (size_t m = 0; m < models.size(); ++m)
@@ -183,30 +138,24 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     const size_t per_view = 1024 / 3;  // a rough count of features in a drawing, for the sample size
     size_t train_parts = std::clamp<size_t>(params.vocabulary_samples / (per_view * size_t(params.views)) + 1, 1, parts.size());
     if (vocabularies_kept) train_parts = 0;
-    // The style and detail terms have two drawings a part: draw on every part for them.
-    std::vector<PartDrawings> trained(train_parts);
+    std::vector<features::PartDrawings> trained(train_parts);
 #pragma omp parallel for schedule(dynamic)
     for (long long i = 0; i < (long long)train_parts; ++i) {
         auto [m, p] = parts[order[size_t(i)]];
-        trained[size_t(i)] = draw_part(models[m].parts[p], sphere.frames(), data.common_view.at(models[m].parts[p].label), params);
+        const Part& part = models[m].parts[p];
+        trained[size_t(i)] = describer.draw_part(part.mesh, sphere.frames(), data.common_view.at(part.label));
     }
-    for (const PartDrawings& d : trained)
-        for (const auto& im : d.sphere) {
-            features::GalfFeatures f = galf.extract(im);
-            samples[0].insert(samples[0].end(), f.values.begin(), f.values.end());
-        }
-    for (size_t i = 0; i < parts.size() && !vocabularies_kept; ++i) {  // style and detail drawings of every part (cheap: 4 images each)
+    for (const features::PartDrawings& d : trained)
+        for (const features::LineImage& im : d.sphere) append(samples[size_t(index::Term::Sketch)], describer.features(im));
+    // The style and detail terms have two drawings a part: draw on every part for them.
+    for (size_t i = 0; i < parts.size() && !vocabularies_kept; ++i) {
         auto [m, p] = parts[i];
         const Part& part = models[m].parts[p];
-        contours::ContourMesh mesh = contours::prepare_contour_mesh(part.mesh);
         glm::vec3 cv = data.common_view.at(part.label);
-        contours::LineImages li = contours::render_contours_cpu(mesh, {contours::view_frame(cv), contours::view_frame(-cv)}, params.contours);
-        for (int o = 0; o < 2; ++o) {
-            features::LineImage n = features::normalize_image(features::LineImage(li.size, li.size, li.view(o)), params.normalize);
-            features::GalfFeatures fs = galf.extract(features::skeletonize(n));
-            features::GalfFeatures fd = galf.extract(features::skeletonize(features::centre_window_image(n, params.normalize)));
-            samples[2].insert(samples[2].end(), fs.values.begin(), fs.values.end());
-            samples[1].insert(samples[1].end(), fd.values.begin(), fd.values.end());
+        std::vector<features::LineImage> common = describer.draw(part.mesh, {contours::view_frame(cv), contours::view_frame(-cv)});
+        for (const features::LineImage& n : common) {
+            append(samples[size_t(index::Term::Style)], describer.features(n));
+            append(samples[size_t(index::Term::Detail)], describer.features(describer.detail_window(n)));
         }
     }
     for (int t = 0; t < index::kTermCount && !vocabularies_kept; ++t) {
@@ -238,93 +187,26 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     for (long long i = 0; i < (long long)parts.size(); ++i) {
         auto [m, p] = parts[size_t(i)];
         const Part& part = models[m].parts[p];
+        bool reused = false;
         if (keep) {
             if (std::optional<PartWords> kept = load_part_words(part_file(m, p)); kept && kept->sketch.size() == size_t(params.views)) {
                 data.words[m][p] = std::move(*kept);
-#pragma omp critical
-                {
-                    ++done;
-                    ++rep.parts_reused;
-                    if (progress) progress("drawing and describing every part", done, parts.size());
-                }
-                continue;
+                reused = true;
             }
         }
-        PartDrawings d = draw_part(part, sphere.frames(), data.common_view.at(part.label), params);
-        PartWords w;
-        for (const auto& im : d.sphere) w.sketch.push_back(to_words(index::assign_words(data.vocabularies[0], galf.extract(im).values)));
-        for (int o = 0; o < 2; ++o) {
-            w.style[size_t(o)] = to_words(index::assign_words(data.vocabularies[2], galf.extract(d.style[size_t(o)]).values));
-            w.detail[size_t(o)] = to_words(index::assign_words(data.vocabularies[1], galf.extract(d.detail[size_t(o)]).values));
+        if (!reused) {
+            PartWords w = describer.describe_part(part.mesh, sphere.frames(), data.common_view.at(part.label));
+            if (keep) io::write_file_atomically(part_file(m, p), encode_part_words(w));
+            data.words[m][p] = std::move(w);
         }
-        if (keep) io::write_file_atomically(part_file(m, p), encode_part_words(w));
-        data.words[m][p] = std::move(w);
 #pragma omp critical
         {
             ++done;
-            ++rep.parts_described;
+            ++(reused ? rep.parts_reused : rep.parts_described);
             if (progress) progress("drawing and describing every part", done, parts.size());
         }
     }
     return data;
-}
-
-std::vector<uint8_t> encode_view_data(const ViewData& d) {
-    io::ByteWriter w;
-    w.u32(uint32_t(d.params.views));
-    w.u32(uint32_t(d.params.normalize.size));
-    w.u32(uint32_t(d.params.vocabulary_words));
-    w.u32(uint32_t(d.common_view.size()));
-    for (const auto& [label, v] : d.common_view) {
-        w.string(label);
-        w.vec3(v);
-    }
-    for (const index::Vocabulary& v : d.vocabularies) {
-        w.u32(uint32_t(v.dims));
-        w.array(v.centroids);
-    }
-    w.u32(uint32_t(d.words.size()));
-    for (const auto& model : d.words) {
-        w.u32(uint32_t(model.size()));
-        for (const PartWords& p : model) {
-            w.u32(uint32_t(p.sketch.size()));
-            for (const Words& v : p.sketch) w.array(v);
-            for (const Words& v : p.style) w.array(v);
-            for (const Words& v : p.detail) w.array(v);
-        }
-    }
-    return w.bytes();
-}
-
-ViewData decode_view_data(const std::vector<uint8_t>& bytes, const std::string& origin) {
-    io::ByteReader r(bytes, origin + ", section views");
-    ViewData d;
-    d.params.views = int(r.u32("view count"));
-    d.params.normalize.size = int(r.u32("image size"));
-    d.params.vocabulary_words = int(r.u32("vocabulary size"));
-    uint32_t labels = r.u32("common view count");
-    for (uint32_t i = 0; i < labels; ++i) {
-        std::string label = r.string("common view label");
-        d.common_view[label] = r.vec3("common view");
-    }
-    for (index::Vocabulary& v : d.vocabularies) {
-        v.dims = int(r.u32("vocabulary dims"));
-        v.centroids = r.array<float>("vocabulary words");
-        if (v.dims <= 0 || v.centroids.size() % size_t(v.dims)) r.fail("vocabulary words", "not a whole number of words");
-    }
-    uint32_t models = r.u32("model count");
-    d.words.resize(models);
-    for (auto& model : d.words) {
-        model.resize(r.u32("part count"));
-        for (PartWords& p : model) {
-            p.sketch.resize(r.u32("sketch view count"));
-            for (Words& v : p.sketch) v = r.array<uint16_t>("sketch words");
-            for (Words& v : p.style) v = r.array<uint16_t>("style words");
-            for (Words& v : p.detail) v = r.array<uint16_t>("detail words");
-        }
-    }
-    if (!r.at_end()) r.fail("end of section", "unexpected trailing bytes");
-    return d;
 }
 
 }  // namespace s2d::database

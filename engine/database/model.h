@@ -8,7 +8,7 @@
 
 #include <glm/glm.hpp>
 
-#include "database/labels.h"
+#include "engine/database/labels.h"
 #include "engine/geometry/mesh.h"
 #include "engine/geometry/obb.h"
 #include "engine/geometry/symmetry.h"

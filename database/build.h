@@ -1,0 +1,45 @@
+#pragma once
+// The offline build as one library call (paper, "Preprocessing"): import and analyse every
+// source, find the class representatives, draw and describe every part, and write one .s2db
+// file atomically. The command line only parses options and prints; `s2d build` and the
+// default database both come through here.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "database/part_cutting.h"
+#include "database/sources.h"
+#include "database/view_build.h"
+#include "engine/database/store.h"
+
+namespace s2d::database {
+
+struct BuildRequest {
+    std::vector<SourceRequest> sources;
+    std::filesystem::path overrides;  // orientation overrides file (empty: none)
+    AnalysisParams analysis;
+    ViewBuildParams views;             // views.views == 0: models only, no matching data
+    std::string created_by;            // recorded in the database, e.g. "s2d 0.5.0"
+    // The file build() writes. While it builds, finished work waits in OUT.partial/, so a build
+    // killed and run again resumes there; the folder goes once the file is written.
+    std::filesystem::path out;
+};
+
+struct BuildReport {
+    std::vector<std::string> warnings;
+    std::vector<SourceRecord> sources;
+    ViewBuildReport views;
+    std::filesystem::path resumed_from;  // set when earlier work was reused
+};
+
+// In memory: imports, analyses and (with views) draws and describes; `work_dir` as in
+// build_view_data. Throws naming the source and what is wrong.
+Database build_database(const BuildRequest& request, const std::filesystem::path& work_dir = {}, const BuildProgress& progress = {},
+                        BuildReport* report = nullptr);
+
+// build_database() with request.out's resume folder, then the file written atomically.
+Database build(const BuildRequest& request, const BuildProgress& progress = {}, BuildReport* report = nullptr);
+
+std::filesystem::path resume_folder(const std::filesystem::path& out);
+
+}  // namespace s2d::database

@@ -1,0 +1,367 @@
+#include "database/sources.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "database/default_database.h"
+#include "database/import_gltf.h"
+#include "engine/geometry/mesh_io.h"
+#include "engine/io/json_file.h"
+
+namespace s2d::database {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> files_with(const fs::path& dir, std::initializer_list<const char*> extensions) {
+    std::vector<fs::path> out;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        if (!e.is_regular_file()) continue;
+        std::string ext = e.path().extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        for (const char* want : extensions)
+            if (ext == want) out.push_back(e.path());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<fs::path> subfolders(const fs::path& dir) {
+    std::vector<fs::path> out;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+        if (e.is_directory()) out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// The class a folder's name speaks of: any word of it, singular or plural ("Large-Chairs",
+// "coseg-chairs-sample", "tables", "Airplane").
+std::optional<ObjectClass> class_in_name(const std::string& name) {
+    std::string word;
+    auto try_word = [](std::string w) -> std::optional<ObjectClass> {
+        if (w.empty()) return std::nullopt;
+        if (auto c = parse_class(w)) return c;
+        if (w.size() > 1 && w.back() == 's')
+            if (auto c = parse_class(w.substr(0, w.size() - 1))) return c;
+        if (w == "plane" || w == "planes" || w == "aeroplane" || w == "aeroplanes") return ObjectClass::Airplane;
+        return std::nullopt;
+    };
+    for (char ch : name + " ") {
+        if (std::isalpha(static_cast<unsigned char>(ch))) {
+            word += char(std::tolower(static_cast<unsigned char>(ch)));
+            continue;
+        }
+        if (auto c = try_word(word)) return c;
+        word.clear();
+    }
+    return std::nullopt;
+}
+
+// The class of a unit folder: asked for, else its own name or an ancestor's up to the source.
+std::optional<ObjectClass> class_of(const fs::path& dir, const fs::path& root, std::optional<ObjectClass> asked) {
+    if (asked) return asked;
+    fs::path p = dir;
+    for (int depth = 0; depth < 4; ++depth) {
+        if (auto c = class_in_name(p.filename().string())) return c;
+        if (p == root || !p.has_parent_path() || p.parent_path() == p) break;
+        p = p.parent_path();
+    }
+    return class_in_name(fs::absolute(root).lexically_normal().filename().string());
+}
+
+bool is_psb_category(const fs::path& dir) {
+    std::error_code ec;
+    for (const auto& f : fs::directory_iterator(dir, ec))
+        if (f.path().filename().string().ends_with("_labels.txt")) return true;
+    return false;
+}
+
+// A COSEG unit: .off shapes and their .seg files, as shapes/ + gt/ or side by side.
+struct CosegPair {
+    fs::path shapes, segs;
+};
+std::optional<CosegPair> coseg_pair(const fs::path& dir) {
+    if (fs::is_directory(dir / "shapes") && fs::is_directory(dir / "gt") && !files_with(dir / "shapes", {".off"}).empty() &&
+        !files_with(dir / "gt", {".seg"}).empty())
+        return CosegPair{dir / "shapes", dir / "gt"};
+    if (!files_with(dir, {".off"}).empty() && !files_with(dir, {".seg"}).empty()) return CosegPair{dir, dir};
+    return std::nullopt;
+}
+
+// The folder and up to two levels below it, breadth first, for units a predicate accepts.
+std::vector<fs::path> find_units(const fs::path& root, const std::function<bool(const fs::path&)>& accept) {
+    if (accept(root)) return {root};
+    std::vector<fs::path> found;
+    for (const fs::path& a : subfolders(root)) {
+        if (accept(a)) {
+            found.push_back(a);
+            continue;
+        }
+        for (const fs::path& b : subfolders(a))
+            if (accept(b)) found.push_back(b);
+    }
+    return found;
+}
+
+// A short account of a folder's contents, for the error that says it is no source.
+std::string contents_of(const fs::path& dir) {
+    std::map<std::string, int> by_extension;
+    std::vector<std::string> folders;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        if (e.is_directory()) folders.push_back(e.path().filename().string() + "/");
+        else ++by_extension[e.path().extension().empty() ? "(no extension)" : e.path().extension().string()];
+    }
+    std::sort(folders.begin(), folders.end());
+    std::ostringstream out;
+    bool first = true;
+    for (const auto& [ext, n] : by_extension) {
+        out << (first ? "" : ", ") << n << " " << ext << " file" << (n == 1 ? "" : "s");
+        first = false;
+    }
+    if (!folders.empty()) {
+        out << (first ? "" : ", ") << folders.size() << " folder" << (folders.size() == 1 ? "" : "s") << " (";
+        for (size_t i = 0; i < folders.size() && i < 8; ++i) out << (i ? " " : "") << folders[i];
+        if (folders.size() > 8) out << " ...";
+        out << ")";
+        first = false;
+    }
+    return first ? "nothing" : out.str();
+}
+
+void require_classes(const DetectedSource& d, const fs::path& root) {
+    for (const SourceUnit& u : d.units)
+        if (!u.object_class)
+            throw std::runtime_error(u.dir.string() + ": " + source_kind_name(d.kind) + " models, but no class in the folder's name; "
+                                     "name it with --class (chair, table, airplane, bird, vase, lamp)" +
+                                     (u.dir == root ? "" : " or rename the folder"));
+}
+
+// A model's name (and key for orientation overrides): the source folder's name and the file's
+// place in it, e.g. "Large-Chairs/shapes/12".
+std::string model_key(const fs::path& root, const fs::path& file) {
+    fs::path name = fs::absolute(root).lexically_normal().filename() / fs::relative(file, root).replace_extension();
+    return name.lexically_normal().generic_string();
+}
+
+LabelMapping mapping_for(const SourceRequest& request, SourceKind kind) {
+    if (!request.mapping.empty()) return read_label_mapping(request.mapping);
+    if (kind == SourceKind::Coseg) return coseg_mapping();
+    return labeled_psb_mapping();
+}
+
+}  // namespace
+
+const char* source_kind_name(SourceKind kind) {
+    switch (kind) {
+    case SourceKind::LabeledPsb: return "labeled-psb";
+    case SourceKind::Coseg: return "coseg";
+    case SourceKind::ObjFolder: return "obj-folder";
+    case SourceKind::GltfFolder: return "gltf-folder";
+    case SourceKind::Generator: return "generator";
+    }
+    return "?";
+}
+
+LabelMapping coseg_mapping() {
+    LabelMapping m;
+    m.by_class[ObjectClass::Chair] = {{"1", "back"}, {"2", "seat"}, {"3", "legs"}};
+    return m;
+}
+
+DetectedSource detect_source(const SourceRequest& request) {
+    DetectedSource d;
+    if (request.generator) {
+        d.kind = SourceKind::Generator;
+        return d;
+    }
+    const fs::path& root = request.path;
+    if (!fs::exists(root)) throw std::runtime_error(root.string() + ": no such file or folder");
+    if (!fs::is_directory(root))
+        throw std::runtime_error(root.string() + ": is a file; a source is a folder (a Labeled PSB, COSEG, OBJ or glTF collection)");
+
+    // Labeled PSB: category folders holding <id>_labels.txt.
+    std::vector<fs::path> categories;
+    for (const fs::path& c : subfolders(root))
+        if (is_psb_category(c)) categories.push_back(c);
+    if (!categories.empty()) {
+        d.kind = SourceKind::LabeledPsb;
+        std::set<std::string> present;
+        for (const fs::path& c : categories) present.insert(c.filename().string());
+        auto list = [&] {
+            std::string s;
+            for (const std::string& p : present) s += (s.empty() ? "" : ", ") + p;
+            return s;
+        };
+        if (!request.categories.empty()) {
+            for (const std::string& want : request.categories) {
+                if (!present.count(want)) throw std::runtime_error((root / want).string() + ": no such category folder (present: " + list() + ")");
+                if (!parse_class(want)) throw std::runtime_error(root.string() + ": category '" + want + "' is no s2d class");
+                d.units.push_back({root / want, parse_class(want), want});
+            }
+            return d;
+        }
+        for (const std::string& name : present) {
+            if (auto c = parse_class(name)) d.units.push_back({root / name, c, name});
+            else d.notes.push_back((root / name).string() + ": category '" + name + "' is no s2d class; skipped");
+        }
+        if (d.units.empty()) throw std::runtime_error(root.string() + ": a Labeled PSB folder, but none of its categories (" + list() + ") is an s2d class");
+        return d;
+    }
+
+    auto units_of = [&](SourceKind kind, const std::function<bool(const fs::path&)>& accept) {
+        d.kind = kind;
+        for (const fs::path& dir : find_units(root, accept)) d.units.push_back({dir, class_of(dir, root, request.object_class), ""});
+        require_classes(d, root);
+    };
+    if (!find_units(root, [](const fs::path& p) { return coseg_pair(p).has_value(); }).empty()) {
+        units_of(SourceKind::Coseg, [](const fs::path& p) { return coseg_pair(p).has_value(); });
+        return d;
+    }
+    if (!files_with(root, {".glb", ".gltf"}).empty()) {
+        d.kind = SourceKind::GltfFolder;
+        // The class may come from each file's scene extras; the folder's is only a fallback.
+        d.units.push_back({root, class_of(root, root, request.object_class), ""});
+        return d;
+    }
+    auto has_obj = [](const fs::path& p) { return !files_with(p, {".obj"}).empty(); };
+    if (!find_units(root, has_obj).empty()) {
+        units_of(SourceKind::ObjFolder, has_obj);
+        return d;
+    }
+    throw std::runtime_error(root.string() + ": not a source s2d can build from. Looked for: a Labeled PSB folder (<Category>/<id>.off "
+                             "with <id>_labels.txt), a COSEG folder (shapes/*.off with gt/*.seg, or *.off beside *.seg), a folder "
+                             "of OBJ files whose groups name the parts, a folder of glTF/glb files whose nodes name the parts. "
+                             "Found: " + contents_of(root));
+}
+
+ImportedSource import_source(const SourceRequest& request, const OrientationOverrides& overrides, const AnalysisParams& analysis,
+                             ImportReport* report, const std::function<void(size_t, size_t)>& progress) {
+    DetectedSource d = detect_source(request);
+    ImportedSource out;
+    out.record.kind = source_kind_name(d.kind);
+    if (report) report->warnings.insert(report->warnings.end(), d.notes.begin(), d.notes.end());
+    if (d.kind == SourceKind::Generator) {
+        GeneratedCollection g = analyse_generated_collection(*request.generator, analysis, progress);
+        out.models = std::move(g.models);
+        out.styles = std::move(g.styles);
+        out.record.details = {{"seed", request.generator->seed}, {"count", request.generator->count}, {"coherence", request.generator->coherence}};
+        out.record.models = out.models.size();
+        return out;
+    }
+    out.record.path = request.path.string();
+    ImportOptions options;
+    options.mapping = mapping_for(request, d.kind);
+    options.overrides = overrides;
+    options.analysis = analysis;
+
+    // Every model file first, so they can be imported in parallel and counted for progress.
+    struct Job {
+        fs::path file, labels;
+        ObjectClass object_class;
+        std::string key;
+    };
+    std::vector<Job> jobs;
+    std::vector<fs::path> gltf_files;
+    for (const SourceUnit& u : d.units) {
+        size_t taken = 0;
+        auto room = [&] { return request.limit == 0 || taken < request.limit; };
+        if (d.kind == SourceKind::LabeledPsb) {
+            for (const fs::path& off : files_with(u.dir, {".off"})) {
+                if (!room()) break;
+                fs::path labels = off.parent_path() / (off.stem().string() + "_labels.txt");
+                if (!fs::exists(labels)) {
+                    if (report) report->warnings.push_back(off.string() + ": no " + labels.filename().string() + "; skipped");
+                    continue;
+                }
+                jobs.push_back({off, labels, *u.object_class, u.category + "/" + off.stem().string()});
+                ++taken;
+            }
+        } else if (d.kind == SourceKind::Coseg) {
+            CosegPair pair = *coseg_pair(u.dir);
+            for (const fs::path& off : files_with(pair.shapes, {".off"})) {
+                if (!room()) break;
+                fs::path seg = pair.segs / (off.stem().string() + ".seg");
+                if (!fs::exists(seg)) {
+                    if (report) report->warnings.push_back(off.string() + ": no " + seg.string() + "; skipped");
+                    continue;
+                }
+                jobs.push_back({off, seg, *u.object_class, model_key(request.path, off)});
+                ++taken;
+            }
+        } else if (d.kind == SourceKind::ObjFolder) {
+            for (const fs::path& obj : files_with(u.dir, {".obj"})) {
+                if (!room()) break;
+                jobs.push_back({obj, {}, *u.object_class, model_key(request.path, obj)});
+                ++taken;
+            }
+        } else {
+            for (const fs::path& f : files_with(u.dir, {".glb", ".gltf"})) {
+                if (!room()) break;
+                gltf_files.push_back(f);
+                ++taken;
+            }
+        }
+    }
+
+    const size_t total = jobs.size() + gltf_files.size();
+    std::vector<Model> models(total);
+    std::vector<ImportReport> reports(total);
+    std::vector<std::string> errors(total);
+    size_t done = 0;
+    // COSEG's integer labels are named by their number; the mapping says what they are.
+    std::map<int, std::string> coseg_names;
+    for (int i = 0; i < 256; ++i) coseg_names[i] = std::to_string(i);
+#pragma omp parallel for schedule(dynamic)
+    for (long long i = 0; i < (long long)total; ++i) {
+        size_t k = size_t(i);
+        try {
+            if (k < jobs.size()) {
+                const Job& j = jobs[k];
+                if (d.kind == SourceKind::ObjFolder) {
+                    models[k] = import_obj_model(j.file, j.object_class, options, &reports[k], j.key);
+                } else {
+                    geometry::Mesh probe = geometry::read_off(j.file);
+                    std::vector<std::string> labels = d.kind == SourceKind::LabeledPsb
+                                                          ? read_psb_labels(j.labels, probe.faces.size())
+                                                          : read_coseg_labels(j.labels, probe.faces.size(), coseg_names);
+                    models[k] = import_labeled_mesh(j.file, labels, j.object_class, j.key, options, &reports[k]);
+                }
+            } else {
+                models[k] = import_gltf_model(gltf_files[k - jobs.size()], d.units.front().object_class, options, &reports[k]);
+            }
+        } catch (const std::exception& e) {
+            errors[k] = e.what();
+        }
+#pragma omp critical
+        {
+            ++done;
+            if (progress) progress(done, total);
+        }
+    }
+    // The first failure in file order, so the message does not depend on thread timing.
+    for (const std::string& e : errors)
+        if (!e.empty()) throw std::runtime_error(e);
+    if (report)
+        for (const ImportReport& r : reports) report->warnings.insert(report->warnings.end(), r.warnings.begin(), r.warnings.end());
+    out.models = std::move(models);
+
+    // A generated collection says which style each model has: keep it for evaluation.
+    fs::path manifest = request.path / "collection.json";
+    if (d.kind == SourceKind::GltfFolder && fs::exists(manifest)) {
+        nlohmann::json c = io::read_json_file(manifest);
+        for (const auto& entry : c.value("models", nlohmann::json::array()))
+            if (entry.is_object())
+                out.styles[fs::path(entry.value("file", "")).stem().string()] = entry.value("style", nlohmann::json::object());
+    }
+    out.record.models = out.models.size();
+    return out;
+}
+
+}  // namespace s2d::database

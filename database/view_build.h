@@ -1,0 +1,34 @@
+#pragma once
+// The offline build's matching data (paper, "Preprocessing"): the common view of every label,
+// every part drawn from the view sphere and from its label's common view, three vocabularies
+// trained on those drawings' features, and every drawing's words, all through one
+// features::Describer so the online side describes sketches the same way.
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/database/model.h"
+#include "engine/database/view_data.h"
+
+namespace s2d::database {
+
+struct ViewBuildReport {
+    size_t parts_described = 0;    // parts drawn and described in this run
+    size_t parts_reused = 0;       // parts taken from the work folder
+    int vocabularies_trained = 0;  // the others came from the work folder
+};
+
+using BuildProgress = std::function<void(const std::string& stage, size_t done, size_t total)>;
+
+// Every label's common view direction over `models`.
+std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models);
+
+// `work_dir`: where finished work is kept while building (empty: nowhere). A build that is
+// killed and run again with the same folder, parameters and models reuses its vocabularies and
+// every part already described instead of redoing them.
+ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir = {},
+                         const BuildProgress& progress = {}, ViewBuildReport* report = nullptr);
+
+}  // namespace s2d::database

@@ -1,0 +1,110 @@
+#pragma once
+// The one drawing -> words pipeline (paper, "Preprocessing" and "Part retrieval"): a part's
+// suggestive-contour drawings from a set of views, a user's strokes or a line picture are
+// normalised into the matching size, thinned, described by GALF and quantised into the
+// vocabulary of the term they serve. The offline build, the sketch encoder, `s2d features`,
+// `s2d query` and the evaluation all go through a Describer, so a drawing made online is
+// described exactly as the build described the database's drawings, with the parameters the
+// database stores.
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "engine/contours/contour_params.h"
+#include "engine/contours/view_sphere.h"
+#include "engine/features/feature_backend.h"
+#include "engine/features/galf.h"
+#include "engine/features/line_image.h"
+#include "engine/features/normalize.h"
+#include "engine/features/strokes.h"
+#include "engine/geometry/mesh.h"
+#include "engine/index/term_index.h"
+#include "engine/index/vocabulary.h"
+
+namespace s2d::gpu {
+class Context;
+}
+
+namespace s2d::features {
+
+// Every parameter that decides what a drawing's words are. A database stores it whole.
+struct DescribeParams {
+    contours::ContourParams contours;      // how a part is drawn (render size, lines, culling)
+    NormalizeParams normalize;             // the matching size, margin and centre window
+    GalfParams galf;                       // the Gabor bank and the descriptor layout
+    int drawing_version = contours::kDrawingVersion;  // the contour rules the drawings follow
+
+    bool operator==(const DescribeParams& other) const;
+};
+
+// The words of one drawing (one per kept keypoint), in the vocabulary of its term.
+using Words = std::vector<uint16_t>;
+
+// A part's words: the view sphere's drawings (sketch term), and its category's common view in
+// both orientations, whole (style term) and inside the centre window (detail term).
+struct PartWords {
+    std::vector<Words> sketch;    // one per view-sphere direction
+    std::array<Words, 2> style;   // common view, both orientations
+    std::array<Words, 2> detail;  // centre window of the same two drawings
+    bool operator==(const PartWords&) const = default;
+};
+
+// A part's drawings, normalised (not yet thinned), in the order of PartWords.
+struct PartDrawings {
+    std::vector<LineImage> sphere;
+    std::array<LineImage, 2> style, detail;
+};
+
+// The three vocabularies, indexed by index::Term.
+using Vocabularies = std::array<index::Vocabulary, index::kTermCount>;
+
+// Where the feature stages run. Without a context everything runs on the CPU. A Describer with
+// a Vulkan stage must be used from one thread at a time (its GPU objects are stateful); on the
+// CPU every method may be called from several threads at once.
+struct DescribeBackends {
+    gpu::Context* context = nullptr;
+    FeatureBackendChoice choice;  // which stages run on `context`
+};
+
+class Describer {
+public:
+    explicit Describer(const DescribeParams& params, const Vocabularies* vocabularies = nullptr, DescribeBackends backends = {});
+    ~Describer();
+    Describer(const Describer&) = delete;
+    Describer& operator=(const Describer&) = delete;
+
+    const DescribeParams& params() const { return params_; }
+    const GalfExtractor& galf() const { return galf_; }
+    // The vocabularies words are assigned in (owned by the caller; may be set after training).
+    void set_vocabularies(const Vocabularies* vocabularies);
+    const index::Vocabulary& vocabulary(index::Term term) const;
+    const FeatureBackendChoice& backends() const { return backends_.choice; }
+
+    // Normalised drawings.
+    std::vector<LineImage> draw(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& views) const;
+    LineImage normalize_picture(const LineImage& picture) const;  // any line picture, e.g. a contour render
+    LineImage normalize_sketch(const Sketch& sketch) const;       // throws SketchError when empty
+    LineImage detail_window(const LineImage& normalized) const;   // the centre window s_detail compares
+    PartDrawings draw_part(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& sphere, glm::vec3 common_view) const;
+
+    // Features and words of normalised drawings.
+    LineImage thin(const LineImage& normalized) const;
+    GalfFeatures features(const LineImage& normalized) const;  // thinned, then GALF
+    Words words(index::Term term, const LineImage& normalized) const;
+    // Many drawings at once, through the chosen backends (the GPU stages batch them).
+    std::vector<Words> words(index::Term term, const std::vector<LineImage>& normalized) const;
+    PartWords describe_part(const PartDrawings& drawings) const;
+    PartWords describe_part(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& sphere, glm::vec3 common_view) const {
+        return describe_part(draw_part(mesh, sphere, common_view));
+    }
+
+private:
+    struct GpuStages;
+    DescribeParams params_;
+    GalfExtractor galf_;
+    const Vocabularies* vocabularies_;
+    DescribeBackends backends_;
+    std::unique_ptr<GpuStages> gpu_;  // created on first use of a Vulkan stage
+};
+
+}  // namespace s2d::features
