@@ -53,8 +53,15 @@ TEST_F(IndexGpu, AssignmentMatchesCpu) {
         float dg = squared_distance(&values[i * 64], &vocabulary.centroids[size_t(gpu[i]) * 64], 64);
         EXPECT_NEAR(dc, dg, 1e-5f * std::max(dc, 1e-3f)) << "feature " << i;
     }
-    std::printf("%zu features; GPU differs from the reference on %zu, the blocked CPU kernel on %zu\n", cpu.size(), differ,
-                blocked_differ);
+    // Against the CPU's own kernel, the words are identical: the shader does the AVX2 kernel's
+    // arithmetic (ties included).
+    size_t differ_from_kernel = 0;
+    for (size_t i = 0; i < cpu.size(); ++i) differ_from_kernel += gpu[i] != blocked[i];
+    if (index::assign_words_uses_fma()) {
+        EXPECT_EQ(differ_from_kernel, 0u);
+    }
+    std::printf("%zu features; GPU differs from the reference on %zu, from the CPU kernel on %zu; the kernel from the reference on %zu\n",
+                cpu.size(), differ, differ_from_kernel, blocked_differ);
     EXPECT_LE(differ, cpu.size() / 1000);
     EXPECT_GT(cpu.size(), 5000u);
 }

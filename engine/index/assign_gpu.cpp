@@ -2,6 +2,8 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "engine/gpu/image.h"
 #include "engine/gpu/timer.h"
@@ -9,20 +11,36 @@
 
 namespace s2d::index {
 
-static_assert(sizeof(gpu_layout::AssignPush) == 40);
+static_assert(sizeof(gpu_layout::AssignPush) == 48);
 
 WordAssignerGpu::WordAssignerGpu(gpu::Context& context, const Vocabulary& vocabulary)
     : context_(context),
       vocabulary_(vocabulary),
       pipeline_(gpu::create_compute_pipeline(context, "assign_words.comp", sizeof(gpu_layout::AssignPush))) {
-    if (vocabulary.dims % 4 != 0) throw std::invalid_argument("GPU word assignment needs dims divisible by 4");
+    if (vocabulary.dims % 4 != 0 || vocabulary.dims > S2D_ASSIGN_MAX_DIMS)
+        throw std::invalid_argument("GPU word assignment needs dims divisible by 4 and at most " + std::to_string(S2D_ASSIGN_MAX_DIMS));
     if (vocabulary.size() == 0) throw std::invalid_argument("empty vocabulary");
-    gpu::Buffer upload(context, vocabulary.centroids.size() * 4, 0, gpu::MemoryKind::Upload);
-    std::memcpy(upload.mapped(), vocabulary.centroids.data(), vocabulary.centroids.size() * 4);
-    centroids_ = gpu::Buffer(context, upload.size(), 0, gpu::MemoryKind::DeviceLocal);
+    // |c|^2 summed in dimension order by plain multiplies and adds, as the CPU's blocked
+    // vocabulary does, so the scores match bit for bit.
+    std::vector<float> norms(size_t(vocabulary.size()));
+    for (size_t c = 0; c < norms.size(); ++c) {
+        float n2 = 0.0f;
+        for (int d = 0; d < vocabulary.dims; ++d) {
+            float v = vocabulary.centroids[c * size_t(vocabulary.dims) + size_t(d)];
+            n2 += v * v;
+        }
+        norms[c] = n2;
+    }
+    const size_t centroid_bytes = vocabulary.centroids.size() * 4, norm_bytes = norms.size() * 4;
+    gpu::Buffer upload(context, centroid_bytes + norm_bytes, 0, gpu::MemoryKind::Upload);
+    std::memcpy(upload.mapped(), vocabulary.centroids.data(), centroid_bytes);
+    std::memcpy(static_cast<uint8_t*>(upload.mapped()) + centroid_bytes, norms.data(), norm_bytes);
+    centroids_ = gpu::Buffer(context, centroid_bytes, 0, gpu::MemoryKind::DeviceLocal);
+    norms_ = gpu::Buffer(context, norm_bytes, 0, gpu::MemoryKind::DeviceLocal);
     context.submit_and_wait([&](VkCommandBuffer cmd) {
-        VkBufferCopy region{0, 0, upload.size()};
-        vkCmdCopyBuffer(cmd, upload.handle(), centroids_.handle(), 1, &region);
+        VkBufferCopy centroids{0, 0, centroid_bytes}, norms_region{centroid_bytes, 0, norm_bytes};
+        vkCmdCopyBuffer(cmd, upload.handle(), centroids_.handle(), 1, &centroids);
+        vkCmdCopyBuffer(cmd, upload.handle(), norms_.handle(), 1, &norms_region);
     });
 }
 
@@ -34,7 +52,7 @@ std::vector<uint32_t> WordAssignerGpu::assign(std::span<const float> features) {
     std::memcpy(input.mapped(), features.data(), size_t(count) * dims * 4);
     gpu::Buffer words(context_, VkDeviceSize(count) * 4, 0, gpu::MemoryKind::Readback);
     gpu::GpuTimer timer(context_, 2);
-    gpu_layout::AssignPush push{input.address(), centroids_.address(), words.address(), count, uint32_t(vocabulary_.size()), dims, 0};
+    gpu_layout::AssignPush push{input.address(), centroids_.address(), norms_.address(), words.address(), count, uint32_t(vocabulary_.size()), dims, 0};
     context_.submit_and_wait([&](VkCommandBuffer cmd) {
         // The centroid upload of the constructor finished before this submission began.
         timer.reset(cmd);

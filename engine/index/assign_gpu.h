@@ -1,7 +1,8 @@
 #pragma once
 // Word assignment (vocabulary.h's assign_words) on the GPU: one invocation per feature, a
-// brute-force scan of the vocabulary. Agrees with the CPU except where two words are equally
-// near to within float rounding (tests/index_gpu_test.cpp measures how often).
+// scan of the vocabulary in the CPU kernel's arithmetic (norm expansion, fused multiply-adds in
+// dimension order), so its words are the CPU's AVX2 kernel's, ties included
+// (tests/index_gpu_test.cpp).
 #include <span>
 #include <vector>
 
@@ -24,6 +25,7 @@ private:
     Vocabulary vocabulary_;
     gpu::Pipeline pipeline_;
     gpu::Buffer centroids_;
+    gpu::Buffer norms_;
     double gpu_ms_ = 0.0;
 };
 

@@ -199,6 +199,8 @@ uint32_t nearest_word_reference(const Vocabulary& vocabulary, std::span<const fl
     return nearest(feature.data(), vocabulary.centroids, vocabulary.dims, distance);
 }
 
+bool assign_words_uses_fma() { return cpu_has_avx2_fma(); }
+
 std::vector<uint32_t> assign_words(const Vocabulary& vocabulary, std::span<const float> features) {
     std::vector<uint32_t> words(features.size() / size_t(vocabulary.dims));
     assign_words(vocabulary, features, words);

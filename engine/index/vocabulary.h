@@ -38,6 +38,9 @@ Vocabulary train_vocabulary(std::span<const float> features, int dims, const KMe
 // float rounding it may pick either (nearest_word_reference() is the plain definition).
 void assign_words(const Vocabulary& vocabulary, std::span<const float> features, std::span<uint32_t> words);
 std::vector<uint32_t> assign_words(const Vocabulary& vocabulary, std::span<const float> features);
+// Whether assign_words runs its AVX2+FMA kernel on this CPU (fused multiply-adds; the GPU
+// kernel reproduces exactly that arithmetic), rather than the baseline one.
+bool assign_words_uses_fma();
 
 // One feature's nearest word by direct differences, and its squared distance.
 uint32_t nearest_word_reference(const Vocabulary& vocabulary, std::span<const float> feature, float* distance = nullptr);

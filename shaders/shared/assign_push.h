@@ -8,13 +8,17 @@ namespace s2d::gpu_layout {
 using uint = uint32_t;
 #endif
 
+// The most feature dimensions the shader holds in registers (GALF's 4 x 4 cells x 4).
+#define S2D_ASSIGN_MAX_DIMS 64
+
 struct AssignPush {
     uint64_t features;   // count by dims floats
     uint64_t centroids;  // words by dims floats
+    uint64_t norms;      // words floats: |c|^2, summed in dimension order as the CPU does
     uint64_t words;      // count uints: the nearest word of each feature
     uint count;
     uint word_count;
-    uint dims;           // a multiple of 4
+    uint dims;           // a multiple of 4, at most S2D_ASSIGN_MAX_DIMS
     uint pad;
 };
 
