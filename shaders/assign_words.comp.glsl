@@ -11,6 +11,8 @@
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #extension GL_EXT_control_flow_attributes : require
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_ballot : require
 #include "shared/assign_push.h"
 
 layout(local_size_x = 64) in;
@@ -34,12 +36,18 @@ void main() {
     [[unroll]] for (uint q = 0u; q < kMaxQuads; ++q) x[q] = live && q < quads ? features.v[i * quads + q] : vec4(0.0);
     float best = 3.0e38;
     uint best_word = 0u;
+    // The lanes of a subgroup load one centroid together, lane l its quads l and l + 8 (a
+    // contiguous load across lanes), and hand them round by broadcasts, so a word costs two
+    // loads a lane instead of sixteen. Needs subgroups of at least 8 lanes (the host checks).
+    uint lane = gl_SubgroupInvocationID;
     for (uint c = 0u; c < pc.word_count; ++c) {
         float acc = 0.0;
         uint base = c * quads;
+        vec4 low = lane < quads ? centroids.v[base + lane] : vec4(0.0);
+        vec4 high = lane + 8u < quads ? centroids.v[base + lane + 8u] : vec4(0.0);
         [[unroll]] for (uint q = 0u; q < kMaxQuads; ++q) {
+            vec4 k = q < 8u ? subgroupBroadcast(low, q) : subgroupBroadcast(high, q - 8u);
             if (q < quads) {
-                vec4 k = centroids.v[base + q];
                 acc = fma(x[q].x, k.x, acc);
                 acc = fma(x[q].y, k.y, acc);
                 acc = fma(x[q].z, k.z, acc);

@@ -20,6 +20,15 @@ WordAssignerGpu::WordAssignerGpu(gpu::Context& context, const Vocabulary& vocabu
     if (vocabulary.dims % 4 != 0 || vocabulary.dims > S2D_ASSIGN_MAX_DIMS)
         throw std::invalid_argument("GPU word assignment needs dims divisible by 4 and at most " + std::to_string(S2D_ASSIGN_MAX_DIMS));
     if (vocabulary.size() == 0) throw std::invalid_argument("empty vocabulary");
+    // The shader shares each centroid among the lanes of a subgroup of at least 8 with
+    // broadcasts in compute shaders.
+    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
+    vkGetPhysicalDeviceProperties2(context.physical_device(), &properties);
+    if (subgroup.subgroupSize < 8 || !(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+        !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT))
+        throw std::invalid_argument("GPU word assignment needs compute subgroups of 8 or more lanes with broadcast (this device has " +
+                                    std::to_string(subgroup.subgroupSize) + ")");
     // |c|^2 summed in dimension order by plain multiplies and adds, as the CPU's blocked
     // vocabulary does, so the scores match bit for bit.
     std::vector<float> norms(size_t(vocabulary.size()));
