@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
-# Configures and builds s2d into build/ (or $S2D_BUILD_DIR). Extra arguments go to cmake.
+# Configures and builds s2d into build/ (or $S2D_BUILD_DIR). Extra arguments go to cmake;
+# S2D_BUILD_TARGET builds that target alone (default: everything).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${S2D_BUILD_DIR:-$root/build}
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
-cmake --build "$build" -j "$(nproc)"
+if [[ -n "${S2D_BUILD_TARGET:-}" ]]; then
+  cmake --build "$build" -j "$(nproc)" --target "$S2D_BUILD_TARGET"
+else
+  cmake --build "$build" -j "$(nproc)"
+fi

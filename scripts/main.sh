@@ -10,9 +10,11 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
-"$root/scripts/build.sh"
+# The tool alone, optimised, in its own folder: tests and benchmarks belong to the test command.
+export S2D_BUILD_DIR=${S2D_BUILD_DIR:-$root/build-release}
+S2D_BUILD_TARGET=s2d "$root/scripts/build.sh" -DCMAKE_BUILD_TYPE=Release -DS2D_BUILD_TESTS=OFF -DS2D_BUILD_BENCH=OFF
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
-s2d="${S2D_BUILD_DIR:-$root/build}/ui/s2d"
+s2d="$S2D_BUILD_DIR/ui/s2d"
 out=${S2D_OUTPUT_DIR:-$root/s2d-output}
 "$s2d" devices
 "$s2d" default-database
