@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "database/default_database.h"
-#include "database/import_labeled_off.h"
+#include "database/sources.h"
 #include "engine/assembly/assemble.h"
 
 namespace {
@@ -25,7 +25,7 @@ std::vector<database::Model>& models() {
         std::filesystem::path psb = std::filesystem::path(S2D_DATASETS_DIR) / "labeled-psb";
         if (std::filesystem::exists(psb)) {
             std::printf("parts from %s\n", psb.c_str());
-            return database::import_labeled_psb(psb, {"Chair", "Airplane", "Vase"}, {}, 4);
+            return database::import_source({.path = psb, .categories = {"Chair", "Airplane", "Vase"}, .limit = 4}, {}, {}).models;
         }
         std::printf("no Labeled PSB copy: parts from the generator\n");
         database::GeneratorParams g;

@@ -34,15 +34,23 @@ Model finish(geometry::Mesh mesh, std::vector<std::string> labels, ObjectClass c
     return m;
 }
 
+// A string field of a scene's extras, or "" when absent or not a string (the file is a user's).
+std::string string_extra(const nlohmann::json& extras, const char* key) {
+    auto it = extras.find(key);
+    return it != extras.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
 }  // namespace
 
-Model import_gltf_model(const std::filesystem::path& path, std::optional<ObjectClass> c, const ImportOptions& options, ImportReport* report) {
+Model import_gltf_model(const std::filesystem::path& path, std::optional<ObjectClass> c, const ImportOptions& options, ImportReport* report,
+                        std::optional<ObjectClass> fallback) {
     const std::string file = path.string();
     geometry::GltfScene scene = geometry::read_gltf(path);
     if (!c) {
-        std::string name = scene.extras.value("s2d_class", "");
-        c = parse_class(name);
-        if (!c) throw std::runtime_error(file + ": no class given and the scene names none (extras.s2d_class)");
+        std::string name = string_extra(scene.extras, "s2d_class");
+        c = name.empty() ? fallback : parse_class(name);
+        if (!c && name.empty()) throw std::runtime_error(file + ": no class given and the scene names none (extras.s2d_class); name it with --class");
+        if (!c) throw std::runtime_error(file + ": the scene's class '" + name + "' (extras.s2d_class) is no s2d class");
     }
     if (scene.nodes.empty()) throw std::runtime_error(file + ": no nodes with meshes");
     geometry::Mesh mesh;
@@ -54,10 +62,10 @@ Model import_gltf_model(const std::filesystem::path& path, std::optional<ObjectC
         geometry::append(mesh, n.mesh);
         labels.resize(mesh.faces.size(), label);
     }
-    if (report && scene.extras.value("s2d_frame", "") != "y-up z-front")
+    if (report && string_extra(scene.extras, "s2d_frame") != "y-up z-front")
         report->warnings.push_back(file + ": orientation inferred from the parts (no s2d_frame in the scene extras)");
     std::string key = path.stem().string();
-    return finish(std::move(mesh), std::move(labels), *c, key, file, scene.extras.value("s2d_frame", "") == "y-up z-front", options);
+    return finish(std::move(mesh), std::move(labels), *c, key, file, string_extra(scene.extras, "s2d_frame") == "y-up z-front", options);
 }
 
 Model import_obj_model(const std::filesystem::path& path, ObjectClass c, const ImportOptions& options, ImportReport*, const std::string& key) {
@@ -73,16 +81,6 @@ Model import_obj_model(const std::filesystem::path& path, ObjectClass c, const I
         labels[f] = label_for(g, c, options, file);
     }
     return finish(std::move(mesh), std::move(labels), c, key.empty() ? path.stem().string() : key, file, false, options);
-}
-
-std::vector<Model> import_gltf_folder(const std::filesystem::path& dir, const ImportOptions& options, ImportReport* report) {
-    std::vector<std::filesystem::path> files;
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-        if (e.path().extension() == ".glb" || e.path().extension() == ".gltf") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    std::vector<Model> models;
-    for (const auto& f : files) models.push_back(import_gltf_model(f, std::nullopt, options, report));
-    return models;
 }
 
 }  // namespace s2d::database

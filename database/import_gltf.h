@@ -13,14 +13,12 @@
 
 namespace s2d::database {
 
-// `c`: the class, or nullopt to take it from the file's scene extras ("s2d_class").
+// `c`: the class, or nullopt to take it from the file's scene extras ("s2d_class"), else
+// `fallback` (the class a folder's name gives, say).
 Model import_gltf_model(const std::filesystem::path& path, std::optional<ObjectClass> c, const ImportOptions& options,
-                        ImportReport* report = nullptr);
+                        ImportReport* report = nullptr, std::optional<ObjectClass> fallback = std::nullopt);
 // `key` names the model (and its orientation override); empty: the file's stem.
 Model import_obj_model(const std::filesystem::path& path, ObjectClass c, const ImportOptions& options, ImportReport* report = nullptr,
                        const std::string& key = "");
-
-// Every .glb/.gltf file of a folder (sorted by name).
-std::vector<Model> import_gltf_folder(const std::filesystem::path& dir, const ImportOptions& options, ImportReport* report = nullptr);
 
 }  // namespace s2d::database

@@ -69,6 +69,10 @@ std::vector<std::string> read_coseg_labels(const std::filesystem::path& path, si
             auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
             if (ec != std::errc() || ptr != token.data() + token.size())
                 throw geometry::MeshError(name, line, "expected an integer label, found '" + token + "'");
+            if (names.empty()) {
+                labels.push_back(std::to_string(v));
+                continue;
+            }
             auto it = names.find(v);
             if (it == names.end()) throw geometry::MeshError(name, line, "label " + std::to_string(v) + " has no name in the label map");
             labels.push_back(it->second);
@@ -133,38 +137,6 @@ Model import_labeled_mesh(const std::filesystem::path& mesh_path, const std::vec
         report->warnings.push_back(mesh_path.string() + ": no global reflection plane found (best error " +
                                    std::to_string(model.symmetry.error) + " of the diagonal)");
     return model;
-}
-
-std::vector<Model> import_labeled_psb(const std::filesystem::path& root, const std::vector<std::string>& categories,
-                                      const ImportOptions& options, size_t limit, ImportReport* report) {
-    std::vector<Model> models;
-    for (const std::string& category : categories) {
-        auto c = parse_class(category);
-        if (!c) {
-            if (report) report->warnings.push_back(root.string() + ": category '" + category + "' is no s2d class; skipped");
-            continue;
-        }
-        std::filesystem::path dir = root / category;
-        if (!std::filesystem::is_directory(dir)) throw std::runtime_error(dir.string() + ": no such category folder");
-        std::vector<std::filesystem::path> offs;
-        for (const auto& e : std::filesystem::directory_iterator(dir))
-            if (e.path().extension() == ".off") offs.push_back(e.path());
-        std::sort(offs.begin(), offs.end());
-        size_t taken = 0;
-        for (const auto& off : offs) {
-            if (limit && taken >= limit) break;
-            std::filesystem::path labels_path = off.parent_path() / (off.stem().string() + "_labels.txt");
-            if (!std::filesystem::exists(labels_path)) {
-                if (report) report->warnings.push_back(off.string() + ": no " + labels_path.filename().string() + "; skipped");
-                continue;
-            }
-            geometry::Mesh probe = geometry::read_off(off);
-            std::vector<std::string> labels = read_psb_labels(labels_path, probe.faces.size());
-            models.push_back(import_labeled_mesh(off, labels, *c, category + "/" + off.stem().string(), options, report));
-            ++taken;
-        }
-    }
-    return models;
 }
 
 }  // namespace s2d::database

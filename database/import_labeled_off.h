@@ -31,17 +31,13 @@ struct ImportReport {
 // left without a label.
 std::vector<std::string> read_psb_labels(const std::filesystem::path& path, size_t face_count);
 
-// Per-face source labels from a COSEG .seg file with `names` for its integer labels.
+// Per-face source labels from a COSEG .seg file: `names` for its integer labels, or, when
+// `names` is empty, the number itself (a label mapping then says what "1", "2", ... are).
 std::vector<std::string> read_coseg_labels(const std::filesystem::path& path, size_t face_count,
                                            const std::map<int, std::string>& names);
 
 // One labelled mesh as a model; `key` names it for overrides and in the model name.
 Model import_labeled_mesh(const std::filesystem::path& mesh_path, const std::vector<std::string>& source_labels, ObjectClass c,
                           const std::string& key, const ImportOptions& options, ImportReport* report = nullptr);
-
-// Every model of the Labeled PSB folder layout (<Category>/<id>.off with <id>_labels.txt) in
-// the given categories (Chair, Table, Airplane, Bird, Vase); `limit` per category (0: all).
-std::vector<Model> import_labeled_psb(const std::filesystem::path& root, const std::vector<std::string>& categories,
-                                      const ImportOptions& options, size_t limit = 0, ImportReport* report = nullptr);
 
 }  // namespace s2d::database

@@ -215,26 +215,22 @@ DetectedSource detect_source(const SourceRequest& request) {
         return d;
     }
 
-    auto units_of = [&](SourceKind kind, const std::function<bool(const fs::path&)>& accept) {
+    auto take = [&](SourceKind kind, const std::vector<fs::path>& dirs) {
         d.kind = kind;
-        for (const fs::path& dir : find_units(root, accept)) d.units.push_back({dir, class_of(dir, root, request.object_class), ""});
+        for (const fs::path& dir : dirs) d.units.push_back({dir, class_of(dir, root, request.object_class), ""});
         require_classes(d, root);
-    };
-    if (!find_units(root, [](const fs::path& p) { return coseg_pair(p).has_value(); }).empty()) {
-        units_of(SourceKind::Coseg, [](const fs::path& p) { return coseg_pair(p).has_value(); });
         return d;
-    }
+    };
+    if (std::vector<fs::path> coseg = find_units(root, [](const fs::path& p) { return coseg_pair(p).has_value(); }); !coseg.empty())
+        return take(SourceKind::Coseg, coseg);
     if (!files_with(root, {".glb", ".gltf"}).empty()) {
         d.kind = SourceKind::GltfFolder;
-        // The class may come from each file's scene extras; the folder's is only a fallback.
-        d.units.push_back({root, class_of(root, root, request.object_class), ""});
+        // Each file's scene extras may name its class; the folder's name is only the fallback.
+        d.units.push_back({root, class_of(root, root, std::nullopt), ""});
         return d;
     }
-    auto has_obj = [](const fs::path& p) { return !files_with(p, {".obj"}).empty(); };
-    if (!find_units(root, has_obj).empty()) {
-        units_of(SourceKind::ObjFolder, has_obj);
-        return d;
-    }
+    if (std::vector<fs::path> obj = find_units(root, [](const fs::path& p) { return !files_with(p, {".obj"}).empty(); }); !obj.empty())
+        return take(SourceKind::ObjFolder, obj);
     throw std::runtime_error(root.string() + ": not a source s2d can build from. Looked for: a Labeled PSB folder (<Category>/<id>.off "
                              "with <id>_labels.txt), a COSEG folder (shapes/*.off with gt/*.seg, or *.off beside *.seg), a folder "
                              "of OBJ files whose groups name the parts, a folder of glTF/glb files whose nodes name the parts. "
@@ -315,9 +311,6 @@ ImportedSource import_source(const SourceRequest& request, const OrientationOver
     std::vector<ImportReport> reports(total);
     std::vector<std::string> errors(total);
     size_t done = 0;
-    // COSEG's integer labels are named by their number; the mapping says what they are.
-    std::map<int, std::string> coseg_names;
-    for (int i = 0; i < 256; ++i) coseg_names[i] = std::to_string(i);
 #pragma omp parallel for schedule(dynamic)
     for (long long i = 0; i < (long long)total; ++i) {
         size_t k = size_t(i);
@@ -330,11 +323,11 @@ ImportedSource import_source(const SourceRequest& request, const OrientationOver
                     geometry::Mesh probe = geometry::read_off(j.file);
                     std::vector<std::string> labels = d.kind == SourceKind::LabeledPsb
                                                           ? read_psb_labels(j.labels, probe.faces.size())
-                                                          : read_coseg_labels(j.labels, probe.faces.size(), coseg_names);
+                                                          : read_coseg_labels(j.labels, probe.faces.size(), {});  // named by number
                     models[k] = import_labeled_mesh(j.file, labels, j.object_class, j.key, options, &reports[k]);
                 }
             } else {
-                models[k] = import_gltf_model(gltf_files[k - jobs.size()], d.units.front().object_class, options, &reports[k]);
+                models[k] = import_gltf_model(gltf_files[k - jobs.size()], request.object_class, options, &reports[k], d.units.front().object_class);
             }
         } catch (const std::exception& e) {
             errors[k] = e.what();
@@ -356,9 +349,10 @@ ImportedSource import_source(const SourceRequest& request, const OrientationOver
     fs::path manifest = request.path / "collection.json";
     if (d.kind == SourceKind::GltfFolder && fs::exists(manifest)) {
         nlohmann::json c = io::read_json_file(manifest);
-        for (const auto& entry : c.value("models", nlohmann::json::array()))
-            if (entry.is_object())
-                out.styles[fs::path(entry.value("file", "")).stem().string()] = entry.value("style", nlohmann::json::object());
+        const nlohmann::json entries = c.is_object() ? c.value("models", nlohmann::json::array()) : nlohmann::json::array();
+        for (const auto& entry : entries)
+            if (entry.is_object() && entry.contains("file") && entry["file"].is_string() && entry.contains("style"))
+                out.styles[fs::path(entry["file"].get<std::string>()).stem().string()] = entry["style"];
     }
     out.record.models = out.models.size();
     return out;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "database/import_labeled_off.h"
+#include "database/sources.h"
 #include "engine/geometry/mesh_io.h"
 #include "tests/support/test_meshes.h"
 
@@ -41,7 +42,7 @@ TEST(ImportPsb, ChairsHavePartsAsLabelledAndEveryFaceOnce) {
     REQUIRE_DATASETS();
     database::ImportOptions options;
     database::ImportReport report;
-    std::vector<Model> chairs = database::import_labeled_psb(psb(), {"Chair"}, options, 4, &report);
+    std::vector<Model> chairs = database::import_source({.path = psb(), .categories = {"Chair"}, .limit = 4}, {}, options.analysis, &report).models;
     ASSERT_EQ(chairs.size(), 4u);
     for (const Model& m : chairs) {
         geometry::Mesh source = geometry::read_off(m.source);
@@ -79,7 +80,7 @@ TEST(ImportPsb, ArmrestsAndWingsAreSymmetricPairsAboutTheGlobalPlane) {
     REQUIRE_DATASETS();
     database::ImportOptions options;
     int chairs_with_pairs = 0, planes_found = 0, models = 0;
-    for (const Model& m : database::import_labeled_psb(psb(), {"Chair", "Airplane"}, options, 5)) {
+    for (const Model& m : database::import_source({.path = psb(), .categories = {"Chair", "Airplane"}, .limit = 5}, {}, options.analysis).models) {
         ++models;
         planes_found += m.symmetry.found;
         if (!m.symmetry.found) continue;
@@ -108,7 +109,7 @@ TEST(ImportPsb, ArmrestsAndWingsAreSymmetricPairsAboutTheGlobalPlane) {
 TEST(ImportPsb, AirplanesShareOneFrame) {
     REQUIRE_DATASETS();
     database::ImportOptions options;
-    for (const Model& m : database::import_labeled_psb(psb(), {"Airplane"}, options, 6)) {
+    for (const Model& m : database::import_source({.path = psb(), .categories = {"Airplane"}, .limit = 6}, {}, options.analysis).models) {
         glm::vec3 body = label_centroid(m, "fuselage");
         // The fuselage runs along z, the tail behind (toward -z) and the fin above.
         const database::Part& fuselage = m.parts[size_t(m.parts_labelled("fuselage")[0])];
@@ -124,7 +125,7 @@ TEST(ImportPsb, AirplanesShareOneFrame) {
 TEST(ImportPsb, TablesAreUpright) {
     REQUIRE_DATASETS();
     database::ImportOptions options;
-    for (const Model& m : database::import_labeled_psb(psb(), {"Table"}, options)) {
+    for (const Model& m : database::import_source({.path = psb(), .categories = {"Table"}}, {}, options.analysis).models) {
         EXPECT_LT(label_centroid(m, "legs").y, label_centroid(m, "top").y) << m.name;
     }
 }

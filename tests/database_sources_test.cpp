@@ -106,6 +106,21 @@ TEST(Sources, ObjFoldersTakeTheirClassFromTheFolderOrAsked) {
     EXPECT_EQ(both.models[1].object_class, ObjectClass::Table);
 }
 
+TEST(Sources, GltfFilesKeepTheClassTheirSceneNamesWhateverTheFolderSays) {
+    fs::path dir = fresh("chairs-and-more");  // the folder's name speaks of chairs
+    database::GeneratedModel table = database::generate_model(ObjectClass::Table, 0, {});
+    geometry::write_gltf(dir / "t.glb", table.pieces, {{"s2d_class", "table"}, {"s2d_frame", "y-up z-front"}});
+    database::GeneratedModel chair = database::generate_model(ObjectClass::Chair, 0, {});
+    geometry::write_gltf(dir / "u.glb", chair.pieces);  // no class in the scene: the folder's
+    database::ImportedSource s = database::import_source({.path = dir}, {}, {});
+    ASSERT_EQ(s.models.size(), 2u);
+    EXPECT_EQ(s.models[0].object_class, ObjectClass::Table);
+    EXPECT_EQ(s.models[1].object_class, ObjectClass::Chair);
+    // --class overrides both: the table's parts are then no chair's.
+    std::string e = error_of([&] { database::import_source({.path = dir, .object_class = ObjectClass::Chair}, {}, {}); });
+    EXPECT_NE(e.find("t.glb: part name 'top' gives label 'top', which is no chair label"), std::string::npos) << e;
+}
+
 TEST(Sources, CosegFoldersSideBySideOrAsShapesAndGt) {
     fs::path dir = fresh("coseg-vases");
     std::map<std::string, int> ids = {{"body", 1}, {"neck", 2}, {"handle", 3}, {"base", 4}};

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "database/import_labeled_off.h"
+#include "database/sources.h"
 #include "database/part_cutting.h"
 #include "engine/database/store.h"
 #include "engine/geometry/primitives.h"
@@ -65,7 +66,7 @@ TEST(Store, WriteThenReadGivesIdenticalContent) {
 TEST(Store, RealModelsRoundTrip) {
     if (!testing::datasets_dir()) GTEST_SKIP() << "datasets not present";
     database::Database db;
-    db.models = database::import_labeled_psb(*testing::datasets_dir() / "labeled-psb", {"Chair", "Airplane"}, {}, 2);
+    db.models = database::import_source({.path = *testing::datasets_dir() / "labeled-psb", .categories = {"Chair", "Airplane"}, .limit = 2}, {}, {}).models;
     std::filesystem::path p = temp("psb.s2db");
     database::write_database(p, db);
     database::Database back = database::read_database(p);

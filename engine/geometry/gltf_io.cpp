@@ -184,7 +184,9 @@ GltfScene read_gltf(const std::filesystem::path& path) {
     int scene_index = model.defaultScene >= 0 ? model.defaultScene : 0;
     if (model.scenes.empty()) throw std::runtime_error(file + ": glTF has no scene");
     const tinygltf::Scene& s = model.scenes.at(size_t(scene_index));
+    // Extras may be any JSON value, or absent; GltfScene promises an object.
     scene.extras = from_value(s.extras);
+    if (!scene.extras.is_object()) scene.extras = nlohmann::json::object();
     // Walk the node tree, applying transforms.
     std::vector<std::pair<int, glm::mat4>> stack;
     // Depth first, in file order: push in reverse so the first node comes off first.
@@ -200,6 +202,7 @@ GltfScene read_gltf(const std::filesystem::path& path) {
         NamedMesh out;
         out.name = !node.name.empty() ? node.name : mesh.name;
         out.extras = from_value(node.extras);
+        if (!out.extras.is_object()) out.extras = nlohmann::json::object();
         for (const tinygltf::Primitive& prim : mesh.primitives) {
             if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1)
                 throw std::runtime_error(file + ": node '" + out.name + "' has a primitive that is not triangles");
