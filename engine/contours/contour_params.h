@@ -42,6 +42,8 @@ struct ContourParams {
     // single-threaded vertex stage is the bottleneck, bench/contours_bench); layers have no
     // image-size limit, so they are the default.
     ViewBatching batching = ViewBatching::Layers;
+
+    bool operator==(const ContourParams&) const = default;
 };
 
 // Line images of one mesh: `views` layers of size x size bytes, 255 on a line, 0 elsewhere.

@@ -25,10 +25,7 @@ struct ViewBuildParams {
     int kmeans_iterations = 10;
     uint64_t seed = 1;
 
-    bool operator==(const ViewBuildParams& o) const {
-        return views == o.views && describe == o.describe && vocabulary_words == o.vocabulary_words &&
-               vocabulary_samples == o.vocabulary_samples && kmeans_iterations == o.kmeans_iterations && seed == o.seed;
-    }
+    bool operator==(const ViewBuildParams&) const = default;
 };
 
 using features::PartWords;

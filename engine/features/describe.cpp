@@ -5,26 +5,12 @@
 #include "engine/contours/contour_cpu.h"
 #include "engine/contours/contour_mesh.h"
 #include "engine/features/galf_gpu.h"
+#include "engine/features/line_picture.h"
 #include "engine/features/skeleton.h"
 #include "engine/features/skeleton_gpu.h"
 #include "engine/index/assign_gpu.h"
 
 namespace s2d::features {
-
-bool DescribeParams::operator==(const DescribeParams& o) const {
-    const contours::ContourParams &a = contours, &b = o.contours;
-    bool same_contours = a.image_size == b.image_size && a.line_width_px == b.line_width_px && a.sc_threshold == b.sc_threshold &&
-                         a.depth_offset == b.depth_offset && a.margin == b.margin && a.silhouettes == b.silhouettes &&
-                         a.suggestive == b.suggestive && a.boundaries == b.boundaries && a.cull == b.cull;
-    const NormalizeParams &n = normalize, &m = o.normalize;
-    bool same_normalize = n.size == m.size && n.margin == m.margin && n.window_area == m.window_area && n.stroke_width_px == m.stroke_width_px;
-    const GalfParams &g = galf, &h = o.galf;
-    bool same_galf = g.orientations == h.orientations && g.peak_frequency == h.peak_frequency && g.line_width == h.line_width &&
-                     g.bandwidth_ratio == h.bandwidth_ratio && g.feature_size == h.feature_size && g.grid == h.grid && g.cells == h.cells &&
-                     g.response_step == h.response_step;
-    // How views share a render pass (contours.batching) gives the same pixels, so it is not compared.
-    return same_contours && same_normalize && same_galf && drawing_version == o.drawing_version;
-}
 
 // The Vulkan stages, made when first needed: one per stage, and one assigner per vocabulary.
 struct Describer::GpuStages {
@@ -62,6 +48,15 @@ std::vector<LineImage> Describer::draw(const geometry::Mesh& mesh, const std::ve
 LineImage Describer::normalize_picture(const LineImage& picture) const { return normalize_image(picture, params_.normalize); }
 
 LineImage Describer::normalize_sketch(const Sketch& sketch) const { return features::normalize_sketch(sketch, params_.normalize); }
+
+LineImage Describer::normalize_file(const std::filesystem::path& path) const {
+    if (path.extension() == ".json") {
+        Sketch sketch = read_sketch(path);
+        check_not_empty(sketch, path.string());
+        return normalize_sketch(sketch);
+    }
+    return normalize_picture(read_line_picture(path));
+}
 
 LineImage Describer::detail_window(const LineImage& normalized) const { return centre_window_image(normalized, params_.normalize); }
 

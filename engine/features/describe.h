@@ -7,6 +7,7 @@
 // described exactly as the build described the database's drawings, with the parameters the
 // database stores.
 #include <array>
+#include <filesystem>
 #include <memory>
 #include <vector>
 
@@ -34,7 +35,7 @@ struct DescribeParams {
     GalfParams galf;                       // the Gabor bank and the descriptor layout
     int drawing_version = contours::kDrawingVersion;  // the contour rules the drawings follow
 
-    bool operator==(const DescribeParams& other) const;
+    bool operator==(const DescribeParams&) const = default;
 };
 
 // The words of one drawing (one per kept keypoint), in the vocabulary of its term.
@@ -78,12 +79,14 @@ public:
     // The vocabularies words are assigned in (owned by the caller; may be set after training).
     void set_vocabularies(const Vocabularies* vocabularies);
     const index::Vocabulary& vocabulary(index::Term term) const;
-    const FeatureBackendChoice& backends() const { return backends_.choice; }
 
     // Normalised drawings.
     std::vector<LineImage> draw(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& views) const;
     LineImage normalize_picture(const LineImage& picture) const;  // any line picture, e.g. a contour render
     LineImage normalize_sketch(const Sketch& sketch) const;       // throws SketchError when empty
+    // A user's drawing from a file: an s2d stroke file (.json) or a line picture (PNG); throws
+    // naming the file when it cannot be read or holds no lines.
+    LineImage normalize_file(const std::filesystem::path& path) const;
     LineImage detail_window(const LineImage& normalized) const;   // the centre window s_detail compares
     PartDrawings draw_part(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& sphere, glm::vec3 common_view) const;
 
@@ -104,7 +107,7 @@ private:
     GalfExtractor galf_;
     const Vocabularies* vocabularies_;
     DescribeBackends backends_;
-    std::unique_ptr<GpuStages> gpu_;  // created on first use of a Vulkan stage
+    std::unique_ptr<GpuStages> gpu_;  // each Vulkan stage made on its first use
 };
 
 }  // namespace s2d::features

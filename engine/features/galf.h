@@ -33,6 +33,8 @@ struct GalfParams {
     int cells = 4;                 // cells x cells cells per patch
     int response_step = 2;         // response grid spacing in pixels (1: full resolution)
     int dims() const { return cells * cells * orientations; }
+
+    bool operator==(const GalfParams&) const = default;
 };
 
 struct GalfFeatures {

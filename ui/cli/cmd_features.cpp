@@ -9,9 +9,7 @@
 #include "engine/features/feature_backend.h"
 #include "engine/features/describe.h"
 #include "engine/features/galf.h"
-#include "engine/features/line_picture.h"
 #include "ui/cli/config.h"
-#include "engine/features/strokes.h"
 #include "engine/geometry/primitives.h"
 #include "engine/image/png.h"
 #include "engine/index/vocabulary.h"
@@ -88,14 +86,7 @@ int run(const FeaturesOptions& o, const GlobalOptions& global) {
     features::Vocabularies vocabularies;
     index::Vocabulary& vocabulary = vocabularies[size_t(index::Term::Sketch)];
     features::Describer cpu(params, &vocabularies);
-    features::LineImage normalized;
-    if (std::filesystem::path(o.input).extension() == ".json") {
-        features::Sketch sketch = features::read_sketch(o.input);
-        features::check_not_empty(sketch, o.input);
-        normalized = cpu.normalize_sketch(sketch);
-    } else {
-        normalized = cpu.normalize_picture(features::read_line_picture(o.input));
-    }
+    features::LineImage normalized = cpu.normalize_file(o.input);
     if (!o.vocab.empty()) {
         vocabulary = index::read_vocabulary(o.vocab);
         if (vocabulary.dims != o.galf.dims())

@@ -9,8 +9,6 @@
 
 #include "engine/database/store.h"
 #include "engine/contours/view_sphere.h"
-#include "engine/features/line_picture.h"
-#include "engine/features/strokes.h"
 #include "engine/image/png.h"
 #include "engine/render/shaded_cpu.h"
 #include "engine/retrieval/retrieval.h"
@@ -37,16 +35,6 @@ struct QueryOptions {
     bool whole = false;
 };
 
-// A stroke file or a line picture, normalised by the database's describe pipeline.
-features::LineImage sketch_image(const std::string& path, const features::Describer& describer) {
-    if (std::filesystem::path(path).extension() == ".json") {
-        features::Sketch s = features::read_sketch(path);
-        features::check_not_empty(s, path);
-        return describer.normalize_sketch(s);
-    }
-    return describer.normalize_picture(features::read_line_picture(path));
-}
-
 retrieval::PartRef parse_placed(const database::Database& db, const std::string& spec) {
     size_t colon = spec.rfind(':');
     if (colon == std::string::npos) throw std::invalid_argument("--placed '" + spec + "': expected MODEL:LABEL");
@@ -63,7 +51,7 @@ retrieval::PartRef parse_placed(const database::Database& db, const std::string&
 // A sketch of the whole object: the class group's models ranked against their whole drawings.
 int run_whole(const QueryOptions& o, const retrieval::RetrievalIndex& ix, const retrieval::SketchEncoder& encoder, database::ObjectClass c,
               const contours::ViewFrame& frame, int view) {
-    index::SparseHistogram sketch = encoder.encode_normalized(sketch_image(o.sketch, encoder.describer()));
+    index::SparseHistogram sketch = encoder.encode_normalized(encoder.describer().normalize_file(o.sketch));
     if (sketch.empty()) throw std::runtime_error(o.sketch + ": the sketch gives no visual words");
     retrieval::WholeObjectIndex whole(ix);
     std::vector<retrieval::ModelMatch> result = whole.rank(c, sketch, view, o.top);
@@ -107,7 +95,7 @@ int run(const QueryOptions& o) {
     retrieval::Query q;
     q.object_class = *c;
     q.label = o.label;
-    q.sketch = encoder.encode_normalized(sketch_image(o.sketch, encoder.describer()));
+    q.sketch = encoder.encode_normalized(encoder.describer().normalize_file(o.sketch));
     q.view = sphere.nearest(frame.toward_camera);
     for (const std::string& p : o.placed) q.placed.push_back(parse_placed(db, p));
     q.lambda1 = o.lambda1;
