@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/contours/contour_cpu.h"
+#include "engine/features/describe.h"
 #include "engine/features/galf.h"
 #include "engine/features/galf_gpu.h"
 #include "engine/features/normalize.h"
@@ -282,6 +283,40 @@ TEST(Galf, DescriptorsAreNormalisedAndOrientationSelective) {
         EXPECT_NEAR(n2, 1.0, 1e-4);
     }
     EXPECT_EQ(f.count() + size_t(f.empty_patches), 1024u);
+}
+
+// The describe pipeline with every stage on Vulkan against the same pipeline on the CPU, on
+// the contour drawings of a real part (Labeled PSB chair 101 when present, else a torus):
+// thinning is bit-identical and the Gabor responses agree within 1e-4, so the words agree but
+// where a feature sits on a tie between two words within that tolerance.
+TEST_F(FeaturesGpu, DescriberOnVulkanGivesTheCpuWords) {
+    geometry::Mesh mesh = testing::labeled_psb("Chair", 101).value_or(geometry::make_torus(1.0f, 0.4f, 96, 48));
+    contours::ViewSphere sphere(24);
+    features::DescribeParams params;
+    features::Vocabularies vocabularies;
+    features::Describer cpu(params, &vocabularies);
+    std::vector<LineImage> drawings = cpu.draw(mesh, sphere.frames());
+    std::vector<float> values;
+    for (const LineImage& d : drawings) {
+        features::GalfFeatures f = cpu.features(d);
+        values.insert(values.end(), f.values.begin(), f.values.end());
+    }
+    vocabularies[size_t(index::Term::Sketch)] = index::train_vocabulary(values, 64, {.words = 200, .max_iterations = 5, .seed = 3});
+    features::DescribeBackends on_gpu{&context(), {}};
+    on_gpu.choice.thin.on_gpu = on_gpu.choice.gabor.on_gpu = on_gpu.choice.assign.on_gpu = true;
+    features::Describer gpu(params, &vocabularies, on_gpu);
+    std::vector<features::Words> a = cpu.words(index::Term::Sketch, drawings);
+    std::vector<features::Words> b = gpu.words(index::Term::Sketch, drawings);
+    ASSERT_EQ(a.size(), b.size());
+    size_t words = 0, differ = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a[i].size(), b[i].size()) << "drawing " << i;  // the same keypoints kept
+        for (size_t k = 0; k < a[i].size(); ++k) differ += a[i][k] != b[i][k];
+        words += a[i].size();
+    }
+    std::printf("%zu drawings, %zu words: %zu differ between the Vulkan and CPU paths\n", a.size(), words, differ);
+    EXPECT_GT(words, 2000u);
+    EXPECT_LE(differ, words / 1000);  // at least 99.9% identical
 }
 
 }  // namespace
