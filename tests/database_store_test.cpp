@@ -203,3 +203,19 @@ TEST(ViewData, AKilledBuildResumesWithoutRedoingFinishedWork) {
 
 }  // namespace
 }  // namespace s2d
+
+namespace s2d {
+namespace {
+
+TEST(Store, AMetaFieldOfTheWrongTypeIsNamed) {
+    nlohmann::json meta = {{"created_by", "s2d"}, {"stage_seconds", {{"views", "fast"}}}};
+    std::string e = testing::error_of([&] { database::meta_from_json(meta, "x.s2db"); });
+    EXPECT_NE(e.find("x.s2db, section meta, stage_seconds: wrong type"), std::string::npos) << e;
+    e = testing::error_of([&] { database::meta_from_json({{"representatives", {{"sofa", "m"}}}}, "x.s2db"); });
+    EXPECT_NE(e.find("x.s2db, section meta, representatives: 'sofa' is no class"), std::string::npos) << e;
+    e = testing::error_of([&] { database::meta_from_json({{"sources", {{{"path", 3}}}}}, "x.s2db"); });
+    EXPECT_NE(e.find("section meta, sources.path: wrong type"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace s2d

@@ -34,25 +34,36 @@ BuildMeta meta_from_json(const nlohmann::json& j, const std::string& origin) {
         throw io::FileError(origin + ", section meta, " + field + ": " + what);
     };
     if (!j.is_object()) fail("(top level)", "not a JSON object");
+    // Each field read on its own, so a wrong type names the field it is in.
+    std::string field;
+    auto get = [&]<typename T>(const nlohmann::json& from, const std::string& name, T fallback, const char* label = nullptr) -> T {
+        field = label ? label : name;
+        auto it = from.find(name);
+        return it == from.end() ? fallback : it->template get<T>();
+    };
     BuildMeta m;
     try {
-        m.created_by = j.value("created_by", "");
-        const nlohmann::json sources = j.value("sources", nlohmann::json::array());
+        m.created_by = get(j, "created_by", std::string());
+        const nlohmann::json sources = get(j, "sources", nlohmann::json::array());
+        if (!sources.is_array()) fail("sources", "not an array");
         for (const auto& s : sources) {
             if (!s.is_object()) fail("sources", "an entry is not an object");
-            m.sources.push_back({s.value("path", ""), s.value("kind", ""), s.value("models", size_t(0)), s.value("details", nlohmann::json::object())});
+            m.sources.push_back({get(s, "path", std::string(), "sources.path"), get(s, "kind", std::string(), "sources.kind"),
+                                 get(s, "models", size_t(0), "sources.models"), get(s, "details", nlohmann::json::object(), "sources.details")});
         }
-        m.analysis = j.value("analysis", nlohmann::json::object());
-        m.stage_seconds = j.value("stage_seconds", std::map<std::string, double>{});
-        const nlohmann::json representatives = j.value("representatives", nlohmann::json::object());
+        m.analysis = get(j, "analysis", nlohmann::json::object());
+        m.stage_seconds = get(j, "stage_seconds", std::map<std::string, double>{});
+        const nlohmann::json representatives = get(j, "representatives", nlohmann::json::object());
+        if (!representatives.is_object()) fail("representatives", "not an object");
         for (const auto& [name, model] : representatives.items()) {
             std::optional<ObjectClass> c = parse_class(name);
             if (!c) fail("representatives", "'" + name + "' is no class");
+            field = "representatives." + name;
             m.representatives[*c] = model.get<std::string>();
         }
-        m.styles = j.value("styles", std::map<std::string, nlohmann::json>{});
+        m.styles = get(j, "styles", std::map<std::string, nlohmann::json>{});
     } catch (const nlohmann::json::exception& e) {
-        fail("(a field)", std::string("wrong type (") + e.what() + ")");
+        fail(field, std::string("wrong type (") + e.what() + ")");
     }
     return m;
 }
