@@ -253,8 +253,11 @@ void train(benchmark::State& state, size_t count) {
 int main(int argc, char** argv) {
     // Training on a million features takes minutes: only when asked for by name. (Read before
     // Initialize, which consumes the --benchmark_filter flag.)
-    bool asked = false;
-    for (int i = 1; i < argc; ++i) asked |= std::string(argv[i]).find("train_1M") != std::string::npos;
+    bool asked = false, filtered = false;
+    for (int i = 1; i < argc; ++i) {
+        asked |= std::string(argv[i]).find("train_1M") != std::string::npos;
+        filtered |= std::string(argv[i]).starts_with("--benchmark_filter");
+    }
     benchmark::Initialize(&argc, argv);
     benchmark::AddCustomContext("vulkan_device", context().device_info().name);
     // Build every fixture before the clock starts.
@@ -277,7 +280,8 @@ int main(int argc, char** argv) {
     ms(benchmark::RegisterBenchmark("query_200k/brute_force_lookup", BM_query_200k_lookup_only, true));
     benchmark::RegisterBenchmark("train_100k/cpu", train, size_t(100000))->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
     benchmark::RegisterBenchmark("train_1M/cpu", train, size_t(1000000))->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
-    if (!asked) benchmark::RunSpecifiedBenchmarks(new benchmark::ConsoleReporter, "-train_1M");
+    // A filter of the user's own is theirs to keep; without one, all but train_1M.
+    if (!asked && !filtered) benchmark::RunSpecifiedBenchmarks(new benchmark::ConsoleReporter, "-train_1M");
     else benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
 }

@@ -7,6 +7,7 @@ add_library(s2d_engine STATIC
   gpu/image.cpp
   gpu/pipeline.cpp
   gpu/timer.cpp
+  gpu/descriptor_sets.cpp
   geometry/mesh.cpp
   geometry/mesh_io.cpp
   geometry/curvature.cpp

@@ -5,60 +5,87 @@
 // accumulated by fused multiply-adds in dimension order and the score itself one fused
 // multiply-add; the lowest index wins a tie.
 //
-// Made for CPU Vulkan (lavapipe) as much as GPUs: each invocation keeps its feature in
-// registers for the whole scan (it was re-read for every word), and every lane reads the same
-// centroid at the same time, so that load is one load and a broadcast instead of a gather.
+// Made for CPU Vulkan (lavapipe) as much as GPUs: each invocation keeps its features in
+// registers (read from a texel buffer: a vector load per lane on lavapipe, where a device
+// address load is a loop over the lanes), and every lane reads the same centroid at the same
+// time from a uniform buffer.
+// Lavapipe (Mesa 22.3) makes such a load one scalar load and a broadcast only when it can see
+// the offset is uniform, which it sees for constants and push constants but not for a loop
+// counter; otherwise (and for every load through a device address) it loops over the lanes.
+// So a dispatch scans a fixed group of words, unrolled: every centroid offset is a push
+// constant plus a constant. The feature's size is a specialization constant, so the loops
+// unroll with no per-lane masks.
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #extension GL_EXT_control_flow_attributes : require
-#extension GL_KHR_shader_subgroup_basic : require
-#extension GL_KHR_shader_subgroup_ballot : require
 #include "shared/assign_push.h"
 
 layout(local_size_x = 64) in;
-layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Vectors { vec4 v[]; };
-layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float f[]; };
-layout(buffer_reference, std430, buffer_reference_align = 4) writeonly buffer Words { uint w[]; };
+layout(constant_id = 0) const uint kQuads = 16;         // feature dimensions / 4
+layout(constant_id = 1) const uint kChunkQuads = 4096;  // the centroid buffer's vec4s
+layout(constant_id = 2) const uint kChunkNorms = 1024;  // the norm buffer's vec4s
+layout(constant_id = 3) const uint kPerLane = 2;        // features per invocation
+
+layout(set = 0, binding = 0, std140) uniform Centroids { vec4 centroids[kChunkQuads]; };
+layout(set = 0, binding = 1, std140) uniform Norms { vec4 norms[kChunkNorms]; };
+layout(set = 1, binding = 0) uniform samplerBuffer features;
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer Floats { float f[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer Words { uint w[]; };
 layout(push_constant, std430) uniform PushBlock { AssignPush pc; };
 
-const uint kMaxQuads = S2D_ASSIGN_MAX_DIMS / 4;
-
 void main() {
-    uint i = gl_GlobalInvocationID.x;
-    // Lanes past the end still scan (on a feature of zeros) so every lane of a subgroup runs
-    // the same loop; only their result is dropped.
-    bool live = i < pc.count;
-    Vectors features = Vectors(pc.features);
-    Vectors centroids = Vectors(pc.centroids);
-    Floats norms = Floats(pc.norms);
-    uint quads = pc.dims / 4u;
-    vec4 x[kMaxQuads];
-    [[unroll]] for (uint q = 0u; q < kMaxQuads; ++q) x[q] = live && q < quads ? features.v[i * quads + q] : vec4(0.0);
-    float best = 3.0e38;
-    uint best_word = 0u;
-    // The lanes of a subgroup load one centroid together, lane l its quads l and l + 8 (a
-    // contiguous load across lanes), and hand them round by broadcasts, so a word costs two
-    // loads a lane instead of sixteen. Needs subgroups of at least 8 lanes (the host checks).
-    uint lane = gl_SubgroupInvocationID;
-    for (uint c = 0u; c < pc.word_count; ++c) {
-        float acc = 0.0;
-        uint base = c * quads;
-        vec4 low = lane < quads ? centroids.v[base + lane] : vec4(0.0);
-        vec4 high = lane + 8u < quads ? centroids.v[base + lane + 8u] : vec4(0.0);
-        [[unroll]] for (uint q = 0u; q < kMaxQuads; ++q) {
-            vec4 k = q < 8u ? subgroupBroadcast(low, q) : subgroupBroadcast(high, q - 8u);
-            if (q < quads) {
-                acc = fma(x[q].x, k.x, acc);
-                acc = fma(x[q].y, k.y, acc);
-                acc = fma(x[q].z, k.z, acc);
-                acc = fma(x[q].w, k.w, acc);
-            }
+    // Each invocation takes kPerLane consecutive features, so every centroid value it loads
+    // (a scalar load and a bounds check on lavapipe) feeds kPerLane multiply-adds.
+    uint first = gl_GlobalInvocationID.x * kPerLane;
+    vec4 x[kPerLane][kQuads];
+    float best[kPerLane];
+    uint best_word[kPerLane];
+    [[unroll]] for (uint f = 0u; f < kPerLane; ++f) {
+        // Lanes past the end scan too (a feature of zeros), so the code stays uniform; only
+        // their result is dropped.
+        uint i = first + f;
+        bool live = i < pc.count;
+        uint safe = live ? i : 0u;
+        [[unroll]] for (uint q = 0u; q < kQuads; ++q) {
+            vec4 texel = texelFetch(features, int(safe * kQuads + q));  // always in range
+            x[f][q] = live ? texel : vec4(0.0);
         }
-        float score = fma(-2.0, acc, norms.f[c]);
-        if (score < best) {
-            best = score;
-            best_word = c;
+        best[f] = 3.0e38;
+        best_word[f] = 0u;
+        if (pc.first_word > 0u && live) {
+            best[f] = Floats(pc.scores).f[i];
+            best_word[f] = Words(pc.words).w[i];
         }
     }
-    if (live) Words(pc.words).w[i] = best_word;
+    [[unroll]] for (uint c = 0u; c < S2D_ASSIGN_GROUP_WORDS; ++c) {
+        float acc[kPerLane];
+        [[unroll]] for (uint f = 0u; f < kPerLane; ++f) acc[f] = 0.0;
+        uint word = pc.chunk_word + c;
+        uint base = word * kQuads;
+        [[unroll]] for (uint q = 0u; q < kQuads; ++q) {
+            vec4 k = centroids[base + q];
+            [[unroll]] for (uint f = 0u; f < kPerLane; ++f) {
+                acc[f] = fma(x[f][q].x, k.x, acc[f]);
+                acc[f] = fma(x[f][q].y, k.y, acc[f]);
+                acc[f] = fma(x[f][q].z, k.z, acc[f]);
+                acc[f] = fma(x[f][q].w, k.w, acc[f]);
+            }
+        }
+        // Padding words past the vocabulary's end have a norm of +infinity and never win.
+        float norm = norms[word >> 2u][word & 3u];
+        [[unroll]] for (uint f = 0u; f < kPerLane; ++f) {
+            float score = fma(-2.0, acc[f], norm);
+            if (score < best[f]) {
+                best[f] = score;
+                best_word[f] = pc.first_word + c;
+            }
+        }
+    }
+    [[unroll]] for (uint f = 0u; f < kPerLane; ++f) {
+        uint i = first + f;
+        if (i < pc.count) {
+            Words(pc.words).w[i] = best_word[f];
+            Floats(pc.scores).f[i] = best[f];
+        }
+    }
 }

@@ -1,4 +1,5 @@
 // Word assignment on the GPU against the CPU, on real GALF features.
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -54,7 +55,9 @@ TEST_F(IndexGpu, AssignmentMatchesCpu) {
         EXPECT_NEAR(dc, dg, 1e-5f * std::max(dc, 1e-3f)) << "feature " << i;
     }
     // Against the CPU's own kernel, the words are identical: the shader does the AVX2 kernel's
-    // arithmetic (ties included).
+    // arithmetic in its order (ties included). On lavapipe this is measured rather than built
+    // in: Mesa 22.3 splits the shader's fma into a multiply and an add (its JIT code has
+    // vmulps/vaddps), so a word could flip at a near-tie; none does on these features.
     size_t differ_from_kernel = 0;
     for (size_t i = 0; i < cpu.size(); ++i) differ_from_kernel += gpu[i] != blocked[i];
     if (index::assign_words_uses_fma()) {
@@ -64,6 +67,40 @@ TEST_F(IndexGpu, AssignmentMatchesCpu) {
                 cpu.size(), differ, differ_from_kernel, blocked_differ);
     EXPECT_LE(differ, cpu.size() / 1000);
     EXPECT_GT(cpu.size(), 5000u);
+}
+
+// Other feature sizes and a vocabulary of many uniform-buffer chunks (1,000 words of 32
+// dimensions: 512 words a chunk, the last chunk part-filled, its last group padded).
+TEST_F(IndexGpu, AssignmentMatchesCpuForOtherSizes) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    const int dims = 32;
+    std::vector<float> values(size_t(6000) * dims);
+    for (float& v : values) v = u(rng);
+    index::Vocabulary vocabulary = index::train_vocabulary(values, dims, {.words = 1000, .max_iterations = 2, .seed = 3});
+    ASSERT_EQ(vocabulary.size(), 1000);
+    std::vector<uint32_t> cpu = index::assign_words(vocabulary, values);
+    index::WordAssignerGpu gpu_assigner(context(), vocabulary);
+    std::vector<uint32_t> gpu = gpu_assigner.assign(values);
+    ASSERT_EQ(gpu.size(), cpu.size());
+    size_t differ = 0;
+    for (size_t i = 0; i < cpu.size(); ++i) {
+        if (cpu[i] == gpu[i]) continue;
+        ++differ;
+        float dc = squared_distance(&values[i * dims], &vocabulary.centroids[size_t(cpu[i]) * dims], dims);
+        float dg = squared_distance(&values[i * dims], &vocabulary.centroids[size_t(gpu[i]) * dims], dims);
+        EXPECT_NEAR(dc, dg, 1e-5f * std::max(dc, 1e-3f)) << "feature " << i;
+    }
+    EXPECT_LE(differ, cpu.size() / 1000);
+    // A word from every chunk wins somewhere, so no chunk was skipped.
+    EXPECT_GT(*std::max_element(gpu.begin(), gpu.end()), 900u);
+}
+
+TEST_F(IndexGpu, AssignmentRefusesFeatureSizesItCannotHold) {
+    index::Vocabulary vocabulary;
+    vocabulary.dims = 6;
+    vocabulary.centroids.assign(12, 0.0f);
+    EXPECT_THROW(index::WordAssignerGpu(context(), vocabulary), std::invalid_argument);
 }
 
 }  // namespace

@@ -114,14 +114,21 @@ std::vector<Words> Describer::words(index::Term term, const std::vector<LineImag
     }
     std::vector<Words> out;
     out.reserve(described.size());
+    if (!c.assign.on_gpu) {
+        for (const GalfFeatures& f : described) out.push_back(narrow(index::assign_words(vocab, f.values)));
+        return out;
+    }
+    // Every drawing's features in one assignment: one submission for the whole batch.
+    std::vector<float> all;
+    for (const GalfFeatures& f : described) all.insert(all.end(), f.values.begin(), f.values.end());
     auto& assigner = gpu_->assign[size_t(term)];
+    if (!assigner && !all.empty()) assigner = std::make_unique<index::WordAssignerGpu>(context, vocab);
+    std::vector<uint32_t> words = all.empty() ? std::vector<uint32_t>{} : assigner->assign(all);
+    size_t at = 0;
     for (const GalfFeatures& f : described) {
-        if (c.assign.on_gpu && f.count() > 0) {
-            if (!assigner) assigner = std::make_unique<index::WordAssignerGpu>(context, vocab);
-            out.push_back(narrow(assigner->assign(f.values)));
-        } else {
-            out.push_back(narrow(index::assign_words(vocab, f.values)));
-        }
+        const size_t n = size_t(f.count());
+        out.push_back(Words(words.begin() + std::ptrdiff_t(at), words.begin() + std::ptrdiff_t(at + n)));
+        at += n;
     }
     return out;
 }

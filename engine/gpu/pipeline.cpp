@@ -34,15 +34,21 @@ UniquePipelineLayout create_layout(Context& context, uint32_t push_size, const s
 
 }  // namespace
 
-Pipeline create_compute_pipeline(Context& context, std::string_view module_name, uint32_t push_size) {
+Pipeline create_compute_pipeline(Context& context, std::string_view module_name, uint32_t push_size,
+                                 const ComputeOptions& options) {
     Pipeline result;
-    result.layout = create_layout(context, push_size);
+    result.layout = create_layout(context, push_size, options.set_layouts);
     UniqueShaderModule module = create_module(context, module_name);
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < options.specialization.size(); ++i) entries.push_back({i, i * 4, 4});
+    VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(), options.specialization.size() * 4,
+                                        options.specialization.data()};
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
     info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
     info.stage.module = module.get();
     info.stage.pName = "main";
+    info.stage.pSpecializationInfo = entries.empty() ? nullptr : &specialization;
     info.layout = result.layout.get();
     VkPipeline pipeline;
     S2D_VK_CHECK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));

@@ -1,9 +1,9 @@
 #pragma once
 // Compute and graphics pipelines built from embedded SPIR-V modules (shaders/registry.h).
-// Shaders reach their buffers through device addresses in push constants, so the engine's
-// pipelines have no descriptor sets: a pipeline is its module(s), its fixed state and a
-// push-constant size. (The studio's picture pipeline adds a vertex layout and one sampled
-// image set, and draws in a classic render pass.)
+// Shaders reach their buffers through device addresses in push constants; a compute kernel
+// that reads data where lavapipe makes device addresses slow takes it from descriptor sets
+// (engine/gpu/descriptor_sets.h). (The studio's picture pipeline adds a vertex layout and one
+// sampled image set, and draws in a classic render pass.)
 #include <string_view>
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -17,8 +17,16 @@ struct Pipeline {
     UniquePipeline pipeline;
 };
 
+struct ComputeOptions {
+    std::vector<VkDescriptorSetLayout> set_layouts;
+    // Specialization constant i (layout(constant_id = i)) gets specialization[i]: sizes the
+    // driver should compile in, so loops over them unroll without per-lane masks.
+    std::vector<uint32_t> specialization;
+};
+
 // `module` is a shaders/ file name without ".glsl", e.g. "contour_perview.comp".
-Pipeline create_compute_pipeline(Context& context, std::string_view module, uint32_t push_size);
+Pipeline create_compute_pipeline(Context& context, std::string_view module, uint32_t push_size,
+                                 const ComputeOptions& options = {});
 
 struct GraphicsPipelineDesc {
     std::string_view vertex_module;

@@ -17,8 +17,8 @@
 namespace s2d::studio {
 
 using UniqueSampler = gpu::DeviceHandle<VkSampler, vkDestroySampler>;
-using UniqueDescriptorPool = gpu::DeviceHandle<VkDescriptorPool, vkDestroyDescriptorPool>;
-using UniqueDescriptorSetLayout = gpu::DeviceHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
+using gpu::UniqueDescriptorPool;
+using gpu::UniqueDescriptorSetLayout;
 
 // What every texture shares: the sampler, the set layout and a pool for their sets.
 class TextureSet {
