@@ -23,5 +23,6 @@ void add_eval_command(CLI::App& app, Action& action);
 void add_design_command(CLI::App& app, Action& action);
 void add_studio_command(CLI::App& app, const GlobalOptions& global, Action& action);
 void add_features_command(CLI::App& app, const GlobalOptions& global, Action& action);
+void add_bench_command(CLI::App& app, const GlobalOptions& global, Action& action);
 
 }  // namespace s2d::cli

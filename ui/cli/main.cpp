@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     s2d::cli::add_design_command(app, action);
     s2d::cli::add_studio_command(app, global, action);
     s2d::cli::add_features_command(app, global, action);
+    s2d::cli::add_bench_command(app, global, action);
 
     try {
         app.parse(argc, argv);

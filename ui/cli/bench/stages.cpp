@@ -1,0 +1,187 @@
+#include "ui/cli/bench/stages.h"
+
+#include <algorithm>
+#include <chrono>
+#include <random>
+
+#include "database/generator.h"
+#include "engine/contours/contour_cpu.h"
+#include "engine/contours/contour_mesh.h"
+#include "engine/contours/contour_renderer.h"
+#include "engine/contours/view_sphere.h"
+#include "engine/features/describe.h"
+#include "engine/features/galf.h"
+#include "engine/features/galf_gpu.h"
+#include "engine/features/normalize.h"
+#include "engine/features/skeleton.h"
+#include "engine/features/skeleton_gpu.h"
+#include "engine/index/assign_gpu.h"
+#include "engine/index/vocabulary.h"
+
+namespace s2d::cli::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Seconds per call of `f`: one warm-up call, then timed calls until `min_seconds` have passed
+// (at least one); the fastest call counts, as the least disturbed by the rest of the machine.
+template <typename F>
+double seconds_per_call(F&& f, double min_seconds) {
+    f();
+    double best = 1e300, total = 0.0;
+    do {
+        auto t0 = Clock::now();
+        f();
+        double t = std::chrono::duration<double>(Clock::now() - t0).count();
+        best = std::min(best, t);
+        total += t;
+    } while (total < min_seconds);
+    return best;
+}
+
+// The vocabulary size of the paper; assignment cost depends on its size, not on how it was
+// trained, so the words are the input's own features, jittered (as k-means would leave them).
+constexpr int kWords = 2500;
+
+index::Vocabulary jittered_vocabulary(const std::vector<float>& features, int dims) {
+    std::mt19937 rng(7);
+    std::normal_distribution<float> noise(0.0f, 0.01f);
+    const size_t count = features.size() / size_t(dims);
+    index::Vocabulary v;
+    v.dims = dims;
+    v.centroids.resize(size_t(kWords) * size_t(dims));
+    for (int w = 0; w < kWords; ++w) {
+        size_t src = rng() % count;
+        for (int d = 0; d < dims; ++d) v.centroids[size_t(w) * dims + d] = features[src * dims + d] + noise(rng);
+    }
+    return v;
+}
+
+struct Input {
+    std::vector<contours::ContourMesh> meshes;
+    std::vector<contours::ViewFrame> views;
+    std::vector<features::LineImage> normalized;  // every view of every mesh
+    std::vector<features::LineImage> thinned;
+    std::vector<float> features;
+    index::Vocabulary vocabulary;
+};
+
+Input make_input(const BenchOptions& options, BenchReport& report) {
+    Input in;
+    database::GeneratedModel chair = database::generate_model(database::ObjectClass::Chair, 0, {});
+    const size_t pieces = options.quick ? std::min<size_t>(2, chair.pieces.size()) : chair.pieces.size();
+    for (size_t p = 0; p < pieces; ++p) in.meshes.push_back(contours::prepare_contour_mesh(chair.pieces[p].mesh));
+    in.views = contours::ViewSphere(options.quick ? 42 : 169).frames();
+    size_t triangles = 0;
+    for (const contours::ContourMesh& m : in.meshes) triangles += m.indices.size() / 3;
+    report.input = std::to_string(pieces) + " parts of a generated chair (" + std::to_string(triangles) + " triangles), " +
+                   std::to_string(in.views.size()) + " views each, 320 x 320";
+    features::NormalizeParams normalize;
+    for (const contours::ContourMesh& m : in.meshes) {
+        contours::LineImages li = contours::render_contours_cpu(m, in.views, {});
+        for (int v = 0; v < li.views; ++v)
+            in.normalized.push_back(features::normalize_image(features::LineImage(li.size, li.size, li.view(v)), normalize));
+    }
+    for (const features::LineImage& im : in.normalized) in.thinned.push_back(features::skeletonize(im));
+    features::GalfExtractor galf(normalize.size);
+    for (const features::LineImage& s : in.thinned) {
+        features::GalfFeatures f = galf.extract(s);
+        in.features.insert(in.features.end(), f.values.begin(), f.values.end());
+    }
+    in.vocabulary = jittered_vocabulary(in.features, galf.params().dims());
+    return in;
+}
+
+}  // namespace
+
+BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const BenchProgress& progress) {
+    BenchReport report;
+    report.device = context.device_info().name;
+    report.device_type = context.device_info().type;
+    report.quick = options.quick;
+    auto say = [&](const std::string& s) {
+        if (progress) progress(s);
+    };
+    say("measuring the CPU's FMA peak");
+    report.cpu_peak = measure_cpu_peak(options.quick ? 0.2 : 1.0);
+    const double min_seconds = options.quick ? 0.0 : 1.0;
+    say("drawing the input");
+    Input in = make_input(options, report);
+    const size_t images = in.normalized.size();
+
+    {
+        say("contours");
+        StageResult s{"contours", "views", in.meshes.size() * in.views.size()};
+        s.note = "suggestive contours, silhouettes and borders with hidden lines removed; CPU: views in parallel";
+        contours::ContourParams params;
+        s.cpu_per_s = double(s.items) / seconds_per_call([&] {
+            for (const contours::ContourMesh& m : in.meshes) contours::render_contours_cpu(m, in.views, params);
+        }, min_seconds);
+        contours::ContourRenderer renderer(context, params);
+        std::vector<const contours::ContourMesh*> meshes;
+        for (const contours::ContourMesh& m : in.meshes) meshes.push_back(&m);
+        s.vulkan_per_s = double(s.items) / seconds_per_call([&] { renderer.render_all(meshes, in.views); }, min_seconds);
+        report.stages.push_back(s);
+    }
+    {
+        say("thinning");
+        StageResult s{"thinning", "images", images};
+        s.note = "Zhang-Suen to convergence; CPU: images in parallel; Vulkan: the batch in one submission";
+        s.cpu_per_s = double(images) / seconds_per_call([&] {
+            std::vector<features::LineImage> out(images);
+#pragma omp parallel for schedule(dynamic)
+            for (long long i = 0; i < (long long)images; ++i) out[size_t(i)] = features::skeletonize(in.normalized[size_t(i)]);
+        }, min_seconds);
+        features::SkeletonGpu gpu(context);
+        s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.skeletonize(in.normalized); }, min_seconds);
+        report.stages.push_back(s);
+    }
+    {
+        say("Gabor filtering and descriptors");
+        StageResult s{"gabor", "images", images};
+        s.note = "4 orientations and 1024 64-d GALF descriptors an image; CPU: FFTW, images in parallel; Vulkan: VkFFT, 16 images a batch";
+        features::GalfExtractor galf(320);
+        s.cpu_per_s = double(images) / seconds_per_call([&] {
+            std::vector<features::GalfFeatures> out(images);
+#pragma omp parallel for schedule(dynamic)
+            for (long long i = 0; i < (long long)images; ++i) out[size_t(i)] = galf.extract(in.thinned[size_t(i)]);
+        }, min_seconds);
+        features::GalfGpu gpu(context, 320, {}, 16);
+        s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.extract(in.thinned); }, min_seconds);
+        report.stages.push_back(s);
+    }
+    {
+        say("word assignment");
+        const int dims = in.vocabulary.dims;
+        const double features_per_image = double(in.features.size() / size_t(dims)) / double(images);
+        StageResult s{"assign", "images", images};
+        s.flops_per_item = features_per_image * kWords * dims * 2.0;
+        s.note = std::to_string(kWords) + " words, " + std::to_string(int(features_per_image + 0.5)) +
+                 " features an image; CPU: AVX2 kernel on every thread";
+        s.cpu_per_s = double(images) / seconds_per_call([&] { index::assign_words(in.vocabulary, in.features); }, min_seconds);
+        index::WordAssignerGpu gpu(context, in.vocabulary);
+        s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.assign(in.features); }, min_seconds);
+        report.stages.push_back(s);
+    }
+    {
+        say("thinning, Gabor and assignment together");
+        StageResult s{"describe", "images", images};
+        s.note = "a drawing to its words (thin, GALF, assign); CPU: images in parallel; Vulkan: every stage on the device";
+        features::Vocabularies vocabularies;
+        vocabularies.fill(in.vocabulary);
+        features::Describer cpu({}, &vocabularies);
+        s.cpu_per_s = double(images) / seconds_per_call([&] {
+            std::vector<features::Words> out(images);
+#pragma omp parallel for schedule(dynamic)
+            for (long long i = 0; i < (long long)images; ++i) out[size_t(i)] = cpu.words(index::Term::Sketch, in.normalized[size_t(i)]);
+        }, min_seconds);
+        features::FeatureBackendChoice all_vulkan;
+        all_vulkan.thin.on_gpu = all_vulkan.gabor.on_gpu = all_vulkan.assign.on_gpu = true;
+        features::Describer gpu({}, &vocabularies, {&context, all_vulkan});
+        s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.words(index::Term::Sketch, in.normalized); }, min_seconds);
+        report.stages.push_back(s);
+    }
+    return report;
+}
+
+}  // namespace s2d::cli::bench
