@@ -143,8 +143,42 @@ TEST_F(FeaturesGpu, SkeletonGpuEqualsCpuBitForBit) {
     int iterations = 0;
     std::vector<LineImage> out = gpu.skeletonize(batch, &iterations);
     ASSERT_EQ(out.size(), batch.size());
-    for (size_t i = 0; i < batch.size(); ++i) EXPECT_EQ(out[i].pixels, features::skeletonize(batch[i]).pixels) << "image " << i;
+    int cpu_iterations = 0;
+    for (size_t i = 0; i < batch.size(); ++i) {
+        features::SkeletonReport report;
+        EXPECT_EQ(out[i].pixels, features::skeletonize(batch[i], &report).pixels) << "image " << i;
+        cpu_iterations = std::max(cpu_iterations, report.iterations);
+    }
+    EXPECT_EQ(iterations, cpu_iterations);
     EXPECT_GE(iterations, 2);
+}
+
+// Widths that are not a multiple of the 32-pixel words, lines touching every border, and a
+// blob that takes more iterations than the first submission records.
+TEST_F(FeaturesGpu, SkeletonGpuEqualsCpuOnOddSizesAndBorders) {
+    std::vector<LineImage> batch;
+    for (int k = 0; k < 3; ++k) {
+        LineImage im(77, 45);
+        for (int y = 0; y < im.height; ++y)
+            for (int x = 0; x < im.width; ++x) {
+                bool border_band = x < 3 + k || y < 2 || x >= im.width - 4 || y >= im.height - 3 + k;
+                bool blob = (x - 38) * (x - 38) + (y - 22) * (y - 22) < 15 * 15;
+                bool stripe = (x + y * (k + 1)) % 11 < 4;
+                im.at(x, y) = border_band || blob || (stripe && x > 60) ? 255 : 0;
+            }
+        batch.push_back(im);
+    }
+    features::SkeletonGpu gpu(context());
+    int iterations = 0;
+    std::vector<LineImage> out = gpu.skeletonize(batch, &iterations);
+    int cpu_iterations = 0;
+    for (size_t i = 0; i < batch.size(); ++i) {
+        features::SkeletonReport report;
+        EXPECT_EQ(out[i].pixels, features::skeletonize(batch[i], &report).pixels) << "image " << i;
+        cpu_iterations = std::max(cpu_iterations, report.iterations);
+    }
+    EXPECT_EQ(iterations, cpu_iterations);
+    EXPECT_GT(iterations, 4);
 }
 
 TEST_F(FeaturesGpu, GalfGpuMatchesCpuOnContoursAndSketches) {

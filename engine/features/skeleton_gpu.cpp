@@ -1,63 +1,170 @@
 #include "engine/features/skeleton_gpu.h"
 
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstring>
 #include <stdexcept>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "engine/gpu/image.h"
 #include "shaders/shared/skeleton_push.h"
 
 namespace s2d::features {
+namespace {
 
 static_assert(sizeof(gpu_layout::SkeletonPush) == 40);
+static_assert(std::endian::native == std::endian::little, "unpack writes pixels as the bytes of a little-endian word");
+
+// Iterations recorded per submission. A batch stops at the first iteration that removes
+// nothing, so each submission may run one iteration too many; on lavapipe an iteration over
+// 169 images costs milliseconds and a host round trip far less, so submissions stay short.
+constexpr int kIterationsPerSubmission = 2;
+
+uint32_t words_per_row(int width) { return uint32_t(width + 31) / 32; }
+
+// Packing and unpacking run on the host around the passes, so they are written to keep up
+// with them: 16 pixels a compare-and-movemask, 8 pixels a table lookup.
+void pack(const LineImage& image, uint32_t* words) {
+    const uint32_t per_row = words_per_row(image.width);
+    std::fill_n(words, size_t(per_row) * image.height, 0u);
+    for (int y = 0; y < image.height; ++y) {
+        const uint8_t* row = image.pixels.data() + size_t(y) * image.width;
+        uint32_t* out = words + size_t(y) * per_row;
+        int x = 0;
+#ifdef __SSE2__
+        const __m128i zero = _mm_setzero_si128();
+        for (; x + 16 <= image.width; x += 16) {
+            __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x));
+            uint32_t bits = ~uint32_t(_mm_movemask_epi8(_mm_cmpeq_epi8(v, zero))) & 0xffffu;
+            out[x >> 5] |= bits << (x & 31);  // x is a multiple of 16: never straddles a word
+        }
+#endif
+        for (; x < image.width; ++x)
+            if (row[x]) out[x >> 5] |= 1u << (x & 31);
+    }
+}
+
+// The 8 pixels (0 or 255) of each byte of a packed row, low bit first.
+const std::array<uint64_t, 256>& byte_pixels() {
+    static const std::array<uint64_t, 256> table = [] {
+        std::array<uint64_t, 256> t{};
+        for (unsigned b = 0; b < 256; ++b)
+            for (unsigned i = 0; i < 8; ++i)
+                if (b >> i & 1u) t[b] |= uint64_t(0xff) << (8 * i);
+        return t;
+    }();
+    return table;
+}
+
+LineImage unpack(const uint32_t* words, int width, int height) {
+    const uint32_t per_row = words_per_row(width);
+    const auto& table = byte_pixels();
+    LineImage image(width, height);
+    for (int y = 0; y < height; ++y) {
+        const uint32_t* in = words + size_t(y) * per_row;
+        uint8_t* row = image.pixels.data() + size_t(y) * width;
+        int x = 0;
+        for (; x + 8 <= width; x += 8) {  // pixels are little-endian bytes of the table entry
+            uint64_t pixels = table[(in[x >> 5] >> (x & 31)) & 0xffu];
+            std::memcpy(row + x, &pixels, 8);
+        }
+        for (; x < width; ++x) row[x] = (in[x >> 5] >> (x & 31)) & 1u ? 255 : 0;
+    }
+    return image;
+}
+
+}  // namespace
 
 SkeletonGpu::SkeletonGpu(gpu::Context& context)
-    : context_(context), pipeline_(gpu::create_compute_pipeline(context, "skeleton_zhang_suen.comp", sizeof(gpu_layout::SkeletonPush))) {}
+    : context_(context), source_layout_(context, {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}, 2) {
+    gpu::ComputeOptions options;
+    options.set_layouts = {source_layout_.layout()};
+    pipeline_ = gpu::create_compute_pipeline(context, "skeleton_zhang_suen.comp", sizeof(gpu_layout::SkeletonPush), options);
+}
 
 std::vector<LineImage> SkeletonGpu::skeletonize(std::span<const LineImage> images, int* iterations) {
     if (images.empty()) return {};
-    const uint32_t w = uint32_t(images[0].width), h = uint32_t(images[0].height), n = uint32_t(images.size());
+    const int w = images[0].width, h = images[0].height;
     for (const LineImage& im : images)
-        if (uint32_t(im.width) != w || uint32_t(im.height) != h) throw std::invalid_argument("skeleton batch images differ in size");
-    const VkDeviceSize bytes = VkDeviceSize(w) * h * n * sizeof(uint32_t);
+        if (im.width != w || im.height != h) throw std::invalid_argument("skeleton batch images differ in size");
+    if (w <= 0 || h <= 0) throw std::invalid_argument("skeleton batch of empty images");
+    // As many images a run as one texel buffer (and one dispatch's grid) can hold.
+    const size_t words_per_image = size_t(words_per_row(w)) * size_t(h);
+    const size_t by_texels = gpu::descriptor_limits(context_).texel_elements / words_per_image;
+    const size_t by_grid = size_t(65535) * 64 / words_per_image;
+    const size_t per_run = std::max<size_t>(1, std::min(by_texels, by_grid));
+    std::vector<LineImage> out;
+    out.reserve(images.size());
+    int most = 0;
+    for (size_t first = 0; first < images.size(); first += per_run)
+        most = std::max(most, thin_chunk(images.subspan(first, std::min(per_run, images.size() - first)), out));
+    if (iterations) *iterations = most;
+    return out;
+}
+
+int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineImage>& out) {
+    const int w = images[0].width, h = images[0].height;
+    const uint32_t per_row = words_per_row(w), n = uint32_t(images.size());
+    const size_t words_per_image = size_t(per_row) * size_t(h);
+    const VkDeviceSize bytes = VkDeviceSize(words_per_image) * n * sizeof(uint32_t);
     gpu::Buffer staging(context_, bytes, 0, gpu::MemoryKind::Upload);
-    gpu::Buffer a(context_, bytes, 0, gpu::MemoryKind::DeviceLocal);
-    gpu::Buffer b(context_, bytes, 0, gpu::MemoryKind::DeviceLocal);
-    gpu::Buffer flags(context_, sizeof(uint32_t), 0, gpu::MemoryKind::Readback);
+    gpu::Buffer a(context_, bytes, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, gpu::MemoryKind::DeviceLocal);
+    gpu::Buffer b(context_, bytes, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, gpu::MemoryKind::DeviceLocal);
+    gpu::Buffer flags(context_, kIterationsPerSubmission * sizeof(uint32_t), 0, gpu::MemoryKind::Readback);
     gpu::Buffer readback(context_, bytes, 0, gpu::MemoryKind::Readback);
     auto* up = static_cast<uint32_t*>(staging.mapped());
-    for (uint32_t i = 0; i < n; ++i)
-        for (size_t p = 0; p < size_t(w) * h; ++p) up[size_t(i) * w * h + p] = images[i].pixels[p] ? 1u : 0u;
+    for (uint32_t i = 0; i < n; ++i) pack(images[i], up + size_t(i) * words_per_image);
 
-    auto pass = [&](VkCommandBuffer cmd, const gpu::Buffer& src, const gpu::Buffer& dst, uint32_t which) {
-        gpu_layout::SkeletonPush push{src.address(), dst.address(), flags.address(), w, h, n, which};
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline.get());
+    gpu::UniqueBufferView view_a = gpu::create_texel_view(context_, a, VK_FORMAT_R32_UINT, 0, bytes);
+    gpu::UniqueBufferView view_b = gpu::create_texel_view(context_, b, VK_FORMAT_R32_UINT, 0, bytes);
+    gpu::DescriptorSets sets(context_, {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}, 2);
+    VkDescriptorSet read_a = sets.allocate(), read_b = sets.allocate();
+    sets.write(read_a, 0, view_a.get());
+    sets.write(read_b, 0, view_b.get());
+
+    const uint32_t strips = (uint32_t(h) + S2D_SKELETON_STRIP_ROWS - 1) / S2D_SKELETON_STRIP_ROWS;
+    const uint32_t invocations = per_row * strips * n;
+    auto pass = [&](VkCommandBuffer cmd, VkDescriptorSet source, const gpu::Buffer& dst, uint32_t which, uint32_t iteration) {
+        gpu_layout::SkeletonPush push{dst.address(), flags.address(), per_row, uint32_t(h), n, which, iteration, 0};
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 0, 1, &source, 0, nullptr);
         vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
-        vkCmdDispatch(cmd, (w + 7) / 8, (h + 7) / 8, n);
+        vkCmdDispatch(cmd, (invocations + 63) / 64, 1, 1);
+        // The next pass reads (as texels) what this one wrote, and writes what it read.
         gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                             VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
-                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
-                                VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
+                            VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT |
+                                VK_ACCESS_2_HOST_READ_BIT);
     };
 
-    int count = 0;
-    bool first = true;
-    for (;;) {
-        ++count;
+    // Zhang-Suen needs at most one iteration per pixel of the longer side (each removes a layer).
+    const int limit = std::max(w, h) + 2;
+    int done = 0, converged_at = 0;
+    for (const int batch = kIterationsPerSubmission; converged_at == 0;) {
+        if (done > limit) throw std::runtime_error("Zhang-Suen thinning did not converge");
         context_.submit_and_wait([&](VkCommandBuffer cmd) {
-            if (first) {
+            if (done == 0) {
                 VkBufferCopy region{0, 0, bytes};
                 vkCmdCopyBuffer(cmd, staging.handle(), a.handle(), 1, &region);
             }
-            vkCmdFillBuffer(cmd, flags.handle(), 0, sizeof(uint32_t), 0);
+            vkCmdFillBuffer(cmd, flags.handle(), 0, VK_WHOLE_SIZE, 0);
             gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-            pass(cmd, a, b, 0);
-            pass(cmd, b, a, 1);
+                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline.get());
+            for (int k = 0; k < batch; ++k) {
+                pass(cmd, read_a, b, 0, uint32_t(k));
+                pass(cmd, read_b, a, 1, uint32_t(k));
+            }
         });
-        first = false;
         flags.invalidate();
-        if (*static_cast<const uint32_t*>(flags.mapped()) == 0u) break;
-        if (count > int(w + h)) throw std::runtime_error("Zhang-Suen thinning did not converge");
+        const auto* changed = static_cast<const uint32_t*>(flags.mapped());
+        // The first iteration that removed nothing ends it (later ones change nothing either),
+        // and counts, as in skeletonize().
+        for (int k = 0; k < batch && converged_at == 0; ++k)
+            if (changed[k] == 0u) converged_at = done + k + 1;
+        done += batch;
     }
     context_.submit_and_wait([&](VkCommandBuffer cmd) {
         VkBufferCopy region{0, 0, bytes};
@@ -66,15 +173,9 @@ std::vector<LineImage> SkeletonGpu::skeletonize(std::span<const LineImage> image
                             VK_ACCESS_2_HOST_READ_BIT);
     });
     readback.invalidate();
-    const auto* out = static_cast<const uint32_t*>(readback.mapped());
-    std::vector<LineImage> result;
-    for (uint32_t i = 0; i < n; ++i) {
-        LineImage im{int(w), int(h)};
-        for (size_t p = 0; p < size_t(w) * h; ++p) im.pixels[p] = out[size_t(i) * w * h + p] ? 255 : 0;
-        result.push_back(std::move(im));
-    }
-    if (iterations) *iterations = count;
-    return result;
+    const auto* result = static_cast<const uint32_t*>(readback.mapped());
+    for (uint32_t i = 0; i < n; ++i) out.push_back(unpack(result + size_t(i) * words_per_image, w, h));
+    return converged_at;
 }
 
 }  // namespace s2d::features

@@ -12,14 +12,19 @@ using uint64_ref = uint64_t;
 #define uint64_ref uint64_t
 #endif
 
+// Images are bit-packed: row y of image i is words_per_row uints, pixel x in bit x % 32 of
+// word x / 32. The source is the texel buffer bound at set 0, binding 0. An invocation
+// thins one word column of a strip of S2D_SKELETON_STRIP_ROWS rows.
+#define S2D_SKELETON_STRIP_ROWS 32
 struct SkeletonPush {
-    uint64_ref src;    // count by height by width uints, 0 or 1
-    uint64_ref dst;
-    uint64_ref flags;  // one uint, set to 1 by any removal
-    uint width;
+    uint64_ref dst;      // count by height by words_per_row uints
+    uint64_ref flags;    // one uint per iteration of the submission, set to 1 by any removal
+    uint words_per_row;
     uint height;
-    uint count;
-    uint pass;         // 0: first sub-iteration, 1: second
+    uint count;          // images
+    uint pass;           // 0: first sub-iteration, 1: second
+    uint iteration;      // which flag a removal sets
+    uint pad;
 };
 
 #ifdef __cplusplus
