@@ -52,7 +52,7 @@ Database build_database(const BuildRequest& request, const std::filesystem::path
 
     if (request.views.views > 0) {
         auto t_views = std::chrono::steady_clock::now();
-        db.views = build_view_data(db.models, request.views, work_dir, progress, &rep.views);
+        db.views = build_view_data(db.models, request.views, work_dir, progress, &rep.views, request.backends);
         if (rep.views.parts_reused || (rep.views.vocabularies_trained < index::kTermCount && !work_dir.empty())) rep.resumed_from = work_dir;
         meta.stage_seconds["views"] = seconds_since(t_views);
     }

@@ -19,6 +19,7 @@ struct BuildRequest {
     std::filesystem::path overrides;  // orientation overrides file (empty: none)
     AnalysisParams analysis;
     ViewBuildParams views;             // views.views == 0: models only, no matching data
+    ViewBuildBackends backends;        // where the feature stages run (not part of the result)
     std::string created_by;            // recorded in the database, e.g. "s2d 0.5.0"
     // The file build() writes. While it builds, finished work waits in OUT.partial/, so a build
     // killed and run again resumes there; the folder goes once the file is written.

@@ -96,7 +96,7 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models) 
 }
 
 ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir,
-                         const BuildProgress& progress, ViewBuildReport* report) {
+                         const BuildProgress& progress, ViewBuildReport* report, const ViewBuildBackends& backends) {
     ViewBuildReport local;
     ViewBuildReport& rep = report ? *report : local;
     rep = {};
@@ -145,17 +145,46 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
         const Part& part = models[m].parts[p];
         trained[size_t(i)] = describer.draw_part(part.mesh, sphere.frames(), data.common_view.at(part.label));
     }
+
+    // Where the feature stages run: measured on a dozen of the build's own drawings when asked
+    // to choose (the assignment stage once the vocabularies exist).
+    std::vector<features::LineImage> calibration;
+    if (backends.context && backends.requested != features::FeatureBackend::Cpu && !parts.empty()) {
+        features::PartDrawings d = trained.empty() ? describer.draw_part(models[parts[0].first].parts[parts[0].second].mesh, sphere.frames(),
+                                                                         data.common_view.at(models[parts[0].first].parts[parts[0].second].label))
+                                                   : trained[0];
+        calibration.assign(d.sphere.begin(), d.sphere.begin() + std::ptrdiff_t(std::min<size_t>(12, d.sphere.size())));
+    }
+    features::FeatureBackendChoice choice =
+        calibration.empty() ? features::FeatureBackendChoice{}
+                            : features::choose_feature_backends(backends.requested, backends.context, calibration, index::Vocabulary{});
+    auto device = std::make_unique<features::Describer>(params.describe, &data.vocabularies, features::DescribeBackends{backends.context, choice});
+
     for (const features::PartDrawings& d : trained)
-        for (const features::LineImage& im : d.sphere) append(samples[size_t(index::Term::Sketch)], describer.features(im));
-    // The style and detail terms have two drawings a part: draw on every part for them.
-    for (size_t i = 0; i < parts.size() && !vocabularies_kept; ++i) {
-        auto [m, p] = parts[i];
-        const Part& part = models[m].parts[p];
-        glm::vec3 cv = data.common_view.at(part.label);
-        std::vector<features::LineImage> common = describer.draw(part.mesh, {contours::view_frame(cv), contours::view_frame(-cv)});
-        for (const features::LineImage& n : common) {
-            append(samples[size_t(index::Term::Style)], describer.features(n));
-            append(samples[size_t(index::Term::Detail)], describer.features(describer.detail_window(n)));
+        for (const features::GalfFeatures& f : device->features(d.sphere)) append(samples[size_t(index::Term::Sketch)], f);
+    // The style and detail terms have two drawings a part: draw on every part for them, a
+    // batch of parts at a time, in the parts' order.
+    constexpr size_t kStyleBatch = 64;
+    for (size_t start = 0; start < parts.size() && !vocabularies_kept; start += kStyleBatch) {
+        const size_t end = std::min(parts.size(), start + kStyleBatch);
+        std::vector<std::vector<features::LineImage>> common(end - start);
+#pragma omp parallel for schedule(dynamic)
+        for (long long i = (long long)start; i < (long long)end; ++i) {
+            auto [m, p] = parts[size_t(i)];
+            const Part& part = models[m].parts[p];
+            glm::vec3 cv = data.common_view.at(part.label);
+            common[size_t(i) - start] = describer.draw(part.mesh, {contours::view_frame(cv), contours::view_frame(-cv)});
+        }
+        std::vector<features::LineImage> styles, details;
+        for (const auto& pair : common)
+            for (const features::LineImage& n : pair) {
+                styles.push_back(n);
+                details.push_back(describer.detail_window(n));
+            }
+        std::vector<features::GalfFeatures> style_features = device->features(styles), detail_features = device->features(details);
+        for (size_t k = 0; k < styles.size(); ++k) {
+            append(samples[size_t(index::Term::Style)], style_features[k]);
+            append(samples[size_t(index::Term::Detail)], detail_features[k]);
         }
     }
     for (int t = 0; t < index::kTermCount && !vocabularies_kept; ++t) {
@@ -178,33 +207,72 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
         if (keep) index::write_vocabulary(vocab_file(t), data.vocabularies[size_t(t)]);
     }
     if (progress) progress("training vocabularies", index::kTermCount, index::kTermCount);
+    if (!calibration.empty()) {
+        std::vector<float> values;
+        for (const features::GalfFeatures& f : describer.features(calibration)) values.insert(values.end(), f.values.begin(), f.values.end());
+        choice.assign = features::choose_assign_backend(backends.requested, backends.context, values, calibration.size(),
+                                                        data.vocabularies[size_t(index::Term::Sketch)]);
+        device = std::make_unique<features::Describer>(params.describe, &data.vocabularies, features::DescribeBackends{backends.context, choice});
+    }
+    rep.backends = choice.summary();
 
     // Pass 2: every part's drawings, their features and words.
     data.words.resize(models.size());
     for (size_t m = 0; m < models.size(); ++m) data.words[m].resize(models[m].parts.size());
     size_t done = 0;
+    auto kept_words = [&](size_t m, size_t p) -> bool {
+        if (!keep) return false;
+        std::optional<PartWords> kept = load_part_words(part_file(m, p));
+        if (!kept || kept->sketch.size() != size_t(params.views)) return false;
+        data.words[m][p] = std::move(*kept);
+        return true;
+    };
+    auto finish = [&](size_t m, size_t p, PartWords w) {
+        if (keep) io::write_file_atomically(part_file(m, p), encode_part_words(w));
+        data.words[m][p] = std::move(w);
+    };
+    if (!device->uses_gpu()) {
+        // On the CPU: a part per thread.
 #pragma omp parallel for schedule(dynamic)
-    for (long long i = 0; i < (long long)parts.size(); ++i) {
-        auto [m, p] = parts[size_t(i)];
-        const Part& part = models[m].parts[p];
-        bool reused = false;
-        if (keep) {
-            if (std::optional<PartWords> kept = load_part_words(part_file(m, p)); kept && kept->sketch.size() == size_t(params.views)) {
-                data.words[m][p] = std::move(*kept);
-                reused = true;
+        for (long long i = 0; i < (long long)parts.size(); ++i) {
+            auto [m, p] = parts[size_t(i)];
+            const Part& part = models[m].parts[p];
+            bool reused = kept_words(m, p);
+            if (!reused) finish(m, p, device->describe_part(part.mesh, sphere.frames(), data.common_view.at(part.label)));
+#pragma omp critical
+            {
+                ++done;
+                ++(reused ? rep.parts_reused : rep.parts_described);
+                if (progress) progress("drawing and describing every part", done, parts.size());
             }
         }
-        if (!reused) {
-            PartWords w = describer.describe_part(part.mesh, sphere.frames(), data.common_view.at(part.label));
-            if (keep) io::write_file_atomically(part_file(m, p), encode_part_words(w));
-            data.words[m][p] = std::move(w);
+        return data;
+    }
+    // With a stage on the device: a batch of parts drawn on every thread, then described at
+    // once (a batch of 8 parts at 169 views is ~1,400 drawings, ~140 MB).
+    constexpr size_t kPartBatch = 8;
+    for (size_t start = 0; start < parts.size(); start += kPartBatch) {
+        std::vector<size_t> todo;
+        for (size_t i = start; i < std::min(parts.size(), start + kPartBatch); ++i) {
+            if (kept_words(parts[i].first, parts[i].second)) {
+                ++rep.parts_reused;
+                ++done;
+            } else {
+                todo.push_back(i);
+            }
         }
-#pragma omp critical
-        {
-            ++done;
-            ++(reused ? rep.parts_reused : rep.parts_described);
-            if (progress) progress("drawing and describing every part", done, parts.size());
+        std::vector<features::PartDrawings> drawn(todo.size());
+#pragma omp parallel for schedule(dynamic)
+        for (long long k = 0; k < (long long)todo.size(); ++k) {
+            auto [m, p] = parts[todo[size_t(k)]];
+            const Part& part = models[m].parts[p];
+            drawn[size_t(k)] = describer.draw_part(part.mesh, sphere.frames(), data.common_view.at(part.label));
         }
+        std::vector<PartWords> words = device->describe_parts(drawn);
+        for (size_t k = 0; k < todo.size(); ++k) finish(parts[todo[k]].first, parts[todo[k]].second, std::move(words[k]));
+        rep.parts_described += todo.size();
+        done += todo.size();
+        if (progress) progress("drawing and describing every part", done, parts.size());
     }
     return data;
 }

@@ -11,6 +11,7 @@
 
 #include "engine/database/model.h"
 #include "engine/database/view_data.h"
+#include "engine/features/feature_backend.h"
 
 namespace s2d::database {
 
@@ -18,6 +19,14 @@ struct ViewBuildReport {
     size_t parts_described = 0;    // parts drawn and described in this run
     size_t parts_reused = 0;       // parts taken from the work folder
     int vocabularies_trained = 0;  // the others came from the work folder
+    std::string backends;          // where each feature stage ran (FeatureBackendChoice::summary)
+};
+
+// Where the build's feature stages run (engine/features/feature_backend.h): Automatic
+// measures each stage both ways on the build's own drawings and keeps the faster.
+struct ViewBuildBackends {
+    features::FeatureBackend requested = features::FeatureBackend::Cpu;
+    gpu::Context* context = nullptr;  // without one, everything runs on the CPU
 };
 
 using BuildProgress = std::function<void(const std::string& stage, size_t done, size_t total)>;
@@ -28,7 +37,9 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models);
 // `work_dir`: where finished work is kept while building (empty: nowhere). A build that is
 // killed and run again with the same folder, parameters and models reuses its vocabularies and
 // every part already described instead of redoing them.
+// With a stage on the Vulkan device, parts are drawn on every thread and described a batch at
+// a time, each term's drawings of the batch in one submission.
 ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir = {},
-                         const BuildProgress& progress = {}, ViewBuildReport* report = nullptr);
+                         const BuildProgress& progress = {}, ViewBuildReport* report = nullptr, const ViewBuildBackends& backends = {});
 
 }  // namespace s2d::database

@@ -42,6 +42,7 @@ add_library(s2d_engine STATIC
   index/tfidf.cpp
   index/inverted_index.cpp
   index/assign_gpu.cpp
+  index/score_gpu.cpp
   index/term_index.cpp
   index/vocabulary_file.cpp
   io/atomic_file.cpp

@@ -9,6 +9,7 @@ s2d_add_shaders(TARGET s2d_shaders SOURCES
   galf_filter.comp.glsl
   galf_magnitude.comp.glsl
   assign_words.comp.glsl
+  score_histograms.comp.glsl
   studio_image.vert.glsl
   studio_image.frag.glsl
 )

@@ -1,5 +1,6 @@
 // Word assignment on the GPU against the CPU, on real GALF features.
 #include <algorithm>
+#include <filesystem>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -9,7 +10,9 @@
 #include "engine/features/normalize.h"
 #include "engine/features/skeleton.h"
 #include "engine/geometry/primitives.h"
+#include "engine/geometry/mesh_io.h"
 #include "engine/index/assign_gpu.h"
+#include "engine/index/score_gpu.h"
 #include "tests/support/gpu_test.h"
 
 namespace s2d {
@@ -101,6 +104,58 @@ TEST_F(IndexGpu, AssignmentRefusesFeatureSizesItCannotHold) {
     vocabulary.dims = 6;
     vocabulary.centroids.assign(12, 0.0f);
     EXPECT_THROW(index::WordAssignerGpu(context(), vocabulary), std::invalid_argument);
+}
+
+// Histogram scoring on the GPU ranks as the CPU inverted index does, scores bit for bit, on
+// the words of real contour drawings (Labeled PSB chair 101 when the data sets are present)
+// and many random subsets of them (as a view of a large database has).
+TEST_F(IndexGpu, HistogramScoringRanksAsTheInvertedIndex) {
+    if (!context().has_float64()) GTEST_SKIP() << "the device has no 64-bit floats in shaders";
+    std::filesystem::path chair = std::filesystem::path(S2D_DATASETS_DIR) / "labeled-psb" / "Chair" / "101.off";
+    geometry::Mesh mesh = std::filesystem::exists(chair) ? geometry::read_off(chair) : geometry::make_torus(1.0f, 0.35f, 64, 32);
+    contours::ViewSphere sphere(42);
+    contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(mesh), sphere.frames(), contours::ContourParams{});
+    features::GalfExtractor galf(320);
+    std::vector<std::vector<float>> per_view;
+    std::vector<float> all;
+    for (int v = 0; v < li.views; ++v) {
+        features::GalfFeatures f = galf.extract(features::skeletonize(features::normalize_image(features::LineImage(li.size, li.size, li.view(v)))));
+        per_view.push_back(f.values);
+        all.insert(all.end(), f.values.begin(), f.values.end());
+    }
+    index::Vocabulary vocabulary = index::train_vocabulary(all, 64, {.words = 500, .max_iterations = 5, .seed = 4});
+    std::vector<std::vector<uint32_t>> drawings;
+    for (const auto& values : per_view) drawings.push_back(index::assign_words(vocabulary, values));
+    std::mt19937 rng(9);
+    while (drawings.size() < 6000) {  // three-quarter subsets of the real drawings
+        std::vector<uint32_t> subset;
+        for (uint32_t w : drawings[rng() % per_view.size()])
+            if (rng() % 4 != 0) subset.push_back(w);
+        drawings.push_back(subset);
+    }
+    index::WordStatistics stats;
+    for (const auto& d : drawings) stats.add_image(std::span<const uint32_t>(d));
+    std::vector<index::SparseHistogram> histograms;
+    index::InvertedIndex cpu;
+    for (uint32_t i = 0; i < drawings.size(); ++i) {
+        histograms.push_back(index::tfidf_histogram(std::span<const uint32_t>(drawings[i]), stats));
+        cpu.add(i, histograms.back());
+    }
+    index::HistogramScorerGpu gpu(context(), histograms);
+    size_t compared = 0;
+    for (size_t k = 0; k < 60; ++k) {
+        const index::SparseHistogram& q = histograms[(k * 977) % histograms.size()];
+        std::vector<index::Match> a = cpu.query(q, 25), b = gpu.query(q, 25);
+        ASSERT_EQ(a.size(), b.size()) << "query " << k;
+        for (size_t i = 0; i < a.size(); ++i) {
+            EXPECT_EQ(a[i].image, b[i].image) << "query " << k << ", rank " << i;
+            EXPECT_EQ(a[i].score, b[i].score) << "query " << k << ", rank " << i;
+        }
+        compared += a.size();
+    }
+    EXPECT_EQ(compared, 60u * 25u);
+    // An empty query matches nothing, as on the CPU.
+    EXPECT_TRUE(gpu.query(index::SparseHistogram{}, 5).empty());
 }
 
 }  // namespace

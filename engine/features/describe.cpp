@@ -88,59 +88,82 @@ Words Describer::words(index::Term term, const LineImage& normalized) const {
     return narrow(index::assign_words(vocabulary(term), features(normalized).values));
 }
 
+bool Describer::uses_gpu() const {
+    const FeatureBackendChoice& c = backends_.choice;
+    return backends_.context && (c.thin.on_gpu || c.gabor.on_gpu || c.assign.on_gpu);
+}
+
+std::vector<GalfFeatures> Describer::features(const std::vector<LineImage>& normalized) const {
+    const FeatureBackendChoice& c = backends_.choice;
+    const long long count = (long long)normalized.size();
+    std::vector<LineImage> thinned(normalized.size());
+    if (backends_.context && c.thin.on_gpu) {
+        if (!gpu_->thin) gpu_->thin = std::make_unique<SkeletonGpu>(*backends_.context);
+        if (!normalized.empty()) thinned = gpu_->thin->skeletonize(normalized);
+    } else {
+#pragma omp parallel for schedule(dynamic)
+        for (long long i = 0; i < count; ++i) thinned[size_t(i)] = thin(normalized[size_t(i)]);
+    }
+    std::vector<GalfFeatures> described(normalized.size());
+    if (backends_.context && c.gabor.on_gpu) {
+        if (!gpu_->gabor) gpu_->gabor = std::make_unique<GalfGpu>(*backends_.context, params_.normalize.size, params_.galf);
+        if (!thinned.empty()) described = gpu_->gabor->extract(thinned);
+    } else {
+#pragma omp parallel for schedule(dynamic)
+        for (long long i = 0; i < count; ++i) described[size_t(i)] = galf_.extract(thinned[size_t(i)]);
+    }
+    return described;
+}
+
 std::vector<Words> Describer::words(index::Term term, const std::vector<LineImage>& normalized) const {
     const index::Vocabulary& vocab = vocabulary(term);
-    const FeatureBackendChoice& c = backends_.choice;
-    if (!backends_.context || !(c.thin.on_gpu || c.gabor.on_gpu || c.assign.on_gpu)) {
-        std::vector<Words> out;
-        out.reserve(normalized.size());
-        for (const LineImage& im : normalized) out.push_back(narrow(index::assign_words(vocab, features(im).values)));
-        return out;
-    }
-    gpu::Context& context = *backends_.context;
-    std::vector<LineImage> thinned;
-    if (c.thin.on_gpu) {
-        if (!gpu_->thin) gpu_->thin = std::make_unique<SkeletonGpu>(context);
-        thinned = gpu_->thin->skeletonize(normalized);
-    } else {
-        for (const LineImage& im : normalized) thinned.push_back(thin(im));
-    }
-    std::vector<GalfFeatures> described;
-    if (c.gabor.on_gpu) {
-        if (!gpu_->gabor) gpu_->gabor = std::make_unique<GalfGpu>(context, params_.normalize.size, params_.galf);
-        described = gpu_->gabor->extract(thinned);
-    } else {
-        for (const LineImage& im : thinned) described.push_back(galf_.extract(im));
-    }
-    std::vector<Words> out;
-    out.reserve(described.size());
-    if (!c.assign.on_gpu) {
-        for (const GalfFeatures& f : described) out.push_back(narrow(index::assign_words(vocab, f.values)));
+    std::vector<GalfFeatures> described = features(normalized);
+    std::vector<Words> out(described.size());
+    if (!(backends_.context && backends_.choice.assign.on_gpu)) {
+#pragma omp parallel for schedule(dynamic)
+        for (long long i = 0; i < (long long)described.size(); ++i) out[size_t(i)] = narrow(index::assign_words(vocab, described[size_t(i)].values));
         return out;
     }
     // Every drawing's features in one assignment: one submission for the whole batch.
     std::vector<float> all;
     for (const GalfFeatures& f : described) all.insert(all.end(), f.values.begin(), f.values.end());
     auto& assigner = gpu_->assign[size_t(term)];
-    if (!assigner && !all.empty()) assigner = std::make_unique<index::WordAssignerGpu>(context, vocab);
+    if (!assigner && !all.empty()) assigner = std::make_unique<index::WordAssignerGpu>(*backends_.context, vocab);
     std::vector<uint32_t> words = all.empty() ? std::vector<uint32_t>{} : assigner->assign(all);
     size_t at = 0;
-    for (const GalfFeatures& f : described) {
-        const size_t n = size_t(f.count());
-        out.push_back(Words(words.begin() + std::ptrdiff_t(at), words.begin() + std::ptrdiff_t(at + n)));
+    for (size_t i = 0; i < described.size(); ++i) {
+        const size_t n = described[i].count();
+        out[i] = Words(words.begin() + std::ptrdiff_t(at), words.begin() + std::ptrdiff_t(at + n));
         at += n;
     }
     return out;
 }
 
-PartWords Describer::describe_part(const PartDrawings& d) const {
-    PartWords w;
-    w.sketch = words(index::Term::Sketch, d.sphere);
-    for (size_t o = 0; o < 2; ++o) {
-        w.style[o] = words(index::Term::Style, d.style[o]);
-        w.detail[o] = words(index::Term::Detail, d.detail[o]);
+PartWords Describer::describe_part(const PartDrawings& d) const { return describe_parts({d}).front(); }
+
+std::vector<PartWords> Describer::describe_parts(const std::vector<PartDrawings>& drawings) const {
+    std::vector<LineImage> sphere, style, detail;
+    for (const PartDrawings& d : drawings) {
+        sphere.insert(sphere.end(), d.sphere.begin(), d.sphere.end());
+        style.insert(style.end(), d.style.begin(), d.style.end());
+        detail.insert(detail.end(), d.detail.begin(), d.detail.end());
     }
-    return w;
+    std::vector<Words> sphere_words = words(index::Term::Sketch, sphere);
+    std::vector<Words> style_words = words(index::Term::Style, style);
+    std::vector<Words> detail_words = words(index::Term::Detail, detail);
+    std::vector<PartWords> out(drawings.size());
+    size_t at = 0;
+    for (size_t p = 0; p < drawings.size(); ++p) {
+        const size_t n = drawings[p].sphere.size();
+        out[p].sketch.assign(std::make_move_iterator(sphere_words.begin() + std::ptrdiff_t(at)),
+                             std::make_move_iterator(sphere_words.begin() + std::ptrdiff_t(at + n)));
+        at += n;
+        for (size_t o = 0; o < 2; ++o) {
+            out[p].style[o] = std::move(style_words[2 * p + o]);
+            out[p].detail[o] = std::move(detail_words[2 * p + o]);
+        }
+    }
+    return out;
 }
 
 }  // namespace s2d::features

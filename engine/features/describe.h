@@ -93,10 +93,16 @@ public:
     // Features and words of normalised drawings.
     LineImage thin(const LineImage& normalized) const;
     GalfFeatures features(const LineImage& normalized) const;  // thinned, then GALF
+    // Many drawings at once, through the chosen backends (on the CPU, on every thread).
+    std::vector<GalfFeatures> features(const std::vector<LineImage>& normalized) const;
     Words words(index::Term term, const LineImage& normalized) const;
     // Many drawings at once, through the chosen backends (the GPU stages batch them).
     std::vector<Words> words(index::Term term, const std::vector<LineImage>& normalized) const;
     PartWords describe_part(const PartDrawings& drawings) const;
+    // Many parts' drawings at once: one batch per term through the chosen backends.
+    std::vector<PartWords> describe_parts(const std::vector<PartDrawings>& drawings) const;
+    // Whether any stage runs on the Vulkan device (then one thread at a time).
+    bool uses_gpu() const;
     PartWords describe_part(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& sphere, glm::vec3 common_view) const {
         return describe_part(draw_part(mesh, sphere, common_view));
     }

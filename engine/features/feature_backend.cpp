@@ -79,13 +79,24 @@ FeatureBackendChoice choose_feature_backends(FeatureBackend requested, gpu::Cont
     c.gabor.gpu_ms_per_image = ms_per_image([&] { galf_gpu.extract(skeletons); }, skeletons.size());
     decide(c.gabor);
 
-    if (!values.empty() && vocabulary.size() > 0) {
-        c.assign.cpu_ms_per_image = ms_per_image([&] { index::assign_words(vocabulary, values); }, skeletons.size());
-        index::WordAssignerGpu assign_gpu(*context, vocabulary);
-        c.assign.gpu_ms_per_image = ms_per_image([&] { assign_gpu.assign(values); }, skeletons.size());
-        decide(c.assign);
-    }
+    c.assign = choose_assign_backend(requested, context, values, skeletons.size(), vocabulary);
     return c;
+}
+
+StageChoice choose_assign_backend(FeatureBackend requested, gpu::Context* context, const std::vector<float>& features, size_t images,
+                                  const index::Vocabulary& vocabulary) {
+    StageChoice s;
+    if (!context || requested == FeatureBackend::Cpu) return s;
+    if (requested == FeatureBackend::Vulkan) {
+        s.on_gpu = true;
+        return s;
+    }
+    if (features.empty() || vocabulary.size() == 0) return s;
+    s.cpu_ms_per_image = ms_per_image([&] { index::assign_words(vocabulary, features); }, images);
+    index::WordAssignerGpu assign_gpu(*context, vocabulary);
+    s.gpu_ms_per_image = ms_per_image([&] { assign_gpu.assign(features); }, images);
+    decide(s);
+    return s;
 }
 
 }  // namespace s2d::features

@@ -30,7 +30,13 @@ struct FeatureBackendChoice {
 // Vulkan or Cpu: every stage there, nothing measured. Automatic: times each stage both ways
 // on `sample` (normalised images; a dozen is plenty), after a warm-up, and keeps the faster.
 // Without a context everything runs on the CPU.
+// An empty vocabulary leaves the assignment stage on the CPU, unmeasured.
 FeatureBackendChoice choose_feature_backends(FeatureBackend requested, gpu::Context* context,
                                              const std::vector<LineImage>& sample, const index::Vocabulary& vocabulary);
+
+// The assignment stage alone, on `features` (the descriptors of `images` drawings): for a
+// database build, which trains its vocabularies after the other stages have run.
+StageChoice choose_assign_backend(FeatureBackend requested, gpu::Context* context, const std::vector<float>& features, size_t images,
+                                  const index::Vocabulary& vocabulary);
 
 }  // namespace s2d::features

@@ -296,6 +296,11 @@ void Context::create_device(bool surface_support) {
     f12.shaderOutputLayer = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
     features.features.shaderInt64 = VK_TRUE;  // 64-bit buffer addresses in push constants
+    // Optional: the histogram scorer accumulates in double, as the CPU index does.
+    VkPhysicalDeviceFeatures available;
+    vkGetPhysicalDeviceFeatures(physical_device_, &available);
+    float64_ = available.shaderFloat64 == VK_TRUE;
+    features.features.shaderFloat64 = float64_ ? VK_TRUE : VK_FALSE;
 
     std::vector<const char*> extensions;
     if (surface_support) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);

@@ -58,6 +58,8 @@ public:
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
     const DeviceInfo& device_info() const { return info_; }
     bool validation_enabled() const { return validation_enabled_; }
+    // Whether shaders may use 64-bit floats (enabled when the device has them).
+    bool has_float64() const { return float64_; }
     ValidationSink& validation() { return sink_; }
 
     // Nanoseconds per timestamp tick.
@@ -94,6 +96,7 @@ private:
     UniqueCommandPool command_pool_;
     UniqueFence submit_fence_;
     bool validation_enabled_ = false;
+    bool float64_ = false;
 };
 
 }  // namespace s2d::gpu

@@ -12,6 +12,7 @@
 #include "engine/image/png.h"
 #include "engine/render/shaded_cpu.h"
 #include "ui/cli/commands.h"
+#include "ui/cli/config.h"
 #include "ui/cli/progress.h"
 
 namespace s2d::cli {
@@ -26,6 +27,7 @@ struct BuildOptions {
     size_t limit = 0;
     std::string overrides;
     database::ViewBuildParams views;
+    std::string backend = "auto";
 };
 
 // An option given once applies to every source; given once per source, to each in order.
@@ -38,7 +40,21 @@ std::string per_source(const std::vector<std::string>& values, size_t i, size_t 
     return values[i];
 }
 
-int run_build(const BuildOptions& o) {
+// The device the feature stages may use: none for --backend cpu; with auto, a machine without
+// a usable Vulkan device builds on the CPU (said so); with vulkan, it is an error.
+std::unique_ptr<gpu::Context> build_device(features::FeatureBackend backend, const GlobalOptions& global) {
+    if (backend == features::FeatureBackend::Cpu) return nullptr;
+    try {
+        return std::make_unique<gpu::Context>(context_options_from_environment(global.device));
+    } catch (const std::exception& e) {
+        if (backend == features::FeatureBackend::Vulkan) throw;
+        std::fprintf(stderr, "s2d: note: no usable Vulkan device (%s); the feature stages run on the CPU\n", e.what());
+        return nullptr;
+    }
+}
+
+int run_build(const BuildOptions& o, const GlobalOptions& global) {
+    const features::FeatureBackend backend = features::parse_feature_backend(o.backend);
     database::BuildRequest request;
     for (size_t i = 0; i < o.sources.size(); ++i) {
         database::SourceRequest source;
@@ -54,6 +70,8 @@ int run_build(const BuildOptions& o) {
     }
     request.overrides = o.overrides;
     request.views = o.views;
+    std::unique_ptr<gpu::Context> device = o.views.views > 0 ? build_device(backend, global) : nullptr;
+    request.backends = {backend, device.get()};
     request.created_by = std::string("s2d ") + S2D_VERSION;
     request.out = o.out;
     database::BuildReport report;
@@ -65,6 +83,7 @@ int run_build(const BuildOptions& o) {
     if (!report.resumed_from.empty())
         std::printf("resumed: %zu parts and %d vocabularies from %s\n", report.views.parts_reused, index::kTermCount - report.views.vocabularies_trained,
                     report.resumed_from.string().c_str());
+    if (!report.views.backends.empty()) std::printf("feature stages: %s\n", report.views.backends.c_str());
     const auto& stages = db.meta.stage_seconds;
     if (stages.count("views")) std::printf("views, features and vocabularies %.1f s\n", stages.at("views"));
     std::printf("import and analysis %.1f s; wrote %s\n", stages.at("import_and_analysis"), o.out.c_str());
@@ -73,7 +92,7 @@ int run_build(const BuildOptions& o) {
 
 }  // namespace
 
-void add_build_commands(CLI::App& app, Action& action) {
+void add_build_commands(CLI::App& app, const GlobalOptions& global, Action& action) {
     auto o = std::make_shared<BuildOptions>();
     CLI::App* build = app.add_subcommand("build", "Build a part database (.s2db) from labelled model collections");
     build->add_option("sources", o->sources,
@@ -92,7 +111,10 @@ void add_build_commands(CLI::App& app, Action& action) {
     build->add_option("--vocab", o->views.vocabulary_words, "words per vocabulary")->capture_default_str();
     build->add_option("--vocab-samples", o->views.vocabulary_samples, "features sampled to train a vocabulary")->capture_default_str();
     build->add_option("--kmeans-iterations", o->views.kmeans_iterations, "Lloyd iterations")->capture_default_str();
-    build->callback([o, &action] { action = [o] { return run_build(*o); }; });
+    build->add_option("--backend", o->backend,
+                      "where the feature stages run: auto (measure each stage both ways on the build's drawings, keep the faster), vulkan, cpu")
+        ->capture_default_str();
+    build->callback([o, &global, &action] { action = [o, &global] { return run_build(*o, global); }; });
 
     auto path = std::make_shared<std::string>();
     auto sheet = std::make_shared<std::string>();

@@ -60,7 +60,7 @@ std::string format_table(const BenchReport& r) {
 std::string format_summary(const BenchReport& r) {
     std::string out;
     for (const StageResult& s : r.stages) {
-        out += s.name + ": CPU " + count(s.cpu_per_s) + " " + s.unit + "/s, Vulkan " + count(s.vulkan_per_s) + " " + s.unit + "/s";
+        out += "- " + s.name + ": CPU " + count(s.cpu_per_s) + " " + s.unit + "/s, Vulkan " + count(s.vulkan_per_s) + " " + s.unit + "/s";
         if (s.cpu_per_s > 0.0 && s.vulkan_per_s > 0.0) out += " (" + fixed(s.ratio(), 3) + "x)";
         out += " -- " + s.note + "\n";
     }

@@ -4,7 +4,9 @@
 #include <chrono>
 #include <random>
 
+#include "database/default_database.h"
 #include "database/generator.h"
+#include "database/view_build.h"
 #include "engine/contours/contour_cpu.h"
 #include "engine/contours/contour_mesh.h"
 #include "engine/contours/contour_renderer.h"
@@ -16,6 +18,9 @@
 #include "engine/features/skeleton.h"
 #include "engine/features/skeleton_gpu.h"
 #include "engine/index/assign_gpu.h"
+#include "engine/index/inverted_index.h"
+#include "engine/index/score_gpu.h"
+#include "engine/index/tfidf.h"
 #include "engine/index/vocabulary.h"
 
 namespace s2d::cli::bench {
@@ -163,6 +168,50 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.assign(in.features); }, min_seconds);
         report.stages.push_back(s);
     }
+    if (context.has_float64()) {
+        say("histogram scoring");
+        // The drawings' real words, and random three-quarter subsets of them up to the size of a
+        // large view (a default database holds ~1,800 parts a view; 200,000 is a big collection).
+        const int dims = in.vocabulary.dims;
+        std::vector<uint32_t> all_words = index::assign_words(in.vocabulary, in.features);
+        std::vector<std::vector<uint32_t>> drawings;
+        size_t at = 0;
+        features::GalfExtractor galf(320);
+        for (size_t i = 0; i < images; ++i) {
+            const size_t n = galf.extract(in.thinned[i]).count();
+            drawings.emplace_back(all_words.begin() + std::ptrdiff_t(at), all_words.begin() + std::ptrdiff_t(at + n));
+            at += n;
+        }
+        (void)dims;
+        const size_t target = options.quick ? 20000 : 200000;
+        std::mt19937 rng(5);
+        while (drawings.size() < target) {
+            std::vector<uint32_t> subset;
+            for (uint32_t w : drawings[rng() % images])
+                if (rng() % 4 != 0) subset.push_back(w);
+            drawings.push_back(std::move(subset));
+        }
+        index::WordStatistics stats;
+        for (const auto& d : drawings) stats.add_image(std::span<const uint32_t>(d));
+        std::vector<index::SparseHistogram> histograms;
+        index::InvertedIndex inverted;
+        for (uint32_t i = 0; i < drawings.size(); ++i) {
+            histograms.push_back(index::tfidf_histogram(std::span<const uint32_t>(drawings[i]), stats));
+            inverted.add(i, histograms.back());
+        }
+        const size_t queries = 8;
+        StageResult s{"score", "images", histograms.size() * queries};
+        s.note = "TF-IDF cosine of a sketch against " + std::to_string(histograms.size()) +
+                 " drawings, top 10, 8 queries; CPU: the inverted index, one thread; Vulkan: every drawing's dot product, identical ranking";
+        s.cpu_per_s = double(s.items) / seconds_per_call([&] {
+            for (size_t k = 0; k < queries; ++k) inverted.query(histograms[k * 13], 10);
+        }, min_seconds);
+        index::HistogramScorerGpu gpu(context, histograms);
+        s.vulkan_per_s = double(s.items) / seconds_per_call([&] {
+            for (size_t k = 0; k < queries; ++k) gpu.query(histograms[k * 13], 10);
+        }, min_seconds);
+        report.stages.push_back(s);
+    }
     {
         say("thinning, Gabor and assignment together");
         StageResult s{"describe", "images", images};
@@ -179,6 +228,31 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         all_vulkan.thin.on_gpu = all_vulkan.gabor.on_gpu = all_vulkan.assign.on_gpu = true;
         features::Describer gpu({}, &vocabularies, {&context, all_vulkan});
         s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.words(index::Term::Sketch, in.normalized); }, min_seconds);
+        report.stages.push_back(s);
+    }
+    {
+        say("a database build both ways");
+        database::GeneratorParams generator;
+        generator.count = options.quick ? 6 : 12;
+        database::Database db = database::build_default_database(generator);
+        database::ViewBuildParams params;
+        params.views = options.quick ? 12 : 42;
+        params.vocabulary_words = 500;
+        params.vocabulary_samples = 100000;
+        params.kmeans_iterations = 5;
+        size_t parts = 0;
+        for (const database::Model& m : db.models) parts += m.parts.size();
+        StageResult s{"build", "parts", parts};
+        s.note = std::to_string(db.models.size()) + " generated models, " + std::to_string(params.views) +
+                 " views a part, 500-word vocabularies: drawing, features, training and words, one cold run each way "
+                 "(pipelines compiled in it, as a user's build does); Vulkan: every feature stage on the device";
+        auto time_once = [&](const database::ViewBuildBackends& backends) {
+            auto t0 = Clock::now();
+            database::build_view_data(db.models, params, {}, {}, nullptr, backends);
+            return std::chrono::duration<double>(Clock::now() - t0).count();
+        };
+        s.cpu_per_s = double(parts) / time_once({});
+        s.vulkan_per_s = double(parts) / time_once({features::FeatureBackend::Vulkan, &context});
         report.stages.push_back(s);
     }
     return report;
