@@ -33,6 +33,7 @@ add_library(s2d_engine STATIC
   features/normalize.cpp
   features/skeleton.cpp
   features/skeleton_gpu.cpp
+  features/bit_image.cpp
   features/galf.cpp
   features/feature_backend.cpp
   features/describe.cpp

@@ -1,14 +1,9 @@
 #include "engine/features/skeleton_gpu.h"
 
 #include <algorithm>
-#include <array>
-#include <bit>
-#include <cstring>
 #include <stdexcept>
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
 
+#include "engine/features/bit_image.h"
 #include "engine/gpu/image.h"
 #include "shaders/shared/skeleton_push.h"
 
@@ -16,65 +11,11 @@ namespace s2d::features {
 namespace {
 
 static_assert(sizeof(gpu_layout::SkeletonPush) == 40);
-static_assert(std::endian::native == std::endian::little, "unpack writes pixels as the bytes of a little-endian word");
 
 // Iterations recorded per submission. A batch stops at the first iteration that removes
 // nothing, so each submission may run one iteration too many; on lavapipe an iteration over
 // 169 images costs milliseconds and a host round trip far less, so submissions stay short.
 constexpr int kIterationsPerSubmission = 2;
-
-uint32_t words_per_row(int width) { return uint32_t(width + 31) / 32; }
-
-// Packing and unpacking run on the host around the passes, so they are written to keep up
-// with them: 16 pixels a compare-and-movemask, 8 pixels a table lookup.
-void pack(const LineImage& image, uint32_t* words) {
-    const uint32_t per_row = words_per_row(image.width);
-    std::fill_n(words, size_t(per_row) * image.height, 0u);
-    for (int y = 0; y < image.height; ++y) {
-        const uint8_t* row = image.pixels.data() + size_t(y) * image.width;
-        uint32_t* out = words + size_t(y) * per_row;
-        int x = 0;
-#ifdef __SSE2__
-        const __m128i zero = _mm_setzero_si128();
-        for (; x + 16 <= image.width; x += 16) {
-            __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x));
-            uint32_t bits = ~uint32_t(_mm_movemask_epi8(_mm_cmpeq_epi8(v, zero))) & 0xffffu;
-            out[x >> 5] |= bits << (x & 31);  // x is a multiple of 16: never straddles a word
-        }
-#endif
-        for (; x < image.width; ++x)
-            if (row[x]) out[x >> 5] |= 1u << (x & 31);
-    }
-}
-
-// The 8 pixels (0 or 255) of each byte of a packed row, low bit first.
-const std::array<uint64_t, 256>& byte_pixels() {
-    static const std::array<uint64_t, 256> table = [] {
-        std::array<uint64_t, 256> t{};
-        for (unsigned b = 0; b < 256; ++b)
-            for (unsigned i = 0; i < 8; ++i)
-                if (b >> i & 1u) t[b] |= uint64_t(0xff) << (8 * i);
-        return t;
-    }();
-    return table;
-}
-
-LineImage unpack(const uint32_t* words, int width, int height) {
-    const uint32_t per_row = words_per_row(width);
-    const auto& table = byte_pixels();
-    LineImage image(width, height);
-    for (int y = 0; y < height; ++y) {
-        const uint32_t* in = words + size_t(y) * per_row;
-        uint8_t* row = image.pixels.data() + size_t(y) * width;
-        int x = 0;
-        for (; x + 8 <= width; x += 8) {  // pixels are little-endian bytes of the table entry
-            uint64_t pixels = table[(in[x >> 5] >> (x & 31)) & 0xffu];
-            std::memcpy(row + x, &pixels, 8);
-        }
-        for (; x < width; ++x) row[x] = (in[x >> 5] >> (x & 31)) & 1u ? 255 : 0;
-    }
-    return image;
-}
 
 }  // namespace
 
@@ -116,7 +57,7 @@ int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineI
     gpu::Buffer flags(context_, kIterationsPerSubmission * sizeof(uint32_t), 0, gpu::MemoryKind::Readback);
     gpu::Buffer readback(context_, bytes, 0, gpu::MemoryKind::Readback);
     auto* up = static_cast<uint32_t*>(staging.mapped());
-    for (uint32_t i = 0; i < n; ++i) pack(images[i], up + size_t(i) * words_per_image);
+    for (uint32_t i = 0; i < n; ++i) pack_bits(images[i], up + size_t(i) * words_per_image);
 
     gpu::UniqueBufferView view_a = gpu::create_texel_view(context_, a, VK_FORMAT_R32_UINT, 0, bytes);
     gpu::UniqueBufferView view_b = gpu::create_texel_view(context_, b, VK_FORMAT_R32_UINT, 0, bytes);
@@ -174,7 +115,7 @@ int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineI
     });
     readback.invalidate();
     const auto* result = static_cast<const uint32_t*>(readback.mapped());
-    for (uint32_t i = 0; i < n; ++i) out.push_back(unpack(result + size_t(i) * words_per_image, w, h));
+    for (uint32_t i = 0; i < n; ++i) out.push_back(unpack_bits(result + size_t(i) * words_per_image, w, h));
     return converged_at;
 }
 
