@@ -16,6 +16,7 @@ layout(local_size_x = 64) in;
 layout(set = 0, binding = 0) uniform usamplerBuffer src;
 layout(buffer_reference, std430, buffer_reference_align = 4) writeonly buffer Words { uint w[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) writeonly buffer Flags { uint f[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Active { uint a[]; };
 layout(push_constant, std430) uniform PushBlock { SkeletonPush pc; };
 
 // The word at (x, y) of the image starting at `base`; background outside the image.
@@ -53,6 +54,8 @@ void main() {
     uint per_image = pc.words_per_row * strips;
     if (id >= per_image * pc.count) return;
     uint image = id / per_image, within = id % per_image;
+    // An image that has stopped changing is the same in both buffers: nothing to do.
+    if (Active(pc.live).a[image] == 0u) return;
     int x = int(within % pc.words_per_row), first = int(within / pc.words_per_row * S2D_SKELETON_STRIP_ROWS);
     int last = min(first + int(S2D_SKELETON_STRIP_ROWS), int(pc.height));
     int base = int(image * pc.words_per_row * pc.height);
@@ -98,5 +101,5 @@ void main() {
         above = here;
         here = below;
     }
-    if (removed != 0u) Flags(pc.flags).f[pc.iteration] = 1u;
+    if (removed != 0u) Flags(pc.flags).f[pc.iteration * pc.count + image] = 1u;
 }

@@ -10,11 +10,12 @@
 namespace s2d::features {
 namespace {
 
-static_assert(sizeof(gpu_layout::SkeletonPush) == 40);
+static_assert(sizeof(gpu_layout::SkeletonPush) == 48);
 
-// Iterations recorded per submission. A batch stops at the first iteration that removes
-// nothing, so each submission may run one iteration too many; on lavapipe an iteration over
-// 169 images costs milliseconds and a host round trip far less, so submissions stay short.
+// Iterations recorded per submission. An image stops at its first iteration that removes
+// nothing (after each submission the host marks it inactive, and the passes skip it), so a
+// submission may run it one iteration too many; on lavapipe an iteration over 169 images costs
+// milliseconds and a host round trip far less, so submissions stay short.
 constexpr int kIterationsPerSubmission = 2;
 
 }  // namespace
@@ -54,7 +55,10 @@ int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineI
     gpu::Buffer staging(context_, bytes, 0, gpu::MemoryKind::Upload);
     gpu::Buffer a(context_, bytes, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, gpu::MemoryKind::DeviceLocal);
     gpu::Buffer b(context_, bytes, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, gpu::MemoryKind::DeviceLocal);
-    gpu::Buffer flags(context_, kIterationsPerSubmission * sizeof(uint32_t), 0, gpu::MemoryKind::Readback);
+    gpu::Buffer flags(context_, VkDeviceSize(kIterationsPerSubmission) * n * sizeof(uint32_t), 0, gpu::MemoryKind::Readback);
+    gpu::Buffer active(context_, VkDeviceSize(n) * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
+    auto* is_active = static_cast<uint32_t*>(active.mapped());
+    std::fill_n(is_active, n, 1u);
     gpu::Buffer readback(context_, bytes, 0, gpu::MemoryKind::Readback);
     auto* up = static_cast<uint32_t*>(staging.mapped());
     for (uint32_t i = 0; i < n; ++i) pack_bits(images[i], up + size_t(i) * words_per_image);
@@ -69,7 +73,7 @@ int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineI
     const uint32_t strips = (uint32_t(h) + S2D_SKELETON_STRIP_ROWS - 1) / S2D_SKELETON_STRIP_ROWS;
     const uint32_t invocations = per_row * strips * n;
     auto pass = [&](VkCommandBuffer cmd, VkDescriptorSet source, const gpu::Buffer& dst, uint32_t which, uint32_t iteration) {
-        gpu_layout::SkeletonPush push{dst.address(), flags.address(), per_row, uint32_t(h), n, which, iteration, 0};
+        gpu_layout::SkeletonPush push{dst.address(), flags.address(), active.address(), per_row, uint32_t(h), n, which, iteration};
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 0, 1, &source, 0, nullptr);
         vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
         vkCmdDispatch(cmd, (invocations + 63) / 64, 1, 1);
@@ -82,9 +86,11 @@ int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineI
 
     // Zhang-Suen needs at most one iteration per pixel of the longer side (each removes a layer).
     const int limit = std::max(w, h) + 2;
-    int done = 0, converged_at = 0;
-    for (const int batch = kIterationsPerSubmission; converged_at == 0;) {
+    int done = 0, most = 0;
+    uint32_t remaining = n;
+    while (remaining > 0) {
         if (done > limit) throw std::runtime_error("Zhang-Suen thinning did not converge");
+        const int batch = kIterationsPerSubmission;
         context_.submit_and_wait([&](VkCommandBuffer cmd) {
             if (done == 0) {
                 VkBufferCopy region{0, 0, bytes};
@@ -101,10 +107,18 @@ int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineI
         });
         flags.invalidate();
         const auto* changed = static_cast<const uint32_t*>(flags.mapped());
-        // The first iteration that removed nothing ends it (later ones change nothing either),
-        // and counts, as in skeletonize().
-        for (int k = 0; k < batch && converged_at == 0; ++k)
-            if (changed[k] == 0u) converged_at = done + k + 1;
+        // An image's first iteration that removed nothing ends it (later ones change nothing
+        // either) and counts, as in skeletonize().
+        for (uint32_t i = 0; i < n; ++i) {
+            if (!is_active[i]) continue;
+            for (int k = 0; k < batch; ++k)
+                if (changed[size_t(k) * n + i] == 0u) {
+                    is_active[i] = 0;
+                    --remaining;
+                    most = std::max(most, done + k + 1);
+                    break;
+                }
+        }
         done += batch;
     }
     context_.submit_and_wait([&](VkCommandBuffer cmd) {
@@ -116,7 +130,7 @@ int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineI
     readback.invalidate();
     const auto* result = static_cast<const uint32_t*>(readback.mapped());
     for (uint32_t i = 0; i < n; ++i) out.push_back(unpack_bits(result + size_t(i) * words_per_image, w, h));
-    return converged_at;
+    return most;
 }
 
 }  // namespace s2d::features

@@ -18,13 +18,13 @@ using uint64_ref = uint64_t;
 #define S2D_SKELETON_STRIP_ROWS 32
 struct SkeletonPush {
     uint64_ref dst;      // count by height by words_per_row uints
-    uint64_ref flags;    // one uint per iteration of the submission, set to 1 by any removal
+    uint64_ref flags;    // iterations of the submission by count uints: 1 where the image lost a pixel
+    uint64_ref live;     // count uints: 0 for an image already thinned (both buffers hold it)
     uint words_per_row;
     uint height;
     uint count;          // images
     uint pass;           // 0: first sub-iteration, 1: second
-    uint iteration;      // which flag a removal sets
-    uint pad;
+    uint iteration;      // which row of flags a removal sets
 };
 
 #ifdef __cplusplus
