@@ -99,6 +99,9 @@ int main(int argc, char** argv) {
         benchmark::RegisterBenchmark(("contours_169_views/vulkan_atlas/" + meshes()[i].name).c_str(), gpu_views, i,
                                      contours::ViewBatching::Atlas)
             ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
+        benchmark::RegisterBenchmark(("contours_169_views/vulkan_compute/" + meshes()[i].name).c_str(), gpu_views, i,
+                                     contours::ViewBatching::Compute)
+            ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
         benchmark::RegisterBenchmark(("contours_169_views/cpu_reference/" + meshes()[i].name).c_str(), cpu_views, i)
             ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
     }

@@ -131,6 +131,19 @@ TEST_F(ContourGpu, AtlasBatchingMatchesCpuReference) {
     expect_gpu_matches_cpu(context(), wavy_vase(), every_nth_view(3), "vase (atlas)", contours::ViewBatching::Atlas);
 }
 
+TEST_F(ContourGpu, ComputeRasterMatchesCpuReference) {
+    expect_gpu_matches_cpu(context(), geometry::make_torus(1.0f, 0.4f, 96, 48), every_nth_view(2), "torus (compute)", contours::ViewBatching::Compute);
+    expect_gpu_matches_cpu(context(), wavy_vase(), every_nth_view(3), "vase (compute)", contours::ViewBatching::Compute);
+    expect_gpu_matches_cpu(context(), geometry::make_cylinder(0.5f, 1.5f, 48, 12, false), every_nth_view(9), "open cylinder (compute)",
+                           contours::ViewBatching::Compute);
+    if (testing::datasets_dir())
+        for (auto [category, id] : {std::pair{"Chair", 101}, {"Airplane", 61}}) {
+            auto mesh = testing::labeled_psb(category, id);
+            ASSERT_TRUE(mesh.has_value());
+            expect_gpu_matches_cpu(context(), *mesh, every_nth_view(7), category, contours::ViewBatching::Compute);
+        }
+}
+
 TEST_F(ContourGpu, MatchesCpuReferenceOnLabeledPsbModels) {
     if (!testing::datasets_dir()) GTEST_SKIP() << "datasets not present";
     for (auto [category, id] : {std::pair{"Chair", 101}, {"Airplane", 61}, {"Vase", 367}}) {

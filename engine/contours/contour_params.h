@@ -16,8 +16,9 @@ enum class CullMode {
 };
 
 enum class ViewBatching {
-    Atlas,   // views tiled in a grid in one 2D image
-    Layers,  // one layer of a 2D array image per view (gl_Layer)
+    Atlas,    // views tiled in a grid in one 2D image
+    Layers,   // one layer of a 2D array image per view (gl_Layer)
+    Compute,  // no graphics pipeline: depth and lines rasterised by compute shaders
 };
 
 // Which drawing rules made a database's drawings; raised when they change, so a cached
@@ -38,9 +39,9 @@ struct ContourParams {
     bool suggestive = true;
     bool boundaries = true;         // open borders of meshes (parts cut out of a model)
     CullMode cull = CullMode::Automatic;
-    // How the views share one render pass. On lavapipe both run at the same speed (its
-    // single-threaded vertex stage is the bottleneck, bench/contours_bench); layers have no
-    // image-size limit, so they are the default.
+    // How the views share one submission. On lavapipe the two graphics modes run at the same
+    // speed (its single-threaded vertex stage is the bottleneck, bench/contours_bench) and the
+    // compute rasteriser uses every core; layers have no image-size limit and suit GPUs.
     ViewBatching batching = ViewBatching::Layers;
 
     bool operator==(const ContourParams&) const = default;

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 #include "engine/gpu/check.h"
+#include "shaders/shared/contour_raster_push.h"
 
 namespace s2d::contours {
 namespace {
@@ -12,6 +14,8 @@ namespace {
 constexpr VkFormat kColorFormat = VK_FORMAT_R8_UNORM;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr uint32_t kPushSize = sizeof(gpu_layout::ContourPush);
+static_assert(sizeof(gpu_layout::ContourRasterPush) == 104);
+static_assert(offsetof(gpu_layout::ContourRasterPush, vertices) == 16);
 
 uint32_t groups(uint32_t n, uint32_t size) { return (n + size - 1) / size; }
 
@@ -48,13 +52,22 @@ ContourRenderer::ContourRenderer(gpu::Context& context, const ContourParams& par
     lines.push_size = kPushSize;
     lines_ = gpu::create_graphics_pipeline(context, lines);
 
+    if (params.batching == ViewBatching::Compute) {
+        raster_sets_ = std::make_unique<gpu::DescriptorSets>(
+            context, std::vector<VkDescriptorType>(3, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER), 1);
+        raster_set_ = raster_sets_->allocate();
+        gpu::ComputeOptions options;
+        options.set_layouts = {raster_sets_->layout()};
+        raster_depth_ = gpu::create_compute_pipeline(context, "contour_raster_depth.comp", sizeof(gpu_layout::ContourRasterPush), options);
+        raster_lines_ = gpu::create_compute_pipeline(context, "contour_raster_lines.comp", sizeof(gpu_layout::ContourRasterPush));
+    }
     counter_buffer_ = gpu::Buffer(context, sizeof(gpu_layout::ContourCounters), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
                                   gpu::MemoryKind::DeviceLocal);
     counter_readback_ = gpu::Buffer(context, sizeof(gpu_layout::ContourCounters), 0, gpu::MemoryKind::Readback);
 }
 
 uint32_t ContourRenderer::atlas_columns(int views) const {
-    if (params_.batching == ViewBatching::Layers) return 0;
+    if (params_.batching != ViewBatching::Atlas) return 0;
     return uint32_t(std::ceil(std::sqrt(double(views))));
 }
 
@@ -68,13 +81,19 @@ void ContourRenderer::ensure_targets(int views) {
         layers = 1;
     }
     if (width == target_width_ && height == target_height_ && layers == target_layers_) return;
+    target_width_ = width;
+    target_height_ = height;
+    target_layers_ = layers;
+    if (params_.batching == ViewBatching::Compute) {  // buffers instead of attachments
+        raster_depth_buffer_ = gpu::Buffer(context_, VkDeviceSize(width) * height * layers * 4, 0, gpu::MemoryKind::DeviceLocal);
+        raster_pixels_ = gpu::Buffer(context_, VkDeviceSize(width) * height * layers, 0, gpu::MemoryKind::DeviceLocal);
+        pixel_readback_ = gpu::Buffer(context_, VkDeviceSize(width) * height * layers, 0, gpu::MemoryKind::Readback);
+        return;
+    }
     color_ = gpu::Image(context_, {kColorFormat, width, height, layers,
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     depth_image_ = gpu::Image(context_, {kDepthFormat, width, height, layers, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
     pixel_readback_ = gpu::Buffer(context_, VkDeviceSize(width) * height * layers, 0, gpu::MemoryKind::Readback);
-    target_width_ = width;
-    target_height_ = height;
-    target_layers_ = layers;
 }
 
 void ContourRenderer::ensure_buffer(gpu::Buffer& buffer, VkDeviceSize size, VkBufferUsageFlags usage, gpu::MemoryKind kind) {
@@ -89,11 +108,12 @@ LineImages ContourRenderer::render(const ContourMesh& mesh, const std::vector<Vi
     const int n_views = int(views.size());
     ensure_targets(n_views);
 
-    ensure_buffer(vertex_buffer_, mesh.vertices.size() * sizeof(gpu_layout::ContourVertex), 0, gpu::MemoryKind::Upload);
-    ensure_buffer(index_buffer_, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, gpu::MemoryKind::Upload);
+    const VkBufferUsageFlags texels = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+    ensure_buffer(vertex_buffer_, mesh.vertices.size() * sizeof(gpu_layout::ContourVertex), texels, gpu::MemoryKind::Upload);
+    ensure_buffer(index_buffer_, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT | texels, gpu::MemoryKind::Upload);
     ensure_buffer(boundary_buffer_, mesh.boundary.size() * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
     ensure_buffer(crease_buffer_, (1 + mesh.creases.size()) * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
-    ensure_buffer(view_buffer_, views.size() * sizeof(gpu_layout::ContourView), 0, gpu::MemoryKind::Upload);
+    ensure_buffer(view_buffer_, views.size() * sizeof(gpu_layout::ContourView), texels, gpu::MemoryKind::Upload);
     ensure_buffer(perview_buffer_, VkDeviceSize(mesh.vertices.size()) * views.size() * sizeof(gpu_layout::ContourPerView), 0,
                   gpu::MemoryKind::DeviceLocal);
     std::memcpy(vertex_buffer_.mapped(), mesh.vertices.data(), mesh.vertices.size() * sizeof(gpu_layout::ContourVertex));
@@ -105,6 +125,17 @@ LineImages ContourRenderer::render(const ContourMesh& mesh, const std::vector<Vi
     if (!mesh.creases.empty()) std::memcpy(creases + 1, mesh.creases.data(), mesh.creases.size() * sizeof(uint32_t));
     auto* gpu_views = static_cast<gpu_layout::ContourView*>(view_buffer_.mapped());
     for (size_t i = 0; i < views.size(); ++i) gpu_views[i] = to_gpu(views[i]);
+    if (raster_sets_) {  // the buffers may have grown: views of this render's
+        raster_views_.clear();
+        const gpu::Buffer* buffers[3] = {&vertex_buffer_, &index_buffer_, &view_buffer_};
+        const VkFormat formats[3] = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_UINT, VK_FORMAT_R32G32B32A32_SFLOAT};
+        const VkDeviceSize bytes[3] = {mesh.vertices.size() * sizeof(gpu_layout::ContourVertex), mesh.indices.size() * sizeof(uint32_t),
+                                       views.size() * sizeof(gpu_layout::ContourView)};
+        for (uint32_t b = 0; b < 3; ++b) {
+            raster_views_.push_back(gpu::create_texel_view(context_, *buffers[b], formats[b], 0, bytes[b]));
+            raster_sets_->write(raster_set_, b, raster_views_.back().get());
+        }
+    }
 
     // A first guess at the segment count: silhouettes grow like sqrt(#F) per view.
     uint32_t capacity =
@@ -176,58 +207,62 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
                                 VK_ACCESS_2_TRANSFER_READ_BIT);
         timer_.stamp(cmd, 1, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
 
-        gpu::image_barrier(cmd, color_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-        gpu::image_barrier(cmd, depth_image_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                           VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+        if (params_.batching == ViewBatching::Compute) {
+            raster_in_compute(cmd, mesh, setup, views, capacity);
+        } else {
+            gpu::image_barrier(cmd, color_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                               VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+            gpu::image_barrier(cmd, depth_image_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                               VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                               VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
 
-        VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        color.imageView = color_.view();
-        color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        depth.imageView = depth_image_.view();
-        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        depth.clearValue.depthStencil = {1.0f, 0};
-        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        rendering.renderArea = {{0, 0}, {width, height}};
-        rendering.layerCount = layers;
-        rendering.colorAttachmentCount = 1;
-        rendering.pColorAttachments = &color;
-        rendering.pDepthAttachment = &depth;
-        vkCmdBeginRendering(cmd, &rendering);
-        VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
-        VkRect2D scissor{{0, 0}, {width, height}};
+            VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            color.imageView = color_.view();
+            color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+            color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+            color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            depth.imageView = depth_image_.view();
+            depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+            depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+            depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+            depth.clearValue.depthStencil = {1.0f, 0};
+            VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+            rendering.renderArea = {{0, 0}, {width, height}};
+            rendering.layerCount = layers;
+            rendering.colorAttachmentCount = 1;
+            rendering.pColorAttachments = &color;
+            rendering.pDepthAttachment = &depth;
+            vkCmdBeginRendering(cmd, &rendering);
+            VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+            VkRect2D scissor{{0, 0}, {width, height}};
 
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_.pipeline.get());
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
-        vkCmdSetCullMode(cmd, setup.cull_back_faces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
-        vkCmdPushConstants(cmd, depth_.layout.get(), VK_SHADER_STAGE_ALL, 0, kPushSize, &push);
-        vkCmdBindIndexBuffer(cmd, index_buffer_.handle(), 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexed(cmd, uint32_t(mesh.indices.size()), views, 0, 0, 0);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_.pipeline.get());
+            vkCmdSetViewport(cmd, 0, 1, &viewport);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            vkCmdSetCullMode(cmd, setup.cull_back_faces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
+            vkCmdPushConstants(cmd, depth_.layout.get(), VK_SHADER_STAGE_ALL, 0, kPushSize, &push);
+            vkCmdBindIndexBuffer(cmd, index_buffer_.handle(), 0, VK_INDEX_TYPE_UINT32);
+            vkCmdDrawIndexed(cmd, uint32_t(mesh.indices.size()), views, 0, 0, 0);
 
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines_.pipeline.get());
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
-        vkCmdPushConstants(cmd, lines_.layout.get(), VK_SHADER_STAGE_ALL, 0, kPushSize, &push);
-        vkCmdDrawIndirect(cmd, counter_buffer_.handle(), 0, 1, sizeof(VkDrawIndirectCommand));
-        vkCmdEndRendering(cmd);
-        timer_.stamp(cmd, 2, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines_.pipeline.get());
+            vkCmdSetViewport(cmd, 0, 1, &viewport);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            vkCmdPushConstants(cmd, lines_.layout.get(), VK_SHADER_STAGE_ALL, 0, kPushSize, &push);
+            vkCmdDrawIndirect(cmd, counter_buffer_.handle(), 0, 1, sizeof(VkDrawIndirectCommand));
+            vkCmdEndRendering(cmd);
+            timer_.stamp(cmd, 2, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT);
 
-        gpu::image_barrier(cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                           VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers};
-        region.imageExtent = {width, height, 1};
-        vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pixel_readback_.handle(), 1, &region);
+            gpu::image_barrier(cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                               VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+            VkBufferImageCopy region{};
+            region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers};
+            region.imageExtent = {width, height, 1};
+            vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pixel_readback_.handle(), 1, &region);
+        }
         VkBufferCopy counter_copy{0, 0, sizeof(gpu_layout::ContourCounters)};
         vkCmdCopyBuffer(cmd, counter_buffer_.handle(), counter_readback_.handle(), 1, &counter_copy);
         gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
@@ -264,6 +299,47 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
         }
     }
     return true;
+}
+
+// Depth, then lines, in compute: the same pixels as render_contours_cpu() (same projection,
+// pixel-centre test and depth test). The fills come first; the segment pass has finished.
+void ContourRenderer::raster_in_compute(VkCommandBuffer cmd, const ContourMesh& mesh, const ContourSetup& setup, uint32_t views,
+                                        uint32_t capacity) {
+    const uint32_t size = uint32_t(params_.image_size);
+    gpu::compute_to_compute_barrier(cmd);  // the segments and their count are written
+    vkCmdFillBuffer(cmd, raster_depth_buffer_.handle(), 0, VK_WHOLE_SIZE, 0x3f800000u);  // 1.0f: nothing drawn
+    vkCmdFillBuffer(cmd, raster_pixels_.handle(), 0, VK_WHOLE_SIZE, 0u);
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                        VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    gpu_layout::ContourRasterPush push{};
+    push.vertices = vertex_buffer_.address();
+    push.views = view_buffer_.address();
+    push.faces = index_buffer_.address();
+    push.segments = segment_buffer_.address();
+    push.counters = counter_buffer_.address();
+    push.depth = raster_depth_buffer_.address();
+    push.pixels = raster_pixels_.address();
+    push.center_radius = setup.center_radius;
+    push.face_count = mesh.face_count();
+    push.view_count = views;
+    push.image_size = size;
+    push.cull_back_faces = setup.cull_back_faces ? 1u : 0u;
+    push.line_half_width_px = 0.5f * params_.line_width_px;
+    push.depth_offset = setup.depth_offset;
+    auto dispatch = [&](const gpu::Pipeline& p, uint32_t x, uint32_t y) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline.get());
+        vkCmdPushConstants(cmd, p.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
+        vkCmdDispatch(cmd, x, y, 1);
+    };
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, raster_depth_.layout.get(), 0, 1, &raster_set_, 0, nullptr);
+    dispatch(raster_depth_, groups(mesh.face_count(), 64), views);
+    gpu::compute_to_compute_barrier(cmd);
+    dispatch(raster_lines_, groups(capacity, 64), 1);  // past the stored count they return at once
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                        VK_ACCESS_2_TRANSFER_READ_BIT);
+    timer_.stamp(cmd, 2, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+    VkBufferCopy region{0, 0, raster_pixels_.size()};
+    vkCmdCopyBuffer(cmd, raster_pixels_.handle(), pixel_readback_.handle(), 1, &region);
 }
 
 std::vector<LineImages> ContourRenderer::render_all(const std::vector<const ContourMesh*>& meshes,

@@ -7,6 +7,7 @@
 // image (gl_Layer = view), and one indirect draw expands every segment to a quad in its view's
 // layer, depth-tested against it (hidden lines removed). The layers are read back as bytes.
 // The CPU reference is contour_cpu.h.
+#include <memory>
 #include <vector>
 
 #include "engine/contours/contour_mesh.h"
@@ -14,6 +15,7 @@
 #include "engine/contours/view_sphere.h"
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/context.h"
+#include "engine/gpu/descriptor_sets.h"
 #include "engine/gpu/image.h"
 #include "engine/gpu/pipeline.h"
 #include "engine/gpu/timer.h"
@@ -48,6 +50,7 @@ private:
     uint32_t atlas_columns(int views) const;
     void ensure_buffer(gpu::Buffer& buffer, VkDeviceSize size, VkBufferUsageFlags usage, gpu::MemoryKind kind);
     bool try_render(const ContourMesh& mesh, int views, uint32_t capacity, LineImages& out, uint32_t& emitted);
+    void raster_in_compute(VkCommandBuffer cmd, const ContourMesh& mesh, const ContourSetup& setup, uint32_t views, uint32_t capacity);
 
     gpu::Context& context_;
     ContourParams params_;
@@ -63,6 +66,11 @@ private:
     uint32_t target_width_ = 0, target_height_ = 0, target_layers_ = 0;
     gpu::Buffer vertex_buffer_, index_buffer_, boundary_buffer_, crease_buffer_, view_buffer_;
     gpu::Buffer perview_buffer_, segment_buffer_, counter_buffer_, counter_readback_, pixel_readback_;
+    std::unique_ptr<gpu::DescriptorSets> raster_sets_;  // ViewBatching::Compute: the depth pass's texels
+    VkDescriptorSet raster_set_ = VK_NULL_HANDLE;
+    std::vector<gpu::UniqueBufferView> raster_views_;
+    gpu::Pipeline raster_depth_, raster_lines_;
+    gpu::Buffer raster_depth_buffer_, raster_pixels_;
     ContourTimings timings_;
 };
 

@@ -62,7 +62,7 @@ ViewBuildParams read_view_params(io::ByteReader& r) {
     if (cull > uint32_t(contours::CullMode::None)) r.fail("contour culling", "unknown mode " + std::to_string(cull));
     c.cull = contours::CullMode(cull);
     uint32_t batching = r.u32("contour view batching");
-    if (batching > uint32_t(contours::ViewBatching::Layers)) r.fail("contour view batching", "unknown mode " + std::to_string(batching));
+    if (batching > uint32_t(contours::ViewBatching::Compute)) r.fail("contour view batching", "unknown mode " + std::to_string(batching));
     c.batching = contours::ViewBatching(batching);
     features::NormalizeParams& n = d.normalize;
     n.size = positive(r.u32("image size"), "image size");

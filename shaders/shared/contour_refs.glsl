@@ -13,14 +13,9 @@ layout(buffer_reference, std430, buffer_reference_align = 16) buffer CounterRef 
 
 layout(push_constant, std430) uniform PushBlock { ContourPush pc; };
 
-// Orthographic projection of an object-space point into Vulkan clip space for one view.
-// x right, y down (so images come out upright), z in [0,1] with 0 nearest the camera.
-vec4 project_to_clip(vec3 p, ContourView view) {
-    vec3 q = p - pc.center_radius.xyz;
-    float inv_r = 1.0 / pc.center_radius.w;
-    return vec4(dot(q, view.right.xyz) * inv_r, -dot(q, view.up.xyz) * inv_r,
-                0.5 - 0.5 * dot(q, view.toward_camera.xyz) * inv_r, 1.0);
-}
+#include "shared/contour_projection.glsl"
+
+vec4 project_to_clip(vec3 p, ContourView view) { return project_view(p, view, pc.center_radius); }
 
 // Places a view's clip-space position into its tile of the atlas (when atlas_columns > 0).
 // Every drawing lies inside its tile, since the image half extent exceeds the bounding radius,

@@ -126,7 +126,17 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         std::vector<const contours::ContourMesh*> meshes;
         for (const contours::ContourMesh& m : in.meshes) meshes.push_back(&m);
         s.vulkan_per_s = double(s.items) / seconds_per_call([&] { renderer.render_all(meshes, in.views); }, min_seconds);
+        s.note += "; Vulkan: graphics pipeline, a layer per view";
         report.stages.push_back(s);
+        // The same drawings with the depth and the lines rasterised in compute.
+        StageResult c = s;
+        c.name = "contours-compute";
+        c.note = "the same drawings; Vulkan: depth and lines rasterised by compute shaders (no graphics pipeline)";
+        contours::ContourParams compute_params = params;
+        compute_params.batching = contours::ViewBatching::Compute;
+        contours::ContourRenderer compute_renderer(context, compute_params);
+        c.vulkan_per_s = double(c.items) / seconds_per_call([&] { compute_renderer.render_all(meshes, in.views); }, min_seconds);
+        report.stages.push_back(c);
     }
     {
         say("thinning");
