@@ -134,23 +134,29 @@ TEST(Skeleton, IsOnePixelWideAndKeepsConnectivity) {
 
 class FeaturesGpu : public testing::GpuTest {};
 
-TEST_F(FeaturesGpu, SkeletonGpuEqualsCpuBitForBit) {
-    std::vector<LineImage> batch;
-    for (uint32_t seed = 0; seed < 4; ++seed)
-        batch.push_back(features::normalize_sketch(wobbly_chair_back(seed), {.size = 320, .stroke_width_px = 2.0f + float(seed) * 2.0f}));
-    for (int v : {10, 80, 150}) batch.push_back(contour_view(v));
-    features::SkeletonGpu gpu(context());
+// Thins `batch` on the GPU and checks every image and the iteration count (the most any image
+// took) against the CPU; returns the count.
+int expect_gpu_thinning_equals_cpu(gpu::Context& context, const std::vector<LineImage>& batch) {
+    features::SkeletonGpu gpu(context);
     int iterations = 0;
     std::vector<LineImage> out = gpu.skeletonize(batch, &iterations);
-    ASSERT_EQ(out.size(), batch.size());
+    EXPECT_EQ(out.size(), batch.size());
     int cpu_iterations = 0;
-    for (size_t i = 0; i < batch.size(); ++i) {
+    for (size_t i = 0; i < std::min(batch.size(), out.size()); ++i) {
         features::SkeletonReport report;
         EXPECT_EQ(out[i].pixels, features::skeletonize(batch[i], &report).pixels) << "image " << i;
         cpu_iterations = std::max(cpu_iterations, report.iterations);
     }
     EXPECT_EQ(iterations, cpu_iterations);
-    EXPECT_GE(iterations, 2);
+    return iterations;
+}
+
+TEST_F(FeaturesGpu, SkeletonGpuEqualsCpuBitForBit) {
+    std::vector<LineImage> batch;
+    for (uint32_t seed = 0; seed < 4; ++seed)
+        batch.push_back(features::normalize_sketch(wobbly_chair_back(seed), {.size = 320, .stroke_width_px = 2.0f + float(seed) * 2.0f}));
+    for (int v : {10, 80, 150}) batch.push_back(contour_view(v));
+    EXPECT_GE(expect_gpu_thinning_equals_cpu(context(), batch), 2);
 }
 
 // Widths that are not a multiple of the 32-pixel words, lines touching every border, and a
@@ -168,17 +174,7 @@ TEST_F(FeaturesGpu, SkeletonGpuEqualsCpuOnOddSizesAndBorders) {
             }
         batch.push_back(im);
     }
-    features::SkeletonGpu gpu(context());
-    int iterations = 0;
-    std::vector<LineImage> out = gpu.skeletonize(batch, &iterations);
-    int cpu_iterations = 0;
-    for (size_t i = 0; i < batch.size(); ++i) {
-        features::SkeletonReport report;
-        EXPECT_EQ(out[i].pixels, features::skeletonize(batch[i], &report).pixels) << "image " << i;
-        cpu_iterations = std::max(cpu_iterations, report.iterations);
-    }
-    EXPECT_EQ(iterations, cpu_iterations);
-    EXPECT_GT(iterations, 4);
+    EXPECT_GT(expect_gpu_thinning_equals_cpu(context(), batch), 4);
 }
 
 TEST_F(FeaturesGpu, GalfGpuMatchesCpuOnContoursAndSketches) {

@@ -26,6 +26,22 @@ float squared_distance(const float* a, const float* b, int dims) {
     return float(s);
 }
 
+// How many GPU words differ from `expected`; each difference must be between two words equally
+// near the feature within float rounding.
+size_t differing_words(const index::Vocabulary& vocabulary, const std::vector<float>& values, const std::vector<uint32_t>& expected,
+                       const std::vector<uint32_t>& gpu) {
+    const int dims = vocabulary.dims;
+    size_t differ = 0;
+    for (size_t i = 0; i < std::min(expected.size(), gpu.size()); ++i) {
+        if (expected[i] == gpu[i]) continue;
+        ++differ;
+        float de = squared_distance(&values[i * dims], &vocabulary.centroids[size_t(expected[i]) * dims], dims);
+        float dg = squared_distance(&values[i * dims], &vocabulary.centroids[size_t(gpu[i]) * dims], dims);
+        EXPECT_NEAR(de, dg, 1e-5f * std::max(de, 1e-3f)) << "feature " << i;
+    }
+    return differ;
+}
+
 TEST_F(IndexGpu, AssignmentMatchesCpu) {
     contours::ContourMesh vase = contours::prepare_contour_mesh(geometry::make_torus(1.0f, 0.35f, 64, 32));
     contours::ViewSphere sphere(40);
@@ -48,15 +64,7 @@ TEST_F(IndexGpu, AssignmentMatchesCpu) {
     index::WordAssignerGpu gpu_assigner(context(), vocabulary);
     std::vector<uint32_t> gpu = gpu_assigner.assign(values);
     ASSERT_EQ(gpu.size(), cpu.size());
-    size_t differ = 0;
-    for (size_t i = 0; i < cpu.size(); ++i) {
-        if (cpu[i] == gpu[i]) continue;
-        ++differ;
-        // A disagreement is only allowed between two words equally near within float rounding.
-        float dc = squared_distance(&values[i * 64], &vocabulary.centroids[size_t(cpu[i]) * 64], 64);
-        float dg = squared_distance(&values[i * 64], &vocabulary.centroids[size_t(gpu[i]) * 64], 64);
-        EXPECT_NEAR(dc, dg, 1e-5f * std::max(dc, 1e-3f)) << "feature " << i;
-    }
+    size_t differ = differing_words(vocabulary, values, cpu, gpu);
     // Against the CPU's own kernel, the words are identical: the shader does the AVX2 kernel's
     // arithmetic in its order (ties included). On lavapipe this is measured rather than built
     // in: Mesa 22.3 splits the shader's fma into a multiply and an add (its JIT code has
@@ -86,14 +94,7 @@ TEST_F(IndexGpu, AssignmentMatchesCpuForOtherSizes) {
     index::WordAssignerGpu gpu_assigner(context(), vocabulary);
     std::vector<uint32_t> gpu = gpu_assigner.assign(values);
     ASSERT_EQ(gpu.size(), cpu.size());
-    size_t differ = 0;
-    for (size_t i = 0; i < cpu.size(); ++i) {
-        if (cpu[i] == gpu[i]) continue;
-        ++differ;
-        float dc = squared_distance(&values[i * dims], &vocabulary.centroids[size_t(cpu[i]) * dims], dims);
-        float dg = squared_distance(&values[i * dims], &vocabulary.centroids[size_t(gpu[i]) * dims], dims);
-        EXPECT_NEAR(dc, dg, 1e-5f * std::max(dc, 1e-3f)) << "feature " << i;
-    }
+    size_t differ = differing_words(vocabulary, values, cpu, gpu);
     EXPECT_LE(differ, cpu.size() / 1000);
     // A word from every chunk wins somewhere, so no chunk was skipped.
     EXPECT_GT(*std::max_element(gpu.begin(), gpu.end()), 900u);

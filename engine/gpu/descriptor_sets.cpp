@@ -7,7 +7,7 @@
 
 namespace s2d::gpu {
 
-DescriptorSets::DescriptorSets(Context& context, std::vector<VkDescriptorType> types, uint32_t max_sets)
+DescriptorSets::DescriptorSets(Context& context, std::vector<VkDescriptorType> types, uint32_t max_sets, VkShaderStageFlags stages)
     : context_(context), types_(std::move(types)) {
     std::vector<VkDescriptorSetLayoutBinding> list(types_.size());
     std::map<VkDescriptorType, uint32_t> per_type;
@@ -15,7 +15,7 @@ DescriptorSets::DescriptorSets(Context& context, std::vector<VkDescriptorType> t
         list[b].binding = b;
         list[b].descriptorType = types_[b];
         list[b].descriptorCount = 1;
-        list[b].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+        list[b].stageFlags = stages;
         per_type[types_[b]] += max_sets;
     }
     VkDescriptorSetLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
@@ -48,24 +48,20 @@ VkDescriptorSet DescriptorSets::allocate() {
 }
 
 void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, const VkDescriptorBufferInfo& range) const {
-    if (binding >= types_.size()) throw std::invalid_argument("descriptor binding out of range");
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = set;
-    write.dstBinding = binding;
-    write.descriptorCount = 1;
-    write.descriptorType = types_[binding];
-    write.pBufferInfo = &range;
-    vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+    write(set, binding, &range, nullptr);
 }
 
-void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, VkBufferView view) const {
+void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, VkBufferView view) const { write(set, binding, nullptr, &view); }
+
+void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, const VkDescriptorBufferInfo* range, const VkBufferView* view) const {
     if (binding >= types_.size()) throw std::invalid_argument("descriptor binding out of range");
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = set;
     write.dstBinding = binding;
     write.descriptorCount = 1;
     write.descriptorType = types_[binding];
-    write.pTexelBufferView = &view;
+    write.pBufferInfo = range;
+    write.pTexelBufferView = view;
     vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
 }
 

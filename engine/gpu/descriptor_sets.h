@@ -20,11 +20,13 @@
 
 namespace s2d::gpu {
 
-// A set layout whose binding b has descriptor type types[b] (one descriptor each, compute
-// stage) and a pool for up to `max_sets` sets of it, all freed with this object.
+// A set layout whose binding b has descriptor type types[b] (one descriptor each, seen by
+// `stages`) and a pool for up to `max_sets` sets of it, all freed with this object.
 class DescriptorSets {
 public:
-    DescriptorSets(Context& context, std::vector<VkDescriptorType> types, uint32_t max_sets);
+    DescriptorSets(Context& context, std::vector<VkDescriptorType> types, uint32_t max_sets,
+                   VkShaderStageFlags stages = VK_SHADER_STAGE_COMPUTE_BIT);
+    Context& context() const { return context_; }
     VkDescriptorSetLayout layout() const { return layout_.get(); }
     VkDescriptorSet allocate();
 
@@ -34,6 +36,8 @@ public:
     void write(VkDescriptorSet set, uint32_t binding, VkBufferView view) const;
 
 private:
+    void write(VkDescriptorSet set, uint32_t binding, const VkDescriptorBufferInfo* range, const VkBufferView* view) const;
+
     Context& context_;
     std::vector<VkDescriptorType> types_;
     UniqueDescriptorSetLayout layout_;

@@ -748,7 +748,7 @@ private:
         pi.pPoolSizes = sizes;
         VkDescriptorPool pool = VK_NULL_HANDLE;
         S2D_VK_CHECK(vkCreateDescriptorPool(context_.device(), &pi, nullptr, &pool));
-        imgui_pool_ = UniqueDescriptorPool(context_.device(), pool);
+        imgui_pool_ = gpu::UniqueDescriptorPool(context_.device(), pool);
         ImGui_ImplVulkan_InitInfo info{};
         info.Instance = context_.instance();
         info.PhysicalDevice = context_.physical_device();
@@ -772,7 +772,7 @@ private:
     retrieval::RetrievalIndex index_;
     std::unique_ptr<session::Session> session_;
     std::unique_ptr<RetrievalWorker> worker_;
-    UniqueDescriptorPool imgui_pool_;
+    gpu::UniqueDescriptorPool imgui_pool_;
     std::unique_ptr<TextureSet> textures_;
     std::unique_ptr<ImagePipeline> images_;
     std::unique_ptr<Texture> canvas_tex_, design_tex_;

@@ -7,44 +7,15 @@
 
 namespace s2d::studio {
 
-TextureSet::TextureSet(gpu::Context& context, uint32_t max_textures) : context_(context) {
-    VkDevice d = context.device();
+TextureSet::TextureSet(gpu::Context& context, uint32_t max_textures)
+    : context_(context), sets_(context, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, max_textures, VK_SHADER_STAGE_FRAGMENT_BIT) {
     VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     si.magFilter = si.minFilter = VK_FILTER_LINEAR;
     si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     si.maxLod = 1.0f;
     VkSampler s = VK_NULL_HANDLE;
-    S2D_VK_CHECK(vkCreateSampler(d, &si, nullptr, &s));
-    sampler_ = UniqueSampler(d, s);
-    VkDescriptorSetLayoutBinding b{};
-    b.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    b.descriptorCount = 1;
-    b.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
-    VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    li.bindingCount = 1;
-    li.pBindings = &b;
-    VkDescriptorSetLayout l = VK_NULL_HANDLE;
-    S2D_VK_CHECK(vkCreateDescriptorSetLayout(d, &li, nullptr, &l));
-    layout_ = UniqueDescriptorSetLayout(d, l);
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, max_textures};
-    VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pi.maxSets = max_textures;
-    pi.poolSizeCount = 1;
-    pi.pPoolSizes = &size;
-    VkDescriptorPool p = VK_NULL_HANDLE;
-    S2D_VK_CHECK(vkCreateDescriptorPool(d, &pi, nullptr, &p));
-    pool_ = UniqueDescriptorPool(d, p);
-}
-
-VkDescriptorSet TextureSet::allocate() {
-    VkDescriptorSetLayout l = layout_.get();
-    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    ai.descriptorPool = pool_.get();
-    ai.descriptorSetCount = 1;
-    ai.pSetLayouts = &l;
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    S2D_VK_CHECK(vkAllocateDescriptorSets(context_.device(), &ai, &set));
-    return set;
+    S2D_VK_CHECK(vkCreateSampler(context.device(), &si, nullptr, &s));
+    sampler_ = UniqueSampler(context.device(), s);
 }
 
 Texture::Texture(TextureSet& set, int width, int height) : context_(set.context()), width_(width), height_(height) {

@@ -12,13 +12,12 @@
 #include "engine/gpu/context.h"
 #include "engine/gpu/image.h"
 #include "engine/gpu/handle.h"
+#include "engine/gpu/descriptor_sets.h"
 #include "engine/image/png.h"
 
 namespace s2d::studio {
 
 using UniqueSampler = gpu::DeviceHandle<VkSampler, vkDestroySampler>;
-using gpu::UniqueDescriptorPool;
-using gpu::UniqueDescriptorSetLayout;
 
 // What every texture shares: the sampler, the set layout and a pool for their sets.
 class TextureSet {
@@ -26,14 +25,13 @@ public:
     TextureSet(gpu::Context& context, uint32_t max_textures);
     gpu::Context& context() { return context_; }
     VkSampler sampler() const { return sampler_.get(); }
-    VkDescriptorSetLayout layout() const { return layout_.get(); }
-    VkDescriptorSet allocate();
+    VkDescriptorSetLayout layout() const { return sets_.layout(); }
+    VkDescriptorSet allocate() { return sets_.allocate(); }
 
 private:
     gpu::Context& context_;
     UniqueSampler sampler_;
-    UniqueDescriptorSetLayout layout_;
-    UniqueDescriptorPool pool_;
+    gpu::DescriptorSets sets_;  // one combined image sampler, fragment stage
 };
 
 class Texture {
