@@ -4,6 +4,7 @@
 // (DeCarlo et al. 2003, "Suggestive contours for conveying shape"; the form of the test
 // follows DeCarlo et al. 2004). Views are orthographic, so v is the same at every vertex.
 #include "shared/contour_refs.glsl"
+#include "shared/contour_texels.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -12,8 +13,8 @@ void main() {
     uint view = gl_GlobalInvocationID.y;
     if (vi >= pc.vertex_count || view >= pc.view_count) return;
 
-    ContourVertex cv = pc.vertices.v[vi];
-    vec3 v = pc.views.v[view].toward_camera.xyz;
+    ContourVertex cv = ContourVertex(vertex_texel(vi, 0), vertex_texel(vi, 1), vertex_texel(vi, 2), vertex_texel(vi, 3));
+    vec3 v = view_texel(view).toward_camera.xyz;
     vec3 n = cv.normal_k2.xyz;
     vec3 e1 = cv.dir1.xyz;
     vec3 e2 = cross(n, e1);

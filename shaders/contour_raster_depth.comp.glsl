@@ -8,22 +8,16 @@
 // device-address load is a loop over the lanes).
 #include "shared/contour_raster.glsl"
 
-layout(set = 0, binding = 0) uniform samplerBuffer vertex_texels;  // 4 texels a ContourVertex
-layout(set = 0, binding = 1) uniform usamplerBuffer face_texels;   // 3 vertex indices a face
-layout(set = 0, binding = 2) uniform samplerBuffer view_texels;    // 3 texels a ContourView
+#include "shared/contour_texels.glsl"
 
-vec3 corner(uint face, uint k, ContourView view) {
-    int vertex = int(texelFetch(face_texels, int(3u * face + k)).x);
-    return to_screen(texelFetch(vertex_texels, 4 * vertex).xyz, view);
-}
+vec3 corner(uint face, uint k, ContourView view) { return to_screen(vertex_texel(face_corner(face, k), 0).xyz, view); }
 
 layout(local_size_x = 64) in;
 
 void main() {
     uint face = gl_GlobalInvocationID.x, view_index = gl_GlobalInvocationID.y;
     if (face >= pc.face_count || view_index >= pc.view_count) return;
-    int v3 = int(3u * view_index);
-    ContourView view = ContourView(texelFetch(view_texels, v3), texelFetch(view_texels, v3 + 1), texelFetch(view_texels, v3 + 2));
+    ContourView view = view_texel(view_index);
     vec3 a = corner(face, 0u, view), b = corner(face, 1u, view), c = corner(face, 2u, view);
     // Back faces of a closed mesh (counter-clockwise is front, framebuffer y down).
     float signed_area2 = -((a.x * b.y - b.x * a.y) + (b.x * c.y - c.x * b.y) + (c.x * a.y - a.x * c.y));

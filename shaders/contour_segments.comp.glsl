@@ -7,6 +7,7 @@
 // faces, kept where D_w kr > threshold and trimmed at the point where the test fails
 // (DeCarlo et al. 2004). Boundary edges of open meshes are drawn as they are.
 #include "shared/contour_refs.glsl"
+#include "shared/contour_texels.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -48,7 +49,7 @@ void main() {
     uint view = gl_GlobalInvocationID.y;
     uint crease_count = pc.creases.i[0];
     if (view >= pc.view_count || item >= pc.face_count + pc.boundary_count + crease_count) return;
-    vec3 toward_camera = pc.views.v[view].toward_camera.xyz;
+    vec3 toward_camera = view_texel(view).toward_camera.xyz;
 
     if (item >= pc.face_count + pc.boundary_count) {
         if (pc.draw_silhouettes == 0u) return;
@@ -70,15 +71,15 @@ void main() {
         return;
     }
 
-    uint idx[3] = uint[3](pc.faces.i[3u * item], pc.faces.i[3u * item + 1u], pc.faces.i[3u * item + 2u]);
+    uint idx[3] = uint[3](face_corner(item, 0u), face_corner(item, 1u), face_corner(item, 2u));
     vec3 p[3];
     vec4 q[3];
     float s[3];  // n.v for the silhouette test: the face's own normal at crease vertices
     bool on_crease[3];
     for (int c = 0; c < 3; ++c) {
-        p[c] = pc.vertices.v[idx[c]].position_k1.xyz;
-        q[c] = pc.perview.v[view * pc.vertex_count + idx[c]].values;
-        on_crease[c] = pc.vertices.v[idx[c]].dir1.w > 0.5;
+        p[c] = vertex_texel(idx[c], 0).xyz;
+        q[c] = texelFetch(perview_texels, int(view * pc.vertex_count + idx[c]));
+        on_crease[c] = vertex_texel(idx[c], 2).w > 0.5;
         s[c] = q[c].x;
     }
     if (on_crease[0] || on_crease[1] || on_crease[2]) {

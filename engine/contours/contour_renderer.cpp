@@ -25,8 +25,12 @@ ContourRenderer::ContourRenderer(gpu::Context& context, const ContourParams& par
     : context_(context), params_(params), timer_(context, 8) {
     if (params.image_size < 8 || params.image_size > 4096)
         throw std::invalid_argument("contour image size must be within 8..4096, is " + std::to_string(params.image_size));
-    perview_ = gpu::create_compute_pipeline(context, "contour_perview.comp", kPushSize);
-    segments_ = gpu::create_compute_pipeline(context, "contour_segments.comp", kPushSize);
+    texel_sets_ = std::make_unique<gpu::DescriptorSets>(context, std::vector<VkDescriptorType>(4, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER), 1);
+    texel_set_ = texel_sets_->allocate();
+    gpu::ComputeOptions texel_options;
+    texel_options.set_layouts = {texel_sets_->layout()};
+    perview_ = gpu::create_compute_pipeline(context, "contour_perview.comp", kPushSize, texel_options);
+    segments_ = gpu::create_compute_pipeline(context, "contour_segments.comp", kPushSize, texel_options);
     finish_ = gpu::create_compute_pipeline(context, "contour_finish.comp", kPushSize);
 
     gpu::GraphicsPipelineDesc depth;
@@ -53,12 +57,7 @@ ContourRenderer::ContourRenderer(gpu::Context& context, const ContourParams& par
     lines_ = gpu::create_graphics_pipeline(context, lines);
 
     if (params.batching == ViewBatching::Compute) {
-        raster_sets_ = std::make_unique<gpu::DescriptorSets>(
-            context, std::vector<VkDescriptorType>(3, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER), 1);
-        raster_set_ = raster_sets_->allocate();
-        gpu::ComputeOptions options;
-        options.set_layouts = {raster_sets_->layout()};
-        raster_depth_ = gpu::create_compute_pipeline(context, "contour_raster_depth.comp", sizeof(gpu_layout::ContourRasterPush), options);
+        raster_depth_ = gpu::create_compute_pipeline(context, "contour_raster_depth.comp", sizeof(gpu_layout::ContourRasterPush), texel_options);
         raster_lines_ = gpu::create_compute_pipeline(context, "contour_raster_lines.comp", sizeof(gpu_layout::ContourRasterPush));
     }
     counter_buffer_ = gpu::Buffer(context, sizeof(gpu_layout::ContourCounters), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
@@ -114,7 +113,7 @@ LineImages ContourRenderer::render(const ContourMesh& mesh, const std::vector<Vi
     ensure_buffer(boundary_buffer_, mesh.boundary.size() * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
     ensure_buffer(crease_buffer_, (1 + mesh.creases.size()) * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
     ensure_buffer(view_buffer_, views.size() * sizeof(gpu_layout::ContourView), texels, gpu::MemoryKind::Upload);
-    ensure_buffer(perview_buffer_, VkDeviceSize(mesh.vertices.size()) * views.size() * sizeof(gpu_layout::ContourPerView), 0,
+    ensure_buffer(perview_buffer_, VkDeviceSize(mesh.vertices.size()) * views.size() * sizeof(gpu_layout::ContourPerView), texels,
                   gpu::MemoryKind::DeviceLocal);
     std::memcpy(vertex_buffer_.mapped(), mesh.vertices.data(), mesh.vertices.size() * sizeof(gpu_layout::ContourVertex));
     std::memcpy(index_buffer_.mapped(), mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
@@ -125,15 +124,17 @@ LineImages ContourRenderer::render(const ContourMesh& mesh, const std::vector<Vi
     if (!mesh.creases.empty()) std::memcpy(creases + 1, mesh.creases.data(), mesh.creases.size() * sizeof(uint32_t));
     auto* gpu_views = static_cast<gpu_layout::ContourView*>(view_buffer_.mapped());
     for (size_t i = 0; i < views.size(); ++i) gpu_views[i] = to_gpu(views[i]);
-    if (raster_sets_) {  // the buffers may have grown: views of this render's
-        raster_views_.clear();
-        const gpu::Buffer* buffers[3] = {&vertex_buffer_, &index_buffer_, &view_buffer_};
-        const VkFormat formats[3] = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_UINT, VK_FORMAT_R32G32B32A32_SFLOAT};
-        const VkDeviceSize bytes[3] = {mesh.vertices.size() * sizeof(gpu_layout::ContourVertex), mesh.indices.size() * sizeof(uint32_t),
-                                       views.size() * sizeof(gpu_layout::ContourView)};
-        for (uint32_t b = 0; b < 3; ++b) {
-            raster_views_.push_back(gpu::create_texel_view(context_, *buffers[b], formats[b], 0, bytes[b]));
-            raster_sets_->write(raster_set_, b, raster_views_.back().get());
+    {  // the texel views of this render's buffers (which may have grown)
+        texel_views_.clear();
+        const gpu::Buffer* buffers[4] = {&vertex_buffer_, &index_buffer_, &view_buffer_, &perview_buffer_};
+        const VkFormat formats[4] = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_UINT, VK_FORMAT_R32G32B32A32_SFLOAT,
+                                     VK_FORMAT_R32G32B32A32_SFLOAT};
+        const VkDeviceSize bytes[4] = {mesh.vertices.size() * sizeof(gpu_layout::ContourVertex), mesh.indices.size() * sizeof(uint32_t),
+                                       views.size() * sizeof(gpu_layout::ContourView),
+                                       VkDeviceSize(mesh.vertices.size()) * views.size() * sizeof(gpu_layout::ContourPerView)};
+        for (uint32_t b = 0; b < 4; ++b) {
+            texel_views_.push_back(gpu::create_texel_view(context_, *buffers[b], formats[b], 0, bytes[b]));
+            texel_sets_->write(texel_set_, b, texel_views_.back().get());
         }
     }
 
@@ -195,6 +196,8 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
             vkCmdPushConstants(cmd, p.layout.get(), VK_SHADER_STAGE_ALL, 0, kPushSize, &push);
             vkCmdDispatch(cmd, x, y, 1);
         };
+        // perview, segments and the compute rasteriser share the texel set (the same layout).
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, perview_.layout.get(), 0, 1, &texel_set_, 0, nullptr);
         dispatch(perview_, groups(mesh.vertex_count(), 64), views);
         gpu::compute_to_compute_barrier(cmd);
         dispatch(segments_, groups(mesh.face_count() + mesh.boundary_count() + mesh.crease_count(), 64), views);
@@ -331,7 +334,7 @@ void ContourRenderer::raster_in_compute(VkCommandBuffer cmd, const ContourMesh& 
         vkCmdPushConstants(cmd, p.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
         vkCmdDispatch(cmd, x, y, 1);
     };
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, raster_depth_.layout.get(), 0, 1, &raster_set_, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, raster_depth_.layout.get(), 0, 1, &texel_set_, 0, nullptr);
     dispatch(raster_depth_, groups(mesh.face_count(), 64), views);
     gpu::compute_to_compute_barrier(cmd);
     dispatch(raster_lines_, groups(capacity, 64), 1);  // past the stored count they return at once

@@ -66,10 +66,10 @@ private:
     uint32_t target_width_ = 0, target_height_ = 0, target_layers_ = 0;
     gpu::Buffer vertex_buffer_, index_buffer_, boundary_buffer_, crease_buffer_, view_buffer_;
     gpu::Buffer perview_buffer_, segment_buffer_, counter_buffer_, counter_readback_, pixel_readback_;
-    std::unique_ptr<gpu::DescriptorSets> raster_sets_;  // ViewBatching::Compute: the depth pass's texels
-    VkDescriptorSet raster_set_ = VK_NULL_HANDLE;
-    std::vector<gpu::UniqueBufferView> raster_views_;
-    gpu::Pipeline raster_depth_, raster_lines_;
+    std::unique_ptr<gpu::DescriptorSets> texel_sets_;  // the compute passes' per-lane data as texels
+    VkDescriptorSet texel_set_ = VK_NULL_HANDLE;
+    std::vector<gpu::UniqueBufferView> texel_views_;
+    gpu::Pipeline raster_depth_, raster_lines_;         // ViewBatching::Compute
     gpu::Buffer raster_depth_buffer_, raster_pixels_;
     ContourTimings timings_;
 };

@@ -73,7 +73,7 @@ void memory_barrier(VkCommandBuffer commands, VkPipelineStageFlags2 src_stage, V
 
 void compute_to_compute_barrier(VkCommandBuffer commands) {
     memory_barrier(commands, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 }
 
 void image_barrier(VkCommandBuffer commands, const Image& image, VkImageLayout old_layout, VkImageLayout new_layout,

@@ -42,8 +42,8 @@ private:
 void memory_barrier(VkCommandBuffer commands, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
                     VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access);
 
-// Compute-shader storage writes made visible to later compute-shader reads and writes: the
-// barrier between two dependent dispatches.
+// Compute-shader storage writes made visible to later compute-shader reads of any kind
+// (storage, uniform, texel) and writes: the barrier between two dependent dispatches.
 void compute_to_compute_barrier(VkCommandBuffer commands);
 
 // A layout transition of every layer of `image`.
