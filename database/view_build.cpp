@@ -150,9 +150,8 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     // to choose (the assignment stage once the vocabularies exist).
     std::vector<features::LineImage> calibration;
     if (backends.context && backends.requested != features::FeatureBackend::Cpu && !parts.empty()) {
-        features::PartDrawings d = trained.empty() ? describer.draw_part(models[parts[0].first].parts[parts[0].second].mesh, sphere.frames(),
-                                                                         data.common_view.at(models[parts[0].first].parts[parts[0].second].label))
-                                                   : trained[0];
+        const Part& first = models[parts[0].first].parts[parts[0].second];
+        features::PartDrawings d = trained.empty() ? describer.draw_part(first.mesh, sphere.frames(), data.common_view.at(first.label)) : trained[0];
         calibration.assign(d.sphere.begin(), d.sphere.begin() + std::ptrdiff_t(std::min<size_t>(12, d.sphere.size())));
     }
     features::FeatureBackendChoice choice =

@@ -102,6 +102,7 @@ if(EXISTS "${S2D_DATASETS_DIR}/labeled-psb")
   set_tests_properties(cli.info_psb_subset PROPERTIES DEPENDS cli.build_psb_subset)
   s2d_cli_test(build_psb_missing_category 1 "Airplane: no such category folder \\(present: Chair, Table\\)" build ${psb_subset} --categories Airplane --views 0 --out ${cli_out}/x.s2db)
 endif()
+s2d_cli_test(build_backend_unknown 1 "unknown feature backend 'metal' \\(auto, vulkan, cpu\\)" build ${fixtures} --backend metal --out ${cli_out}/x.s2db)
 s2d_cli_test(build_class_unknown 1 "--class 'sofa': no such class" build ${fixtures} --class sofa --out ${cli_out}/x.s2db)
 
 # The tiers (docs/architecture.md): the real tree is clean, and the check catches a tree that is not.

@@ -14,10 +14,18 @@ namespace {
 constexpr VkFormat kColorFormat = VK_FORMAT_R8_UNORM;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr uint32_t kPushSize = sizeof(gpu_layout::ContourPush);
-static_assert(sizeof(gpu_layout::ContourRasterPush) == 104);
-static_assert(offsetof(gpu_layout::ContourRasterPush, vertices) == 16);
+static_assert(sizeof(gpu_layout::ContourRasterPush) == 88);
+static_assert(offsetof(gpu_layout::ContourRasterPush, views) == 16);
 
 uint32_t groups(uint32_t n, uint32_t size) { return (n + size - 1) / size; }
+
+// A compute dispatch with its push block.
+template <typename Push>
+void dispatch(VkCommandBuffer cmd, const gpu::Pipeline& p, const Push& push, uint32_t x, uint32_t y) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline.get());
+    vkCmdPushConstants(cmd, p.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(Push), &push);
+    vkCmdDispatch(cmd, x, y, 1);
+}
 
 }  // namespace
 
@@ -191,18 +199,13 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
                             VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
         timer_.stamp(cmd, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT);
 
-        auto dispatch = [&](const gpu::Pipeline& p, uint32_t x, uint32_t y) {
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline.get());
-            vkCmdPushConstants(cmd, p.layout.get(), VK_SHADER_STAGE_ALL, 0, kPushSize, &push);
-            vkCmdDispatch(cmd, x, y, 1);
-        };
         // perview, segments and the compute rasteriser share the texel set (the same layout).
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, perview_.layout.get(), 0, 1, &texel_set_, 0, nullptr);
-        dispatch(perview_, groups(mesh.vertex_count(), 64), views);
+        dispatch(cmd, perview_, push, groups(mesh.vertex_count(), 64), views);
         gpu::compute_to_compute_barrier(cmd);
-        dispatch(segments_, groups(mesh.face_count() + mesh.boundary_count() + mesh.crease_count(), 64), views);
+        dispatch(cmd, segments_, push, groups(mesh.face_count() + mesh.boundary_count() + mesh.crease_count(), 64), views);
         gpu::compute_to_compute_barrier(cmd);
-        dispatch(finish_, 1, 1);
+        dispatch(cmd, finish_, push, 1, 1);
         gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                             VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
                                 VK_PIPELINE_STAGE_2_COPY_BIT,
@@ -315,9 +318,7 @@ void ContourRenderer::raster_in_compute(VkCommandBuffer cmd, const ContourMesh& 
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                         VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     gpu_layout::ContourRasterPush push{};
-    push.vertices = vertex_buffer_.address();
     push.views = view_buffer_.address();
-    push.faces = index_buffer_.address();
     push.segments = segment_buffer_.address();
     push.counters = counter_buffer_.address();
     push.depth = raster_depth_buffer_.address();
@@ -329,15 +330,10 @@ void ContourRenderer::raster_in_compute(VkCommandBuffer cmd, const ContourMesh& 
     push.cull_back_faces = setup.cull_back_faces ? 1u : 0u;
     push.line_half_width_px = 0.5f * params_.line_width_px;
     push.depth_offset = setup.depth_offset;
-    auto dispatch = [&](const gpu::Pipeline& p, uint32_t x, uint32_t y) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline.get());
-        vkCmdPushConstants(cmd, p.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
-        vkCmdDispatch(cmd, x, y, 1);
-    };
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, raster_depth_.layout.get(), 0, 1, &texel_set_, 0, nullptr);
-    dispatch(raster_depth_, groups(mesh.face_count(), 64), views);
+    dispatch(cmd, raster_depth_, push, groups(mesh.face_count(), 64), views);
     gpu::compute_to_compute_barrier(cmd);
-    dispatch(raster_lines_, groups(capacity, 64), 1);  // past the stored count they return at once
+    dispatch(cmd, raster_lines_, push, groups(capacity, 64), 1);  // past the stored count they return at once
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
                         VK_ACCESS_2_TRANSFER_READ_BIT);
     timer_.stamp(cmd, 2, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);

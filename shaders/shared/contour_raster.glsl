@@ -6,9 +6,7 @@
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #include "shared/layout.h"
 
-layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer RasterVertexRef { ContourVertex v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer RasterViewRef { ContourView v[]; };
-layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer RasterIndexRef { uint i[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer RasterSegmentRef { ContourSegment s[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer RasterCounterRef { ContourCounters c; };
 layout(buffer_reference, std430, buffer_reference_align = 4) buffer RasterWordRef { uint w[]; };

@@ -11,9 +11,8 @@ namespace s2d::gpu_layout {
 
 struct ContourRasterPush {
     vec4 center_radius;                   // as ContourPush (first: a vec4 is 16-byte aligned in GLSL, 4 in C++)
-    S2D_REF(RasterVertexRef) vertices;    // #V ContourVertex
-    S2D_REF(RasterViewRef) views;         // #views ContourView
-    S2D_REF(RasterIndexRef) faces;        // #F by 3 vertex indices
+    S2D_REF(RasterViewRef) views;         // #views ContourView (the depth pass reads vertices, faces
+                                          // and views as texels: shared/contour_texels.glsl)
     S2D_REF(RasterSegmentRef) segments;   // the segment pass's output
     S2D_REF(RasterCounterRef) counters;   // its counters (how many segments it stored)
     S2D_REF(RasterWordRef) depth;         // #views by size^2 uints: float bits of the nearest depth (1.0 when empty)

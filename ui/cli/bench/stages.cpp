@@ -67,7 +67,8 @@ struct Input {
     std::vector<contours::ViewFrame> views;
     std::vector<features::LineImage> normalized;  // every view of every mesh
     std::vector<features::LineImage> thinned;
-    std::vector<float> features;
+    std::vector<float> features;          // every drawing's descriptors, in order
+    std::vector<size_t> feature_counts;   // how many each drawing has
     index::Vocabulary vocabulary;
 };
 
@@ -92,6 +93,7 @@ Input make_input(const BenchOptions& options, BenchReport& report) {
     for (const features::LineImage& s : in.thinned) {
         features::GalfFeatures f = galf.extract(s);
         in.features.insert(in.features.end(), f.values.begin(), f.values.end());
+        in.feature_counts.push_back(f.count());
     }
     in.vocabulary = jittered_vocabulary(in.features, galf.params().dims());
     return in;
@@ -182,17 +184,13 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         say("histogram scoring");
         // The drawings' real words, and random three-quarter subsets of them up to the size of a
         // large view (a default database holds ~1,800 parts a view; 200,000 is a big collection).
-        const int dims = in.vocabulary.dims;
         std::vector<uint32_t> all_words = index::assign_words(in.vocabulary, in.features);
         std::vector<std::vector<uint32_t>> drawings;
         size_t at = 0;
-        features::GalfExtractor galf(320);
-        for (size_t i = 0; i < images; ++i) {
-            const size_t n = galf.extract(in.thinned[i]).count();
+        for (size_t n : in.feature_counts) {
             drawings.emplace_back(all_words.begin() + std::ptrdiff_t(at), all_words.begin() + std::ptrdiff_t(at + n));
             at += n;
         }
-        (void)dims;
         const size_t target = options.quick ? 20000 : 200000;
         std::mt19937 rng(5);
         while (drawings.size() < target) {
