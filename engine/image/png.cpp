@@ -3,16 +3,26 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <vector>
+
 #include <stb_image.h>
 #include <stb_image_write.h>
+
+#include "engine/io/atomic_file.h"
 
 namespace s2d::image {
 
 void write_png(const std::filesystem::path& path, const Image8& image) {
     if (image.width <= 0 || image.height <= 0) throw std::runtime_error(path.string() + ": cannot write an empty image");
-    if (!stbi_write_png(path.string().c_str(), image.width, image.height, image.channels, image.pixels.data(),
-                        image.width * image.channels))
-        throw std::runtime_error(path.string() + ": cannot write PNG file");
+    // Encoded in memory, then written atomically: a picture is whole or not there.
+    std::vector<uint8_t> bytes;
+    auto append = [](void* context, void* data, int size) {
+        auto* out = static_cast<std::vector<uint8_t>*>(context);
+        out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
+    };
+    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, image.channels, image.pixels.data(), image.width * image.channels))
+        throw std::runtime_error(path.string() + ": cannot encode PNG");
+    io::write_file_atomically(path, bytes);
 }
 
 Image8 read_image(const std::filesystem::path& path, int channels) {
