@@ -175,7 +175,7 @@ set_tests_properties(studio.gltf_validator PROPERTIES DEPENDS studio.session SKI
 add_test(NAME cli.studio_no_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
          ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=no display.*s2d design default --script" "-DCOMMAND=$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db" -P "${expect}")
 # s2d bench: every stage ran on both paths (a rate in both columns) and the JSON was written.
-s2d_cli_test(bench_quick 0 "\\| assign \\| images \\| [0-9,.]+ \\| [0-9,.]+ \\| [0-9.]+ \\|.*wrote .*bench\\.json" bench --quick --json ${cli_out}/bench.json)
+s2d_cli_test(bench_quick 0 "\\| assign \\| images \\| [0-9,.]+ \\| [0-9,.]+ \\| [0-9.]+ \\|.*wrote .*bench\\.json.*wrote .*bench\\.png" bench --quick --json ${cli_out}/bench.json --plot ${cli_out}/bench.png)
 s2d_cli_test(bench_json_folder_missing 1 "cannot write the results: folder .*no-such-folder does not exist" bench --quick --json ${cli_out}/no-such-folder/bench.json)
 s2d_cli_test(features_bad_image 1 "not_an_image\\.png: cannot read image" features ${fixtures}/not_an_image.png --out ${cli_out}/x)
 s2d_cli_test(features_blank_image 1 "blank\\.png: the image has no lines" features ${fixtures}/blank.png --out ${cli_out}/x)

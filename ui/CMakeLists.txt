@@ -26,6 +26,7 @@ add_executable(s2d
   cli/bench/peak.cpp
   cli/bench/stages.cpp
   cli/bench/report.cpp
+  cli/bench/plot.cpp
 )
 target_link_libraries(s2d PRIVATE s2d_engine s2d_build s2d_retrieval s2d_evaluation s2d_session s2d_studio)
 target_compile_definitions(s2d PRIVATE S2D_VERSION="${PROJECT_VERSION}")
