@@ -8,7 +8,9 @@
 namespace s2d::image {
 
 void draw_text(Image8& image, int x, int y, const std::string& text, int scale, const uint8_t rgb[3]) {
-    std::vector<char> buffer(text.size() * 300 + 64);  // stb_easy_font: ~270 bytes a character
+    // stb_easy_font writes 64 bytes a quad, up to ~10 quads a glyph (an 8 is 7): 300 bytes a
+    // character cut the last glyph of digit-heavy labels ("0.058" drew as "0.05?").
+    std::vector<char> buffer(text.size() * 1024 + 64);
     std::string copy = text;
     unsigned char colour[4] = {0, 0, 0, 255};
     int quads = stb_easy_font_print(0.0f, 0.0f, copy.data(), colour, buffer.data(), int(buffer.size()));
