@@ -49,7 +49,7 @@ void write_ratio_plot(const std::filesystem::path& path, const BenchReport& r) {
         fill(im, std::min(x1, x2), y + 4, std::max(x1, x2) + 1, y + row - 4, ratio >= 1.0 ? faster : slower);
         char label[16];
         std::snprintf(label, sizeof label, ratio < 0.1 ? "%.3f" : "%.2f", ratio);
-        int tx = ratio >= 1.0 ? x2 + 6 : x2 - image::text_width(label, 2) - 8;
+        int tx = ratio >= 1.0 ? x2 + 6 : x2 - image::text_width(label, 2) - 16;  // text_width runs a little short
         image::draw_text(im, std::max(left - 70, tx), y + 9, label, 2, ink);
     }
     image::write_png(path, im);
