@@ -38,6 +38,7 @@ add_library(s2d_engine STATIC
   features/feature_backend.cpp
   features/describe.cpp
   features/galf_gpu.cpp
+  features/feature_pass_gpu.cpp
   features/vkfft_glue.cpp
   index/vocabulary.cpp
   index/tfidf.cpp

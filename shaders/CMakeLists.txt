@@ -10,6 +10,11 @@ s2d_add_shaders(TARGET s2d_shaders SOURCES
   skeleton_zhang_suen.comp.glsl
   galf_filter.comp.glsl
   galf_magnitude.comp.glsl
+  galf_occupancy.comp.glsl
+  galf_compact.comp.glsl
+  galf_load.comp.glsl
+  galf_integral.comp.glsl
+  galf_describe.comp.glsl
   assign_words.comp.glsl
   score_histograms.comp.glsl
   studio_image.vert.glsl

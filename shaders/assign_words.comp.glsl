@@ -31,12 +31,15 @@ layout(set = 0, binding = 1, std140) uniform Norms { vec4 norms[kChunkNorms]; };
 layout(set = 1, binding = 0) uniform samplerBuffer features;
 layout(buffer_reference, std430, buffer_reference_align = 4) buffer Floats { float f[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) buffer Words { uint w[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Count { uint n; };
 layout(push_constant, std430) uniform PushBlock { AssignPush pc; };
 
 void main() {
     // Each invocation takes kPerLane consecutive features, so every centroid value it loads
     // (a scalar load and a bounds check on lavapipe) feeds kPerLane multiply-adds.
     uint first = gl_GlobalInvocationID.x * kPerLane;
+    uint count = pc.count_ref != 0ul ? min(Count(pc.count_ref).n, pc.count) : pc.count;
+    if (first >= count) return;  // a whole invocation past the end (an indirect dispatch's last group)
     vec4 x[kPerLane][kQuads];
     float best[kPerLane];
     uint best_word[kPerLane];
@@ -44,7 +47,7 @@ void main() {
         // Lanes past the end scan too (a feature of zeros), so the code stays uniform; only
         // their result is dropped.
         uint i = first + f;
-        bool live = i < pc.count;
+        bool live = i < count;
         uint safe = live ? i : 0u;
         [[unroll]] for (uint q = 0u; q < kQuads; ++q) {
             vec4 texel = texelFetch(features, int(safe * kQuads + q));  // always in range
@@ -83,7 +86,7 @@ void main() {
     }
     [[unroll]] for (uint f = 0u; f < kPerLane; ++f) {
         uint i = first + f;
-        if (i < pc.count) {
+        if (i < count) {
             Words(pc.words).w[i] = best_word[f];
             Floats(pc.scores).f[i] = best[f];
         }

@@ -8,6 +8,7 @@
 
 #include "engine/contours/contour_cpu.h"
 #include "engine/features/describe.h"
+#include "engine/features/feature_pass_gpu.h"
 #include "engine/features/galf.h"
 #include "engine/features/galf_gpu.h"
 #include "engine/features/normalize.h"
@@ -15,6 +16,7 @@
 #include "engine/features/skeleton_gpu.h"
 #include "engine/features/strokes.h"
 #include "engine/geometry/primitives.h"
+#include "engine/index/assign_gpu.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/test_meshes.h"
 
@@ -347,6 +349,62 @@ TEST_F(FeaturesGpu, DescriberOnVulkanGivesTheCpuWords) {
     std::printf("%zu drawings, %zu words: %zu differ between the Vulkan and CPU paths\n", a.size(), words, differ);
     EXPECT_GT(words, 2000u);
     EXPECT_LE(differ, words / 1000);  // at least 99.9% identical
+}
+
+// The fused pass (thinning, GALF and assignment without the host between them) against the
+// CPU stages one by one, on a real part's drawings (Labeled PSB chair 101 when present, else a
+// torus), two sketches and an empty drawing, in GALF batches of 4 (several transforms per
+// submission, the last one partly empty): the same keypoints, descriptors within 1e-6 of the
+// staged Vulkan path's (the CPU's describe() on the same response maps: the same double
+// arithmetic, but for a multiply-add the CPU compiler may fuse) and 1e-5 of the CPU's
+// (through the responses' 1e-4 of their peak), and the words of at least 99.9% of the
+// features.
+TEST_F(FeaturesGpu, FusedPassMatchesTheCpuStages) {
+    if (!context().has_float64()) GTEST_SKIP() << "the fused pass needs shaderFloat64";
+    geometry::Mesh mesh = testing::labeled_psb("Chair", 101).value_or(geometry::make_torus(1.0f, 0.4f, 96, 48));
+    features::DescribeParams params;
+    features::Describer cpu(params);
+    std::vector<LineImage> drawings = cpu.draw(mesh, contours::ViewSphere(24).frames());
+    for (uint32_t seed : {4u, 5u}) drawings.push_back(cpu.normalize_sketch(wobbly_chair_back(seed)));
+    drawings.push_back(LineImage(320, 320));
+    drawings.erase(drawings.begin() + 17, drawings.end() - 3);  // 17 views: not a multiple of the batch
+    std::vector<features::GalfFeatures> expected;
+    std::vector<float> values;
+    for (const LineImage& d : drawings) {
+        expected.push_back(cpu.features(d));
+        values.insert(values.end(), expected.back().values.begin(), expected.back().values.end());
+    }
+    index::Vocabulary vocabulary = index::train_vocabulary(values, 64, {.words = 300, .max_iterations = 5, .seed = 7});
+    index::WordAssignerGpu assign(context(), vocabulary);
+    features::SkeletonGpu thin(context());
+    features::GalfGpu gabor(context(), 320, params.galf, 4);
+    features::FeaturePassGpu pass(context(), thin, gabor);
+    features::FeaturePassResult got = pass.run(drawings, assign, true);
+    std::vector<features::GalfFeatures> staged = gabor.extract(thin.skeletonize(drawings));
+    ASSERT_EQ(got.words.size(), drawings.size());
+    ASSERT_EQ(got.features.size(), drawings.size());
+    size_t words = 0, differ = 0;
+    double worst = 0.0, worst_staged = 0.0;
+    for (size_t i = 0; i < drawings.size(); ++i) {
+        ASSERT_EQ(got.features[i].keypoints, expected[i].keypoints) << "drawing " << i;
+        ASSERT_EQ(got.features[i].values.size(), expected[i].values.size());
+        ASSERT_EQ(staged[i].values.size(), expected[i].values.size());
+        for (size_t v = 0; v < expected[i].values.size(); ++v) {
+            worst = std::max(worst, double(std::abs(got.features[i].values[v] - expected[i].values[v])));
+            worst_staged = std::max(worst_staged, double(std::abs(got.features[i].values[v] - staged[i].values[v])));
+        }
+        std::vector<uint32_t> cpu_words = index::assign_words(vocabulary, expected[i].values);
+        ASSERT_EQ(got.words[i].size(), cpu_words.size()) << "drawing " << i;
+        for (size_t k = 0; k < cpu_words.size(); ++k) differ += got.words[i][k] != cpu_words[k];
+        words += cpu_words.size();
+    }
+    std::printf("%zu drawings, %zu features: descriptors within %.2e of the CPU's, %.2e of the staged Vulkan path's, %zu words differ\n",
+                drawings.size(), words, worst, worst_staged, differ);
+    EXPECT_TRUE(got.words.back().empty());  // the empty drawing
+    EXPECT_GT(words, 2000u);
+    EXPECT_LT(worst, 1e-5);
+    EXPECT_LT(worst_staged, 1e-6);
+    EXPECT_LE(differ, words / 1000);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "engine/contours/contour_cpu.h"
 #include "engine/contours/contour_mesh.h"
+#include "engine/features/feature_pass_gpu.h"
 #include "engine/features/galf_gpu.h"
 #include "engine/features/line_picture.h"
 #include "engine/features/skeleton.h"
@@ -12,11 +13,13 @@
 
 namespace s2d::features {
 
-// The Vulkan stages, made when first needed: one per stage, and one assigner per vocabulary.
+// The Vulkan stages, made when first needed: one per stage, one assigner per vocabulary, and
+// the fused pass through the first two and an assigner when every stage runs on Vulkan.
 struct Describer::GpuStages {
     std::unique_ptr<SkeletonGpu> thin;
     std::unique_ptr<GalfGpu> gabor;
     std::array<std::unique_ptr<index::WordAssignerGpu>, index::kTermCount> assign;
+    std::unique_ptr<FeaturePassGpu> fused;  // uses thin and gabor: destroyed before them
 };
 
 Describer::Describer(const DescribeParams& params, const Vocabularies* vocabularies, DescribeBackends backends)
@@ -93,21 +96,35 @@ bool Describer::uses_gpu() const {
     return backends_.context && (c.thin.on_gpu || c.gabor.on_gpu || c.assign.on_gpu);
 }
 
+SkeletonGpu& Describer::gpu_thin() const {
+    if (!gpu_->thin) gpu_->thin = std::make_unique<SkeletonGpu>(*backends_.context);
+    return *gpu_->thin;
+}
+
+GalfGpu& Describer::gpu_gabor() const {
+    if (!gpu_->gabor) gpu_->gabor = std::make_unique<GalfGpu>(*backends_.context, params_.normalize.size, params_.galf);
+    return *gpu_->gabor;
+}
+
+index::WordAssignerGpu& Describer::gpu_assign(index::Term term) const {
+    auto& assigner = gpu_->assign[size_t(term)];
+    if (!assigner) assigner = std::make_unique<index::WordAssignerGpu>(*backends_.context, vocabulary(term));
+    return *assigner;
+}
+
 std::vector<GalfFeatures> Describer::features(const std::vector<LineImage>& normalized) const {
     const FeatureBackendChoice& c = backends_.choice;
     const long long count = (long long)normalized.size();
     std::vector<LineImage> thinned(normalized.size());
     if (backends_.context && c.thin.on_gpu) {
-        if (!gpu_->thin) gpu_->thin = std::make_unique<SkeletonGpu>(*backends_.context);
-        if (!normalized.empty()) thinned = gpu_->thin->skeletonize(normalized);
+        if (!normalized.empty()) thinned = gpu_thin().skeletonize(normalized);
     } else {
 #pragma omp parallel for schedule(dynamic)
         for (long long i = 0; i < count; ++i) thinned[size_t(i)] = thin(normalized[size_t(i)]);
     }
     std::vector<GalfFeatures> described(normalized.size());
     if (backends_.context && c.gabor.on_gpu) {
-        if (!gpu_->gabor) gpu_->gabor = std::make_unique<GalfGpu>(*backends_.context, params_.normalize.size, params_.galf);
-        if (!thinned.empty()) described = gpu_->gabor->extract(thinned);
+        if (!thinned.empty()) described = gpu_gabor().extract(thinned);
     } else {
 #pragma omp parallel for schedule(dynamic)
         for (long long i = 0; i < count; ++i) described[size_t(i)] = galf_.extract(thinned[size_t(i)]);
@@ -117,6 +134,14 @@ std::vector<GalfFeatures> Describer::features(const std::vector<LineImage>& norm
 
 std::vector<Words> Describer::words(index::Term term, const std::vector<LineImage>& normalized) const {
     const index::Vocabulary& vocab = vocabulary(term);
+    const FeatureBackendChoice& c = backends_.choice;
+    if (backends_.context && c.thin.on_gpu && c.gabor.on_gpu && c.assign.on_gpu && backends_.context->has_float64()) {
+        // Every stage on Vulkan: one fused pass, the drawings' data never back on the host
+        // (it sums descriptors in double; without shaderFloat64 the stages run one by one).
+        if (normalized.empty()) return {};
+        if (!gpu_->fused) gpu_->fused = std::make_unique<FeaturePassGpu>(*backends_.context, gpu_thin(), gpu_gabor());
+        return gpu_->fused->run(normalized, gpu_assign(term)).words;
+    }
     std::vector<GalfFeatures> described = features(normalized);
     std::vector<Words> out(described.size());
     if (!(backends_.context && backends_.choice.assign.on_gpu)) {
@@ -127,9 +152,7 @@ std::vector<Words> Describer::words(index::Term term, const std::vector<LineImag
     // Every drawing's features in one assignment: one submission for the whole batch.
     std::vector<float> all;
     for (const GalfFeatures& f : described) all.insert(all.end(), f.values.begin(), f.values.end());
-    auto& assigner = gpu_->assign[size_t(term)];
-    if (!assigner && !all.empty()) assigner = std::make_unique<index::WordAssignerGpu>(*backends_.context, vocab);
-    std::vector<uint32_t> words = all.empty() ? std::vector<uint32_t>{} : assigner->assign(all);
+    std::vector<uint32_t> words = all.empty() ? std::vector<uint32_t>{} : gpu_assign(term).assign(all);
     size_t at = 0;
     for (size_t i = 0; i < described.size(); ++i) {
         const size_t n = described[i].count();

@@ -25,8 +25,14 @@
 namespace s2d::gpu {
 class Context;
 }
+namespace s2d::index {
+class WordAssignerGpu;
+}
 
 namespace s2d::features {
+
+class GalfGpu;
+class SkeletonGpu;
 
 // Every parameter that decides what a drawing's words are. A database stores it whole.
 struct DescribeParams {
@@ -109,6 +115,10 @@ public:
 
 private:
     struct GpuStages;
+    SkeletonGpu& gpu_thin() const;  // the Vulkan stages, made on first use
+    GalfGpu& gpu_gabor() const;
+    index::WordAssignerGpu& gpu_assign(index::Term term) const;
+
     DescribeParams params_;
     GalfExtractor galf_;
     const Vocabularies* vocabularies_;

@@ -16,6 +16,26 @@ std::mutex& planner_mutex() {
     static std::mutex m;
     return m;
 }
+// A pixel coordinate of the image on the response grid (response pixel k covers image pixels
+// [k*step, (k+1)*step), sampled at k*step).
+int on_response_grid(float x, int step) { return int(std::lround(x / float(step))); }
+
+GalfGeometry make_geometry(int n, const GalfParams& params) {
+    GalfGeometry g;
+    const float patch = params.feature_size * float(n);
+    const float cell = patch / float(params.cells);
+    for (int k = 0; k < params.grid; ++k) {
+        const float c = keypoint_coordinate(k, params.grid, n);
+        g.patch_lo.push_back(int(std::lround(c - 0.5f * patch)));
+        g.patch_hi.push_back(int(std::lround(c + 0.5f * patch)));
+        for (int i = 0; i < params.cells; ++i) {
+            g.cell_lo.push_back(on_response_grid(c - 0.5f * patch + float(i) * cell, params.response_step));
+            g.cell_hi.push_back(on_response_grid(c - 0.5f * patch + float(i + 1) * cell, params.response_step));
+        }
+    }
+    return g;
+}
+
 }  // namespace
 
 struct GalfExtractor::Plans {
@@ -34,6 +54,7 @@ GalfExtractor::GalfExtractor(int image_size, const GalfParams& params) : size_(i
         throw std::invalid_argument("GALF parameters must be positive");
     if (params.response_step < 1 || image_size % params.response_step != 0)
         throw std::invalid_argument("GALF response step must divide the image size");
+    geometry_ = make_geometry(image_size, params);
     const int n = size_;
     const int m = response_size();
     const float f0 = params.peak_frequency;
@@ -125,7 +146,7 @@ std::vector<std::vector<float>> GalfExtractor::responses(const LineImage& image)
 }
 
 GalfFeatures GalfExtractor::describe(const LineImage& image, const std::vector<std::vector<float>>& maps) const {
-    const int n = size_, m = response_size(), step = params_.response_step;
+    const int n = size_, m = response_size();
     // Summed-area tables (one row and column of zeros in front) of a side x side grid.
     auto integral = [](int side, auto value) {
         const int stride = side + 1;
@@ -151,32 +172,24 @@ GalfFeatures GalfExtractor::describe(const LineImage& image, const std::vector<s
         if (x1 <= x0 || y1 <= y0) return 0.0;
         return t[size_t(y1) * stride + x1] - t[size_t(y0) * stride + x1] - t[size_t(y1) * stride + x0] + t[size_t(y0) * stride + x0];
     };
-    // A pixel coordinate of the image on the response grid (response pixel k covers image
-    // pixels [k*step, (k+1)*step), sampled at k*step).
-    auto on_grid = [step](float x) { return int(std::lround(x / float(step))); };
+    const GalfGeometry& g = geometry_;
+    const int cells = params_.cells;
 
     GalfFeatures f;
     f.dims = params_.dims();
-    const float patch = params_.feature_size * float(n);
-    const float cell = patch / float(params_.cells);
     std::vector<float> d(size_t(f.dims));
     for (int gy = 0; gy < params_.grid; ++gy)
         for (int gx = 0; gx < params_.grid; ++gx) {
-            float cx = keypoint_coordinate(gx, params_.grid, n), cy = keypoint_coordinate(gy, params_.grid, n);
-            int px0 = int(std::lround(cx - 0.5f * patch)), py0 = int(std::lround(cy - 0.5f * patch));
-            int px1 = int(std::lround(cx + 0.5f * patch)), py1 = int(std::lround(cy + 0.5f * patch));
-            if (box_sum(lines, n, px0, py0, px1, py1) == 0.0) {
+            if (box_sum(lines, n, g.patch_lo[size_t(gx)], g.patch_lo[size_t(gy)], g.patch_hi[size_t(gx)], g.patch_hi[size_t(gy)]) == 0.0) {
                 ++f.empty_patches;
                 continue;
             }
             double norm2 = 0.0;
             size_t k = 0;
-            for (int j = 0; j < params_.cells; ++j)
-                for (int i = 0; i < params_.cells; ++i) {
-                    int x0 = on_grid(cx - 0.5f * patch + float(i) * cell);
-                    int y0 = on_grid(cy - 0.5f * patch + float(j) * cell);
-                    int x1 = on_grid(cx - 0.5f * patch + float(i + 1) * cell);
-                    int y1 = on_grid(cy - 0.5f * patch + float(j + 1) * cell);
+            for (int j = 0; j < cells; ++j)
+                for (int i = 0; i < cells; ++i) {
+                    const size_t cx = size_t(gx * cells + i), cy = size_t(gy * cells + j);
+                    int x0 = g.cell_lo[cx], x1 = g.cell_hi[cx], y0 = g.cell_lo[cy], y1 = g.cell_hi[cy];
                     // Mean over the whole cell area: pixels outside the image count as zero.
                     double area = double(std::max(1, (x1 - x0) * (y1 - y0)));
                     for (const auto& t : tables) {

@@ -45,6 +45,15 @@ struct GalfFeatures {
     size_t count() const { return keypoints.size(); }
 };
 
+// Where each keypoint's patch and cells lie, the same for x and y (the grid is square): one
+// table that the CPU describe() and the GPU descriptor kernel both read, so both cut the
+// patches at the same pixels. Bounds are half-open and unclamped (a patch at the border
+// reaches past the image; pixels outside count as zero).
+struct GalfGeometry {
+    std::vector<int> patch_lo, patch_hi;  // per grid index: the patch, in image pixels
+    std::vector<int> cell_lo, cell_hi;    // per grid index * cells + cell: the cells, in response pixels
+};
+
 // Filters and FFT plans for one image size; extract() may be called from several threads.
 class GalfExtractor {
 public:
@@ -65,11 +74,13 @@ public:
     // The frequency-domain filter of one orientation on the response grid's frequencies:
     // response_size()^2 values in FFT order (index (ky, kx), negative frequencies wrapped).
     const std::vector<float>& filter(int orientation) const { return filters_[size_t(orientation)]; }
+    const GalfGeometry& geometry() const { return geometry_; }
 
 private:
     struct Plans;
     int size_;
     GalfParams params_;
+    GalfGeometry geometry_;
     std::vector<std::vector<float>> filters_;
     std::unique_ptr<Plans> plans_;
 };

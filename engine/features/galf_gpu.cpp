@@ -78,7 +78,8 @@ GalfGpu::GalfGpu(gpu::Context& context, int image_size, const GalfParams& params
     s.spectrum = gpu::Buffer(context, s.spectrum_size, 0, gpu::MemoryKind::DeviceLocal);
     s.filtered = gpu::Buffer(context, s.filtered_size, 0, gpu::MemoryKind::DeviceLocal);
     s.filters = gpu::Buffer(context, VkDeviceSize(s.m2) * 4 * s.orientations, 0, gpu::MemoryKind::Upload);
-    s.responses = gpu::Buffer(context, VkDeviceSize(s.m2) * 4 * s.orientations * uint32_t(batch), 0, gpu::MemoryKind::DeviceLocal);
+    s.responses = gpu::Buffer(context, VkDeviceSize(s.m2) * 4 * s.orientations * uint32_t(batch), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                              gpu::MemoryKind::DeviceLocal);
     s.readback = gpu::Buffer(context, s.responses.size(), 0, gpu::MemoryKind::Readback);
     auto* f = static_cast<float*>(s.filters.mapped());
     for (uint32_t o = 0; o < s.orientations; ++o) std::memcpy(f + size_t(o) * s.m2, cpu_.filter(int(o)).data(), s.m2 * 4);
@@ -108,6 +109,27 @@ GalfGpu::~GalfGpu() = default;
 
 double GalfGpu::last_gpu_ms() const { return state_->gpu_ms; }
 
+uint32_t GalfGpu::batch() const { return uint32_t(state_->batch); }
+const gpu::Buffer& GalfGpu::spectrum() const { return state_->spectrum; }
+const gpu::Buffer& GalfGpu::response_maps() const { return state_->responses; }
+
+void GalfGpu::record_transform(VkCommandBuffer cmd) const {
+    State& s = *state_;
+    gpu_layout::GalfPush push{s.spectrum.address(), s.filtered.address(), s.filters.address(), s.responses.address(),
+                              s.n, s.m, s.orientations, uint32_t(s.batch), 1.0f / float(s.n2), 0, 0, 0};
+    check_vkfft(s2d_fft_append(s.forward, &cmd, 0), "forward transform");
+    gpu::compute_to_compute_barrier(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.filter_pipeline.pipeline.get());
+    vkCmdPushConstants(cmd, s.filter_pipeline.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
+    vkCmdDispatch(cmd, (s.m2 + 255) / 256, s.orientations, uint32_t(s.batch));
+    gpu::compute_to_compute_barrier(cmd);
+    check_vkfft(s2d_fft_append(s.inverse, &cmd, 1), "inverse transform");
+    gpu::compute_to_compute_barrier(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.magnitude_pipeline.pipeline.get());
+    vkCmdPushConstants(cmd, s.magnitude_pipeline.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
+    vkCmdDispatch(cmd, (s.m2 * s.orientations * uint32_t(s.batch) + 255) / 256, 1, 1);
+}
+
 std::vector<std::vector<std::vector<float>>> GalfGpu::responses(const std::vector<LineImage>& images) {
     State& s = *state_;
     const int n = cpu_.image_size();
@@ -124,8 +146,6 @@ std::vector<std::vector<std::vector<float>>> GalfGpu::responses(const std::vecto
             float* dst = up + size_t(i) * s.n2 * 2;
             for (uint32_t p = 0; p < s.n2; ++p) dst[2 * p] = im.pixels[p] ? 1.0f : 0.0f;
         }
-        gpu_layout::GalfPush push{s.spectrum.address(), s.filtered.address(), s.filters.address(), s.responses.address(),
-                                  s.n, s.m, s.orientations, uint32_t(s.batch), 1.0f / float(s.n2), 0, 0, 0};
         s.context.submit_and_wait([&](VkCommandBuffer cmd) {
             s.timer.reset(cmd);
             VkBufferCopy region{0, 0, s.spectrum_size};
@@ -133,17 +153,7 @@ std::vector<std::vector<std::vector<float>>> GalfGpu::responses(const std::vecto
             gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
             s.timer.stamp(cmd, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
-            check_vkfft(s2d_fft_append(s.forward, &cmd, 0), "forward transform");
-            gpu::compute_to_compute_barrier(cmd);
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.filter_pipeline.pipeline.get());
-            vkCmdPushConstants(cmd, s.filter_pipeline.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
-            vkCmdDispatch(cmd, (s.m2 + 255) / 256, s.orientations, uint32_t(s.batch));
-            gpu::compute_to_compute_barrier(cmd);
-            check_vkfft(s2d_fft_append(s.inverse, &cmd, 1), "inverse transform");
-            gpu::compute_to_compute_barrier(cmd);
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.magnitude_pipeline.pipeline.get());
-            vkCmdPushConstants(cmd, s.magnitude_pipeline.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
-            vkCmdDispatch(cmd, (s.m2 * s.orientations * uint32_t(s.batch) + 255) / 256, 1, 1);
+            record_transform(cmd);
             gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
             s.timer.stamp(cmd, 1, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/features/galf.h"
+#include "engine/gpu/buffer.h"
 #include "engine/gpu/context.h"
 
 namespace s2d::features {
@@ -26,6 +27,17 @@ public:
 
     const GalfExtractor& cpu() const { return cpu_; }
     double last_gpu_ms() const;
+
+    // For passes that keep their data on the device (feature_pass_gpu.h): images per transform,
+    // the buffer a transform reads (batch() images of n^2 complex values, row-major; slots past
+    // the live images must be zero), and the one it writes (batch() by orientations response
+    // maps of response_size()^2 floats; it is also a uniform texel buffer).
+    uint32_t batch() const;
+    const gpu::Buffer& spectrum() const;
+    const gpu::Buffer& response_maps() const;
+    // Records forward transform, filters, inverse transforms and magnitudes. The spectrum must
+    // be written and made visible to compute shaders before; the caller puts a barrier after.
+    void record_transform(VkCommandBuffer cmd) const;
 
 private:
     struct State;

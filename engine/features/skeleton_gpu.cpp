@@ -33,11 +33,7 @@ std::vector<LineImage> SkeletonGpu::skeletonize(std::span<const LineImage> image
     for (const LineImage& im : images)
         if (im.width != w || im.height != h) throw std::invalid_argument("skeleton batch images differ in size");
     if (w <= 0 || h <= 0) throw std::invalid_argument("skeleton batch of empty images");
-    // As many images a run as one texel buffer (and one dispatch's grid) can hold.
-    const size_t words_per_image = size_t(words_per_row(w)) * size_t(h);
-    const size_t by_texels = gpu::descriptor_limits(context_).texel_elements / words_per_image;
-    const size_t by_grid = size_t(65535) * 64 / words_per_image;
-    const size_t per_run = std::max<size_t>(1, std::min(by_texels, by_grid));
+    const size_t per_run = images_per_run(w, h);
     std::vector<LineImage> out;
     out.reserve(images.size());
     int most = 0;
@@ -47,22 +43,49 @@ std::vector<LineImage> SkeletonGpu::skeletonize(std::span<const LineImage> image
     return out;
 }
 
+size_t SkeletonGpu::images_per_run(int width, int height) const {
+    const size_t words_per_image = size_t(words_per_row(width)) * size_t(height);
+    const size_t by_texels = gpu::descriptor_limits(context_).texel_elements / words_per_image;
+    const size_t by_grid = size_t(65535) * 64 / words_per_image;
+    return std::max<size_t>(1, std::min(by_texels, by_grid));
+}
+
 int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineImage>& out) {
     const int w = images[0].width, h = images[0].height;
-    const uint32_t per_row = words_per_row(w), n = uint32_t(images.size());
-    const size_t words_per_image = size_t(per_row) * size_t(h);
+    const uint32_t n = uint32_t(images.size());
+    const size_t words_per_image = size_t(words_per_row(w)) * size_t(h);
     const VkDeviceSize bytes = VkDeviceSize(words_per_image) * n * sizeof(uint32_t);
     gpu::Buffer staging(context_, bytes, 0, gpu::MemoryKind::Upload);
     gpu::Buffer a(context_, bytes, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, gpu::MemoryKind::DeviceLocal);
     gpu::Buffer b(context_, bytes, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, gpu::MemoryKind::DeviceLocal);
+    gpu::Buffer readback(context_, bytes, 0, gpu::MemoryKind::Readback);
+    auto* up = static_cast<uint32_t*>(staging.mapped());
+    for (uint32_t i = 0; i < n; ++i) pack_bits(images[i], up + size_t(i) * words_per_image);
+    const int most = thin_resident(a, b, n, w, h, [&](VkCommandBuffer cmd) {
+        VkBufferCopy region{0, 0, bytes};
+        vkCmdCopyBuffer(cmd, staging.handle(), a.handle(), 1, &region);
+    });
+    context_.submit_and_wait([&](VkCommandBuffer cmd) {
+        VkBufferCopy region{0, 0, bytes};
+        vkCmdCopyBuffer(cmd, a.handle(), readback.handle(), 1, &region);
+        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                            VK_ACCESS_2_HOST_READ_BIT);
+    });
+    readback.invalidate();
+    const auto* result = static_cast<const uint32_t*>(readback.mapped());
+    for (uint32_t i = 0; i < n; ++i) out.push_back(unpack_bits(result + size_t(i) * words_per_image, w, h));
+    return most;
+}
+
+int SkeletonGpu::thin_resident(const gpu::Buffer& a, const gpu::Buffer& b, uint32_t n, int w, int h,
+                               const std::function<void(VkCommandBuffer)>& first) {
+    const uint32_t per_row = words_per_row(w);
+    const VkDeviceSize bytes = VkDeviceSize(per_row) * uint32_t(h) * n * sizeof(uint32_t);
+    if (a.size() < bytes || b.size() < bytes) throw std::invalid_argument("thinning buffers smaller than their images");
     gpu::Buffer flags(context_, VkDeviceSize(kIterationsPerSubmission) * n * sizeof(uint32_t), 0, gpu::MemoryKind::Readback);
     gpu::Buffer active(context_, VkDeviceSize(n) * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
     auto* is_active = static_cast<uint32_t*>(active.mapped());
     std::fill_n(is_active, n, 1u);
-    gpu::Buffer readback(context_, bytes, 0, gpu::MemoryKind::Readback);
-    auto* up = static_cast<uint32_t*>(staging.mapped());
-    for (uint32_t i = 0; i < n; ++i) pack_bits(images[i], up + size_t(i) * words_per_image);
-
     gpu::UniqueBufferView view_a = gpu::create_texel_view(context_, a, VK_FORMAT_R32_UINT, 0, bytes);
     gpu::UniqueBufferView view_b = gpu::create_texel_view(context_, b, VK_FORMAT_R32_UINT, 0, bytes);
     gpu::DescriptorSets sets(context_, {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}, 2);
@@ -92,10 +115,7 @@ int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineI
         if (done > limit) throw std::runtime_error("Zhang-Suen thinning did not converge");
         const int batch = kIterationsPerSubmission;
         context_.submit_and_wait([&](VkCommandBuffer cmd) {
-            if (done == 0) {
-                VkBufferCopy region{0, 0, bytes};
-                vkCmdCopyBuffer(cmd, staging.handle(), a.handle(), 1, &region);
-            }
+            if (done == 0 && first) first(cmd);
             vkCmdFillBuffer(cmd, flags.handle(), 0, VK_WHOLE_SIZE, 0);
             gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
@@ -121,15 +141,6 @@ int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineI
         }
         done += batch;
     }
-    context_.submit_and_wait([&](VkCommandBuffer cmd) {
-        VkBufferCopy region{0, 0, bytes};
-        vkCmdCopyBuffer(cmd, a.handle(), readback.handle(), 1, &region);
-        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                            VK_ACCESS_2_HOST_READ_BIT);
-    });
-    readback.invalidate();
-    const auto* result = static_cast<const uint32_t*>(readback.mapped());
-    for (uint32_t i = 0; i < n; ++i) out.push_back(unpack_bits(result + size_t(i) * words_per_image, w, h));
     return most;
 }
 

@@ -3,6 +3,7 @@
 // skeleton.h as compute passes over every image at once, on bit-packed rows (an invocation
 // walks a 32-pixel column of a 32-row strip), two iterations to a submission, repeated until a
 // whole iteration removes nothing from any image. Equal to skeletonize() bit for bit.
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -20,6 +21,17 @@ public:
     // All images must have the same size. `iterations`: as SkeletonReport's, the most any
     // image of the batch took.
     std::vector<LineImage> skeletonize(std::span<const LineImage> images, int* iterations = nullptr);
+
+    // For passes that keep their data on the device (feature_pass_gpu.h). The most images of
+    // width x height one thin_resident() may take (one texel buffer, one dispatch's grid):
+    size_t images_per_run(int width, int height) const;
+    // Thins `count` bit-packed images (bit_image.h's layout, one after another) in place in
+    // `images`, with `scratch` of the same size; both need uniform-texel-buffer usage. `first`
+    // records into the first submission, before the passes (e.g. the upload into `images`);
+    // the passes end with a barrier that makes their writes visible to compute shaders and
+    // copies. Returns the iterations (the most any image took).
+    int thin_resident(const gpu::Buffer& images, const gpu::Buffer& scratch, uint32_t count, int width, int height,
+                      const std::function<void(VkCommandBuffer)>& first = {});
 
 private:
     // One run over images that fit one texel buffer; returns its iteration count.

@@ -9,12 +9,11 @@
 
 #include "engine/gpu/image.h"
 #include "engine/gpu/timer.h"
-#include "shaders/shared/assign_push.h"
 
 namespace s2d::index {
 namespace {
 
-static_assert(sizeof(gpu_layout::AssignPush) == 32);
+static_assert(sizeof(gpu_layout::AssignPush) == 40);
 constexpr uint32_t kGroupWords = S2D_ASSIGN_GROUP_WORDS;
 constexpr uint32_t kPerLane = S2D_ASSIGN_PER_LANE;
 
@@ -117,37 +116,44 @@ std::vector<uint32_t> WordAssignerGpu::assign(std::span<const float> features) {
     }
 
     gpu::GpuTimer timer(context_, 2);
-    const uint32_t vocabulary_size = uint32_t(vocabulary_.size());
     context_.submit_and_wait([&](VkCommandBuffer cmd) {
         // The centroid upload of the constructor finished before this submission began.
         timer.reset(cmd);
         timer.stamp(cmd, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline.get());
-        for (uint32_t k = 0; k < chunk_sets_.size(); ++k) {
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 0, 1, &chunk_sets_[k], 0, nullptr);
-            for (uint32_t group = 0; group < chunk_words_; group += kGroupWords) {
-                const uint32_t first_word = k * chunk_words_ + group;
-                if (first_word >= vocabulary_size) break;
-                // Each group reads the best words the one before it wrote.
-                if (first_word > 0) gpu::compute_to_compute_barrier(cmd);
-                for (uint32_t r = 0; r < ranges; ++r) {
-                    const uint32_t base = r * per_range, n = std::min(per_range, count - base);
-                    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 1, 1, &range_sets[r], 0, nullptr);
-                    gpu_layout::AssignPush push{words.address() + VkDeviceSize(base) * 4, scores.address() + VkDeviceSize(base) * 4, n,
-                                                first_word, group, 0};
-                    vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
-                    vkCmdDispatch(cmd, (n + 64 * kPerLane - 1) / (64 * kPerLane), 1, 1);
-                }
-            }
+        for (uint32_t r = 0; r < ranges; ++r) {
+            const uint32_t base = r * per_range, n = std::min(per_range, count - base);
+            if (r > 0) gpu::compute_to_compute_barrier(cmd);
+            record(cmd, {range_sets[r], words.address() + VkDeviceSize(base) * 4, scores.address() + VkDeviceSize(base) * 4, n});
         }
-        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                            VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
         timer.stamp(cmd, 1, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
     });
     gpu_ms_ = timer.read_ms(2)[1];
     words.invalidate();
     const auto* w = static_cast<const uint32_t*>(words.mapped());
     return std::vector<uint32_t>(w, w + count);
+}
+
+void WordAssignerGpu::record(VkCommandBuffer cmd, const AssignTarget& target) const {
+    const uint32_t vocabulary_size = uint32_t(vocabulary_.size());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 1, 1, &target.features, 0, nullptr);
+    for (uint32_t k = 0; k < chunk_sets_.size(); ++k) {
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 0, 1, &chunk_sets_[k], 0, nullptr);
+        for (uint32_t group = 0; group < chunk_words_; group += kGroupWords) {
+            const uint32_t first_word = k * chunk_words_ + group;
+            if (first_word >= vocabulary_size) break;
+            // Each group reads the best words the one before it wrote.
+            if (first_word > 0) gpu::compute_to_compute_barrier(cmd);
+            gpu_layout::AssignPush push{target.words, target.scores, target.count_ref, target.count, first_word, group, 0};
+            vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
+            if (target.indirect != VK_NULL_HANDLE)
+                vkCmdDispatchIndirect(cmd, target.indirect, target.indirect_offset);
+            else
+                vkCmdDispatch(cmd, (target.count + kFeaturesPerGroup - 1) / kFeaturesPerGroup, 1, 1);
+        }
+    }
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
 }
 
 }  // namespace s2d::index

@@ -12,15 +12,36 @@
 #include "engine/gpu/pipeline.h"
 #include "engine/gpu/descriptor_sets.h"
 #include "engine/index/vocabulary.h"
+#include "shaders/shared/assign_push.h"
 
 namespace s2d::index {
 
+// What one recorded assignment reads and writes.
+struct AssignTarget {
+    VkDescriptorSet features = VK_NULL_HANDLE;  // a set whose binding 0 is the features as RGBA32F texels
+    VkDeviceAddress words = 0, scores = 0;      // count uints and floats
+    uint32_t count = 0;                         // features (the capacity, when count_ref is set)
+    // A pass that computes the count on the device gives its address and an indirect dispatch
+    // (VkDispatchIndirectCommand: ceil(count / kFeaturesPerGroup) groups) instead.
+    VkDeviceAddress count_ref = 0;
+    VkBuffer indirect = VK_NULL_HANDLE;
+    VkDeviceSize indirect_offset = 0;
+};
+
 class WordAssignerGpu {
 public:
+    static constexpr uint32_t kFeaturesPerGroup = 64 * S2D_ASSIGN_PER_LANE;
+
     // `dims` must be a multiple of 4.
     WordAssignerGpu(gpu::Context& context, const Vocabulary& vocabulary);
     std::vector<uint32_t> assign(std::span<const float> features);
     double last_gpu_ms() const { return gpu_ms_; }
+
+    const Vocabulary& vocabulary() const { return vocabulary_; }
+    // Records the scan of the whole vocabulary; the features must be visible to compute
+    // shaders. Ends with a barrier that makes words and scores visible to copies and the host.
+    // A single range of features (at most descriptor_limits().texel_elements / (dims / 4)).
+    void record(VkCommandBuffer cmd, const AssignTarget& target) const;
 
 private:
     gpu::Context& context_;

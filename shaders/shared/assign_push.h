@@ -21,6 +21,8 @@ using uint = uint32_t;
 struct AssignPush {
     uint64_t words;      // count uints: the nearest word so far, then the nearest word
     uint64_t scores;     // count floats: the best score so far (read when first_word > 0)
+    uint64_t count_ref;  // when not 0: a uint on the device that holds the count (a pass that
+                         // computes it there), and `count` is only the buffers' capacity
     uint count;          // features in the bound texel buffer
     uint first_word;     // the group's first word in the vocabulary
     uint chunk_word;     // the group's first word within the bound chunk

@@ -12,6 +12,7 @@
 #include "engine/contours/contour_renderer.h"
 #include "engine/contours/view_sphere.h"
 #include "engine/features/describe.h"
+#include "engine/features/feature_pass_gpu.h"
 #include "engine/features/galf.h"
 #include "engine/features/galf_gpu.h"
 #include "engine/features/normalize.h"
@@ -223,7 +224,8 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
     {
         say("thinning, Gabor and assignment together");
         StageResult s{"describe", "images", images};
-        s.note = "a drawing to its words (thin, GALF, assign); CPU: images in parallel; Vulkan: every stage on the device";
+        s.note = "a drawing to its words (thin, GALF, assign); CPU: images in parallel; Vulkan: the fused pass, one submission "
+                 "from the thinned images to the words (the host reads only thinning's convergence flags and the words)";
         features::Vocabularies vocabularies;
         vocabularies.fill(in.vocabulary);
         features::Describer cpu({}, &vocabularies);
@@ -236,7 +238,35 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         all_vulkan.thin.on_gpu = all_vulkan.gabor.on_gpu = all_vulkan.assign.on_gpu = true;
         features::Describer gpu({}, &vocabularies, {&context, all_vulkan});
         s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.words(index::Term::Sketch, in.normalized); }, min_seconds);
+        // Where the fused pass's time goes, from one more run with its timestamps.
+        if (!context.has_float64()) {
+            s.note += "; this device lacks shaderFloat64, so its Vulkan stages ran one by one, not fused";
+        } else {
+            features::SkeletonGpu thin(context);
+            features::GalfGpu gabor(context, in.normalized.front().width);
+            index::WordAssignerGpu assign(context, in.vocabulary);
+            features::FeaturePassGpu pass(context, thin, gabor);
+            pass.run(in.normalized, assign);  // the first run compiles its pipelines
+            pass.run(in.normalized, assign);
+            s.note += "; its time for the " + std::to_string(images) + " images: " + pass.last_times().summary();
+        }
         report.stages.push_back(s);
+
+        // The same stages on Vulkan one after another, each reading its input from the host and
+        // writing its output back: what the fused pass saves.
+        StageResult staged{"describe-staged", "images", images};
+        staged.note = "as describe, the Vulkan stages run separately, every intermediate back on the host (descriptors assembled there)";
+        staged.cpu_per_s = s.cpu_per_s;
+        features::SkeletonGpu thin(context);
+        features::GalfGpu gabor(context, in.normalized.front().width);
+        index::WordAssignerGpu assign(context, in.vocabulary);
+        staged.vulkan_per_s = double(images) / seconds_per_call([&] {
+            std::vector<features::GalfFeatures> described = gabor.extract(thin.skeletonize(in.normalized));
+            std::vector<float> all;
+            for (const features::GalfFeatures& f : described) all.insert(all.end(), f.values.begin(), f.values.end());
+            assign.assign(all);
+        }, min_seconds);
+        report.stages.push_back(staged);
     }
     {
         say("a database build both ways");
