@@ -3,7 +3,7 @@
 // GALF descriptors of one batch's kept keypoints (GalfExtractor::describe): the mean response
 // of each orientation in each cell of the patch, L2-normalised, written to the keypoint's slot
 // of the packed descriptor array the word assignment reads. One invocation per image and
-// keypoint. Cell sums come from the summed-area tables galf_integral made, in the CPU's double
+// keypoint (the grid is (keypoints, slots)). Cell sums come from the summed-area tables galf_integral made, in the CPU's double
 // arithmetic and order, so the descriptors are the CPU's (but where a compiler fuses the CPU's
 // norm into a multiply-add: then within one float rounding).
 #extension GL_EXT_buffer_reference : require
@@ -40,9 +40,8 @@ float64_t box_sum(int table, int side, int x0, int y0, int x1, int y1) {
 
 void main() {
     uint keypoints = pc.grid * pc.grid;
-    uint id = gl_GlobalInvocationID.x;
-    if (id >= keypoints * pc.batch) return;
-    uint slot = id / keypoints, k = id % keypoints;
+    uint k = gl_GlobalInvocationID.x, slot = gl_GlobalInvocationID.y;
+    if (k >= keypoints) return;
     uint image = pc.first + slot;
     if (image >= pc.images) return;
     uint at = image * keypoints + k;

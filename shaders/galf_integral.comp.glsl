@@ -5,6 +5,7 @@
 // value one row up), so the tables are the CPU's bit for bit. Pass 0: one invocation per row
 // of a map writes the row's running sums; pass 1: one invocation per column adds them down.
 // Row 0 and column 0 stay zero (the buffer is cleared when made and never written there).
+// The grid is (lines, maps).
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_shader_explicit_arithmetic_types_float64 : require
 #include "shared/galf_pass_push.h"
@@ -16,10 +17,8 @@ layout(push_constant, std430) uniform PushBlock { GalfPassPush pc; };
 
 void main() {
     uint m = pc.response_size, stride = m + 1u;
-    uint maps = pc.batch * pc.orientations;
-    uint id = gl_GlobalInvocationID.x;
-    if (id >= maps * m) return;
-    uint map = id / m, line = id % m;
+    uint line = gl_GlobalInvocationID.x, map = gl_GlobalInvocationID.y;
+    if (line >= m) return;
     Doubles t = Doubles(pc.tables);
     uint table = map * stride * stride;
     if (pc.pass == 0u) {

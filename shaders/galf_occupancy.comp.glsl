@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // Which GALF keypoints keep a descriptor: those whose patch holds a line pixel of the thinned
 // image (GalfExtractor::describe's first test), one invocation per image and keypoint, on the
-// bit-packed rows the thinning left on the device.
+// bit-packed rows the thinning left on the device. The grid is (keypoints, images): lavapipe
+// does an integer division by a value it cannot see one lane at a time.
 #extension GL_EXT_buffer_reference : require
 #include "shared/galf_pass_push.h"
 
@@ -20,9 +21,9 @@ uint bit_range(int lo, int hi) {
 
 void main() {
     uint keypoints = pc.grid * pc.grid;
-    uint id = gl_GlobalInvocationID.x;
-    if (id >= keypoints * pc.images) return;
-    uint image = id / keypoints, k = id % keypoints;
+    uint k = gl_GlobalInvocationID.x, image = gl_GlobalInvocationID.y;
+    if (k >= keypoints) return;
+    uint id = image * keypoints + k;
     uint gx = k % pc.grid, gy = k / pc.grid;
     Ints g = Ints(pc.geometry);
     int n = int(pc.size);

@@ -174,14 +174,14 @@ void FeaturePassGpu::run_chunk(const LineImage* drawings, size_t count, const in
                                   k.tables.address(), uint32_t(n), per_row, uint32_t(params.grid), uint32_t(galf.response_size()),
                                   images, 0, gabor_.batch(), index::WordAssignerGpu::kFeaturesPerGroup, 0,
                                   uint32_t(params.orientations)};
-    const uint32_t table_lines = gabor_.batch() * uint32_t(params.orientations) * uint32_t(galf.response_size());
+    const uint32_t m = uint32_t(galf.response_size()), maps = gabor_.batch() * uint32_t(params.orientations);
     const uint32_t batch = gabor_.batch();
     // GalfGpu's and VkFFT's kernels bind their own layouts, so set 0 is bound before each dispatch.
-    auto dispatch = [&](VkCommandBuffer cmd, const gpu::Pipeline& p, uint32_t group_count) {
+    auto dispatch = [&](VkCommandBuffer cmd, const gpu::Pipeline& p, uint32_t x, uint32_t y = 1, uint32_t z = 1) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline.get());
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout.get(), 0, 1, &k.images_set, 0, nullptr);
         vkCmdPushConstants(cmd, p.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
-        vkCmdDispatch(cmd, group_count, 1, 1);
+        vkCmdDispatch(cmd, x, y, z);
         gpu::compute_to_compute_barrier(cmd);
     };
     const uint32_t batches = (images + batch - 1) / batch;
@@ -191,7 +191,7 @@ void FeaturePassGpu::run_chunk(const LineImage* drawings, size_t count, const in
     context_.submit_and_wait([&](VkCommandBuffer cmd) {
         timer.reset(cmd);
         stamp(cmd, kStart);
-        dispatch(cmd, k.occupancy, groups(slots));
+        dispatch(cmd, k.occupancy, groups(keypoints), images);
         push.pass = 0;
         dispatch(cmd, k.compact, groups(images));
         push.pass = 1;
@@ -200,17 +200,17 @@ void FeaturePassGpu::run_chunk(const LineImage* drawings, size_t count, const in
         for (uint32_t b = 0; b < batches; ++b) {
             const uint32_t at = kFirstBatch + b * kStampsPerBatch;
             push.first = b * batch;
-            dispatch(cmd, k.load, groups(size_t(batch) * size_t(n) * size_t(n) / 2));
+            dispatch(cmd, k.load, uint32_t(n / 2 + 31) / 32, uint32_t(n), batch);
             stamp(cmd, at);
             gabor_.record_transform(cmd);
             gpu::compute_to_compute_barrier(cmd);
             stamp(cmd, at + 1);
             push.pass = 0;
-            dispatch(cmd, k.integral, groups(table_lines));
+            dispatch(cmd, k.integral, groups(m), maps);
             push.pass = 1;
-            dispatch(cmd, k.integral, groups(table_lines));
+            dispatch(cmd, k.integral, groups(m), maps);
             stamp(cmd, at + 2);
-            dispatch(cmd, k.describe, groups(size_t(batch) * keypoints));
+            dispatch(cmd, k.describe, groups(keypoints), batch);
             stamp(cmd, at + 3);
         }
         // The assignment's dispatch size is the total the compaction wrote.
