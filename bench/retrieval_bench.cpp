@@ -8,7 +8,7 @@
 #include "database/default_database.h"
 #include "database/view_build.h"
 #include "engine/contours/contour_cpu.h"
-#include "engine/evaluation/simulated_sketch.h"
+#include "engine/evaluation/human_sketch.h"
 #include "engine/features/galf.h"
 #include "engine/features/normalize.h"
 #include "engine/features/skeleton.h"
@@ -43,9 +43,9 @@ Fixture& fixture() {
             if (model.object_class != database::ObjectClass::Chair) continue;
             for (uint32_t k = 0; k < model.parts.size(); ++k) {
                 if (model.parts[k].label != "back") continue;
-                contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(model.parts[k].mesh), {sphere[5]}, {});
-                features::LineImage d = features::normalize_image(features::LineImage(li.size, li.size, li.view(0)));
-                x.sketches.push_back(evaluation::simulate_sketch(d, {}, m));
+                assembly::CanvasView canvas;
+                canvas.frame = sphere[5];
+                x.sketches.push_back(features::rasterize(evaluation::human_sketch(model.parts[k].mesh, canvas, {}, m)));
             }
             if (x.placed.empty())
                 for (uint32_t k = 0; k < model.parts.size(); ++k)

@@ -254,25 +254,6 @@ TEST(Retrieval, ContextPrefersTheCandidateOfThePlacedPartsStyle) {
 namespace s2d {
 namespace {
 
-TEST(Evaluation, SimulatedSketchKeepsTheShapeAndLosesDetail) {
-    PartRef back = find(database::ObjectClass::Chair, "back", 0);
-    contours::ViewSphere sphere(6);
-    contours::ContourParams cp;
-    cp.image_size = 128;
-    contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(db().models[back.model].parts[back.part].mesh), {sphere[1]}, cp);
-    features::NormalizeParams n;
-    n.size = 128;
-    features::LineImage drawing = features::normalize_image(features::LineImage(128, 128, li.view(0)), n);
-    features::LineImage a = evaluation::simulate_sketch(drawing, {}, 1), b = evaluation::simulate_sketch(drawing, {}, 1),
-                        c = evaluation::simulate_sketch(drawing, {}, 2);
-    EXPECT_EQ(a.pixels, b.pixels);  // seeded
-    EXPECT_NE(a.pixels, c.pixels);
-    EXPECT_NE(a.pixels, drawing.pixels);
-    EXPECT_GT(a.line_pixels(), drawing.line_pixels() / 4);
-    features::PixelBox da = features::line_bounds(drawing), sa = features::line_bounds(features::normalize_image(a, n));
-    EXPECT_NEAR(sa.width(), da.width(), 0.25 * da.width());  // the large shape survives
-}
-
 TEST(Evaluation, AccuracyExperimentRunsAndGivesRates) {
     evaluation::AccuracyParams p;
     p.scenarios_per_group = 4;

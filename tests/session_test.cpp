@@ -331,17 +331,91 @@ TEST(Rebuild, CloseEnoughIsAGeometricTest) {
     EXPECT_FALSE(evaluation::close_enough(thin, seat, p));
 }
 
+TEST(Rebuild, CloseEnoughAsksForTheTargetsStyleWhereItIsRecorded) {
+    const database::Model& m = db().models[0];
+    const database::Part& seat = m.parts[size_t(m.parts_labelled("seat").at(0))];
+    evaluation::RebuildParams p;
+    nlohmann::json round = {{"seat", "round"}}, square = {{"seat", "square"}};
+    EXPECT_TRUE(evaluation::close_enough(seat, seat, p, &round, &round));
+    EXPECT_FALSE(evaluation::close_enough(seat, seat, p, &square, &round)) << "the same geometry in another style";
+    EXPECT_TRUE(evaluation::close_enough(seat, seat, p, nullptr, nullptr)) << "no styles: geometry alone";
+    p.match_style = false;
+    EXPECT_TRUE(evaluation::close_enough(seat, seat, p, &square, &round));
+}
+
+TEST(Rebuild, PairedDifferenceAndItsInterval) {
+    std::vector<evaluation::DesignRun> without, with;
+    for (int i = 0; i < 40; ++i) {
+        without.push_back({0, i, 4, 4 + 3 + i % 3, 0});  // excess 3..5, mean 3.975
+        with.push_back({0, i, 4, 4 + 1 + i % 3, 0});     // two fewer in every pair
+    }
+    evaluation::PairedDifference d = evaluation::paired_difference(without, with, 500, 1);
+    EXPECT_DOUBLE_EQ(d.mean, -2.0);
+    EXPECT_DOUBLE_EQ(d.low, -2.0);  // every pair differs by exactly 2: no spread
+    EXPECT_DOUBLE_EQ(d.high, -2.0);
+    EXPECT_NEAR(d.relative, -2.0 / 3.975, 1e-12);
+    with[0].clicks += 40;  // one pair now goes the other way: the interval widens and covers it
+    d = evaluation::paired_difference(without, with, 500, 1);
+    EXPECT_DOUBLE_EQ(d.mean, -1.0);
+    EXPECT_LT(d.low, d.mean);
+    EXPECT_GT(d.high, d.mean);
+}
+
+TEST(Rebuild, HumanSketchesAreRougherThanTracesAndKeepTheOutline) {
+    const database::Model& m = db().models[0];
+    assembly::CanvasView canvas = assembly::canvas_view(30.0f, 20.0f, session::kCanvasSize);
+    const database::Part& back = m.parts[size_t(m.parts_labelled("back").at(0))];
+    evaluation::HumanSketchParams trace, rough;
+    trace.level = 0.0f;
+    features::Sketch a = evaluation::human_sketch(back.mesh, canvas, trace, 5);
+    features::Sketch b = evaluation::human_sketch(back.mesh, canvas, rough, 5);
+    features::Sketch c = evaluation::human_sketch(back.mesh, canvas, rough, 5);
+    ASSERT_FALSE(a.strokes.empty());
+    ASSERT_FALSE(b.strokes.empty());
+    EXPECT_EQ(b.strokes.size(), c.strokes.size()) << "the same seed, the same sketch";
+    EXPECT_LE(b.strokes.size(), a.strokes.size()) << "fewer, longer strokes";
+    // The rough sketch still spans the part: its box within 15% of the drawing's.
+    auto box = [](const features::Sketch& s) {
+        glm::vec2 lo(1e9f), hi(-1e9f);
+        for (const auto& st : s.strokes)
+            for (glm::vec2 p : st.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        return std::pair{lo, hi};
+    };
+    auto [alo, ahi] = box(a);
+    auto [blo, bhi] = box(b);
+    const float size = std::max(ahi.x - alo.x, ahi.y - alo.y);
+    EXPECT_NEAR(blo.x, alo.x, 0.15f * size);
+    EXPECT_NEAR(bhi.x, ahi.x, 0.15f * size);
+    EXPECT_NEAR(blo.y, alo.y, 0.15f * size);
+    EXPECT_NEAR(bhi.y, ahi.y, 0.15f * size);
+    // The outline of a drawing is a part of its lines, and a closed box's inside is not in it.
+    features::LineImage square(40, 40);
+    for (int i = 5; i < 35; ++i) square.at(i, 5) = square.at(i, 34) = square.at(5, i) = square.at(34, i) = square.at(i, 20) = 255;
+    features::LineImage outline = evaluation::outline_of(square);
+    EXPECT_TRUE(outline.at(5, 20) && outline.at(20, 5) && outline.at(34, 30));
+    EXPECT_FALSE(outline.at(20, 20)) << "the cross bar is interior";
+}
+
 TEST(Rebuild, SimulatedUserCountsClicksAndTimesEveryPart) {
     evaluation::RebuildParams p;
     p.designs_per_class = 1;
+    p.trials = 2;
     evaluation::RebuildResult r = evaluation::evaluate_rebuilds(ix(), p);
-    ASSERT_TRUE(r.clicks.count(database::ObjectClass::Chair));
-    for (const auto& [c, by_lambda] : r.clicks) {
+    ASSERT_TRUE(r.runs.count(database::ObjectClass::Chair));
+    for (const auto& [c, by_lambda] : r.runs) {
         EXPECT_EQ(by_lambda.size(), p.lambdas.size());
-        for (const auto& [l, clicks] : by_lambda) {
-            // At least one look per sketched part, at most `browse`.
-            EXPECT_GE(clicks, 1.0) << database::class_name(c);
-            EXPECT_LE(clicks, double(p.browse) * double(r.parts.at(c))) << database::class_name(c);
+        for (const auto& [l, runs] : by_lambda) {
+            ASSERT_EQ(runs.size(), 2u) << database::class_name(c);  // one design, two sketches
+            for (size_t i = 0; i < runs.size(); ++i) {
+                const evaluation::DesignRun& d = runs[i];
+                // Paired: the same design and trial at the same place under every lambda.
+                EXPECT_EQ(d.model, by_lambda.begin()->second[i].model);
+                EXPECT_EQ(d.trial, int(i));
+                // At least one look per sketched part, at most `browse`.
+                EXPECT_GE(d.clicks, d.parts) << database::class_name(c);
+                EXPECT_LE(d.clicks, int(p.browse) * d.parts) << database::class_name(c);
+                EXPECT_LE(d.capped, d.parts);
+            }
         }
     }
     for (const auto& [group, ms] : r.retrieval_ms) {
@@ -349,7 +423,8 @@ TEST(Rebuild, SimulatedUserCountsClicksAndTimesEveryPart) {
         for (double t : ms) EXPECT_GT(t, 0.0);
     }
     std::string clicks = evaluation::clicks_markdown(r, p), times = evaluation::timing_markdown(r, db());
-    EXPECT_NE(clicks.find("| chair | 1 |"), std::string::npos) << clicks;
+    EXPECT_NE(clicks.find("| chair | 2 |"), std::string::npos) << clicks;
+    EXPECT_NE(clicks.find("(95% CI)"), std::string::npos) << clicks;
     EXPECT_NE(times.find("chairs+tables"), std::string::npos) << times;
 }
 

@@ -1,5 +1,7 @@
 #include "engine/evaluation/accuracy.h"
 
+#include "engine/session/session_state.h"
+
 #include <algorithm>
 #include <random>
 #include <set>
@@ -72,12 +74,16 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
             for (size_t i = 0; i < ranked.size() && i < size_t(p.top); ++i) consistent.insert(ranked[i].second);
             // The simulated sketch of the queried part from a random view.
             int view = int(rng() % uint64_t(ix.views()));
-            features::LineImage drawing = encoder.describer().draw(t.parts[queried].mesh, {sphere[view]}).front();
+            assembly::CanvasView canvas;
+            canvas.frame = sphere[view];
+            canvas.size = session::kCanvasSize;
+            features::Sketch sketch = human_sketch(t.parts[queried].mesh, canvas, p.sketch, rng());
+            if (sketch.strokes.empty()) continue;  // the part shows no line from this view
             retrieval::Query q;
             q.object_class = t.object_class;
             q.label = label;
             q.view = view;
-            q.sketch = encoder.encode_picture(simulate_sketch(drawing, p.sketch, rng()));
+            q.sketch = encoder.encode(sketch);
             q.placed = placed;
             q.top = size_t(p.top) + t.parts.size();
             ++count;

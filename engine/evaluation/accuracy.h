@@ -1,7 +1,8 @@
 #pragma once
 // The paper's retrieval-accuracy experiment (section "Context-based part retrieval"),
 // reproduced on a generated collection (docs/evaluation.md): scenarios drawn from models with
-// enough parts, each querying one part by a simulated sketch with the model's other parts
+// enough parts, each querying one part by a simulated sketch (human_sketch.h, from a random
+// view of the sphere, the clicks experiment's model) with the model's other parts
 // placed as context (at least `min_context`); the model itself is held out of the results.
 // The "consistent list" is made without the retrieval code: on a generated collection, the ten
 // parts of the queried label whose models share most of the generator's style attributes with
@@ -13,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/evaluation/simulated_sketch.h"
+#include "engine/evaluation/human_sketch.h"
 #include "engine/retrieval/retrieval.h"
 
 namespace s2d::evaluation {
@@ -24,7 +25,7 @@ struct AccuracyParams {
     std::vector<std::pair<double, double>> lambdas = {{0, 0}, {0, 0.5}, {0, 1}, {0.5, 0}, {0.5, 0.5}, {0.5, 1}, {1, 0}, {1, 0.5}, {1, 1}};
     int top = 10;
     int needed = 3;
-    SketchModel sketch;
+    HumanSketchParams sketch;  // the clicks experiment's sketch model (rebuild.h)
     uint64_t seed = 1;
 };
 

@@ -7,7 +7,6 @@
 
 #include "engine/evaluation/part_similarity.h"
 #include "engine/geometry/shape_distribution.h"
-#include "engine/session/line_drawing.h"
 #include "engine/session/session.h"
 
 namespace s2d::evaluation {
@@ -21,6 +20,17 @@ double percentile(std::vector<double> v, double q) {
     return v[size_t(q * double(v.size() - 1) + 0.5)];
 }
 
+// The key of a part's variant in its model's recorded style (database/generator.cpp names
+// them after the labels; both tails follow one "tail" choice).
+std::string style_key(const std::string& label) { return label.ends_with("_tail") ? "tail" : label; }
+
+// A seed for (target, part, trial) that does not depend on the lambdas: the runs are paired.
+uint64_t sketch_seed(uint64_t seed, uint32_t model, uint32_t part, int trial) {
+    uint64_t h = seed * 0x9E3779B97F4A7C15ull;
+    for (uint64_t v : {uint64_t(model), uint64_t(part), uint64_t(trial)}) h = (h ^ v) * 0xBF58476D1CE4E5B9ull + 0x94D049BB133111EBull;
+    return h ^ (h >> 31);
+}
+
 json stroke_step(const features::Stroke& s) {
     json pts = json::array();
     for (glm::vec2 p : s.points) pts.push_back({p.x, p.y});
@@ -29,12 +39,83 @@ json stroke_step(const features::Stroke& s) {
 
 }  // namespace
 
-bool close_enough(const database::Part& candidate, const database::Part& target, const RebuildParams& p) {
+bool close_enough(const database::Part& candidate, const database::Part& target, const RebuildParams& p,
+                  const nlohmann::json* candidate_style, const nlohmann::json* target_style) {
     if (!database::labels_compatible(target.label, candidate.label)) return false;
     if (candidate.d2.size() != target.d2.size()) return false;
     glm::vec3 d = glm::abs(box_proportions(candidate) - box_proportions(target));
-    return geometry::d2_distance(candidate.d2, target.d2) <= p.d2_tolerance && d.y <= p.shape_tolerance && d.z <= p.shape_tolerance;
+    if (!(geometry::d2_distance(candidate.d2, target.d2) <= p.d2_tolerance && d.y <= p.shape_tolerance && d.z <= p.shape_tolerance))
+        return false;
+    // A part of another style is not what the user is after, however close its geometry.
+    if (p.match_style && candidate_style && target_style) {
+        const std::string key = style_key(target.label);
+        if (target_style->contains(key) && (*target_style)[key].is_string())
+            return candidate_style->contains(key) && (*candidate_style)[key] == (*target_style)[key];
+    }
+    return true;
 }
+
+namespace {
+
+// One rebuild of `target` with the sketches of `trial`.
+DesignRun rebuild_once(const retrieval::RetrievalIndex& ix, const RebuildParams& p, uint32_t target, int trial, Lambdas lambdas,
+                       bool timed, RebuildResult& result) {
+    const database::Database& db = ix.db();
+    const database::Model& t = db.models[target];
+    const int group = database::class_group(t.object_class);
+    const nlohmann::json* target_style = db.meta.style(t.name);
+    DesignRun run{target, trial, 0, 0, 0};
+    session::Session s(ix);
+    s.apply({{"op", "class"}, {"class", database::class_name(t.object_class)}});
+    s.apply({{"op", "view"}, {"azimuth", p.azimuth}, {"elevation", p.elevation}});
+    s.apply({{"op", "lambda"}, {"lambda1", lambdas.first}, {"lambda2", lambdas.second}});
+    s.apply({{"op", "top"}, {"top", p.browse + t.parts.size()}});
+    for (uint32_t k = 0; k < t.parts.size(); ++k) {
+        const database::Part& part = t.parts[k];
+        if (part.counterpart >= 0 && uint32_t(part.counterpart) < k) continue;  // R3 places it
+        s.apply({{"op", "label"}, {"label", part.label}});
+        features::Sketch sk = human_sketch(part.mesh, session::canvas_of(s.state()), p.sketch, sketch_seed(p.seed, target, k, trial));
+        for (const features::Stroke& st : sk.strokes) s.apply(stroke_step(st));
+        ++run.parts;
+        // Browse the candidates, the target's own parts held out.
+        int clicks = 0;
+        std::optional<retrieval::PartRef> chosen, closest;
+        float closest_d = 1e9f;
+        for (const retrieval::Candidate& cand : s.state().candidates) {
+            if (cand.part.model == target) continue;
+            if (size_t(clicks) >= p.browse) break;
+            ++clicks;
+            const database::Part& cp = db.models[cand.part.model].parts[cand.part.part];
+            if (close_enough(cp, part, p, db.meta.style(db.models[cand.part.model].name), target_style)) {
+                chosen = cand.part;
+                break;
+            }
+            float d = part_shape_distance(cp, part);
+            if (d < closest_d) closest_d = d, closest = cand.part;
+        }
+        if (!chosen) {
+            ++run.capped;
+            chosen = closest;
+        }
+        run.clicks += clicks;
+        if (timed) {
+            result.retrieval_ms[group].push_back(s.state().last_retrieval_ms);
+            ++result.group_parts[group];
+        }
+        if (!chosen) {
+            s.apply({{"op", "clear_sketch"}});  // nothing at all came back: the user gives up on this part
+            continue;
+        }
+        s.apply({{"op", "choose"}, {"rank", 0}, {"part", {{"model", db.models[chosen->model].name}, {"part", chosen->part}}}});
+        if (!timed) continue;
+        for (const assembly::PlacedPart& placed : s.state().design.parts)
+            if (placed.mirror_of < 0 && placed.source == assembly::SourcePart{chosen->model, chosen->part})
+                result.assembly_ms[group].push_back(placed.report.total_ms());
+    }
+    return run;
+}
+
+}  // namespace
 
 RebuildResult evaluate_rebuilds(const retrieval::RetrievalIndex& ix, const RebuildParams& p) {
     const database::Database& db = ix.db();
@@ -46,80 +127,75 @@ RebuildResult evaluate_rebuilds(const retrieval::RetrievalIndex& ix, const Rebui
             if (db.models[m].object_class == c && db.models[m].parts.size() >= 2) models.push_back(m);
         if (models.empty()) continue;
         std::shuffle(models.begin(), models.end(), rng);
-        if (int(models.size()) > p.designs_per_class) models.resize(size_t(p.designs_per_class));
-        const int group = database::class_group(c);
-        for (auto lambdas : p.lambdas) {
-            double total_clicks = 0.0;
-            for (uint32_t target : models) {
-                const database::Model& t = db.models[target];
-                session::Session s(ix);
-                s.apply({{"op", "class"}, {"class", database::class_name(c)}});
-                s.apply({{"op", "view"}, {"azimuth", p.azimuth}, {"elevation", p.elevation}});
-                s.apply({{"op", "lambda"}, {"lambda1", lambdas.first}, {"lambda2", lambdas.second}});
-                s.apply({{"op", "top"}, {"top", p.browse + t.parts.size()}});
-                for (uint32_t k = 0; k < t.parts.size(); ++k) {
-                    const database::Part& part = t.parts[k];
-                    if (part.counterpart >= 0 && uint32_t(part.counterpart) < k) continue;  // R3 places it
-                    s.apply({{"op", "label"}, {"label", part.label}});
-                    features::Sketch sk = session::trace_strokes(session::canvas_line_drawing(part.mesh, session::canvas_of(s.state())),
-                                                                 {.seed = rng()});
-                    for (const features::Stroke& st : sk.strokes) s.apply(stroke_step(st));
-                    // Browse the candidates, the target's own parts held out.
-                    int clicks = 0;
-                    std::optional<retrieval::PartRef> chosen, closest;
-                    float closest_d = 1e9f;
-                    for (const retrieval::Candidate& cand : s.state().candidates) {
-                        if (cand.part.model == target) continue;
-                        if (size_t(clicks) >= p.browse) break;
-                        ++clicks;
-                        const database::Part& cp = db.models[cand.part.model].parts[cand.part.part];
-                        if (close_enough(cp, part, p)) {
-                            chosen = cand.part;
-                            break;
-                        }
-                        float d = part_shape_distance(cp, part);
-                        if (d < closest_d) closest_d = d, closest = cand.part;
-                    }
-                    if (!chosen) chosen = closest;
-                    total_clicks += clicks;
-                    if (lambdas == p.lambdas.back()) {
-                        result.retrieval_ms[group].push_back(s.state().last_retrieval_ms);
-                        ++result.group_parts[group];
-                        if (lambdas == p.lambdas.back()) ++result.parts[c];
-                    }
-                    if (!chosen) {
-                        s.apply({{"op", "clear_sketch"}});  // nothing at all came back: the user gives up on this part
-                        continue;
-                    }
-                    s.apply({{"op", "choose"},
-                             {"rank", 0},
-                             {"part", {{"model", db.models[chosen->model].name}, {"part", chosen->part}}}});
-                    const assembly::Design& d = s.state().design;
-                    for (const assembly::PlacedPart& placed : d.parts)
-                        if (placed.mirror_of < 0 && placed.source == assembly::SourcePart{chosen->model, chosen->part} &&
-                            lambdas == p.lambdas.back())
-                            result.assembly_ms[group].push_back(placed.report.total_ms());
-                }
-            }
-            result.clicks[c][lambdas] = total_clicks / double(models.size());
+        if (p.designs_per_class > 0 && int(models.size()) > p.designs_per_class) models.resize(size_t(p.designs_per_class));
+        for (const Lambdas& lambdas : p.lambdas) {
+            std::vector<DesignRun>& runs = result.runs[c][lambdas];
+            for (uint32_t target : models)
+                for (int trial = 0; trial < std::max(1, p.trials); ++trial)
+                    runs.push_back(rebuild_once(ix, p, target, trial, lambdas, lambdas == p.lambdas.back(), result));
         }
-        result.designs[c] = int(models.size());
     }
     return result;
 }
 
+PairedDifference paired_difference(const std::vector<DesignRun>& without, const std::vector<DesignRun>& with, int resamples,
+                                   uint64_t seed) {
+    PairedDifference d;
+    const size_t n = std::min(without.size(), with.size());
+    if (n == 0) return d;
+    std::vector<double> diff(n);
+    double base = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+        diff[i] = double(with[i].excess() - without[i].excess());
+        d.mean += diff[i];
+        base += double(without[i].excess());
+    }
+    d.mean /= double(n);
+    base /= double(n);
+    d.relative = base > 0.0 ? d.mean / base : 0.0;
+    std::mt19937_64 rng(seed);
+    std::uniform_int_distribution<size_t> pick(0, n - 1);
+    std::vector<double> means;
+    for (int r = 0; r < std::max(1, resamples); ++r) {
+        double sum = 0.0;
+        for (size_t i = 0; i < n; ++i) sum += diff[pick(rng)];
+        means.push_back(sum / double(n));
+    }
+    d.low = percentile(means, 0.025);
+    d.high = percentile(means, 0.975);
+    return d;
+}
+
 std::string clicks_markdown(const RebuildResult& r, const RebuildParams& p) {
     std::ostringstream out;
-    out << "| class | designs | parts sketched |";
-    for (auto [l1, l2] : p.lambdas) out << " clicks, lambda = (" << l1 << ", " << l2 << ") |";
+    auto name = [](Lambdas l) {
+        std::ostringstream s;
+        s << "(" << l.first << ", " << l.second << ")";
+        return s.str();
+    };
+    out << "| class | designs x sketches | parts |";
+    for (Lambdas l : p.lambdas) out << " lambda " << name(l) << ": clicks / excess / capped |";
+    for (size_t i = 1; i < p.lambdas.size(); ++i) out << " excess " << name(p.lambdas[i]) << " - " << name(p.lambdas[0]) << " (95% CI) |";
     out << "\n|---|---|---|";
-    for (size_t i = 0; i < p.lambdas.size(); ++i) out << "---|";
+    for (size_t i = 0; i < 2 * p.lambdas.size() - 1; ++i) out << "---|";
     out << "\n";
-    for (const auto& [c, by_lambda] : r.clicks) {
-        char buf[64];
-        out << "| " << database::class_name(c) << " | " << r.designs.at(c) << " | " << r.parts.at(c) << " |";
-        for (auto l : p.lambdas) {
-            std::snprintf(buf, sizeof buf, " %.1f |", by_lambda.at(l));
+    for (const auto& [c, by_lambda] : r.runs) {
+        const std::vector<DesignRun>& first = by_lambda.at(p.lambdas.front());
+        int parts = 0;
+        for (const DesignRun& d : first) parts += d.parts;
+        char buf[160];
+        out << "| " << database::class_name(c) << " | " << first.size() << " | " << parts << " |";
+        for (Lambdas l : p.lambdas) {
+            double clicks = 0.0, excess = 0.0;
+            int capped = 0;
+            for (const DesignRun& d : by_lambda.at(l)) clicks += d.clicks, excess += d.excess(), capped += d.capped;
+            const double n = std::max<double>(1.0, double(by_lambda.at(l).size()));
+            std::snprintf(buf, sizeof buf, " %.2f / %.2f / %d |", clicks / n, excess / n, capped);
+            out << buf;
+        }
+        for (size_t i = 1; i < p.lambdas.size(); ++i) {
+            PairedDifference d = paired_difference(first, by_lambda.at(p.lambdas[i]), p.bootstrap_resamples, p.seed + i);
+            std::snprintf(buf, sizeof buf, " %+.2f (%+.2f, %+.2f), %+.0f%% |", d.mean, d.low, d.high, 100.0 * d.relative);
             out << buf;
         }
         out << "\n";

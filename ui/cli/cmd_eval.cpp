@@ -10,6 +10,8 @@
 #include "engine/database/store.h"
 #include "engine/evaluation/accuracy.h"
 #include "engine/evaluation/rebuild.h"
+#include "engine/evaluation/sketch_gallery.h"
+#include "engine/image/png.h"
 #include "engine/io/atomic_file.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/config.h"
@@ -44,12 +46,20 @@ int run(const EvalOptions& o) {
         std::printf("consistent lists from %s\n%s\n", source.c_str(), table.c_str());
     }
     double accuracy_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    image::write_png(dir / "sketches.png", evaluation::sketch_gallery(db, o.rebuild.sketch, {0.0f, 0.5f, 1.0f, 2.0f}, o.rebuild.azimuth,
+                                                                      o.rebuild.elevation, o.rebuild.seed));
     t0 = std::chrono::steady_clock::now();
     evaluation::RebuildResult rebuild = evaluation::evaluate_rebuilds(ix, o.rebuild);
     double rebuild_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::string clicks = evaluation::clicks_markdown(rebuild, o.rebuild), timing = evaluation::timing_markdown(rebuild, db);
+    char sketch_line[200];
+    std::snprintf(sketch_line, sizeof sketch_line, "sketches at noise level %.2f (0: exact traces), %d per design, the same under every lambda",
+                  double(o.rebuild.sketch.level), std::max(1, o.rebuild.trials));
     report += "## Average clicks per design\n\nA simulated user rebuilds held-out models part by part and selects candidates "
-              "until one is close enough to the target's part (docs/evaluation.md):\n\n" + clicks +
+              "until one is close enough to the target's part (docs/evaluation.md); " + std::string(sketch_line) +
+              ". Excess clicks are clicks beyond one a part; capped parts are those where none of the first " +
+              std::to_string(o.rebuild.browse) + " candidates passed; the interval is a bootstrap over the paired designs:\n\n" + clicks +
+              "\n![sketches](sketches.png)\n\n(Each class's largest part: its drawing, then the simulated sketch at noise 0, 0.5, 1 and 2.)\n" +
               "\n## Response time\n\nPer part, over the rebuilds with the last lambdas; retrieval is the last stroke's "
               "sketch encoding and Eq. 1, assembly is fit, placement, snapping and stitching:\n\n" + timing + "\n";
     char tail[160];
@@ -71,8 +81,15 @@ void add_eval_command(CLI::App& app, Action& action) {
     cmd->add_option("--out", o->out, "report folder")->required();
     cmd->add_option("--scenarios", o->accuracy.scenarios_per_group, "scenarios per class group")->capture_default_str();
     cmd->add_option("--seed", o->accuracy.seed, "random seed")->capture_default_str();
-    cmd->add_option("--designs", o->rebuild.designs_per_class, "held-out models rebuilt per class (clicks, response times)")
-        ->capture_default_str();
+    cmd->add_option("--designs", o->rebuild.designs_per_class, "held-out models rebuilt per class (clicks, response times); 0: all")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--trials", o->rebuild.trials, "sketches of each held-out model, each rebuilt under every lambda")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--noise", o->rebuild.sketch.level, "how rough the simulated sketches are: 0 exact traces, 1 a quick human sketch")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0f, 4.0f));
     cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 }
 

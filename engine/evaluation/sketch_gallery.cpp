@@ -1,0 +1,38 @@
+#include "engine/evaluation/sketch_gallery.h"
+
+#include "engine/assembly/canvas.h"
+#include "engine/features/strokes.h"
+#include "engine/session/line_drawing.h"
+#include "engine/session/session_state.h"
+
+namespace s2d::evaluation {
+
+image::Image8 sketch_gallery(const database::Database& db, const HumanSketchParams& params, const std::vector<float>& levels,
+                             float azimuth, float elevation, uint64_t seed) {
+    const assembly::CanvasView canvas = assembly::canvas_view(azimuth, elevation, session::kCanvasSize);
+    std::vector<features::LineImage> tiles;
+    for (database::ObjectClass c : database::kAllClasses) {
+        const database::Model* model = nullptr;
+        for (const database::Model& m : db.models)
+            if (m.object_class == c && m.parts.size() >= 2) {
+                model = &m;
+                break;
+            }
+        if (!model) continue;
+        // The part with the most faces: the one that shows the most of the sketch model.
+        const database::Part* part = &model->parts[0];
+        for (const database::Part& p : model->parts)
+            if (p.mesh.faces.size() > part->mesh.faces.size()) part = &p;
+        tiles.push_back(session::canvas_line_drawing(part->mesh, canvas));
+        for (float level : levels) {
+            HumanSketchParams at = params;
+            at.level = level;
+            tiles.push_back(features::rasterize(human_sketch(part->mesh, canvas, at, seed)));
+        }
+    }
+    std::vector<std::span<const uint8_t>> masks;
+    for (const features::LineImage& t : tiles) masks.push_back(t.pixels);
+    return image::contact_sheet(masks, canvas.size, 200, int(levels.size()) + 1);
+}
+
+}  // namespace s2d::evaluation
