@@ -9,6 +9,7 @@
 
 #include "engine/database/store.h"
 #include "engine/evaluation/accuracy.h"
+#include "engine/evaluation/noise_sweep.h"
 #include "engine/evaluation/rebuild.h"
 #include "engine/evaluation/sketch_gallery.h"
 #include "engine/image/png.h"
@@ -24,6 +25,7 @@ struct EvalOptions {
     std::string out;
     evaluation::AccuracyParams accuracy;
     evaluation::RebuildParams rebuild;
+    std::vector<float> noise_sweep;  // noise levels to repeat the clicks experiment at
 };
 
 int run(const EvalOptions& o) {
@@ -62,6 +64,18 @@ int run(const EvalOptions& o) {
               "\n![sketches](sketches.png)\n\n(Each class's largest part: its drawing, then the simulated sketch at noise 0, 0.5, 1 and 2.)\n" +
               "\n## Response time\n\nPer part, over the rebuilds with the last lambdas; retrieval is the last stroke's "
               "sketch encoding and Eq. 1, assembly is fit, placement, snapping and stitching:\n\n" + timing + "\n";
+    if (!o.noise_sweep.empty()) {
+        t0 = std::chrono::steady_clock::now();
+        evaluation::NoiseSweep sweep = evaluation::sweep_noise(ix, o.rebuild, o.noise_sweep);
+        std::string table = evaluation::noise_sweep_markdown(sweep, o.rebuild);
+        evaluation::write_noise_sweep_plot((dir / "noise-sweep.png").string(), sweep, o.rebuild);
+        char took[96];
+        std::snprintf(took, sizeof took, "(%.0f s.)\n\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        report += "## Clicks against sketch noise\n\nThe clicks experiment repeated at each noise level, the same designs and "
+                  "paired sketches; the difference is the last lambdas' excess clicks minus the first's:\n\n" + table +
+                  "\n![noise sweep](noise-sweep.png)\n\n" + took;
+        std::printf("%s", table.c_str());
+    }
     char tail[160];
     std::snprintf(tail, sizeof tail, "Computed in %.0f s (accuracy) and %.0f s (rebuilds), on %d threads.\n", accuracy_s, rebuild_s,
                   omp_get_max_threads());
@@ -89,6 +103,9 @@ void add_eval_command(CLI::App& app, Action& action) {
         ->check(CLI::PositiveNumber);
     cmd->add_option("--noise", o->rebuild.sketch.level, "how rough the simulated sketches are: 0 exact traces, 1 a quick human sketch")
         ->capture_default_str()
+        ->check(CLI::Range(0.0f, 4.0f));
+    cmd->add_option("--noise-sweep", o->noise_sweep, "repeat the clicks experiment at these noise levels (e.g. 0,0.5,1,2) and plot it")
+        ->delimiter(',')
         ->check(CLI::Range(0.0f, 4.0f));
     cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 }
