@@ -120,7 +120,7 @@ s2d_cli_test(query_bad_label 1 "'cushion' is no chair label" query ${cli_out}/ge
 s2d_cli_test(query_bad_view 1 "--view '10,200': expected AZIMUTH,ELEVATION" query ${cli_out}/generated.s2db --class chair --label back --sketch ${fixtures}/chair_back_strokes.json --view 10,200)
 s2d_cli_test(query_bad_placed 1 "no model named generated/nothing" query ${cli_out}/generated.s2db --class chair --label back --sketch ${fixtures}/chair_back_strokes.json --placed generated/nothing:seat)
 s2d_cli_test(query_empty_sketch 1 "empty_strokes\\.json: the sketch is empty" query ${cli_out}/generated.s2db --class chair --label back --sketch ${fixtures}/empty_strokes.json)
-s2d_cli_test(eval_generated 0 "chairs\\+tables \\| [0-9]+ \\|.*95% CI.*\\| chair \\| 1 \\| [0-9]+ \\| [0-9.]+ / [0-9.]+ / [0-9]+ \\|.*retrieval median" eval ${cli_out}/generated.s2db --scenarios 3 --designs 1 --out ${cli_out}/eval)
+s2d_cli_test(eval_generated 0 "chairs\\+tables \\| [0-9]+ \\|.*95% CI.*\\| chair \\| 1 \\| [0-9]+ \\| [0-9.]+ / [0-9.]+ / [0-9]+ / [0-9]+ \\|.*retrieval median" eval ${cli_out}/generated.s2db --scenarios 3 --designs 1 --out ${cli_out}/eval)
 s2d_cli_test(query_whole 0 " 1  (chair|table)-[0-9]+ +(chair|table) +score" query ${cli_out}/generated.s2db --class chair --whole --sketch ${fixtures}/chair_back_strokes.json --view 0,10 --gallery ${cli_out}/whole.png)
 s2d_cli_test(query_no_label 1 "--label is needed" query ${cli_out}/generated.s2db --class chair --sketch ${fixtures}/chair_back_strokes.json)
 set_tests_properties(cli.query_whole cli.query_no_label PROPERTIES DEPENDS cli.build_generated)

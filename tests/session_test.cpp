@@ -411,10 +411,11 @@ TEST(Rebuild, SimulatedUserCountsClicksAndTimesEveryPart) {
                 // Paired: the same design and trial at the same place under every lambda.
                 EXPECT_EQ(d.model, by_lambda.begin()->second[i].model);
                 EXPECT_EQ(d.trial, int(i));
-                // At least one look per sketched part, at most `browse`.
+                // At least one look per part, at most `browse` candidates and the suggestions
+                // (5 at most) looked at before sketching it.
                 EXPECT_GE(d.clicks, d.parts) << database::class_name(c);
-                EXPECT_LE(d.clicks, int(p.browse) * d.parts) << database::class_name(c);
-                EXPECT_LE(d.capped, d.parts);
+                EXPECT_LE(d.clicks, (int(p.browse) + 5) * d.parts) << database::class_name(c);
+                EXPECT_LE(d.capped + d.suggested, d.parts);
             }
         }
     }
@@ -422,6 +423,12 @@ TEST(Rebuild, SimulatedUserCountsClicksAndTimesEveryPart) {
         EXPECT_EQ(int(ms.size()), r.group_parts.at(group));
         for (double t : ms) EXPECT_GT(t, 0.0);
     }
+    // A user who never takes a suggestion sketches every part.
+    evaluation::RebuildParams sketching = p;
+    sketching.take_suggestions = false;
+    sketching.lambdas = {p.lambdas.back()};
+    for (const auto& [c, by_lambda] : evaluation::evaluate_rebuilds(ix(), sketching).runs)
+        for (const evaluation::DesignRun& d : by_lambda.begin()->second) EXPECT_EQ(d.suggested, 0) << database::class_name(c);
     std::string clicks = evaluation::clicks_markdown(r, p), times = evaluation::timing_markdown(r, db());
     EXPECT_NE(clicks.find("| chair | 2 |"), std::string::npos) << clicks;
     EXPECT_NE(clicks.find("(95% CI)"), std::string::npos) << clicks;

@@ -64,7 +64,7 @@ DesignRun rebuild_once(const retrieval::RetrievalIndex& ix, const RebuildParams&
     const database::Model& t = db.models[target];
     const int group = database::class_group(t.object_class);
     const nlohmann::json* target_style = db.meta.style(t.name);
-    DesignRun run{target, trial, 0, 0, 0};
+    DesignRun run{target, trial, 0, 0, 0, 0};
     session::Session s(ix);
     s.apply({{"op", "class"}, {"class", database::class_name(t.object_class)}});
     s.apply({{"op", "view"}, {"azimuth", p.azimuth}, {"elevation", p.elevation}});
@@ -73,10 +73,29 @@ DesignRun rebuild_once(const retrieval::RetrievalIndex& ix, const RebuildParams&
     for (uint32_t k = 0; k < t.parts.size(); ++k) {
         const database::Part& part = t.parts[k];
         if (part.counterpart >= 0 && uint32_t(part.counterpart) < k) continue;  // R3 places it
+        ++run.parts;
+        if (p.take_suggestions) {
+            // The suggestions of this part's label first: each one looked at is a click.
+            std::optional<retrieval::PartRef> taken;
+            const std::vector<retrieval::PartRef> offered = s.state().suggestions;
+            for (const retrieval::PartRef& sp : offered) {
+                const database::Part& cp = db.models[sp.model].parts[sp.part];
+                if (sp.model == target || !database::labels_compatible(part.label, cp.label)) continue;
+                ++run.clicks;
+                if (close_enough(cp, part, p, db.meta.style(db.models[sp.model].name), target_style)) {
+                    taken = sp;
+                    break;
+                }
+            }
+            if (taken) {
+                ++run.suggested;
+                s.apply({{"op", "suggestion"}, {"part", {{"model", db.models[taken->model].name}, {"part", taken->part}}}});
+                continue;
+            }
+        }
         s.apply({{"op", "label"}, {"label", part.label}});
         features::Sketch sk = human_sketch(part.mesh, session::canvas_of(s.state()), p.sketch, sketch_seed(p.seed, target, k, trial));
         for (const features::Stroke& st : sk.strokes) s.apply(stroke_step(st));
-        ++run.parts;
         // Browse the candidates, the target's own parts held out.
         int clicks = 0;
         std::optional<retrieval::PartRef> chosen, closest;
@@ -174,7 +193,7 @@ std::string clicks_markdown(const RebuildResult& r, const RebuildParams& p) {
         return s.str();
     };
     out << "| class | designs x sketches | parts |";
-    for (Lambdas l : p.lambdas) out << " lambda " << name(l) << ": clicks / excess / capped |";
+    for (Lambdas l : p.lambdas) out << " lambda " << name(l) << ": clicks / excess / capped / suggested |";
     for (size_t i = 1; i < p.lambdas.size(); ++i) out << " excess " << name(p.lambdas[i]) << " - " << name(p.lambdas[0]) << " (95% CI) |";
     out << "\n|---|---|---|";
     for (size_t i = 0; i < 2 * p.lambdas.size() - 1; ++i) out << "---|";
@@ -187,10 +206,10 @@ std::string clicks_markdown(const RebuildResult& r, const RebuildParams& p) {
         out << "| " << database::class_name(c) << " | " << first.size() << " | " << parts << " |";
         for (Lambdas l : p.lambdas) {
             double clicks = 0.0, excess = 0.0;
-            int capped = 0;
-            for (const DesignRun& d : by_lambda.at(l)) clicks += d.clicks, excess += d.excess(), capped += d.capped;
+            int capped = 0, suggested = 0;
+            for (const DesignRun& d : by_lambda.at(l)) clicks += d.clicks, excess += d.excess(), capped += d.capped, suggested += d.suggested;
             const double n = std::max<double>(1.0, double(by_lambda.at(l).size()));
-            std::snprintf(buf, sizeof buf, " %.2f / %.2f / %d |", clicks / n, excess / n, capped);
+            std::snprintf(buf, sizeof buf, " %.2f / %.2f / %d / %d |", clicks / n, excess / n, capped, suggested);
             out << buf;
         }
         for (size_t i = 1; i < p.lambdas.size(); ++i) {

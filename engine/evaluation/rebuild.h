@@ -11,7 +11,10 @@
 // the target model itself are held out (skipped, no click). If none of the first `browse`
 // candidates passes, the user has clicked `browse` times (the part is "capped") and keeps the
 // geometrically closest of them. The design grows through a real session, so placed parts are
-// the context of every later retrieval.
+// the context of every later retrieval. Before sketching a part the user may take one of the
+// session's suggestions (the parts it offers next to those placed), as the paper's users
+// could: each suggestion of the part's label looked at is a click, and one close enough is
+// taken without a sketch.
 //
 // Runs are paired: every (target, part, trial) gets the same sketch under every lambda
 // setting, so the lambdas' difference is measured design by design, with a bootstrap interval.
@@ -36,6 +39,7 @@ struct RebuildParams {
     float d2_tolerance = 0.3f;
     float shape_tolerance = 0.25f;
     bool match_style = true;     // where the database records the generator's styles
+    bool take_suggestions = true;
     float azimuth = 30.0f, elevation = 20.0f;
     uint64_t seed = 1;
     int bootstrap_resamples = 2000;
@@ -48,6 +52,7 @@ struct DesignRun {
     int parts = 0;    // parts sketched
     int clicks = 0;
     int capped = 0;   // parts where none of the first `browse` candidates passed
+    int suggested = 0;  // parts taken from the suggestions, unsketched
     int excess() const { return clicks - parts; }
 };
 

@@ -59,7 +59,8 @@ int run(const EvalOptions& o) {
                   double(o.rebuild.sketch.level), std::max(1, o.rebuild.trials));
     report += "## Average clicks per design\n\nA simulated user rebuilds held-out models part by part and selects candidates "
               "until one is close enough to the target's part (docs/evaluation.md); " + std::string(sketch_line) +
-              ". Excess clicks are clicks beyond one a part; capped parts are those where none of the first " +
+              (o.rebuild.take_suggestions ? "; the user looks at the suggestions of a part's label before sketching it" : "; suggestions not taken") +
+              ". Excess clicks are clicks beyond one a part; suggested parts were taken from the suggestions; capped parts are those where none of the first " +
               std::to_string(o.rebuild.browse) + " candidates passed; the interval is a bootstrap over the paired designs:\n\n" + clicks +
               "\n![sketches](sketches.png)\n\n(Each class's largest part: its drawing, then the simulated sketch at noise 0, 0.5, 1 and 2.)\n" +
               "\n## Response time\n\nPer part, over the rebuilds with the last lambdas; retrieval is the last stroke's "
@@ -104,6 +105,7 @@ void add_eval_command(CLI::App& app, Action& action) {
     cmd->add_option("--noise", o->rebuild.sketch.level, "how rough the simulated sketches are: 0 exact traces, 1 a quick human sketch")
         ->capture_default_str()
         ->check(CLI::Range(0.0f, 4.0f));
+    cmd->add_flag("!--no-suggestions", o->rebuild.take_suggestions, "the simulated user never takes a suggestion, it sketches every part");
     cmd->add_option("--noise-sweep", o->noise_sweep, "repeat the clicks experiment at these noise levels (e.g. 0,0.5,1,2) and plot it")
         ->delimiter(',')
         ->check(CLI::Range(0.0f, 4.0f));
