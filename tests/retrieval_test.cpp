@@ -72,6 +72,60 @@ TEST(Retrieval, ScoreEqualsEquationOneByHand) {
     EXPECT_GT(c.style_term, 0.0);
 }
 
+// The detail term read within one category compares the placed seat with the candidate
+// model's own seat (as the style term does), not with the candidate back.
+TEST(Retrieval, DetailTermWithinOneCategory) {
+    PartRef seat = find(database::ObjectClass::Chair, "seat", 1);
+    PartRef sketched = find(database::ObjectClass::Chair, "back", 2);
+    retrieval::Query q = back_query(sketched, 3, {seat});
+    q.scoring.detail = retrieval::DetailTerm::WithinCategory;
+    PartRef candidate = find(database::ObjectClass::Chair, "back", 4);
+    uint32_t id = ix().id_of(candidate), sid = ix().id_of(seat);
+    const database::Model& m = db().models[candidate.model];
+    uint32_t theta = ix().id_of({candidate.model, uint32_t(m.parts_labelled("seat")[0])});
+    double detail = 0.5 * (index::cosine_similarity(ix().detail(sid, 0), ix().detail(theta, 0)) +
+                           index::cosine_similarity(ix().detail(sid, 1), ix().detail(theta, 1)));
+    retrieval::Candidate c = retrieval::score_candidate(ix(), q, id);
+    EXPECT_NEAR(c.detail_term, detail, 1e-12);
+    // A candidate's own seat placed: the within-category detail term is at its maximum.
+    retrieval::Query own = back_query(sketched, 3, {{candidate.model, uint32_t(m.parts_labelled("seat")[0])}});
+    own.scoring.detail = retrieval::DetailTerm::WithinCategory;
+    EXPECT_NEAR(retrieval::score_candidate(ix(), own, id).detail_term, 1.0, 1e-9);
+}
+
+// With neutral empty context, candidates that no placed part neighbours get the mean context
+// terms of the others, and the ranking equals the brute-force one. Tried for every pair of
+// chair labels; at least one pair has candidates both with and without context.
+TEST(Retrieval, NeutralEmptyContextGivesTheMeanTerms) {
+    const std::vector<std::string> labels = {"seat", "back", "legs"};
+    int mixed = 0;
+    for (const std::string& sketched_label : labels)
+        for (const std::string& placed_label : labels) {
+            if (placed_label == sketched_label) continue;
+            retrieval::Query q = back_query(find(database::ObjectClass::Chair, sketched_label, 2), 3,
+                                            {find(database::ObjectClass::Chair, placed_label, 1)});
+            q.label = sketched_label;
+            q.scoring.neutral_empty_context = true;
+            std::vector<retrieval::Candidate> out = retrieval::retrieve(ix(), q);
+            double detail = 0.0, style = 0.0;
+            int with = 0, without = 0;
+            for (const retrieval::Candidate& c : out)
+                if (c.context_size > 0) detail += c.detail_term, style += c.style_term, ++with;
+            for (const retrieval::Candidate& c : out)
+                if (c.context_size == 0 && with > 0) {
+                    ++without;
+                    EXPECT_NEAR(c.detail_term, detail / with, 1e-12) << sketched_label << " with " << placed_label;
+                    EXPECT_NEAR(c.style_term, style / with, 1e-12);
+                    EXPECT_NEAR(c.score, c.sketch_term + q.lambda1 * c.detail_term + q.lambda2 * c.style_term, 1e-12);
+                }
+            mixed += with > 0 && without > 0;
+            std::vector<retrieval::Candidate> brute = retrieval::retrieve_brute_force(ix(), q);
+            ASSERT_EQ(out.size(), brute.size());
+            for (size_t i = 0; i < out.size(); ++i) EXPECT_EQ(out[i].part, brute[i].part) << sketched_label << " rank " << i;
+        }
+    EXPECT_GT(mixed, 0);
+}
+
 TEST(Retrieval, LambdasZeroOrNoContextLeaveTheSketchTermAlone) {
     PartRef seat = find(database::ObjectClass::Chair, "seat", 0);
     retrieval::Query q = back_query(find(database::ObjectClass::Chair, "back", 1), 2, {seat});

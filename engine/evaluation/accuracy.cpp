@@ -85,6 +85,7 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
             q.view = view;
             q.sketch = encoder.encode(sketch);
             q.placed = placed;
+            q.scoring = p.scoring;
             q.top = size_t(p.top) + t.parts.size();
             ++count;
             for (auto [l1, l2] : p.lambdas) {

@@ -26,6 +26,7 @@ struct AccuracyParams {
     int top = 10;
     int needed = 3;
     HumanSketchParams sketch;  // the clicks experiment's sketch model (rebuild.h)
+    retrieval::ContextScoring scoring;
     uint64_t seed = 1;
 };
 

@@ -65,7 +65,9 @@ DesignRun rebuild_once(const retrieval::RetrievalIndex& ix, const RebuildParams&
     const int group = database::class_group(t.object_class);
     const nlohmann::json* target_style = db.meta.style(t.name);
     DesignRun run{target, trial, 0, 0, 0, 0};
-    session::Session s(ix);
+    session::SessionOptions options;
+    options.scoring = p.scoring;
+    session::Session s(ix, options);
     s.apply({{"op", "class"}, {"class", database::class_name(t.object_class)}});
     s.apply({{"op", "view"}, {"azimuth", p.azimuth}, {"elevation", p.elevation}});
     s.apply({{"op", "lambda"}, {"lambda1", lambdas.first}, {"lambda2", lambdas.second}});

@@ -40,6 +40,7 @@ struct RebuildParams {
     float shape_tolerance = 0.25f;
     bool match_style = true;     // where the database records the generator's styles
     bool take_suggestions = true;
+    retrieval::ContextScoring scoring;  // the reading of Eq. 1's context terms the sessions use
     float azimuth = 30.0f, elevation = 20.0f;
     uint64_t seed = 1;
     int bootstrap_resamples = 2000;

@@ -131,8 +131,11 @@ Candidate score_candidate(const RetrievalIndex& ix, const Query& q, uint32_t id)
         if (!adjacent.count(label)) continue;
         ++c.context_size;
         uint32_t pid = ix.id_of(placed);
-        detail += common_view_similarity(&ix.detail(pid, 0), &ix.detail(id, 0));
         int theta = part_labelled(m, label);
+        if (q.scoring.detail == DetailTerm::AsWritten)
+            detail += common_view_similarity(&ix.detail(pid, 0), &ix.detail(id, 0));
+        else if (theta >= 0)
+            detail += common_view_similarity(&ix.detail(pid, 0), &ix.detail(ix.id_of({r.model, uint32_t(theta)}), 0));
         if (theta >= 0) style += common_view_similarity(&ix.style(pid, 0), &ix.style(ix.id_of({r.model, uint32_t(theta)}), 0));
     }
     if (c.context_size > 0) {
@@ -144,6 +147,23 @@ Candidate score_candidate(const RetrievalIndex& ix, const Query& q, uint32_t id)
 }
 
 namespace {
+
+// With neutral_empty_context, the candidates without context take the mean context terms of
+// those with it (of the same search space), and their scores are made again.
+void neutralise_empty_context(std::vector<Candidate>& out, const Query& q) {
+    if (!q.scoring.neutral_empty_context) return;
+    double detail = 0.0, style = 0.0;
+    int with = 0;
+    for (const Candidate& c : out)
+        if (c.context_size > 0) detail += c.detail_term, style += c.style_term, ++with;
+    if (with == 0) return;
+    for (Candidate& c : out)
+        if (c.context_size == 0) {
+            c.detail_term = detail / with;
+            c.style_term = style / with;
+            c.score = c.sketch_term + q.lambda1 * c.detail_term + q.lambda2 * c.style_term;
+        }
+}
 
 // The search space from membership of each candidate in A1, A2, A3: E = A1 ∩ A2 ∩ A3 as the
 // paper reduces it, as long as that leaves a full page of results; the context sets are
@@ -206,6 +226,7 @@ std::vector<Candidate> retrieve(const RetrievalIndex& ix, const Query& q) {
     }
     std::vector<Candidate> out;
     for (uint32_t id : choose_space(ids, in, q.top)) out.push_back(score_candidate(ix, q, id));
+    neutralise_empty_context(out, q);
     rank(out, ix, q.top);
     return out;
 }
@@ -235,6 +256,7 @@ std::vector<Candidate> retrieve_brute_force(const RetrievalIndex& ix, const Quer
     }
     std::vector<Candidate> out;
     for (uint32_t id : choose_space(ids, in, q.top)) out.push_back(score_candidate(ix, q, id));
+    neutralise_empty_context(out, q);
     rank(out, ix, q.top);
     return out;
 }

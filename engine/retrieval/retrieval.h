@@ -61,6 +61,20 @@ private:
     index::InvertedIndex detail_index_, style_index_;  // image id = part * 2 + orientation
 };
 
+// Readings of Eq. 1's context terms that the paper leaves open (docs/evaluation.md measures
+// them). The defaults are the paper as written.
+enum class DetailTerm {
+    AsWritten,       // s_detail(c(p'), c(p)): the placed part against the candidate, different labels
+    WithinCategory,  // s_detail(c(p'), c(theta_M(p'))): against the candidate model's part of p's label
+};
+struct ContextScoring {
+    DetailTerm detail = DetailTerm::AsWritten;
+    // A candidate whose Omega is empty (no placed label neighbours it in its model) gets the
+    // mean context terms of the candidates that have one, instead of 0: no hidden penalty.
+    bool neutral_empty_context = false;
+    bool operator==(const ContextScoring&) const = default;
+};
+
 struct Query {
     database::ObjectClass object_class = database::ObjectClass::Chair;
     std::string label;                   // the part being sketched
@@ -69,6 +83,7 @@ struct Query {
     std::vector<PartRef> placed;         // parts already in the design
     double lambda1 = 0.5, lambda2 = 0.5;
     size_t top = 10;
+    ContextScoring scoring;
 };
 
 struct Candidate {

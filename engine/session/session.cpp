@@ -129,6 +129,7 @@ std::vector<retrieval::Candidate> Session::compute_candidates(const SessionState
     q.lambda1 = s.lambda1;
     q.lambda2 = s.lambda2;
     q.top = s.top;
+    q.scoring = options_.scoring;
     std::vector<retrieval::Candidate> out;
     if (!q.sketch.empty()) out = retrieval::retrieve(*index_, q);
     if (ms) *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

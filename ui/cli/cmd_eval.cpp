@@ -34,9 +34,12 @@ int run(const EvalOptions& o) {
     std::filesystem::path dir(o.out);
     prepare_output_dir(dir);
     retrieval::RetrievalIndex ix(db);
+    const bool within = o.rebuild.scoring.detail == retrieval::DetailTerm::WithinCategory;
+    const std::string scoring = std::string("Context terms: detail ") + (within ? "within one category" : "as written") +
+                                (o.rebuild.scoring.neutral_empty_context ? ", empty Omega neutral" : ", empty Omega 0") + ".\n\n";
     std::string report = "# s2d evaluation\n\nDatabase: `" + o.database + "` (" + std::to_string(db.models.size()) + " models, " +
                          std::to_string(db.views->params.views) + " views, " + std::to_string(db.views->vocabularies[0].size()) +
-                         " words).\n\n";
+                         " words).\n\n" + scoring;
     auto t0 = std::chrono::steady_clock::now();
     {
         evaluation::AccuracyResult r = evaluation::evaluate_accuracy(ix, o.accuracy);
@@ -105,6 +108,19 @@ void add_eval_command(CLI::App& app, Action& action) {
     cmd->add_option("--noise", o->rebuild.sketch.level, "how rough the simulated sketches are: 0 exact traces, 1 a quick human sketch")
         ->capture_default_str()
         ->check(CLI::Range(0.0f, 4.0f));
+    cmd->add_option_function<std::string>(
+           "--detail-term",
+           [o](const std::string& v) {
+               o->rebuild.scoring.detail = v == "within-category" ? retrieval::DetailTerm::WithinCategory : retrieval::DetailTerm::AsWritten;
+               o->accuracy.scoring.detail = o->rebuild.scoring.detail;
+           },
+           "Eq. 1's detail term: as-written (placed part against the candidate) or within-category (against the candidate "
+           "model's part of the placed label)")
+        ->check(CLI::IsMember({"as-written", "within-category"}));
+    cmd->add_flag_function(
+        "--neutral-empty-context",
+        [o](int64_t) { o->rebuild.scoring.neutral_empty_context = o->accuracy.scoring.neutral_empty_context = true; },
+        "candidates with no placed neighbour get the mean context terms instead of 0");
     cmd->add_flag("!--no-suggestions", o->rebuild.take_suggestions, "the simulated user never takes a suggestion, it sketches every part");
     cmd->add_option("--noise-sweep", o->noise_sweep, "repeat the clicks experiment at these noise levels (e.g. 0,0.5,1,2) and plot it")
         ->delimiter(',')
