@@ -10,6 +10,7 @@
 #include "engine/database/store.h"
 #include "engine/evaluation/accuracy.h"
 #include "engine/evaluation/noise_sweep.h"
+#include "engine/evaluation/real_sketches.h"
 #include "engine/evaluation/rebuild.h"
 #include "engine/evaluation/sketch_gallery.h"
 #include "engine/image/png.h"
@@ -26,9 +27,21 @@ struct EvalOptions {
     evaluation::AccuracyParams accuracy;
     evaluation::RebuildParams rebuild;
     std::vector<float> noise_sweep;  // noise levels to repeat the clicks experiment at
+    std::string sketches;            // a folder of real sketches, by class
+    std::string sketch_view;         // AZIMUTH,ELEVATION, or empty: searched
 };
 
 int run(const EvalOptions& o) {
+    // Options checked before any experiment runs.
+    evaluation::RealSketchParams rp;
+    if (!o.sketch_view.empty()) {
+        float az = 0, el = 0;
+        char rest = 0;
+        if (std::sscanf(o.sketch_view.c_str(), "%f,%f%c", &az, &el, &rest) != 2 || el < -90.0f || el > 90.0f)
+            throw std::invalid_argument("--sketch-view '" + o.sketch_view + "': expected AZIMUTH,ELEVATION in degrees (elevation within -90..90)");
+        rp.view = glm::vec2(az, el);
+    }
+
     database::Database db = database::read_database(o.database);
     if (!db.views) throw std::runtime_error(o.database + ": has no views (build it with --views N)");
     std::filesystem::path dir(o.out);
@@ -80,6 +93,17 @@ int run(const EvalOptions& o) {
                   "\n![noise sweep](noise-sweep.png)\n\n" + took;
         std::printf("%s", table.c_str());
     }
+    if (!o.sketches.empty()) {
+        t0 = std::chrono::steady_clock::now();
+        evaluation::RealSketchResult real = evaluation::evaluate_real_sketches(ix, o.sketches, rp);
+        std::string table = evaluation::real_sketches_markdown(real, rp);
+        char took[96];
+        std::snprintf(took, sizeof took, "(%.0f s.)\n\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        report += "## Real sketches of whole objects\n\n`" + o.sketches + "`, each sketch ranking its class group's models by the "
+                  "whole-object sketch term from " + (rp.view ? "the view " + o.sketch_view : std::string("the best of 25 coarse views")) +
+                  ":\n\n" + table + "\n" + took;
+        std::printf("%s", table.c_str());
+    }
     char tail[160];
     std::snprintf(tail, sizeof tail, "Computed in %.0f s (accuracy) and %.0f s (rebuilds), on %d threads.\n", accuracy_s, rebuild_s,
                   omp_get_max_threads());
@@ -121,6 +145,9 @@ void add_eval_command(CLI::App& app, Action& action) {
         "--neutral-empty-context",
         [o](int64_t) { o->rebuild.scoring.neutral_empty_context = o->accuracy.scoring.neutral_empty_context = true; },
         "candidates with no placed neighbour get the mean context terms instead of 0");
+    cmd->add_option("--sketches", o->sketches, "a folder of real whole-object sketches in folders named by class (stroke .json or .png)")
+        ->check(CLI::ExistingDirectory);
+    cmd->add_option("--sketch-view", o->sketch_view, "AZIMUTH,ELEVATION the real sketches were drawn from (default: the best of 25 views)");
     cmd->add_flag("!--no-suggestions", o->rebuild.take_suggestions, "the simulated user never takes a suggestion, it sketches every part");
     cmd->add_option("--noise-sweep", o->noise_sweep, "repeat the clicks experiment at these noise levels (e.g. 0,0.5,1,2) and plot it")
         ->delimiter(',')
