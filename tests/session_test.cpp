@@ -343,6 +343,24 @@ TEST(Rebuild, CloseEnoughAsksForTheTargetsStyleWhereItIsRecorded) {
     EXPECT_TRUE(evaluation::close_enough(seat, seat, p, &square, &round));
 }
 
+// On a collection without recorded styles the D2 tolerance is calibrated so that 10-30% of
+// same-label pairs pass; with styles the fixed tolerance and the style test decide.
+TEST(Rebuild, AcceptanceIsCalibratedWithoutStyles) {
+    evaluation::RebuildParams p;
+    database::Database plain = db();
+    plain.meta.styles.clear();
+    evaluation::Acceptance a = evaluation::calibrate_acceptance(plain, p);
+    EXPECT_TRUE(a.calibrated);
+    EXPECT_GT(a.pairs, 20u);
+    EXPECT_GE(a.pass_fraction, 0.10) << "tolerance " << a.d2_tolerance;
+    EXPECT_LE(a.pass_fraction, 0.30) << "tolerance " << a.d2_tolerance;
+    evaluation::Acceptance styled = evaluation::calibrate_acceptance(db(), p);
+    EXPECT_FALSE(styled.calibrated);
+    EXPECT_EQ(styled.d2_tolerance, p.d2_tolerance);
+    std::printf("without styles: D2 within %.3f passes %.0f%% of %zu pairs; with styles %.0f%%\n", a.d2_tolerance, 100 * a.pass_fraction,
+                a.pairs, 100 * styled.pass_fraction);
+}
+
 TEST(Rebuild, PairedDifferenceAndItsInterval) {
     std::vector<evaluation::DesignRun> without, with;
     for (int i = 0; i < 40; ++i) {

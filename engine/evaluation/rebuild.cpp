@@ -138,9 +138,61 @@ DesignRun rebuild_once(const retrieval::RetrievalIndex& ix, const RebuildParams&
 
 }  // namespace
 
-RebuildResult evaluate_rebuilds(const retrieval::RetrievalIndex& ix, const RebuildParams& p) {
+Acceptance calibrate_acceptance(const database::Database& db, const RebuildParams& p) {
+    // Every same-label pair of parts of different models (a seeded sample of at most 40,000).
+    std::map<std::string, std::vector<std::pair<uint32_t, uint32_t>>> by_label;
+    for (uint32_t m = 0; m < db.models.size(); ++m)
+        for (uint32_t k = 0; k < db.models[m].parts.size(); ++k) by_label[db.models[m].parts[k].label].push_back({m, k});
+    std::vector<std::pair<const database::Part*, const database::Part*>> pairs;
+    std::vector<std::pair<const nlohmann::json*, const nlohmann::json*>> styles;
+    for (const auto& [label, parts] : by_label)
+        for (size_t i = 0; i < parts.size(); ++i)
+            for (size_t j = i + 1; j < parts.size(); ++j) {
+                if (parts[i].first == parts[j].first) continue;
+                pairs.push_back({&db.models[parts[i].first].parts[parts[i].second], &db.models[parts[j].first].parts[parts[j].second]});
+                styles.push_back({db.meta.style(db.models[parts[i].first].name), db.meta.style(db.models[parts[j].first].name)});
+            }
+    std::mt19937_64 rng(p.seed);
+    while (pairs.size() > 40000) {
+        const size_t at = rng() % pairs.size();
+        pairs[at] = pairs.back(), styles[at] = styles.back();
+        pairs.pop_back(), styles.pop_back();
+    }
+    Acceptance a;
+    a.d2_tolerance = p.d2_tolerance;
+    a.pairs = pairs.size();
+    if (pairs.empty()) return a;
+    if (!db.meta.has_styles() && p.calibrated_pass_fraction > 0.0f) {
+        // The D2 distances of the pairs whose proportions pass; the tolerance is the one that
+        // admits the wanted share of all pairs.
+        std::vector<float> d2;
+        for (const auto& [x, y] : pairs) {
+            if (x->d2.size() != y->d2.size()) continue;
+            glm::vec3 d = glm::abs(box_proportions(*x) - box_proportions(*y));
+            if (d.y <= p.shape_tolerance && d.z <= p.shape_tolerance) d2.push_back(geometry::d2_distance(x->d2, y->d2));
+        }
+        std::sort(d2.begin(), d2.end());
+        const size_t wanted = size_t(double(p.calibrated_pass_fraction) * double(pairs.size()));
+        if (!d2.empty()) a.d2_tolerance = d2[std::min(d2.size() - 1, std::max<size_t>(wanted, 1) - 1)];
+        a.calibrated = true;
+    }
+    RebuildParams with = p;
+    with.d2_tolerance = a.d2_tolerance;
+    size_t pass = 0;
+    for (size_t i = 0; i < pairs.size(); ++i) pass += close_enough(*pairs[i].first, *pairs[i].second, with, styles[i].first, styles[i].second);
+    a.pass_fraction = double(pass) / double(pairs.size());
+    return a;
+}
+
+RebuildResult evaluate_rebuilds(const retrieval::RetrievalIndex& ix, const RebuildParams& given) {
     const database::Database& db = ix.db();
     RebuildResult result;
+    const Acceptance acceptance = calibrate_acceptance(db, given);
+    RebuildParams p = given;
+    p.d2_tolerance = acceptance.d2_tolerance;
+    result.d2_tolerance = acceptance.d2_tolerance;
+    result.calibrated = acceptance.calibrated;
+    result.pass_fraction = acceptance.pass_fraction;
     std::mt19937_64 rng(p.seed);
     for (database::ObjectClass c : database::kAllClasses) {
         std::vector<uint32_t> models;

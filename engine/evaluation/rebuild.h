@@ -39,6 +39,9 @@ struct RebuildParams {
     float d2_tolerance = 0.3f;
     float shape_tolerance = 0.25f;
     bool match_style = true;     // where the database records the generator's styles
+    // Without recorded styles (real data) the D2 tolerance is calibrated so that about this
+    // share of same-label part pairs of different models pass (0: keep d2_tolerance).
+    float calibrated_pass_fraction = 0.2f;
     bool take_suggestions = true;
     retrieval::ContextScoring scoring;  // the reading of Eq. 1's context terms the sessions use
     float azimuth = 30.0f, elevation = 20.0f;
@@ -64,9 +67,23 @@ struct RebuildResult {
     // stroke's sketch encoding and Eq. 1) and assembly (fit, placement, snapping, stitching), ms.
     std::map<int, std::vector<double>> retrieval_ms, assembly_ms;
     std::map<int, int> group_parts;
+    float d2_tolerance = 0.0f;     // the acceptance test used (calibrate_acceptance)
+    bool calibrated = false;
+    double pass_fraction = 0.0;    // share of same-label pairs of different models it accepts
 };
 
 RebuildResult evaluate_rebuilds(const retrieval::RetrievalIndex& index, const RebuildParams& params);
+
+// The acceptance test a run uses: on a collection without recorded styles, the D2 tolerance
+// that lets `calibrated_pass_fraction` of same-label pairs of different models pass; and the
+// share of such pairs that pass with it (with styles: the share that pass geometry and style).
+struct Acceptance {
+    float d2_tolerance = 0.0f;
+    bool calibrated = false;
+    double pass_fraction = 0.0;
+    size_t pairs = 0;
+};
+Acceptance calibrate_acceptance(const database::Database& db, const RebuildParams& params);
 
 // The mean of `with` - `without` over paired runs (excess clicks), and its bootstrap 95%
 // interval (resampling the pairs).

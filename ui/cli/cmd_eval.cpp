@@ -70,6 +70,12 @@ int run(const EvalOptions& o) {
     evaluation::RebuildResult rebuild = evaluation::evaluate_rebuilds(ix, o.rebuild);
     double rebuild_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::string clicks = evaluation::clicks_markdown(rebuild, o.rebuild), timing = evaluation::timing_markdown(rebuild, db);
+    char acceptance[240];
+    std::snprintf(acceptance, sizeof acceptance,
+                  "Acceptance: %s, D2 within %.3f%s; it accepts %.0f%% of the same-label part pairs of different models.\n\n",
+                  db.meta.has_styles() && o.rebuild.match_style ? "the target's recorded style" : "geometry alone",
+                  double(rebuild.d2_tolerance), rebuild.calibrated ? " (calibrated on this collection)" : "", 100.0 * rebuild.pass_fraction);
+    clicks = acceptance + clicks;
     char sketch_line[200];
     std::snprintf(sketch_line, sizeof sketch_line, "sketches at noise level %.2f (0: exact traces), %d per design, the same under every lambda",
                   double(o.rebuild.sketch.level), std::max(1, o.rebuild.trials));
