@@ -30,6 +30,7 @@ add_library(s2d_engine STATIC
   features/line_image.cpp
   features/line_picture.cpp
   features/strokes.cpp
+  features/svg_sketch.cpp
   features/normalize.cpp
   features/skeleton.cpp
   features/skeleton_gpu.cpp
@@ -52,7 +53,7 @@ add_library(s2d_engine STATIC
   io/json_file.cpp
 )
 target_include_directories(s2d_engine PUBLIC "${CMAKE_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/shaders")
-target_link_libraries(s2d_engine PUBLIC Vulkan::Vulkan s2d_shaders OpenMP::OpenMP_CXX PkgConfig::STB PkgConfig::FFTW3F PkgConfig::XXHASH PkgConfig::ZSTD TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
+target_link_libraries(s2d_engine PUBLIC Vulkan::Vulkan s2d_shaders OpenMP::OpenMP_CXX PkgConfig::STB PkgConfig::FFTW3F PkgConfig::XXHASH PkgConfig::ZSTD PkgConfig::TINYXML2 TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
                                         glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 target_compile_definitions(s2d_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 s2d_set_warnings(s2d_engine)

@@ -9,7 +9,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libimgui-dev libtinygltf-dev
   libvkfft-dev libfftw3-dev libstb-dev nlohmann-json3-dev libcli11-dev
-  libnanoflann-dev libzstd-dev libxxhash-dev
+  libnanoflann-dev libzstd-dev libxxhash-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
 )

@@ -126,7 +126,7 @@ s2d_cli_test(query_no_label 1 "--label is needed" query ${cli_out}/generated.s2d
 set_tests_properties(cli.query_whole cli.query_no_label PROPERTIES DEPENDS cli.build_generated)
 s2d_cli_test(eval_noise_sweep 0 "\\| chair \\| 0.00 \\| 1 \\| [0-9.]+ \\| [0-9.]+ \\| [-+][0-9.]+ .*\\| chair \\| 1.50 \\| 1 \\|" eval ${cli_out}/generated.s2db --scenarios 2 --designs 1 --noise-sweep 0,1.5 --out ${cli_out}/eval-sweep)
 s2d_cli_test(eval_bad_noise 105 "--noise: Value 9 not in range" eval ${cli_out}/generated.s2db --noise 9 --out ${cli_out}/eval-bad)
-s2d_cli_test(eval_real_sketches 0 "\\| chair \\| 1 \\| [0-9.]+ \\|.*\\| table \\| 1 \\| [0-9.]+ \\|.*chairs\\+tables \\| 2 \\| [0-9.]+ \\|.*skipped: cup" eval ${cli_out}/generated.s2db --scenarios 2 --designs 1 --sketches ${fixtures}/sketch-folders --out ${cli_out}/eval-real)
+s2d_cli_test(eval_real_sketches 0 "\\| chair \\| 1 \\| [0-9.]+ \\|.*\\| table \\| 1 \\| [0-9.]+ \\|.*\\| airplane \\| 1 \\| [0-9.]+ \\|.*chairs\\+tables \\| 2 \\| [0-9.]+ \\|.*skipped: cup" eval ${cli_out}/generated.s2db --scenarios 2 --designs 1 --sketches ${fixtures}/sketch-folders --out ${cli_out}/eval-real)
 s2d_cli_test(eval_real_sketches_bad_view 1 "--sketch-view 'up': expected AZIMUTH,ELEVATION" eval ${cli_out}/generated.s2db --scenarios 2 --designs 1 --sketches ${fixtures}/sketch-folders --sketch-view up --out ${cli_out}/eval-real-bad)
 set_tests_properties(cli.eval_generated cli.eval_noise_sweep cli.eval_bad_noise cli.eval_real_sketches cli.eval_real_sketches_bad_view PROPERTIES DEPENDS cli.build_generated)
 set_tests_properties(cli.query_generated cli.query_bad_label cli.query_bad_view cli.query_bad_placed cli.query_empty_sketch PROPERTIES DEPENDS cli.build_generated)

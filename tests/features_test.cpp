@@ -1,7 +1,9 @@
 // Line-image features: strokes, normalisation, centre window, Zhang-Suen thinning (CPU and
 // GPU), and GALF descriptors.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -15,6 +17,7 @@
 #include "engine/features/skeleton.h"
 #include "engine/features/skeleton_gpu.h"
 #include "engine/features/strokes.h"
+#include "engine/features/svg_sketch.h"
 #include "engine/geometry/primitives.h"
 #include "engine/index/assign_gpu.h"
 #include "tests/support/gpu_test.h"
@@ -266,6 +269,81 @@ TEST(Strokes, RoundTripAndBadInput) {
     features::Sketch empty = features::parse_sketch(R"({"format":"s2d-strokes","version":1,"strokes":[]})", "e.json");
     EXPECT_THROW(features::normalize_sketch(empty), features::SketchError);
     EXPECT_THROW(features::read_sketch("/nonexistent/s.json"), features::SketchError);
+}
+
+// SVG stroke paths: relative and absolute commands, implicit repeats, both number spellings
+// the TU-Berlin files use, group transforms, and errors that name the place.
+TEST(SvgSketch, PathsBecomeStrokesInCanvasPixels) {
+    const std::string svg = R"svg(<?xml version="1.0"?>
+<svg viewBox="10 20 200 100" xmlns="http://www.w3.org/2000/svg"><title>t</title>
+<g transform="translate(10,20)"><g transform="scale(2)">
+<path d="M0 0 L10 0 l0,10 H0 v-5 z"/>
+<path d="M5,5C5,5 6.5,5.5 7,7Q8 8 9 9"/>
+<path d="m1 1 2 0 2 0"/>
+</g></g>
+<polyline points="0,0 1e1,0 20 0"/>
+</svg>)svg";
+    features::Sketch s = features::parse_svg_sketch(svg, "t.svg");
+    EXPECT_EQ(s.canvas_width, 200);
+    EXPECT_EQ(s.canvas_height, 100);
+    ASSERT_EQ(s.strokes.size(), 4u);
+    // Path 1 in the group: (x, y) -> (10 + 2x, 20 + 2y), then minus the viewBox's origin.
+    const std::vector<glm::vec2> square = {{0, 0}, {20, 0}, {20, 20}, {0, 20}, {0, 10}, {0, 0}};
+    ASSERT_EQ(s.strokes[0].points.size(), square.size());
+    for (size_t i = 0; i < square.size(); ++i) {
+        EXPECT_NEAR(s.strokes[0].points[i].x, square[i].x, 1e-4) << i;
+        EXPECT_NEAR(s.strokes[0].points[i].y, square[i].y, 1e-4) << i;
+    }
+    // The curves end where they should: C at (7, 7), Q at (9, 9).
+    EXPECT_NEAR(s.strokes[1].points.back().x, 18.0f, 1e-4);
+    EXPECT_GT(s.strokes[1].points.size(), 4u);
+    // m with implicit relative lines: (1,1), (3,1), (5,1).
+    ASSERT_EQ(s.strokes[2].points.size(), 3u);
+    EXPECT_NEAR(s.strokes[2].points[2].x, 10.0f, 1e-4);
+    // The polyline outside the groups: exponent notation and mixed separators.
+    ASSERT_EQ(s.strokes[3].points.size(), 3u);
+    EXPECT_NEAR(s.strokes[3].points[1].x, 0.0f, 1e-4);  // 10 - the viewBox's 10
+    EXPECT_NEAR(s.strokes[3].points[2].y, -20.0f, 1e-4);
+
+    auto error_of = [](const std::string& text) {
+        try {
+            features::parse_svg_sketch(text, "bad.svg");
+        } catch (const features::SketchError& e) {
+            return std::string(e.what());
+        }
+        return std::string("(no error)");
+    };
+    const std::string head = R"svg(<svg viewBox="0 0 10 10">)svg";
+    EXPECT_NE(error_of(head + R"svg(<path d="M0 0 A1 1 0 0 1 5 5"/></svg>)svg").find("path command 'A' is not supported"), std::string::npos);
+    EXPECT_NE(error_of(head + R"svg(<path d="M0 0 L1"/></svg>)svg").find("a number expected"), std::string::npos);
+    EXPECT_NE(error_of(head + R"svg(<path d="5 5"/></svg>)svg").find("starts with a number"), std::string::npos);
+    EXPECT_NE(error_of(head + R"svg(<circle r="3"/></svg>)svg").find("<circle> is not a stroke"), std::string::npos);
+    EXPECT_NE(error_of(head + R"svg(<g transform="skewX(3)"><path d="M0 0"/></g></svg>)svg").find("skewX"), std::string::npos);
+    EXPECT_NE(error_of(R"svg(<svg><path d="M0 0 L1 1"/></svg>)svg").find("neither a viewBox nor a width"), std::string::npos);
+    EXPECT_NE(error_of("<svg viewBox=\"0 0 1 1\"><path d=\"M0 0\"></svg>").find("not XML"), std::string::npos);
+    EXPECT_NE(error_of(head + R"svg(<path d="M1e30 0"/></svg>)svg").find("out of range"), std::string::npos);
+    EXPECT_EQ(error_of(head + R"svg(<path d="M0 0 L1 1"/></svg>)svg").find("bad.svg"), std::string::npos) << "a good file has no error";
+}
+
+// The TU-Berlin airplanes (when ../shared is present): every stroke of every file, inside the
+// 800 x 800 canvas, the drawing's larger side scaled to ~625 as the set's README measures.
+TEST(SvgSketch, ReadsTheTuBerlinSketches) {
+    const std::filesystem::path dir = std::filesystem::path(S2D_DATASETS_DIR) / "tu-berlin-sketches" / "airplane";
+    if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " is not here";
+    const std::map<std::string, size_t> strokes = {{"1.svg", 19}, {"2.svg", 14}, {"3.svg", 10}, {"4.svg", 35}, {"5.svg", 12}};
+    for (const auto& [file, count] : strokes) {
+        features::Sketch s = features::read_svg_sketch(dir / file);
+        EXPECT_EQ(s.strokes.size(), count) << file;
+        EXPECT_EQ(s.canvas_width, 800);
+        glm::vec2 lo(1e9f), hi(-1e9f);
+        for (const features::Stroke& st : s.strokes)
+            for (glm::vec2 p : st.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        EXPECT_GE(lo.x, 80.0f) << file;
+        EXPECT_LE(hi.x, 720.0f) << file;
+        EXPECT_GE(lo.y, 0.0f) << file;
+        EXPECT_LE(hi.y, 800.0f) << file;
+        EXPECT_NEAR(std::max(hi.x - lo.x, hi.y - lo.y), 625.0f, 25.0f) << file;
+    }
 }
 
 TEST(Galf, CoarseResponseGridEqualsFullResolutionAtItsPixels) {

@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "engine/contours/view_sphere.h"
-#include "engine/features/line_picture.h"
 #include "engine/retrieval/sketch_encoder.h"
 #include "engine/retrieval/whole_object.h"
 
@@ -59,22 +58,17 @@ RealSketchResult evaluate_real_sketches(const retrieval::RetrievalIndex& ix, con
             r.skipped.push_back(folder.filename().string());
             continue;
         }
-        std::map<std::string, fs::path> by_name;  // a stroke file wins over a picture of the same name
+        // Of files with the same name, a stroke file wins over SVG strokes, and both over a picture.
+        auto preference = [](const fs::path& f) { return f.extension() == ".json" ? 0 : f.extension() == ".svg" ? 1 : 2; };
+        std::map<std::string, fs::path> by_name;
         for (const fs::directory_entry& e : fs::directory_iterator(folder)) {
             const std::string ext = e.path().extension().string();
-            if (ext != ".json" && ext != ".png") continue;
+            if (ext != ".json" && ext != ".svg" && ext != ".png") continue;
             auto [at, fresh] = by_name.emplace(e.path().stem().string(), e.path());
-            if (!fresh && ext == ".json") at->second = e.path();
+            if (!fresh && preference(e.path()) < preference(at->second)) at->second = e.path();
         }
         for (const auto& [name, path] : by_name) {
-            index::SparseHistogram h;
-            if (path.extension() == ".json") {
-                features::Sketch sketch = features::read_sketch(path);
-                features::check_not_empty(sketch, path.string());
-                h = encoder.encode(sketch);
-            } else {
-                h = encoder.encode_picture(features::read_line_picture(path));
-            }
+            const index::SparseHistogram h = encoder.encode_normalized(encoder.describer().normalize_file(path));
             std::vector<retrieval::ModelMatch> best;
             int best_view = views.front();
             for (int v : views) {

@@ -9,6 +9,7 @@
 #include "engine/features/line_picture.h"
 #include "engine/features/skeleton.h"
 #include "engine/features/skeleton_gpu.h"
+#include "engine/features/svg_sketch.h"
 #include "engine/index/assign_gpu.h"
 
 namespace s2d::features {
@@ -53,8 +54,8 @@ LineImage Describer::normalize_picture(const LineImage& picture) const { return 
 LineImage Describer::normalize_sketch(const Sketch& sketch) const { return features::normalize_sketch(sketch, params_.normalize); }
 
 LineImage Describer::normalize_file(const std::filesystem::path& path) const {
-    if (path.extension() == ".json") {
-        Sketch sketch = read_sketch(path);
+    if (path.extension() == ".json" || path.extension() == ".svg") {
+        Sketch sketch = path.extension() == ".svg" ? read_svg_sketch(path) : read_sketch(path);
         check_not_empty(sketch, path.string());
         return normalize_sketch(sketch);
     }

@@ -90,7 +90,8 @@ public:
     std::vector<LineImage> draw(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& views) const;
     LineImage normalize_picture(const LineImage& picture) const;  // any line picture, e.g. a contour render
     LineImage normalize_sketch(const Sketch& sketch) const;       // throws SketchError when empty
-    // A user's drawing from a file: an s2d stroke file (.json) or a line picture (PNG); throws
+    // A user's drawing from a file: an s2d stroke file (.json), SVG stroke paths (.svg) or a
+    // line picture (PNG); throws
     // naming the file when it cannot be read or holds no lines.
     LineImage normalize_file(const std::filesystem::path& path) const;
     LineImage detail_window(const LineImage& normalized) const;   // the centre window s_detail compares
