@@ -1,4 +1,4 @@
-// s2d features IMAGE|STROKES.json --out DIR: every stage of the matching features of one line
+// s2d features IMAGE.png|STROKES.json|STROKES.svg --out DIR: every stage of the matching features of one line
 // drawing, as pictures: the normalised image, its skeleton, the Gabor responses, the centre
 // window, and which visual word each keypoint got.
 #include <algorithm>
@@ -145,7 +145,7 @@ int run(const FeaturesOptions& o, const GlobalOptions& global) {
 void add_features_command(CLI::App& app, const GlobalOptions& global, Action& action) {
     auto o = std::make_shared<FeaturesOptions>();
     CLI::App* cmd = app.add_subcommand("features", "Show every stage of the matching features of a drawing or stroke file");
-    cmd->add_option("input", o->input, "PNG line drawing, or an s2d stroke file (.json)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("input", o->input, "PNG line drawing, an s2d stroke file (.json) or SVG stroke paths (.svg)")->required()->check(CLI::ExistingFile);
     cmd->add_option("--out", o->out, "output folder")->required();
     cmd->add_option("--vocab", o->vocab, "vocabulary file (.s2dv); default: a small demonstration vocabulary");
     cmd->add_option("--vocab-out", o->vocab_out, "also save the vocabulary used");

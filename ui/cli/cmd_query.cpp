@@ -155,7 +155,7 @@ void add_query_command(CLI::App& app, Action& action) {
     cmd->add_option("--class", o->object_class, "class of the design (chair, table, airplane, bird, vase, lamp)")->required();
     cmd->add_option("--label", o->label, "the part being sketched (seat, back, ...)");
     cmd->add_flag("--whole", o->whole, "the sketch is of the whole object: rank the class group's models");
-    cmd->add_option("--sketch", o->sketch, "the sketch: strokes (.json) or a line drawing (.png)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--sketch", o->sketch, "the sketch: strokes (.json), SVG stroke paths (.svg) or a line drawing (.png)")->required()->check(CLI::ExistingFile);
     cmd->add_option("--view", o->view, "the view sketched from: AZIMUTH,ELEVATION in degrees")->capture_default_str();
     cmd->add_option("--placed", o->placed, "parts already placed, MODEL:LABEL")->delimiter(',');
     cmd->add_option("--lambda1", o->lambda1, "weight of the detail term")->capture_default_str();
