@@ -170,6 +170,16 @@ struct Reader {
         return std::clamp(int(len / 2.0f), 2, 64);
     }
 
+    // A cubic Bezier from `a` (already in the stroke, unless the stroke is empty) to `b`.
+    void cubic(Stroke& s, glm::vec2 a, glm::vec2 c1, glm::vec2 c2, glm::vec2 b, const Affine& m) {
+        if (s.points.empty()) add_point(s, a, m);
+        const int n = segments(a, c1, c2, b);
+        for (int k = 1; k <= n; ++k) {
+            const float t = float(k) / float(n), u = 1.0f - t;
+            add_point(s, u * u * u * a + 3.0f * u * u * t * c1 + 3.0f * u * t * t * c2 + t * t * t * b, m);
+        }
+    }
+
     void path(const std::string& d, const Affine& m, const std::string& where) {
         NumberReader r(d, where);
         Stroke s;
@@ -216,24 +226,15 @@ struct Reader {
                     glm::vec2 c1 = base + point(r);
                     glm::vec2 c2 = base + point(r);
                     glm::vec2 p = base + point(r);
-                    if (s.points.empty()) add_point(s, at, m);
-                    const int n = segments(at, c1, c2, p);
-                    for (int k = 1; k <= n; ++k) {
-                        const float t = float(k) / float(n), u = 1.0f - t;
-                        add_point(s, u * u * u * at + 3.0f * u * u * t * c1 + 3.0f * u * t * t * c2 + t * t * t * p, m);
-                    }
+                    cubic(s, at, c1, c2, p, m);
                     at = p;
                     break;
                 }
                 case 'Q': {
-                    glm::vec2 c1 = base + point(r);
+                    // A quadratic is the cubic with its control points two thirds of the way to the one control point.
+                    glm::vec2 c = base + point(r);
                     glm::vec2 p = base + point(r);
-                    if (s.points.empty()) add_point(s, at, m);
-                    const int n = segments(at, c1, c1, p);
-                    for (int k = 1; k <= n; ++k) {
-                        const float t = float(k) / float(n), u = 1.0f - t;
-                        add_point(s, u * u * at + 2.0f * u * t * c1 + t * t * p, m);
-                    }
+                    cubic(s, at, at + (2.0f / 3.0f) * (c - at), p + (2.0f / 3.0f) * (c - p), p, m);
                     at = p;
                     break;
                 }
