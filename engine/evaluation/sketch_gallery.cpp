@@ -1,6 +1,10 @@
 #include "engine/evaluation/sketch_gallery.h"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "engine/assembly/canvas.h"
+#include "engine/image/text.h"
 #include "engine/features/strokes.h"
 #include "engine/session/line_drawing.h"
 #include "engine/session/session_state.h"
@@ -32,7 +36,20 @@ image::Image8 sketch_gallery(const database::Database& db, const HumanSketchPara
     }
     std::vector<std::span<const uint8_t>> masks;
     for (const features::LineImage& t : tiles) masks.push_back(t.pixels);
-    return image::contact_sheet(masks, canvas.size, 200, int(levels.size()) + 1);
+    constexpr int kTile = 200, kHeader = 28;
+    const image::Image8 sheet = image::contact_sheet(masks, canvas.size, kTile, int(levels.size()) + 1);
+    // A header naming the columns above the sheet.
+    image::Image8 out(sheet.width, sheet.height + kHeader, 3, 255);
+    for (int y = 0; y < sheet.height; ++y)
+        for (int x = 0; x < sheet.width; ++x) std::fill_n(out.at(x, y + kHeader), 3, *sheet.at(x, y));
+    const uint8_t ink[3] = {40, 40, 40};
+    image::draw_text(out, 8, 8, "drawing", 2, ink);
+    for (size_t i = 0; i < levels.size(); ++i) {
+        char label[32];
+        std::snprintf(label, sizeof label, "noise %.1f", double(levels[i]));
+        image::draw_text(out, int(i + 1) * kTile + 8, 8, label, 2, ink);
+    }
+    return out;
 }
 
 }  // namespace s2d::evaluation
