@@ -64,8 +64,47 @@ TEST(ContourLines, TorusFromAboveShowsSuggestiveContoursOnItsInnerSide) {
         glm::vec3 mid = 0.5f * (s.a + s.b);
         inner += std::sqrt(mid.x * mid.x + mid.z * mid.z) < major;
     }
-    EXPECT_GT(suggestive, 20);
+    // 17 segments under rtsc's feature size (0.035 here: a threshold 3.4x the one of the median
+    // edge, 0.065, that drawing rules 2 used, which kept 34).
+    EXPECT_GT(suggestive, 12);
     EXPECT_GE(inner, suggestive * 95 / 100) << "suggestive contours belong to the saddle-shaped inner half";
+}
+
+// rtsc's feature size follows the surface, not its tessellation: a sphere of radius 2 has
+// |k| = 1/2 everywhere, so 0.01 / (1/2) = 0.02 at any subdivision, while the median edge
+// shrinks 4x from 3 to 5 subdivisions. A box is flat almost everywhere and gets the cap.
+TEST(ContourLines, RtscFeatureSizeMeasuresTheShapeNotTheMesh) {
+    ContourMesh coarse = contours::prepare_contour_mesh(geometry::make_icosphere(2.0f, 3));
+    ContourMesh fine = contours::prepare_contour_mesh(geometry::make_icosphere(2.0f, 5));
+    EXPECT_NEAR(coarse.feature_size, 0.02f, 0.002f);
+    EXPECT_NEAR(fine.feature_size, 0.02f, 0.001f);
+    EXPECT_GT(coarse.edge_length, 3.5f * fine.edge_length);
+    ContourMesh box = contours::prepare_contour_mesh(geometry::make_box({-1, -0.5f, -0.25f}, {1, 0.5f, 0.25f}, 6));
+    EXPECT_FLOAT_EQ(box.feature_size, 0.05f * box.radius);
+}
+
+// Fading binarised at half opacity keeps exactly the lines above threshold + fade: the torus
+// seen from above loses its weakest suggestive contours and keeps the rest unchanged.
+TEST(ContourLines, FadingDropsTheWeakestSuggestiveContours) {
+    ContourMesh torus = contours::prepare_contour_mesh(geometry::make_torus(1.0f, 0.4f, 96, 48));
+    ViewFrame view = contours::view_frame(contours::direction_from_angles(0.0f, 30.0f));
+    auto suggestive = [&](float threshold, float fade) {
+        ContourParams p;
+        p.sc_threshold = threshold;
+        p.sc_fade = fade;
+        std::vector<contours::Segment> kept;
+        for (const auto& s : contours::extract_segments(torus, view, p))
+            if (s.kind == S2D_SEGMENT_SUGGESTIVE) kept.push_back(s);
+        return kept;
+    };
+    std::vector<contours::Segment> all = suggestive(0.01f, 0.0f), faded = suggestive(0.01f, 0.03f), raised = suggestive(0.04f, 0.0f);
+    EXPECT_GT(all.size(), faded.size());
+    EXPECT_GT(faded.size(), 0u);
+    ASSERT_EQ(faded.size(), raised.size());
+    for (size_t i = 0; i < faded.size(); ++i) {
+        EXPECT_EQ(faded[i].a, raised[i].a);
+        EXPECT_EQ(faded[i].b, raised[i].b);
+    }
 }
 
 class ContourGpu : public testing::GpuTest {};

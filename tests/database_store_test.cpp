@@ -90,7 +90,7 @@ TEST(Store, DamageIsRefusedWithItsOwnMessage) {
     EXPECT_NE(with(good.substr(0, good.size() - 100), "truncated.s2db").find("truncated: section"), std::string::npos);
     std::string future = good;
     future[4] = 42;
-    EXPECT_NE(with(future, "future.s2db").find("format version 42 is newer than this s2d reads (3)"), std::string::npos);
+    EXPECT_NE(with(future, "future.s2db").find("format version 42 is newer than this s2d reads (" + std::to_string(database::kDatabaseFormatVersion) + ")"), std::string::npos);
     // A well-formed file of an older format version (as an older s2d wrote it).
     io::SectionFile sections = io::SectionFile::read(p, "S2DB", database::kDatabaseFormatVersion);
     std::filesystem::path older = temp("older.s2db");

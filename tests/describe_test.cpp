@@ -87,7 +87,7 @@ TEST(DatabaseFormat, AVersion2FileIsRefusedWithHowToRebuild) {
         FAIL() << "a version-2 file was read";
     } catch (const io::FileError& e) {
         std::string m = e.what();
-        EXPECT_NE(m.find("old.s2db: format version 2 was written by an older s2d (this one reads 3"), std::string::npos) << m;
+        EXPECT_NE(m.find("old.s2db: format version 2 was written by an older s2d (this one reads " + std::to_string(database::kDatabaseFormatVersion)), std::string::npos) << m;
         EXPECT_NE(m.find("s2d build SOURCES --out"), std::string::npos) << m;
         EXPECT_NE(m.find("s2d default-database --rebuild"), std::string::npos) << m;
     }

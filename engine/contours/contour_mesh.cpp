@@ -1,5 +1,6 @@
 #include "engine/contours/contour_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <unordered_map>
@@ -34,6 +35,27 @@ void find_creases(const geometry::Mesh& mesh, ContourMesh& out) {
 
 }  // namespace
 
+float rtsc_feature_size(const geometry::Curvature& c, float bounding_radius) {
+    const size_t n = c.k1.size();
+    const float cap = 0.05f * bounding_radius;
+    if (n == 0) return cap;
+    const size_t samples = std::min<size_t>(n, 500);
+    std::vector<float> magnitudes;
+    magnitudes.reserve(2 * samples);
+    uint32_t state = 0;
+    for (size_t i = 0; i < samples; ++i) {
+        state = 1664525u * state + 1013904223u;
+        size_t v = state % n;
+        magnitudes.push_back(std::fabs(c.k1[v]));
+        magnitudes.push_back(std::fabs(c.k2[v]));
+    }
+    auto tenth = magnitudes.begin() + std::ptrdiff_t(magnitudes.size() / 10);
+    std::nth_element(magnitudes.begin(), tenth, magnitudes.end());
+    // A 10th percentile of 0 (flat) or a non-finite curvature leaves the cap.
+    float size = *tenth > 0.0f ? 0.01f / *tenth : cap;
+    return std::isfinite(size) ? std::min(size, cap) : cap;
+}
+
 ContourMesh prepare_contour_mesh(const geometry::Mesh& mesh) {
     return prepare_contour_mesh(mesh, geometry::estimate_curvature(mesh));
 }
@@ -56,8 +78,9 @@ ContourMesh prepare_contour_mesh(const geometry::Mesh& mesh, const geometry::Cur
     out.center = geometry::bounds(mesh).center();
     out.radius = geometry::bounding_radius(mesh, out.center);
     if (!(out.radius > 0.0f)) out.radius = 1.0f;
-    out.feature_size = geometry::feature_size(mesh);
-    if (!(out.feature_size > 0.0f)) out.feature_size = out.radius * 0.01f;
+    out.edge_length = geometry::median_edge_length(mesh);
+    if (!(out.edge_length > 0.0f)) out.edge_length = out.radius * 0.01f;
+    out.feature_size = rtsc_feature_size(c, out.radius);
     out.closed = out.boundary.empty();
     return out;
 }
@@ -67,8 +90,9 @@ ContourSetup contour_setup(const ContourMesh& mesh, const ContourParams& params)
     float half_extent = mesh.radius * (1.0f + params.margin);
     s.center_radius = glm::vec4(mesh.center, half_extent);
     // Depth is 0.5 - 0.5 * d / half_extent, so a distance d toward the camera is d / (2 half_extent).
-    s.depth_offset = params.depth_offset * mesh.feature_size / (2.0f * half_extent);
-    s.sc_threshold = params.sc_threshold / (mesh.feature_size * mesh.feature_size);
+    s.depth_offset = params.depth_offset * mesh.edge_length / (2.0f * half_extent);
+    // A faded line binarised at half intensity is the line above threshold + fade (ContourParams).
+    s.sc_threshold = (params.sc_threshold + params.sc_fade) / (mesh.feature_size * mesh.feature_size);
     s.cull_back_faces = params.cull == CullMode::Back || (params.cull == CullMode::Automatic && mesh.closed);
     return s;
 }

@@ -22,7 +22,8 @@ struct ContourMesh {
     std::vector<uint32_t> creases;
     glm::vec3 center{0.0f};                           // centre of the bounding box
     float radius = 1.0f;                              // bounding radius about `center`
-    float feature_size = 1.0f;                        // median edge length
+    float edge_length = 1.0f;                         // median edge length (depth offset)
+    float feature_size = 1.0f;                        // rtsc's feature size (suggestive threshold)
     bool closed = false;
 
     uint32_t vertex_count() const { return uint32_t(vertices.size()); }
@@ -37,6 +38,15 @@ struct ContourMesh {
 // tests its own normal, and a crease edge between a front- and a back-facing face is a
 // silhouette itself.
 inline constexpr float kCreaseAngleDegrees = 60.0f;
+
+// The length scale of DeCarlo and Rusinkiewicz's rtsc, which makes the suggestive-contour
+// threshold dimensionless: 1% of the reciprocal of the 10th percentile of |k1| and |k2| over
+// up to 500 vertices (picked by rtsc's linear congruential sequence from 0), at most 5% of the
+// bounding radius. It measures the shape, not the tessellation: the same surface meshed finer
+// keeps its threshold, and a mostly flat part (a box: most curvatures 0) gets the cap, so its
+// facet noise draws no suggestive lines. (rtsc caps by its minimal bounding sphere; this uses
+// the bounding radius about the box centre, at most 1.7x larger.)
+float rtsc_feature_size(const geometry::Curvature& curvature, float bounding_radius);
 
 // Computes curvature (Rusinkiewicz 2004) and packs everything. Throws on an empty mesh.
 ContourMesh prepare_contour_mesh(const geometry::Mesh& mesh);

@@ -23,16 +23,22 @@ enum class ViewBatching {
 
 // Which drawing rules made a database's drawings; raised when they change, so a cached
 // database drawn by older rules is rebuilt. 2: silhouettes at sharp creases (contour_mesh.h).
-inline constexpr int kDrawingVersion = 2;
+// 3: the suggestive-contour threshold scaled by rtsc's feature size, not the median edge.
+inline constexpr int kDrawingVersion = 3;
 
 struct ContourParams {
     int image_size = 320;           // square images, the paper's 320 x 320
     float line_width_px = 1.5f;     // drawn line width in pixels
-    // Suggestive contours are kept where D_w kr > sc_threshold / feature_size^2 (dimensionless;
-    // 0.01 is the default of DeCarlo and Rusinkiewicz's rtsc).
+    // Suggestive contours are kept where D_w kr > sc_threshold / feature_size^2, with rtsc's
+    // feature size (rtsc_feature_size; 0.01 is rtsc's default threshold).
     float sc_threshold = 0.01f;
-    // Lines are moved toward the camera by this many feature sizes before the depth test, so a
-    // line lying on the surface is not hidden by the surface itself.
+    // rtsc's fading of weak suggestive contours: there a line's opacity is e / (e + fade) where
+    // e = (D_w kr - threshold) feature_size^2, so lines just above the threshold are faint; rtsc
+    // uses 0.03 when fading is on. These drawings are binary, so a faded line is drawn where it
+    // would be at least half opaque: e >= sc_fade. 0 draws every line above the threshold.
+    float sc_fade = 0.0f;
+    // Lines are moved toward the camera by this many median edge lengths before the depth test,
+    // so a line lying on the surface is not hidden by the surface's own facets.
     float depth_offset = 1.5f;
     float margin = 0.05f;           // image half extent = bounding radius * (1 + margin)
     bool silhouettes = true;

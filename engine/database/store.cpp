@@ -193,7 +193,7 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
         const ViewBuildParams& p = db.views->params;
         const features::DescribeParams& d = p.describe;
         out << "  drawing: rules v" << d.drawing_version << ", rendered at " << d.contours.image_size << " px, lines "
-            << d.contours.line_width_px << " px, suggestive-contour threshold " << d.contours.sc_threshold << "; Gabor f0 "
+            << d.contours.line_width_px << " px, suggestive-contour threshold " << d.contours.sc_threshold << " (fade " << d.contours.sc_fade << "); Gabor f0 "
             << d.galf.peak_frequency << ", line width " << d.galf.line_width << ", bandwidth " << d.galf.bandwidth_ratio
             << "; GALF " << d.galf.grid << "x" << d.galf.grid << " keypoints, patch " << d.galf.feature_size << "; vocabularies from "
             << p.vocabulary_samples << " samples, " << p.kmeans_iterations << " k-means iterations, seed " << p.seed << "\n";

@@ -22,8 +22,9 @@ namespace s2d::database {
 // Version 3: the views section stores every drawing parameter (contours, normalisation, GALF,
 // the drawing rules' version) and the meta section has named fields. Version 2 kept only some
 // of them, so its drawings cannot be described again exactly: files of older versions are
-// refused with how to rebuild them; files of newer ones too.
-inline constexpr uint32_t kDatabaseFormatVersion = 3;
+// refused with how to rebuild them; files of newer ones too. Version 4 adds the fading of weak
+// suggestive contours (ContourParams::sc_fade) to the drawing parameters.
+inline constexpr uint32_t kDatabaseFormatVersion = 4;
 
 struct Database {
     std::vector<Model> models;

@@ -14,6 +14,7 @@ void write_view_params(io::ByteWriter& w, const ViewBuildParams& p) {
     w.u32(uint32_t(c.image_size));
     w.f32(c.line_width_px);
     w.f32(c.sc_threshold);
+    w.f32(c.sc_fade);
     w.f32(c.depth_offset);
     w.f32(c.margin);
     w.u32(uint32_t(c.silhouettes) | uint32_t(c.suggestive) << 1 | uint32_t(c.boundaries) << 2);
@@ -52,6 +53,7 @@ ViewBuildParams read_view_params(io::ByteReader& r) {
     c.image_size = positive(r.u32("contour image size"), "contour image size");
     c.line_width_px = r.f32("contour line width");
     c.sc_threshold = r.f32("suggestive contour threshold");
+    c.sc_fade = r.f32("suggestive contour fade");
     c.depth_offset = r.f32("contour depth offset");
     c.margin = r.f32("contour margin");
     uint32_t lines = r.u32("contour line kinds");

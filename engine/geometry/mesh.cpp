@@ -34,7 +34,7 @@ double surface_area(const Mesh& mesh) {
     return area;
 }
 
-float feature_size(const Mesh& mesh) {
+float median_edge_length(const Mesh& mesh) {
     std::vector<float> lengths;
     lengths.reserve(mesh.faces.size() * 3);
     for (const glm::uvec3& f : mesh.faces)

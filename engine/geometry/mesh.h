@@ -32,8 +32,9 @@ float bounding_radius(const Mesh& mesh, glm::vec3 center);
 // Total surface area.
 double surface_area(const Mesh& mesh);
 
-// Median edge length, the length scale that makes contour thresholds dimensionless.
-float feature_size(const Mesh& mesh);
+// Median edge length: the tessellation's length scale (how far a line drawn on the surface
+// must move forward to clear the surface's own facets).
+float median_edge_length(const Mesh& mesh);
 
 // Edges used by exactly one face, as (a, b) in the face's winding order.
 std::vector<glm::uvec2> boundary_edges(const Mesh& mesh);

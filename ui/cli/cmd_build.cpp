@@ -107,7 +107,8 @@ void add_build_commands(CLI::App& app, const GlobalOptions& global, Action& acti
     build->add_option("--views", o->views.views, "view-sphere directions per part (0: models only)")->capture_default_str();
     build->add_option("--size", o->views.describe.normalize.size, "matching size of the drawings in pixels")->capture_default_str();
     build->add_option("--line-width", o->views.describe.contours.line_width_px, "contour line width in pixels")->capture_default_str();
-    build->add_option("--sc-threshold", o->views.describe.contours.sc_threshold, "suggestive-contour threshold")->capture_default_str();
+    build->add_option("--sc-threshold", o->views.describe.contours.sc_threshold, "suggestive-contour threshold (x rtsc feature size^-2)")->capture_default_str();
+    build->add_option("--sc-fade", o->views.describe.contours.sc_fade, "drop weak suggestive contours as rtsc's fading does (rtsc: 0.03)")->capture_default_str();
     build->add_option("--vocab", o->views.vocabulary_words, "words per vocabulary")->capture_default_str();
     build->add_option("--vocab-samples", o->views.vocabulary_samples, "features sampled to train a vocabulary")->capture_default_str();
     build->add_option("--kmeans-iterations", o->views.kmeans_iterations, "Lloyd iterations")->capture_default_str();

@@ -84,6 +84,8 @@ int run(const ContoursOptions& o, const GlobalOptions& global) {
     auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     std::printf("%s: %zu vertices, %zu faces%s; %d views of %dx%d on %s\n", o.mesh.c_str(), mesh.positions.size(),
                 mesh.faces.size(), prepared.closed ? "" : " (open)", images.views, images.size, images.size, device.c_str());
+    std::printf("feature size %.4g (rtsc's; the bounding radius is %.4g), suggestive contours where D_w kr > %.4g\n", prepared.feature_size,
+                prepared.radius, contours::contour_setup(prepared, o.params).sc_threshold);
     std::printf("curvature %.1f ms, contours %.1f ms (%.0f views/s, pipeline set-up included); wrote %d PNGs and "
                 "contact_sheet.png to %s\n",
                 ms(t0, t1), ms(t_start, t2), 1000.0 * images.views / ms(t_start, t2), images.views, out_dir.string().c_str());
@@ -101,7 +103,8 @@ void add_contours_command(CLI::App& app, const GlobalOptions& global, Action& ac
     cmd->add_option("--view", o->view, "draw only this view index");
     cmd->add_option("--size", o->params.image_size, "image size in pixels")->capture_default_str();
     cmd->add_option("--line-width", o->params.line_width_px, "line width in pixels")->capture_default_str();
-    cmd->add_option("--sc-threshold", o->params.sc_threshold, "suggestive contour D_w kr threshold (x feature size^2)")->capture_default_str();
+    cmd->add_option("--sc-threshold", o->params.sc_threshold, "suggestive contour D_w kr threshold (x rtsc feature size^-2)")->capture_default_str();
+    cmd->add_option("--sc-fade", o->params.sc_fade, "drop weak suggestive contours as rtsc's fading does (rtsc: 0.03)")->capture_default_str();
     cmd->add_flag("!--no-suggestive", o->params.suggestive, "draw silhouettes and borders only");
     cmd->add_flag("!--no-boundaries", o->params.boundaries, "do not draw open mesh borders");
     cmd->add_option("--sheet-tile", o->sheet_tile, "contact sheet tile size in pixels")->capture_default_str();
