@@ -14,20 +14,6 @@
 namespace s2d::database {
 namespace {
 
-// What the work folder's contents depend on: any change of parameters or models starts over.
-std::string fingerprint(const std::vector<Model>& models, const ViewBuildParams& p) {
-    io::ByteWriter w;
-    write_view_params(w, p);
-    for (const Model& m : models) {
-        w.string(m.name);
-        for (const Part& part : m.parts) {
-            w.string(part.label);
-            w.u64(io::checksum({reinterpret_cast<const uint8_t*>(part.mesh.positions.data()), part.mesh.positions.size() * 12}));
-        }
-    }
-    return std::to_string(io::checksum(w.bytes()));
-}
-
 std::vector<uint8_t> encode_part_words(const PartWords& p) {
     io::ByteWriter w;
     w.u32(uint32_t(p.sketch.size()));
@@ -103,7 +89,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     const bool keep = !work_dir.empty();
     if (keep) {
         std::filesystem::create_directories(work_dir);
-        std::string print = fingerprint(models, params);
+        std::string print = std::to_string(drawing_fingerprint(models, params));
         std::filesystem::path stamp = work_dir / "fingerprint";
         bool same = std::filesystem::exists(stamp) && io::read_file(stamp) == print;
         if (!same) {  // another build's leftovers: start this one afresh

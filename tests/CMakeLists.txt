@@ -59,7 +59,9 @@ set(expect "${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake")
 function(s2d_cli_test name expected_exit regex)
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=${expected_exit} "-DEXPECT_REGEX=${regex}"
            "-DCOMMAND=$<TARGET_FILE:s2d>;${ARGN}" -P "${expect}")
-  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1")
+  # The commands' cache (whole-object drawings) goes in the build tree, never the user's.
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT
+                       "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 endfunction()
 set(cli_out "${CMAKE_BINARY_DIR}/cli-test-output")
 set(fixtures "${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
@@ -122,6 +124,9 @@ s2d_cli_test(query_bad_placed 1 "no model named generated/nothing" query ${cli_o
 s2d_cli_test(query_empty_sketch 1 "empty_strokes\\.json: the sketch is empty" query ${cli_out}/generated.s2db --class chair --label back --sketch ${fixtures}/empty_strokes.json)
 s2d_cli_test(eval_generated 0 "chairs\\+tables \\| [0-9]+ \\|.*95% CI.*\\| chair \\| 1 \\| [0-9]+ \\| [0-9.]+ / [0-9.]+ / [0-9]+ / [0-9]+ \\|.*retrieval median" eval ${cli_out}/generated.s2db --scenarios 3 --designs 1 --out ${cli_out}/eval)
 s2d_cli_test(query_whole 0 " 1  (chair|table)-[0-9]+ +(chair|table) +score" query ${cli_out}/generated.s2db --class chair --whole --sketch ${fixtures}/chair_back_strokes.json --view 0,10 --gallery ${cli_out}/whole.png)
+# The second run reads the first's whole-model drawings from the cache.
+s2d_cli_test(query_whole_cached 0 "whole-model drawings of view [0-9]+ read from the cache" query ${cli_out}/generated.s2db --class chair --whole --sketch ${fixtures}/chair_back_strokes.json --view 0,10)
+set_tests_properties(cli.query_whole_cached PROPERTIES DEPENDS cli.query_whole)
 s2d_cli_test(query_no_label 1 "--label is needed" query ${cli_out}/generated.s2db --class chair --sketch ${fixtures}/chair_back_strokes.json)
 set_tests_properties(cli.query_whole cli.query_no_label PROPERTIES DEPENDS cli.build_generated)
 s2d_cli_test(eval_noise_sweep 0 "\\| chair \\| 0.00 \\| 1 \\| [0-9.]+ \\| [0-9.]+ \\| [-+][0-9.]+ .*\\| chair \\| 1.50 \\| 1 \\|" eval ${cli_out}/generated.s2db --scenarios 2 --designs 1 --noise-sweep 0,1.5 --out ${cli_out}/eval-sweep)
@@ -164,7 +169,8 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME studio.session COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_REGEX=studio: [0-9]+ frames, median [0-9.]+ ms, [1-9][0-9]* swapchain rebuilds"
          "-DCOMMAND=${XVFB_RUN};-a;-s;-screen 0 1400x900x24;$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db;--input;${fixtures}/studio_input.json;--out;${cli_out}/studio;--frame-stats;${cli_out}/studio/frames.json"
          -P "${expect}")
-set_tests_properties(studio.session PROPERTIES DEPENDS cli.build_generated ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1")
+set_tests_properties(studio.session PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
+                     "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 add_executable(studio_screenshots_test studio_screenshots_test.cpp)
 target_link_libraries(studio_screenshots_test PRIVATE s2d_test_support GTest::gtest_main)
 s2d_set_warnings(studio_screenshots_test)

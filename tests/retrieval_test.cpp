@@ -10,6 +10,9 @@
 #include "engine/features/normalize.h"
 #include "engine/retrieval/retrieval.h"
 #include "engine/retrieval/whole_object.h"
+#include "engine/retrieval/whole_object_cache.h"
+#include "engine/io/atomic_file.h"
+#include "tests/support/test_meshes.h"
 #include "tests/support/small_views.h"
 
 namespace s2d {
@@ -342,6 +345,51 @@ TEST(WholeObject, AModelsOwnDrawingFindsItFirstWithinItsGroup) {
             EXPECT_EQ(database::class_group(db().models[x.model].object_class), database::class_group(db().models[m].object_class));
     }
     EXPECT_THROW(whole.rank(database::ObjectClass::Chair, whole.view_histograms(0)[0], 99, 5), std::invalid_argument);
+}
+
+
+// The whole-model words of a view are kept on disk: a second index (as in the next process)
+// reads them instead of drawing, with the same histograms; a damaged file is refused with its
+// reason and drawn again; another database's identity never matches.
+TEST(WholeObject, CachedViewsAreReadBackExactlyAndDamageIsRedrawn) {
+    std::filesystem::path dir = testing::scratch_dir() / "whole-object-cache";
+    std::filesystem::remove_all(dir);
+    const int view = 5;
+    retrieval::WholeObjectIndex first(ix(), dir);
+    const std::vector<index::SparseHistogram> drawn = first.view_histograms(view);
+    EXPECT_EQ(first.views_from_cache(), 0);
+    EXPECT_TRUE(first.cache_problems().empty());
+    const uint64_t identity = retrieval::whole_object_identity(ix());
+    std::filesystem::path file = retrieval::whole_object_cache_file(dir, identity, view);
+    ASSERT_TRUE(std::filesystem::exists(file));
+
+    retrieval::WholeObjectIndex second(ix(), dir);
+    const std::vector<index::SparseHistogram>& read = second.view_histograms(view);
+    EXPECT_EQ(second.views_from_cache(), 1);
+    ASSERT_EQ(read.size(), drawn.size());
+    for (size_t m = 0; m < drawn.size(); ++m) {
+        EXPECT_EQ(read[m].words, drawn[m].words) << m;
+        EXPECT_EQ(read[m].weights, drawn[m].weights) << m;
+    }
+
+    std::string bytes = io::read_file(file);
+    bytes[bytes.size() - 10] ^= 0x21;
+    io::write_file_atomically(file, bytes);
+    retrieval::WholeObjectIndex third(ix(), dir);
+    third.view_histograms(view);
+    EXPECT_EQ(third.views_from_cache(), 0);
+    ASSERT_EQ(third.cache_problems().size(), 1u);
+    EXPECT_NE(third.cache_problems()[0].find(file.string()), std::string::npos) << third.cache_problems()[0];
+    EXPECT_NE(third.cache_problems()[0].find("drawn again"), std::string::npos) << third.cache_problems()[0];
+    // Written again whole: the next index reads it.
+    retrieval::WholeObjectIndex fourth(ix(), dir);
+    fourth.view_histograms(view);
+    EXPECT_EQ(fourth.views_from_cache(), 1);
+
+    // Another identity (another database) does not read this file.
+    retrieval::CachedWords other = retrieval::read_whole_object_words(file, identity ^ 1, view, db().models.size());
+    EXPECT_FALSE(other.words);
+    EXPECT_NE(other.problem.find("made for another database"), std::string::npos) << other.problem;
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "engine/database/view_data.h"
 
+#include "engine/io/atomic_file.h"
+
 namespace s2d::database {
 
 void write_view_params(io::ByteWriter& w, const ViewBuildParams& p) {
@@ -81,6 +83,21 @@ ViewBuildParams read_view_params(io::ByteReader& r) {
     g.cells = positive(r.u32("GALF cells"), "GALF cells");
     g.response_step = positive(r.u32("Gabor response step"), "Gabor response step");
     return p;
+}
+
+uint64_t drawing_fingerprint(const std::vector<Model>& models, const ViewBuildParams& p) {
+    io::ByteWriter w;
+    write_view_params(w, p);
+    for (const Model& m : models) {
+        w.string(m.name);
+        for (const Part& part : m.parts) {
+            w.string(part.label);
+            const geometry::Mesh& mesh = part.mesh;
+            w.u64(io::checksum({reinterpret_cast<const uint8_t*>(mesh.positions.data()), mesh.positions.size() * sizeof(glm::vec3)}));
+            w.u64(io::checksum({reinterpret_cast<const uint8_t*>(mesh.faces.data()), mesh.faces.size() * sizeof(glm::uvec3)}));
+        }
+    }
+    return io::checksum(w.bytes());
 }
 
 std::vector<uint8_t> encode_view_data(const ViewData& d) {

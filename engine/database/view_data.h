@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "engine/database/model.h"
 #include "engine/features/describe.h"
 #include "engine/io/byte_stream.h"
 
@@ -45,5 +46,10 @@ ViewData decode_view_data(const std::vector<uint8_t>& bytes, const std::string& 
 // The parameters alone, every field (the build's resume fingerprint uses them too).
 void write_view_params(io::ByteWriter& w, const ViewBuildParams& params);
 ViewBuildParams read_view_params(io::ByteReader& r);
+
+// What the drawings of a collection depend on, as one checksum: every drawing parameter, and
+// each model's name, part labels and meshes. The build's resume folder and the whole-object
+// cache are keyed by it, so any change starts them afresh.
+uint64_t drawing_fingerprint(const std::vector<Model>& models, const ViewBuildParams& params);
 
 }  // namespace s2d::database

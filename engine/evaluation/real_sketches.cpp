@@ -43,7 +43,7 @@ RealSketchResult evaluate_real_sketches(const retrieval::RetrievalIndex& ix, con
     if (!fs::is_directory(dir)) throw std::runtime_error(dir.string() + ": not a folder of sketch folders");
     const database::Database& db = ix.db();
     retrieval::SketchEncoder encoder(ix);
-    retrieval::WholeObjectIndex whole(ix);
+    retrieval::WholeObjectIndex whole(ix, p.cache_dir);
     contours::ViewSphere sphere(ix.views());
     const std::vector<int> views =
         p.view ? std::vector<int>{sphere.nearest(contours::direction_from_angles(p.view->x, p.view->y))} : search_views(sphere);

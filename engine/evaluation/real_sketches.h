@@ -20,6 +20,7 @@ namespace s2d::evaluation {
 struct RealSketchParams {
     std::optional<glm::vec2> view;  // azimuth, elevation in degrees; none: search the coarse set
     size_t top = 10;
+    std::filesystem::path cache_dir;  // of whole-object drawings (WholeObjectIndex); empty: none
 };
 
 struct RealSketchResult {

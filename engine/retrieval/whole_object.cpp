@@ -3,17 +3,17 @@
 #include <algorithm>
 
 #include "engine/contours/view_sphere.h"
+#include "engine/retrieval/whole_object_cache.h"
 
 namespace s2d::retrieval {
 
-WholeObjectIndex::WholeObjectIndex(const RetrievalIndex& index) : index_(&index), encoder_(index) {}
+WholeObjectIndex::WholeObjectIndex(const RetrievalIndex& index, std::filesystem::path cache_dir)
+    : index_(&index), cache_dir_(std::move(cache_dir)), encoder_(index) {}
 
-const std::vector<index::SparseHistogram>& WholeObjectIndex::view_histograms(int view) const {
-    auto it = by_view_.find(view);
-    if (it != by_view_.end()) return it->second;
+std::vector<features::Words> WholeObjectIndex::draw_words(int view) const {
     const database::Database& db = index_->db();
     contours::ViewSphere sphere(index_->views());
-    std::vector<index::SparseHistogram> out(db.models.size());
+    std::vector<features::Words> out(db.models.size());
     // Drawings in parallel; the encoder's Gabor bank is read-only, so each thread gets its own.
 #pragma omp parallel
     {
@@ -25,9 +25,40 @@ const std::vector<index::SparseHistogram>& WholeObjectIndex::view_histograms(int
             if (whole.faces.empty()) continue;
             features::LineImage drawing = encoder.describer().draw(whole, {sphere[view]}).front();
             if (drawing.empty_of_lines()) continue;
-            out[size_t(i)] = encoder.encode_normalized(drawing);
+            out[size_t(i)] = encoder.words_of_normalized(drawing);
         }
     }
+    return out;
+}
+
+const std::vector<index::SparseHistogram>& WholeObjectIndex::view_histograms(int view) const {
+    auto it = by_view_.find(view);
+    if (it != by_view_.end()) return it->second;
+    const size_t models = index_->db().models.size();
+    std::vector<features::Words> words;
+    if (cache_dir_.empty()) {
+        words = draw_words(view);
+    } else {
+        const uint64_t identity = whole_object_identity(*index_);
+        std::filesystem::path file = whole_object_cache_file(cache_dir_, identity, view);
+        CachedWords cached = read_whole_object_words(file, identity, view, models);
+        if (cached.words) {
+            words = std::move(*cached.words);
+            ++views_from_cache_;
+        } else {
+            if (!cached.problem.empty()) cache_problems_.push_back(cached.problem + "; drawn again");
+            words = draw_words(view);
+            try {
+                write_whole_object_words(file, identity, view, words);
+            } catch (const std::exception& e) {
+                cache_problems_.push_back(std::string(e.what()) + " (the drawings are used but not kept)");
+            }
+        }
+    }
+    // An empty drawing keeps an empty histogram, as before the cache.
+    std::vector<index::SparseHistogram> out(models);
+    for (size_t m = 0; m < models; ++m)
+        if (!words[m].empty()) out[m] = index_->histogram(index::Term::Sketch, words[m]);
     return by_view_.emplace(view, std::move(out)).first->second;
 }
 

@@ -4,8 +4,11 @@
 // model's whole contour drawing from the precomputed view nearest the user's. The database
 // stores drawings of parts only, so a view's whole-model drawings are made (contours of all
 // parts together, thinned, GALF, words, TF-IDF in the sketch term's statistics) the first time
-// that view is asked for, and kept.
+// that view is asked for, and kept: in memory, and with a cache folder on disk
+// (whole_object_cache.h), so the next process reads the words instead of drawing them again.
+#include <filesystem>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "engine/retrieval/retrieval.h"
@@ -20,14 +23,24 @@ struct ModelMatch {
 
 class WholeObjectIndex {
 public:
-    explicit WholeObjectIndex(const RetrievalIndex& index);
+    // `cache_dir` empty: nothing on disk.
+    explicit WholeObjectIndex(const RetrievalIndex& index, std::filesystem::path cache_dir = {});
     // Models of `c`'s class group, best first (ties by model index), at most `top`.
     std::vector<ModelMatch> rank(database::ObjectClass c, const index::SparseHistogram& sketch, int view, size_t top) const;
     // The whole-model histograms of one view (built on first use).
     const std::vector<index::SparseHistogram>& view_histograms(int view) const;
+    // Views whose words came from the cache folder, and the problems met with it (a damaged
+    // file drawn again, a folder that cannot be written), for the caller to report.
+    int views_from_cache() const { return views_from_cache_; }
+    const std::vector<std::string>& cache_problems() const { return cache_problems_; }
 
 private:
+    std::vector<features::Words> draw_words(int view) const;
+
     const RetrievalIndex* index_;
+    std::filesystem::path cache_dir_;
+    mutable int views_from_cache_ = 0;
+    mutable std::vector<std::string> cache_problems_;
     SketchEncoder encoder_;
     mutable std::map<int, std::vector<index::SparseHistogram>> by_view_;
 };

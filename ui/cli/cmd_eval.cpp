@@ -41,6 +41,7 @@ int run(const EvalOptions& o) {
             throw std::invalid_argument("--sketch-view '" + o.sketch_view + "': expected AZIMUTH,ELEVATION in degrees (elevation within -90..90)");
         rp.view = glm::vec2(az, el);
     }
+    rp.cache_dir = whole_object_cache_directory();
 
     database::Database db = database::read_database(o.database);
     if (!db.views) throw std::runtime_error(o.database + ": has no views (build it with --views N)");

@@ -16,6 +16,7 @@
 #include "engine/retrieval/whole_object.h"
 #include "engine/retrieval/suggestions.h"
 #include "ui/cli/commands.h"
+#include "ui/cli/config.h"
 
 namespace s2d::cli {
 namespace {
@@ -33,6 +34,7 @@ struct QueryOptions {
     std::string gallery;
     int suggest = 0;
     bool whole = false;
+    bool no_cache = false;
 };
 
 retrieval::PartRef parse_placed(const database::Database& db, const std::string& spec) {
@@ -53,8 +55,10 @@ int run_whole(const QueryOptions& o, const retrieval::RetrievalIndex& ix, const 
               const contours::ViewFrame& frame, int view) {
     index::SparseHistogram sketch = encoder.encode_normalized(encoder.describer().normalize_file(o.sketch));
     if (sketch.empty()) throw std::runtime_error(o.sketch + ": the sketch gives no visual words");
-    retrieval::WholeObjectIndex whole(ix);
+    retrieval::WholeObjectIndex whole(ix, o.no_cache ? std::filesystem::path() : whole_object_cache_directory());
     std::vector<retrieval::ModelMatch> result = whole.rank(c, sketch, view, o.top);
+    for (const std::string& problem : whole.cache_problems()) std::fprintf(stderr, "s2d: warning: %s\n", problem.c_str());
+    if (whole.views_from_cache() > 0 && !o.json) std::fprintf(stderr, "s2d: whole-model drawings of view %d read from the cache\n", view);
     nlohmann::json out = nlohmann::json::array();
     for (size_t i = 0; i < result.size(); ++i) {
         const database::Model& m = ix.db().models[result[i].model];
@@ -155,6 +159,7 @@ void add_query_command(CLI::App& app, Action& action) {
     cmd->add_option("--class", o->object_class, "class of the design (chair, table, airplane, bird, vase, lamp)")->required();
     cmd->add_option("--label", o->label, "the part being sketched (seat, back, ...)");
     cmd->add_flag("--whole", o->whole, "the sketch is of the whole object: rank the class group's models");
+    cmd->add_flag("--no-cache", o->no_cache, "with --whole: draw the whole models afresh, neither reading nor writing the cache");
     cmd->add_option("--sketch", o->sketch, "the sketch: strokes (.json), SVG stroke paths (.svg) or a line drawing (.png)")->required()->check(CLI::ExistingFile);
     cmd->add_option("--view", o->view, "the view sketched from: AZIMUTH,ELEVATION in degrees")->capture_default_str();
     cmd->add_option("--placed", o->placed, "parts already placed, MODEL:LABEL")->delimiter(',');

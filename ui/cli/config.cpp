@@ -39,4 +39,6 @@ std::filesystem::path cache_directory() {
     return std::filesystem::temp_directory_path() / "s2d-cache";
 }
 
+std::filesystem::path whole_object_cache_directory() { return cache_directory() / "whole-object"; }
+
 }  // namespace s2d::cli

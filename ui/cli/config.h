@@ -17,5 +17,7 @@ void prepare_output_dir(const std::filesystem::path& dir);
 
 // Where s2d caches what it builds: $XDG_CACHE_HOME/s2d, else $HOME/.cache/s2d.
 std::filesystem::path cache_directory();
+// Where whole-object drawings are kept between runs (engine/retrieval/whole_object_cache.h).
+std::filesystem::path whole_object_cache_directory();
 
 }  // namespace s2d::cli
