@@ -244,12 +244,29 @@ void bird(GeneratedModel& g, Dice& d, double coherence) {
     std::string family = families[size_t(d.pick(3))];
     std::string wing = choose(d, family == "seabird" ? "long" : family == "raptor" ? "broad" : "short", {"short", "broad", "long"}, coherence);
     std::string tail = choose(d, family == "raptor" ? "fan" : "narrow", {"fan", "narrow"}, coherence);
+    // The body and the head follow the family too, so a placed body tells what head, wings and
+    // tail go with it: a plump songbird with a short beak, a stout raptor with a hooked one, a
+    // slender seabird with a long bill.
+    std::string body = choose(d, family == "songbird" ? "plump" : family == "raptor" ? "stout" : "slender", {"plump", "stout", "slender"}, coherence);
+    std::string head = choose(d, family == "songbird" ? "short-beak" : family == "raptor" ? "hooked" : "long-bill",
+                              {"short-beak", "hooked", "long-bill"}, coherence);
     bool legs = d.chance(0.6);
-    g.style = {{"family", family}, {"wings", wing}, {"tail", tail}, {"legs", legs}};
-    float bl = d.uniform(0.35f, 0.45f), bw = d.uniform(0.12f, 0.17f);
-    add(g, "body", geometry::make_ellipsoid({0, 0, 0}, {bw, bw * 0.9f, 0.5f * bl}, 3), family);
+    g.style = {{"family", family}, {"body", body}, {"head", head}, {"wings", wing}, {"tail", tail}, {"legs", legs}};
+    float bl = body == "plump" ? d.uniform(0.30f, 0.36f) : d.uniform(0.40f, 0.48f);
+    float bw = body == "plump" ? d.uniform(0.16f, 0.19f) : body == "stout" ? d.uniform(0.14f, 0.17f) : d.uniform(0.10f, 0.12f);
+    add(g, "body", geometry::make_ellipsoid({0, 0, 0}, {bw, bw * (body == "slender" ? 0.85f : 0.95f), 0.5f * bl}, 3), body);
     float hr = d.uniform(0.06f, 0.08f);
-    add(g, "head", geometry::make_ellipsoid({0, 0.5f * bw, 0.5f * bl + 0.3f * hr}, {hr, hr, hr * 1.2f}, 3), family);
+    vec3 head_centre(0, 0.5f * bw, 0.5f * bl + 0.3f * hr);
+    Mesh h = geometry::make_ellipsoid(head_centre, {hr, hr, hr * 1.2f}, 3);
+    // The beak: a cone from inside the head's front, along +z (tilted down when hooked).
+    float beak_length = head == "long-bill" ? 2.2f * hr : head == "hooked" ? 0.9f * hr : 0.7f * hr;
+    float beak_radius = head == "long-bill" ? 0.22f * hr : 0.35f * hr;
+    Mesh beak = geometry::make_revolution({{beak_radius, 0.0f}, {0.6f * beak_radius, 0.5f * beak_length}, {0.0f, beak_length}}, 16);
+    float tilt = head == "hooked" ? 0.45f : head == "long-bill" ? 0.1f : 0.0f;
+    geometry::apply(beak, glm::translate(glm::mat4(1.0f), head_centre + vec3(0, 0, 1.0f * hr)) *
+                              glm::rotate(glm::mat4(1.0f), 0.5f * kPi + tilt, vec3(1, 0, 0)));
+    geometry::append(h, beak);
+    add(g, "head", h, head);
     float span = wing == "long" ? 0.55f : wing == "broad" ? 0.45f : 0.3f, chord = wing == "broad" ? 0.2f : wing == "long" ? 0.1f : 0.14f;
     Mesh right = planform({0.6f * bw, 0.2f * bw, 0.1f}, {0.6f * bw, 0.2f * bw, 0.1f - chord}, {span, 0.25f * bw, 0.02f},
                           {span, 0.25f * bw, 0.02f - 0.5f * chord}, 0.02f);
@@ -313,12 +330,30 @@ void lamp(GeneratedModel& g, Dice& d, double coherence) {
     std::string family = families[size_t(d.pick(3))];
     std::string shade = choose(d, family == "floor-cone" ? "cone" : family == "desk-bell" ? "bell" : "cylinder", {"cone", "bell", "cylinder"}, coherence);
     std::string base = choose(d, family == "table-drum" ? "square" : "round", {"round", "square"}, coherence);
-    g.style = {{"family", family}, {"shade", shade}, {"base", base}};
+    // The pole follows the family as well: thin and straight under a floor cone, arched
+    // (bending back, so the lamp stays mirror-symmetric) under a desk bell, a turned column
+    // under a table drum.
+    std::string pole = choose(d, family == "floor-cone" ? "thin" : family == "desk-bell" ? "arched" : "column", {"thin", "arched", "column"}, coherence);
+    g.style = {{"family", family}, {"shade", shade}, {"base", base}, {"pole", pole}};
     float H = family == "floor-cone" ? d.uniform(1.4f, 1.7f) : d.uniform(0.4f, 0.6f);
     float br = family == "floor-cone" ? 0.18f : 0.12f;
     if (base == "round") add(g, "base", disc({0, 0.02f, 0}, br, 0.04f), base);
     else add(g, "base", box({-br, 0, -br}, {br, 0.05f, br}), base);
-    add(g, "pole", rod({0, 0.04f, 0}, {0, H, 0}, 0.015f), family);
+    if (pole == "thin") {
+        add(g, "pole", rod({0, 0.04f, 0}, {0, H, 0}, 0.012f), pole);
+    } else if (pole == "arched") {
+        vec3 elbow(0, 0.55f * H, -0.12f);
+        Mesh m = rod({0, 0.04f, 0}, elbow, 0.014f);
+        geometry::append(m, rod(elbow, {0, H, 0}, 0.014f));
+        add(g, "pole", m, pole);
+    } else {
+        std::vector<glm::vec2> turned;
+        for (int i = 0; i <= 24; ++i) {
+            float t = float(i) / 24.0f;
+            turned.push_back({0.022f + 0.012f * std::pow(std::sin(3.0f * kPi * t), 2.0f), 0.04f + (H - 0.04f) * t});
+        }
+        add(g, "pole", geometry::make_revolution(turned, 24), pole);
+    }
     float sr = family == "floor-cone" ? 0.22f : 0.15f, sh = family == "floor-cone" ? 0.3f : 0.2f;
     std::vector<glm::vec2> outer, profile;
     for (int i = 0; i <= 16; ++i) {
