@@ -318,6 +318,10 @@ TEST(SvgSketch, PathsBecomeStrokesInCanvasPixels) {
     EXPECT_NE(error_of(head + R"svg(<path d="M0 0 L1"/></svg>)svg").find("a number expected"), std::string::npos);
     EXPECT_NE(error_of(head + R"svg(<path d="5 5"/></svg>)svg").find("starts with a number"), std::string::npos);
     EXPECT_NE(error_of(head + R"svg(<circle r="3"/></svg>)svg").find("<circle> is not a stroke"), std::string::npos);
+    // The place: the element's trail from the root and its line.
+    EXPECT_NE(error_of(head + "\n<g>\n<path d=\"M0 0\"/>\n<path d=\"M0 0 X\"/></g></svg>").find("bad.svg: svg > g 1 > path 2 (line 4): "),
+              std::string::npos)
+        << error_of(head + "\n<g>\n<path d=\"M0 0\"/>\n<path d=\"M0 0 X\"/></g></svg>");
     EXPECT_NE(error_of(head + R"svg(<g transform="skewX(3)"><path d="M0 0"/></g></svg>)svg").find("skewX"), std::string::npos);
     EXPECT_NE(error_of(R"svg(<svg><path d="M0 0 L1 1"/></svg>)svg").find("neither a viewBox nor a width"), std::string::npos);
     EXPECT_NE(error_of("<svg viewBox=\"0 0 1 1\"><path d=\"M0 0\"></svg>").find("not XML"), std::string::npos);

@@ -265,7 +265,9 @@ struct Reader {
         finish(s);
     }
 
-    void element(const tinyxml2::XMLElement& e, Affine m, const std::string& where) {
+    // `trail`: where the element sits ("svg > g 1 > path 3"); errors name it and its line.
+    void element(const tinyxml2::XMLElement& e, Affine m, const std::string& trail) {
+        const std::string where = trail + " (line " + std::to_string(e.GetLineNum()) + ")";
         if (const char* t = e.Attribute("transform")) m = m * parse_transform(t, where);
         std::string name = e.Name();
         if (const size_t colon = name.find(':'); colon != std::string::npos) name = name.substr(colon + 1);
@@ -293,7 +295,7 @@ struct Reader {
         if (name != "g" && name != "svg") throw SketchError(where + ": <" + name + "> is not an SVG element s2d reads");
         int k = 0;
         for (const tinyxml2::XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement(), ++k)
-            element(*c, m, where + " > " + c->Name() + " " + std::to_string(k + 1));
+            element(*c, m, trail + " > " + c->Name() + " " + std::to_string(k + 1));
     }
 };
 
