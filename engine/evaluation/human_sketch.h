@@ -8,8 +8,9 @@
 //     lines are left out;
 //   - strokes are simplified (short pieces joined into longer strokes, corners cut), run a
 //     little past their ends, and wobble.
-// A part whose drawing shows any line gets at least one stroke. Level 0 is an exact trace of the part's drawing (session::trace_strokes), the harness's old
-// sketch; level 1 is the default rough sketch; above 1 it gets rougher still.
+// A part whose drawing shows any line gets at least one stroke. Level 0 is an exact trace of
+// the part's drawing (session::trace_strokes), the harness's old sketch; level 1 is the
+// default rough sketch; above 1 it gets rougher still.
 #include <cstdint>
 
 #include "engine/assembly/canvas.h"

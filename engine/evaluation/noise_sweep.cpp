@@ -54,7 +54,7 @@ std::string noise_sweep_markdown(const NoiseSweep& sweep, const RebuildParams& p
             const auto& by_lambda = sweep.results[i].runs.at(c);
             const std::vector<DesignRun>& a = by_lambda.at(p.lambdas.front());
             const std::vector<DesignRun>& b = by_lambda.at(p.lambdas.back());
-            PairedDifference d = paired_difference(a, b, p.bootstrap_resamples, p.seed);
+            PairedDifference d = lambda_difference(by_lambda, p, p.lambdas.size() - 1);
             char buf[200];
             std::snprintf(buf, sizeof buf, "| %s | %.2f | %zu | %.2f | %.2f | %+.2f (%+.2f, %+.2f) |\n", database::class_name(c),
                           double(sweep.levels[i]), a.size(), mean_excess(a), mean_excess(b), d.mean, d.low, d.high);
@@ -114,7 +114,7 @@ void write_noise_sweep_plot(const std::string& path, const NoiseSweep& sweep, co
         }
         for (size_t i = 0; i < sweep.levels.size(); ++i) {
             const auto& by_lambda = sweep.results[i].runs.at(c);
-            PairedDifference d = paired_difference(by_lambda.at(p.lambdas.front()), by_lambda.at(p.lambdas.back()), p.bootstrap_resamples, p.seed);
+            PairedDifference d = lambda_difference(by_lambda, p, p.lambdas.size() - 1);
             char label[16];
             std::snprintf(label, sizeof label, "%.1f", double(sweep.levels[i]));
             image::draw_text(im, to_x(sweep.levels[i]) - 8, y1 + 6, label, 1, ink);

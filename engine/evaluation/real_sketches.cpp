@@ -87,7 +87,8 @@ RealSketchResult evaluate_real_sketches(const retrieval::RetrievalIndex& ix, con
         }
     }
     for (auto& [c, sum] : r.precision) sum /= double(r.sketches.at(c));
-    if (r.sketches.empty()) throw std::runtime_error(dir.string() + ": no sketch (.json or .png) in a folder named after a class");
+    r.cache_problems = whole.cache_problems();
+    if (r.sketches.empty()) throw std::runtime_error(dir.string() + ": no sketch (.json, .svg or .png) in a folder named after a class");
     return r;
 }
 

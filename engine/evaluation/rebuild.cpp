@@ -139,25 +139,30 @@ DesignRun rebuild_once(const retrieval::RetrievalIndex& ix, const RebuildParams&
 }  // namespace
 
 Acceptance calibrate_acceptance(const database::Database& db, const RebuildParams& p) {
-    // Every same-label pair of parts of different models (a seeded sample of at most 40,000).
+    // Every same-label pair of parts of different models, or a seeded uniform sample of 40,000
+    // of them (reservoir sampling: a PartNet-sized collection has billions of pairs, and only
+    // the sample is ever held).
+    constexpr size_t kMostPairs = 40000;
     std::map<std::string, std::vector<std::pair<uint32_t, uint32_t>>> by_label;
     for (uint32_t m = 0; m < db.models.size(); ++m)
         for (uint32_t k = 0; k < db.models[m].parts.size(); ++k) by_label[db.models[m].parts[k].label].push_back({m, k});
     std::vector<std::pair<const database::Part*, const database::Part*>> pairs;
     std::vector<std::pair<const nlohmann::json*, const nlohmann::json*>> styles;
+    std::mt19937_64 rng(p.seed);
+    uint64_t seen = 0;
     for (const auto& [label, parts] : by_label)
         for (size_t i = 0; i < parts.size(); ++i)
             for (size_t j = i + 1; j < parts.size(); ++j) {
                 if (parts[i].first == parts[j].first) continue;
-                pairs.push_back({&db.models[parts[i].first].parts[parts[i].second], &db.models[parts[j].first].parts[parts[j].second]});
-                styles.push_back({db.meta.style(db.models[parts[i].first].name), db.meta.style(db.models[parts[j].first].name)});
+                const size_t at = ++seen <= kMostPairs ? pairs.size() : size_t(rng() % seen);
+                if (at >= kMostPairs) continue;
+                std::pair<const database::Part*, const database::Part*> pair{&db.models[parts[i].first].parts[parts[i].second],
+                                                                             &db.models[parts[j].first].parts[parts[j].second]};
+                std::pair<const nlohmann::json*, const nlohmann::json*> style{db.meta.style(db.models[parts[i].first].name),
+                                                                              db.meta.style(db.models[parts[j].first].name)};
+                if (at == pairs.size()) pairs.push_back(pair), styles.push_back(style);
+                else pairs[at] = pair, styles[at] = style;
             }
-    std::mt19937_64 rng(p.seed);
-    while (pairs.size() > 40000) {
-        const size_t at = rng() % pairs.size();
-        pairs[at] = pairs.back(), styles[at] = styles.back();
-        pairs.pop_back(), styles.pop_back();
-    }
     Acceptance a;
     a.d2_tolerance = p.d2_tolerance;
     a.pairs = pairs.size();
@@ -239,6 +244,10 @@ PairedDifference paired_difference(const std::vector<DesignRun>& without, const 
     return d;
 }
 
+PairedDifference lambda_difference(const std::map<Lambdas, std::vector<DesignRun>>& runs, const RebuildParams& p, size_t i) {
+    return paired_difference(runs.at(p.lambdas.front()), runs.at(p.lambdas.at(i)), p.bootstrap_resamples, p.seed + i);
+}
+
 std::string clicks_markdown(const RebuildResult& r, const RebuildParams& p) {
     std::ostringstream out;
     auto name = [](Lambdas l) {
@@ -267,7 +276,7 @@ std::string clicks_markdown(const RebuildResult& r, const RebuildParams& p) {
             out << buf;
         }
         for (size_t i = 1; i < p.lambdas.size(); ++i) {
-            PairedDifference d = paired_difference(first, by_lambda.at(p.lambdas[i]), p.bootstrap_resamples, p.seed + i);
+            PairedDifference d = lambda_difference(by_lambda, p, i);
             std::snprintf(buf, sizeof buf, " %+.2f (%+.2f, %+.2f), %+.0f%% |", d.mean, d.low, d.high, 100.0 * d.relative);
             out << buf;
         }

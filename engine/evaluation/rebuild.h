@@ -93,6 +93,9 @@ struct PairedDifference {
 };
 PairedDifference paired_difference(const std::vector<DesignRun>& without, const std::vector<DesignRun>& with, int resamples,
                                    uint64_t seed);
+// Lambdas `i`'s paired difference from the first lambdas in one class's runs, with the
+// bootstrap seed every table and plot uses for that pair, so they all print the same interval.
+PairedDifference lambda_difference(const std::map<Lambdas, std::vector<DesignRun>>& runs, const RebuildParams& p, size_t i);
 
 // Markdown tables: clicks per class and lambdas (mean clicks, excess clicks, capped parts, and
 // each lambda's paired difference from the first); response times per class group (median

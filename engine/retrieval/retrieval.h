@@ -65,7 +65,7 @@ private:
 // them). The defaults are the paper as written.
 enum class DetailTerm {
     AsWritten,       // s_detail(c(p'), c(p)): the placed part against the candidate, different labels
-    WithinCategory,  // s_detail(c(p'), c(theta_M(p'))): against the candidate model's part of p's label
+    WithinCategory,  // s_detail(c(p'), c(theta_M(p'))): against the candidate model's part labelled like p'
 };
 struct ContextScoring {
     DetailTerm detail = DetailTerm::AsWritten;

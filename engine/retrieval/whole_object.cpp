@@ -39,7 +39,8 @@ const std::vector<index::SparseHistogram>& WholeObjectIndex::view_histograms(int
     if (cache_dir_.empty()) {
         words = draw_words(view);
     } else {
-        const uint64_t identity = whole_object_identity(*index_);
+        if (identity_ == 0) identity_ = whole_object_identity(*index_);  // hashes every mesh: once
+        const uint64_t identity = identity_;
         std::filesystem::path file = whole_object_cache_file(cache_dir_, identity, view);
         CachedWords cached = read_whole_object_words(file, identity, view, models);
         if (cached.words) {

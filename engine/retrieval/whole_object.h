@@ -6,6 +6,7 @@
 // parts together, thinned, GALF, words, TF-IDF in the sketch term's statistics) the first time
 // that view is asked for, and kept: in memory, and with a cache folder on disk
 // (whole_object_cache.h), so the next process reads the words instead of drawing them again.
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -39,6 +40,7 @@ private:
 
     const RetrievalIndex* index_;
     std::filesystem::path cache_dir_;
+    mutable uint64_t identity_ = 0;  // whole_object_identity, hashed once on first use of the cache
     mutable int views_from_cache_ = 0;
     mutable std::vector<std::string> cache_problems_;
     SketchEncoder encoder_;

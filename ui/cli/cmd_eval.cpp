@@ -103,6 +103,7 @@ int run(const EvalOptions& o) {
     if (!o.sketches.empty()) {
         t0 = std::chrono::steady_clock::now();
         evaluation::RealSketchResult real = evaluation::evaluate_real_sketches(ix, o.sketches, rp);
+        for (const std::string& problem : real.cache_problems) std::fprintf(stderr, "s2d: warning: %s\n", problem.c_str());
         std::string table = evaluation::real_sketches_markdown(real, rp);
         char took[96];
         std::snprintf(took, sizeof took, "(%.0f s.)\n\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -152,7 +153,7 @@ void add_eval_command(CLI::App& app, Action& action) {
         "--neutral-empty-context",
         [o](int64_t) { o->rebuild.scoring.neutral_empty_context = o->accuracy.scoring.neutral_empty_context = true; },
         "candidates with no placed neighbour get the mean context terms instead of 0");
-    cmd->add_option("--sketches", o->sketches, "a folder of real whole-object sketches in folders named by class (stroke .json or .png)")
+    cmd->add_option("--sketches", o->sketches, "a folder of real whole-object sketches in folders named by class (stroke .json, SVG .svg or .png)")
         ->check(CLI::ExistingDirectory);
     cmd->add_option("--sketch-view", o->sketch_view, "AZIMUTH,ELEVATION the real sketches were drawn from (default: the best of 25 views)");
     cmd->add_flag("!--no-suggestions", o->rebuild.take_suggestions, "the simulated user never takes a suggestion, it sketches every part");
