@@ -23,10 +23,12 @@ image::Image8 sketch_gallery(const database::Database& db, const HumanSketchPara
                 break;
             }
         if (!model) continue;
-        // The part with the most faces: the one that shows the most of the sketch model.
+        // The largest part (bounding-box diagonal): it shows the most of the sketch model. (The
+        // part with the most faces was a bird's small head, its beak adding faces.)
+        auto size = [](const database::Part& p) { return glm::length(geometry::bounds(p.mesh).extent()); };
         const database::Part* part = &model->parts[0];
         for (const database::Part& p : model->parts)
-            if (p.mesh.faces.size() > part->mesh.faces.size()) part = &p;
+            if (size(p) > size(*part)) part = &p;
         tiles.push_back(session::canvas_line_drawing(part->mesh, canvas));
         for (float level : levels) {
             HumanSketchParams at = params;
