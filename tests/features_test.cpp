@@ -416,21 +416,26 @@ TEST_F(FeaturesGpu, DescriberOnVulkanGivesTheCpuWords) {
         values.insert(values.end(), f.values.begin(), f.values.end());
     }
     vocabularies[size_t(index::Term::Sketch)] = index::train_vocabulary(values, 64, {.words = 200, .max_iterations = 5, .seed = 3});
-    features::DescribeBackends on_gpu{&context(), {}};
-    on_gpu.choice.thin.on_gpu = on_gpu.choice.gabor.on_gpu = on_gpu.choice.assign.on_gpu = true;
-    features::Describer gpu(params, &vocabularies, on_gpu);
-    std::vector<features::Words> a = cpu.words(index::Term::Sketch, drawings);
-    std::vector<features::Words> b = gpu.words(index::Term::Sketch, drawings);
-    ASSERT_EQ(a.size(), b.size());
-    size_t words = 0, differ = 0;
-    for (size_t i = 0; i < a.size(); ++i) {
-        ASSERT_EQ(a[i].size(), b[i].size()) << "drawing " << i;  // the same keypoints kept
-        for (size_t k = 0; k < a[i].size(); ++k) differ += a[i][k] != b[i][k];
-        words += a[i].size();
+    const std::vector<features::Words> a = cpu.words(index::Term::Sketch, drawings);
+    // Both Vulkan paths: the fused pass (where the device has shaderFloat64) and the stages one
+    // by one with every intermediate on the host.
+    for (bool fuse : {true, false}) {
+        features::DescribeBackends on_gpu{&context(), {}, fuse};
+        on_gpu.choice.thin.on_gpu = on_gpu.choice.gabor.on_gpu = on_gpu.choice.assign.on_gpu = true;
+        features::Describer gpu(params, &vocabularies, on_gpu);
+        std::vector<features::Words> b = gpu.words(index::Term::Sketch, drawings);
+        ASSERT_EQ(a.size(), b.size());
+        size_t words = 0, differ = 0;
+        for (size_t i = 0; i < a.size(); ++i) {
+            ASSERT_EQ(a[i].size(), b[i].size()) << "drawing " << i << (fuse ? " (fused)" : " (staged)");  // the same keypoints kept
+            for (size_t k = 0; k < a[i].size(); ++k) differ += a[i][k] != b[i][k];
+            words += a[i].size();
+        }
+        std::printf("%zu drawings, %zu words: %zu differ between the Vulkan (%s) and CPU paths\n", a.size(), words, differ,
+                    fuse ? "fused" : "staged");
+        EXPECT_GT(words, 2000u);
+        EXPECT_LE(differ, words / 1000);  // at least 99.9% identical
     }
-    std::printf("%zu drawings, %zu words: %zu differ between the Vulkan and CPU paths\n", a.size(), words, differ);
-    EXPECT_GT(words, 2000u);
-    EXPECT_LE(differ, words / 1000);  // at least 99.9% identical
 }
 
 // The fused pass (thinning, GALF and assignment without the host between them) against the

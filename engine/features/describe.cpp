@@ -136,7 +136,7 @@ std::vector<GalfFeatures> Describer::features(const std::vector<LineImage>& norm
 std::vector<Words> Describer::words(index::Term term, const std::vector<LineImage>& normalized) const {
     const index::Vocabulary& vocab = vocabulary(term);
     const FeatureBackendChoice& c = backends_.choice;
-    if (backends_.context && c.thin.on_gpu && c.gabor.on_gpu && c.assign.on_gpu && backends_.context->has_float64()) {
+    if (backends_.fuse && backends_.context && c.thin.on_gpu && c.gabor.on_gpu && c.assign.on_gpu && backends_.context->has_float64()) {
         // Every stage on Vulkan: one fused pass, the drawings' data never back on the host
         // (it sums descriptors in double; without shaderFloat64 the stages run one by one).
         if (normalized.empty()) return {};

@@ -71,6 +71,9 @@ using Vocabularies = std::array<index::Vocabulary, index::kTermCount>;
 struct DescribeBackends {
     gpu::Context* context = nullptr;
     FeatureBackendChoice choice;  // which stages run on `context`
+    // With every stage on Vulkan, words() runs them as one fused pass (FeaturePassGpu); false
+    // runs them one by one, every intermediate back on the host (s2d bench compares the two).
+    bool fuse = true;
 };
 
 class Describer {

@@ -257,15 +257,8 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         StageResult staged{"describe-staged", "images", images};
         staged.note = "as describe, the Vulkan stages run separately, every intermediate back on the host (descriptors assembled there)";
         staged.cpu_per_s = s.cpu_per_s;
-        features::SkeletonGpu thin(context);
-        features::GalfGpu gabor(context, in.normalized.front().width);
-        index::WordAssignerGpu assign(context, in.vocabulary);
-        staged.vulkan_per_s = double(images) / seconds_per_call([&] {
-            std::vector<features::GalfFeatures> described = gabor.extract(thin.skeletonize(in.normalized));
-            std::vector<float> all;
-            for (const features::GalfFeatures& f : described) all.insert(all.end(), f.values.begin(), f.values.end());
-            assign.assign(all);
-        }, min_seconds);
+        features::Describer staged_gpu({}, &vocabularies, {&context, all_vulkan, /*fuse=*/false});
+        staged.vulkan_per_s = double(images) / seconds_per_call([&] { staged_gpu.words(index::Term::Sketch, in.normalized); }, min_seconds);
         report.stages.push_back(staged);
     }
     {
