@@ -1,18 +1,12 @@
 #include "database/build.h"
 
-#include <chrono>
 #include <stdexcept>
 
 #include "database/light_field.h"
 #include "database/orientation.h"
+#include "database/stage_clock.h"
 
 namespace s2d::database {
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
-
 std::filesystem::path resume_folder(const std::filesystem::path& out) { return out.string() + ".partial"; }
 
 Database build_database(const BuildRequest& request, const std::filesystem::path& work_dir, const BuildProgress& progress,
@@ -26,7 +20,7 @@ Database build_database(const BuildRequest& request, const std::filesystem::path
     Database db;
     BuildMeta& meta = db.meta;
     meta.created_by = request.created_by;
-    auto t0 = std::chrono::steady_clock::now();
+    StageClock import_clock;
     for (const SourceRequest& source : request.sources) {
         ImportReport imported_report;
         std::string stage = "importing " + (source.generator ? std::string("the generated collection") : source.path.string());
@@ -44,17 +38,18 @@ Database build_database(const BuildRequest& request, const std::filesystem::path
                      {"part_samples", request.analysis.part_samples},
                      {"symmetry_threshold", request.analysis.symmetry_threshold},
                      {"contact_distance", request.analysis.contact_distance}};
-    meta.stage_seconds["import_and_analysis"] = seconds_since(t0);
+    import_clock.record(meta.stage_seconds, "import_and_analysis");
 
-    auto t_lfd = std::chrono::steady_clock::now();
+    StageClock light_field_clock;
     meta.representatives = class_representatives(db.models);
-    meta.stage_seconds["light_fields"] = seconds_since(t_lfd);
+    light_field_clock.record(meta.stage_seconds, "light_fields");
 
     if (request.views.views > 0) {
-        auto t_views = std::chrono::steady_clock::now();
+        StageClock views_clock;
         db.views = build_view_data(db.models, request.views, work_dir, progress, &rep.views, request.backends);
         if (rep.views.parts_reused || (rep.views.vocabularies_trained < index::kTermCount && !work_dir.empty())) rep.resumed_from = work_dir;
-        meta.stage_seconds["views"] = seconds_since(t_views);
+        views_clock.record(meta.stage_seconds, "views");
+        for (const auto& [stage, seconds] : rep.views.stage_seconds) meta.stage_seconds[stage] = seconds;
     }
     return db;
 }

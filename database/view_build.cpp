@@ -5,6 +5,7 @@
 #include <optional>
 #include <random>
 
+#include "database/stage_clock.h"
 #include "engine/geometry/obb.h"
 #include "engine/geometry/sampling.h"
 #include "engine/index/vocabulary_file.h"
@@ -116,6 +117,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
         for (int t = 0; t < index::kTermCount; ++t) data.vocabularies[size_t(t)] = index::read_vocabulary(vocab_file(t));
 
     // Pass 1: features of a random subset of the parts, to train the three vocabularies.
+    StageClock sampling_clock;
     std::vector<size_t> order(parts.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::mt19937_64 rng(params.seed);
@@ -172,6 +174,8 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
             append(samples[size_t(index::Term::Detail)], detail_features[k]);
         }
     }
+    if (!vocabularies_kept) sampling_clock.record(rep.stage_seconds, "vocabulary_drawings");
+    StageClock training_clock;
     for (int t = 0; t < index::kTermCount && !vocabularies_kept; ++t) {
         if (progress) progress("training vocabularies", size_t(t), index::kTermCount);
         std::vector<float>& s = samples[size_t(t)];
@@ -192,6 +196,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
         if (keep) index::write_vocabulary(vocab_file(t), data.vocabularies[size_t(t)]);
     }
     if (progress) progress("training vocabularies", index::kTermCount, index::kTermCount);
+    if (!vocabularies_kept) training_clock.record(rep.stage_seconds, "vocabulary_training");
     if (!calibration.empty()) {
         std::vector<float> values;
         for (const features::GalfFeatures& f : describer.features(calibration)) values.insert(values.end(), f.values.begin(), f.values.end());
@@ -202,6 +207,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     rep.backends = choice.summary();
 
     // Pass 2: every part's drawings, their features and words.
+    StageClock words_clock;
     data.words.resize(models.size());
     for (size_t m = 0; m < models.size(); ++m) data.words[m].resize(models[m].parts.size());
     size_t done = 0;
@@ -231,6 +237,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
                 if (progress) progress("drawing and describing every part", done, parts.size());
             }
         }
+        words_clock.record(rep.stage_seconds, "words");
         return data;
     }
     // With a stage on the device: a batch of parts drawn on every thread, then described at
@@ -259,6 +266,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
         done += todo.size();
         if (progress) progress("drawing and describing every part", done, parts.size());
     }
+    words_clock.record(rep.stage_seconds, "words");
     return data;
 }
 

@@ -20,6 +20,10 @@ struct ViewBuildReport {
     size_t parts_reused = 0;       // parts taken from the work folder
     int vocabularies_trained = 0;  // the others came from the work folder
     std::string backends;          // where each feature stage ran (FeatureBackendChoice::summary)
+    // Wall and CPU seconds (StageClock) of its passes: "vocabulary_drawings" (drawing and
+    // describing the vocabularies' samples), "vocabulary_training" (k-means) and "words"
+    // (every part drawn and described); a pass skipped on resume is absent.
+    std::map<std::string, double> stage_seconds;
 };
 
 // Where the build's feature stages run (engine/features/feature_backend.h): Automatic

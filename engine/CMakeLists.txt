@@ -42,6 +42,7 @@ add_library(s2d_engine STATIC
   features/feature_pass_gpu.cpp
   features/vkfft_glue.cpp
   index/vocabulary.cpp
+  index/word_search.cpp
   index/tfidf.cpp
   index/inverted_index.cpp
   index/assign_gpu.cpp

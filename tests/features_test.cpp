@@ -241,6 +241,69 @@ TEST(Normalize, CentreWindowHasTwoThirdsOfTheBoxArea) {
     EXPECT_EQ(detail.width, 320);
 }
 
+// resample_region's definition, pixel by pixel: a destination pixel is a line when a source
+// pixel of the region under it is (the nearest source pixel when enlarging).
+LineImage resample_per_pixel(const LineImage& image, const features::Region& region, const features::NormalizeParams& params) {
+    const int size = params.size;
+    LineImage out(size, size);
+    float longest = std::max(region.size().x, region.size().y);
+    if (!(longest > 0.0f)) return out;
+    float scale = float(size) * (1.0f - 2.0f * params.margin) / longest;
+    glm::vec2 centre = 0.5f * (region.min + region.max), dst_centre(0.5f * float(size));
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            glm::vec2 a = (glm::vec2(float(x), float(y)) - dst_centre) / scale + centre;
+            glm::vec2 b = (glm::vec2(float(x + 1), float(y + 1)) - dst_centre) / scale + centre;
+            int sx0 = int(std::floor(a.x)), sy0 = int(std::floor(a.y));
+            int sx1 = std::max(sx0 + 1, int(std::ceil(b.x))), sy1 = std::max(sy0 + 1, int(std::ceil(b.y)));
+            if (scale > 1.0f) {
+                sx0 = int(std::floor(0.5f * (a.x + b.x)));
+                sy0 = int(std::floor(0.5f * (a.y + b.y)));
+                sx1 = sx0 + 1;
+                sy1 = sy0 + 1;
+            }
+            sx0 = std::max({sx0, 0, int(std::floor(region.min.x))});
+            sy0 = std::max({sy0, 0, int(std::floor(region.min.y))});
+            sx1 = std::min({sx1, image.width, int(std::ceil(region.max.x))});
+            sy1 = std::min({sy1, image.height, int(std::ceil(region.max.y))});
+            bool line = false;
+            for (int sy = sy0; sy < sy1 && !line; ++sy)
+                for (int sx = sx0; sx < sx1 && !line; ++sx) line = image.at(sx, sy) != 0;
+            if (line) out.at(x, y) = 255;
+        }
+    return out;
+}
+
+TEST(Normalize, SeparablePoolingEqualsThePerPixelDefinition) {
+    // Contour views of the torus (enlarged, shrunk, both centre windows), a sketch raster, and
+    // regions reaching past the image's border.
+    std::vector<LineImage> pictures;
+    for (int view : {0, 40, 84, 120, 168}) pictures.push_back(contour_view(view));
+    pictures.push_back(features::rasterize(wobbly_chair_back(3)));
+    int compared = 0;
+    for (const LineImage& p : pictures) {
+        features::PixelBox box = features::line_bounds(p);
+        ASSERT_FALSE(box.empty());
+        std::vector<features::Region> regions = {
+            {{float(box.x0), float(box.y0)}, {float(box.x1), float(box.y1)}},
+            {{0.0f, 0.0f}, {float(p.width), float(p.height)}},
+            {{-20.5f, 10.25f}, {float(p.width) + 7.0f, float(p.height) * 0.5f}},
+            {{float(box.x0) + 3.3f, float(box.y0) + 1.7f}, {float(box.x0) + 40.9f, float(box.y0) + 22.1f}},
+        };
+        for (const features::Region& r : regions)
+            for (int size : {320, 64, 500}) {
+                features::NormalizeParams params;
+                params.size = size;
+                EXPECT_EQ(features::resample_region(p, r, params).pixels, resample_per_pixel(p, r, params).pixels)
+                    << "picture " << compared / 12 << ", region " << r.min.x << "," << r.min.y << " - " << r.max.x << "," << r.max.y << ", size " << size;
+                ++compared;
+            }
+        LineImage n = features::normalize_image(p);
+        EXPECT_EQ(features::centre_window_image(n).pixels, resample_per_pixel(n, features::centre_window(n), {}).pixels);
+    }
+    EXPECT_EQ(compared, 72);
+}
+
 TEST(Strokes, RoundTripAndBadInput) {
     features::Sketch s = wobbly_chair_back(5);
     s.strokes[0].pressure.assign(s.strokes[0].points.size(), 0.5f);

@@ -12,6 +12,7 @@
 #include "engine/index/inverted_index.h"
 #include "engine/index/tfidf.h"
 #include "engine/index/vocabulary.h"
+#include "engine/index/word_search.h"
 
 namespace s2d {
 namespace {
@@ -112,6 +113,79 @@ TEST(Vocabulary, TrainingIsDeterministicAndAssignmentIsNearest) {
         for (int c = 0; c < 20; ++c) EXPECT_LE(d(int(w[i])), d(c));
     }
     EXPECT_THROW(index::train_vocabulary(std::vector<float>(8 * 5), 8, {.words = 20}), std::invalid_argument);
+}
+
+// The pruned search must give the exhaustive search's words exactly, on the features it is
+// made for (real drawings) and on inputs made to break it: ties, duplicated words, features
+// sitting on a word, vocabularies smaller than a block or not a whole number of blocks.
+TEST(WordSearch, PrunedSearchGivesTheExhaustiveWordsOnRealDrawings) {
+    const Corpus& c = corpus();
+    std::vector<float> all, sample;
+    for (size_t i = 0; i < c.features.size(); ++i) {
+        all.insert(all.end(), c.features[i].values.begin(), c.features[i].values.end());
+        if (i % 5 == 0) sample.insert(sample.end(), c.features[i].values.begin(), c.features[i].values.end());
+    }
+    index::Vocabulary v = index::train_vocabulary(sample, 64, {.words = 800, .max_iterations = 4, .seed = 7});
+    index::WordSearch search(v);
+    const size_t n = all.size() / 64;
+    std::vector<uint32_t> pruned(n), exhaustive(n);
+    search.nearest(all, pruned);
+    search.nearest_exhaustive(all, exhaustive);
+    size_t differ = 0;
+    for (size_t i = 0; i < n; ++i) differ += pruned[i] != exhaustive[i];
+    EXPECT_EQ(differ, 0u) << "of " << n << " features";
+    // Against the plain definition: the word found is as near as any (within float rounding).
+    for (size_t i = 0; i < n; i += 97) {
+        float reference_distance;
+        index::nearest_word_reference(v, std::span<const float>(all).subspan(i * 64, 64), &reference_distance);
+        float d = 0.0f;
+        for (int k = 0; k < 64; ++k) d += (all[i * 64 + size_t(k)] - v.centroids[size_t(pruned[i]) * 64 + size_t(k)]) * (all[i * 64 + size_t(k)] - v.centroids[size_t(pruned[i]) * 64 + size_t(k)]);
+        EXPECT_LE(d, reference_distance + 1e-5f) << "feature " << i;
+    }
+    // It prunes: most blocks are never measured (0.12 on the default database's words).
+    double fraction = search.measured_block_fraction(all);
+    EXPECT_LT(fraction, 0.5);
+    std::printf("[ measured ] %zu features, 800 words: %.1f%% of the blocks measured\n", n, 100.0 * fraction);
+}
+
+TEST(WordSearch, TiesDuplicatesAndOddSizesGiveTheExhaustiveWords) {
+    std::mt19937 rng(17);
+    std::normal_distribution<float> normal;
+    for (int words : {1, 5, 16, 17, 47, 300}) {
+        for (int dims : {3, 8, 64}) {
+            index::Vocabulary v;
+            v.dims = dims;
+            for (int w = 0; w < words; ++w)
+                for (int d = 0; d < dims; ++d) v.centroids.push_back(normal(rng));
+            // Duplicated words: the lower index must win.
+            if (words > 4)
+                for (int d = 0; d < dims; ++d) v.centroids[size_t(3 * dims + d)] = v.centroids[size_t(1 * dims + d)];
+            std::vector<float> x;
+            for (int i = 0; i < 400; ++i)
+                for (int d = 0; d < dims; ++d) x.push_back(normal(rng));
+            // Features on a word, halfway between two words, on a duplicated word, at zero.
+            for (int w = 0; w < words; w += 3) x.insert(x.end(), v.centroids.begin() + w * dims, v.centroids.begin() + (w + 1) * dims);
+            // Halfway points: rounding decides them, so any difference in the arithmetic of the
+            // scores between the pruned and the exhaustive kernels shows here.
+            for (int step : {1, 7})
+                for (int w = 0; w + step < words; ++w)
+                    for (int d = 0; d < dims; ++d) x.push_back(0.5f * (v.centroids[size_t(w * dims + d)] + v.centroids[size_t((w + step) * dims + d)]));
+            x.insert(x.end(), size_t(dims), 0.0f);
+            index::WordSearch search(v);
+            const size_t n = x.size() / size_t(dims);
+            std::vector<uint32_t> pruned(n), exhaustive(n);
+            search.nearest(x, pruned);
+            search.nearest_exhaustive(x, exhaustive);
+            EXPECT_EQ(pruned, exhaustive) << words << " words of " << dims << " dimensions";
+            if (words > 4) {
+                std::vector<float> on_duplicate(v.centroids.begin() + 3 * dims, v.centroids.begin() + 4 * dims);
+                std::vector<uint32_t> w(1);
+                search.nearest(on_duplicate, w);
+                EXPECT_EQ(w[0], 1u) << "a duplicated word goes to the lower index";
+            }
+        }
+    }
+    EXPECT_THROW(index::WordSearch(index::Vocabulary{}), std::invalid_argument);
 }
 
 TEST(TfIdf, FollowsThePapersFormula) {

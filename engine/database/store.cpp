@@ -153,6 +153,37 @@ Database read_database(const std::filesystem::path& path) {
     return db;
 }
 
+namespace {
+
+// "  build: import and analysis 12.9 s (1.9 cores); ...": the stages in the order they run,
+// each with the cores it kept busy where its CPU time was recorded, then any other stage.
+std::string describe_stages(const std::map<std::string, double>& stages) {
+    static const std::vector<std::pair<std::string, std::string>> known = {
+        {"import_and_analysis", "import and analysis"},   {"light_fields", "light fields"},
+        {"vocabulary_drawings", "drawings for the vocabularies"}, {"vocabulary_training", "k-means"},
+        {"words", "every part's words"},                  {"views", "all drawing and describing"},
+    };
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(1) << "  build:";
+    auto one = [&](const std::string& key, const std::string& name) {
+        out << " " << name << " " << stages.at(key) << " s";
+        auto cpu = stages.find(key + "_cpu");
+        if (cpu != stages.end() && stages.at(key) > 0.0) out << " (" << cpu->second / stages.at(key) << " cores)";
+        out << ";";
+    };
+    for (const auto& [key, name] : known)
+        if (stages.count(key)) one(key, name);
+    for (const auto& [key, seconds] : stages) {
+        bool listed = key.ends_with("_cpu");
+        for (const auto& k : known) listed = listed || k.first == key;
+        if (!listed) one(key, key);
+    }
+    out << "\n";
+    return out.str();
+}
+
+}  // namespace
+
 std::string describe(const Database& db, const std::filesystem::path& path) {
     std::ostringstream out;
     std::error_code ec;
@@ -201,12 +232,7 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
     out << "  built by " << (db.meta.created_by.empty() ? "?" : db.meta.created_by) << " from";
     for (const SourceRecord& s : db.meta.sources) out << " " << (s.path.empty() ? s.kind : s.path + " (" + s.kind + ")") << " " << s.models << " models;";
     out << "\n";
-    if (!db.meta.stage_seconds.empty()) {
-        out << "  stages:";
-        for (const auto& [stage, seconds] : db.meta.stage_seconds) out << " " << stage << " " << std::fixed << std::setprecision(1) << seconds << " s;";
-        out << std::defaultfloat;
-        out << "\n";
-    }
+    if (!db.meta.stage_seconds.empty()) out << describe_stages(db.meta.stage_seconds);
     if (db.meta.has_styles()) out << "  styles: " << db.meta.styles.size() << " models (the generator's truth, for evaluation)\n";
     return out.str();
 }

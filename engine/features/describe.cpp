@@ -34,7 +34,27 @@ Describer::~Describer() = default;
 void Describer::set_vocabularies(const Vocabularies* vocabularies) {
     vocabularies_ = vocabularies;
     for (auto& a : gpu_->assign) a.reset();  // they hold copies of the old words
+    std::lock_guard lock(search_mutex_);
+    for (CpuSearch& s : search_) s = {};
 }
+
+const index::WordSearch& Describer::word_search(index::Term term) const {
+    const index::Vocabulary& v = vocabulary(term);
+    std::lock_guard lock(search_mutex_);
+    CpuSearch& s = search_[size_t(term)];
+    if (!s.search || s.centroids != v.centroids.data() || s.size != v.centroids.size()) {
+        s = {v.centroids.data(), v.centroids.size(), std::make_shared<const index::WordSearch>(v)};
+    }
+    return *s.search;
+}
+
+namespace {
+Words nearest_words(const index::WordSearch& search, std::span<const float> features) {
+    std::vector<uint32_t> words(features.size() / size_t(search.dims()));
+    search.nearest(features, words);
+    return Words(words.begin(), words.end());
+}
+}  // namespace
 
 const index::Vocabulary& Describer::vocabulary(index::Term term) const {
     if (!vocabularies_) throw std::logic_error("Describer: words asked for before the vocabularies were given");
@@ -83,13 +103,9 @@ LineImage Describer::thin(const LineImage& normalized) const { return skeletoniz
 
 GalfFeatures Describer::features(const LineImage& normalized) const { return galf_.extract(thin(normalized)); }
 
-namespace {
-Words narrow(const std::vector<uint32_t>& words) { return Words(words.begin(), words.end()); }
-}  // namespace
-
 Words Describer::words(index::Term term, const LineImage& normalized) const {
     if (backends_.context) return words(term, std::vector<LineImage>{normalized}).front();
-    return narrow(index::assign_words(vocabulary(term), features(normalized).values));
+    return nearest_words(word_search(term), features(normalized).values);
 }
 
 bool Describer::uses_gpu() const {
@@ -134,7 +150,6 @@ std::vector<GalfFeatures> Describer::features(const std::vector<LineImage>& norm
 }
 
 std::vector<Words> Describer::words(index::Term term, const std::vector<LineImage>& normalized) const {
-    const index::Vocabulary& vocab = vocabulary(term);
     const FeatureBackendChoice& c = backends_.choice;
     if (backends_.fuse && backends_.context && c.thin.on_gpu && c.gabor.on_gpu && c.assign.on_gpu && backends_.context->has_float64()) {
         // Every stage on Vulkan: one fused pass, the drawings' data never back on the host
@@ -146,8 +161,9 @@ std::vector<Words> Describer::words(index::Term term, const std::vector<LineImag
     std::vector<GalfFeatures> described = features(normalized);
     std::vector<Words> out(described.size());
     if (!(backends_.context && backends_.choice.assign.on_gpu)) {
+        const index::WordSearch& search = word_search(term);
 #pragma omp parallel for schedule(dynamic)
-        for (long long i = 0; i < (long long)described.size(); ++i) out[size_t(i)] = narrow(index::assign_words(vocab, described[size_t(i)].values));
+        for (long long i = 0; i < (long long)described.size(); ++i) out[size_t(i)] = nearest_words(search, described[size_t(i)].values);
         return out;
     }
     // Every drawing's features in one assignment: one submission for the whole batch.

@@ -9,6 +9,7 @@
 #include <array>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "engine/contours/contour_params.h"
@@ -21,6 +22,7 @@
 #include "engine/geometry/mesh.h"
 #include "engine/index/term_index.h"
 #include "engine/index/vocabulary.h"
+#include "engine/index/word_search.h"
 
 namespace s2d::gpu {
 class Context;
@@ -122,12 +124,22 @@ private:
     SkeletonGpu& gpu_thin() const;  // the Vulkan stages, made on first use
     GalfGpu& gpu_gabor() const;
     index::WordAssignerGpu& gpu_assign(index::Term term) const;
+    // The CPU's word search of a term, made on first use (from any thread) and remade when the
+    // vocabulary it was made from has been replaced.
+    const index::WordSearch& word_search(index::Term term) const;
 
     DescribeParams params_;
     GalfExtractor galf_;
     const Vocabularies* vocabularies_;
     DescribeBackends backends_;
     std::unique_ptr<GpuStages> gpu_;  // each Vulkan stage made on its first use
+    struct CpuSearch {
+        const float* centroids = nullptr;  // what it was made from
+        size_t size = 0;
+        std::shared_ptr<const index::WordSearch> search;
+    };
+    mutable std::mutex search_mutex_;
+    mutable std::array<CpuSearch, index::kTermCount> search_;
 };
 
 }  // namespace s2d::features

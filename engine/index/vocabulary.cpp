@@ -1,5 +1,7 @@
 #include "engine/index/vocabulary.h"
 
+#include "engine/index/word_search.h"
+
 #include <algorithm>
 #include <limits>
 #include <random>
@@ -45,11 +47,100 @@ bool cpu_has_avx2_fma() {
     return has;
 }
 
-void lower_distances(const float* x, size_t n, int dims, const float* centre, float* d2) {
-    auto kernel = cpu_has_avx2_fma() ? lower_distances_avx2 : lower_distances_baseline;
-    const long long chunks = (long long)((n + 4095) / 4096);
+using LowerDistances = void (*)(const float*, size_t, size_t, int, const float*, float*);
+
+// k-means++ seeding (each next centre drawn with probability proportional to D(x)^2), exactly as
+// the plain algorithm draws it, with the work it cannot change left out. Every feature
+// remembers the centre nearest to it; a new centre c can only come nearer to a feature x held
+// by centre a when |c - a| < 2 |x - a| (triangle inequality), so a whole group is skipped when
+// |c - a| is at least twice its farthest member's distance. The test carries a margin far above
+// float rounding and the distances that are computed are computed by the plain update's own
+// kernel, so D(x)^2, and every draw, are the plain algorithm's bit for bit. The running total
+// is summed in the plain order (the draw depends on its rounding); the draw's scan starts from
+// the prefix sum recorded at the start of the chunk the draw falls in.
+std::vector<float> seed_centres(std::span<const float> features, int dims, int k, std::mt19937_64& rng) {
+    const size_t n = features.size() / size_t(dims);
+    const LowerDistances kernel = cpu_has_avx2_fma() ? lower_distances_avx2 : lower_distances_baseline;
+    auto feature = [&](size_t i) { return features.data() + i * size_t(dims); };
+    std::vector<float> centroids;
+    centroids.reserve(size_t(k) * size_t(dims));
+    const size_t first = std::uniform_int_distribution<size_t>(0, n - 1)(rng);
+    centroids.insert(centroids.end(), feature(first), feature(first) + dims);
+    std::vector<float> d2(n);
 #pragma omp parallel for schedule(static)
-    for (long long c = 0; c < chunks; ++c) kernel(x, size_t(c) * 4096, std::min(n, size_t(c + 1) * 4096), dims, centre, d2);
+    for (long long i = 0; i < (long long)n; ++i) d2[size_t(i)] = squared_distance(feature(size_t(i)), centroids.data(), dims);
+
+    std::vector<std::vector<uint32_t>> members(static_cast<size_t>(k));  // the features each centre holds
+    std::vector<float> farthest(size_t(k), 0.0f);          // the largest D(x)^2 among them
+    members[0].resize(n);
+    for (size_t i = 0; i < n; ++i) members[0][i] = uint32_t(i);
+    farthest[0] = n ? *std::max_element(d2.begin(), d2.end()) : 0.0f;
+    constexpr size_t kChunk = 4096;
+    std::vector<double> prefix((n + kChunk - 1) / kChunk + 1);  // running total before each chunk
+    std::vector<double> reach(static_cast<size_t>(k));
+    for (int c = 1; c < k; ++c) {
+        double total = 0.0;
+        for (size_t i = 0; i < n; ++i) {
+            if (i % kChunk == 0) prefix[i / kChunk] = total;
+            total += d2[i];
+        }
+        size_t pick = 0;
+        if (total > 0.0) {
+            double r = std::uniform_real_distribution<double>(0.0, total)(rng);
+            // The plain scan adds d2 from the start until the sum reaches r; it cannot have
+            // reached r before the first chunk whose running total at its end reaches it.
+            size_t chunk = 0;
+            while (chunk + 1 < prefix.size() - 1 && prefix[chunk + 1] < r) ++chunk;
+            double acc = prefix[chunk];
+            for (pick = chunk * kChunk; pick + 1 < n; ++pick) {
+                acc += d2[pick];
+                if (acc >= r) break;
+            }
+        } else {
+            pick = std::uniform_int_distribution<size_t>(0, n - 1)(rng);
+        }
+        centroids.insert(centroids.end(), feature(pick), feature(pick) + dims);
+        const float* centre = centroids.data() + size_t(c) * size_t(dims);
+        // Per old centre: the D(x)^2 below which its features cannot come nearer to the new
+        // one, |c - a|^2 / 4 less a margin (negative: every member is tried).
+        for (int a = 0; a < c; ++a) {
+            double e = 0.0;
+            for (int d = 0; d < dims; ++d) {
+                double diff = double(centre[d]) - double(centroids[size_t(a) * dims + d]);
+                e += diff * diff;
+            }
+            double half = (std::sqrt(e) - 1e-6) / (2.0 * (1.0 + 1e-3));
+            reach[size_t(a)] = half > 0.0 ? half * half : -1.0;
+        }
+        std::vector<std::vector<uint32_t>> moved(static_cast<size_t>(c));
+#pragma omp parallel for schedule(dynamic, 8)
+        for (int a = 0; a < c; ++a) {
+            if (double(farthest[size_t(a)]) <= reach[size_t(a)]) continue;  // none can move
+            std::vector<uint32_t>& held = members[size_t(a)];
+            size_t kept = 0;
+            float far = 0.0f;
+            for (uint32_t i : held) {
+                if (double(d2[i]) > reach[size_t(a)]) {
+                    const float before = d2[i];
+                    kernel(features.data(), i, i + 1, dims, centre, d2.data());
+                    if (d2[i] < before) {
+                        moved[size_t(a)].push_back(i);
+                        continue;
+                    }
+                }
+                held[kept++] = i;
+                far = std::max(far, d2[i]);
+            }
+            held.resize(kept);
+            farthest[size_t(a)] = far;
+        }
+        std::vector<uint32_t>& mine = members[size_t(c)];
+        for (const auto& m : moved) mine.insert(mine.end(), m.begin(), m.end());
+        float far = 0.0f;
+        for (uint32_t i : mine) far = std::max(far, d2[i]);
+        farthest[size_t(c)] = far;
+    }
+    return centroids;
 }
 
 // Nearest centroid by brute force; ties go to the lower index.
@@ -68,131 +159,18 @@ uint32_t nearest(const float* x, const std::vector<float>& centroids, int dims, 
     return best_i;
 }
 
-// Word assignment as a small matrix product: argmin_c |x - c|^2 = argmin_c (|c|^2 - 2 x.c).
-// Centroids are regrouped in blocks of kLanes, stored dimension-major inside a block, so the
-// inner loop multiplies one feature value by kLanes centroid values at once (vectorised), and
-// kRows features share every load of a block. Compiled for AVX2+FMA with a generic fallback
-// chosen at run time, so the binary still runs on any x86-64.
-constexpr int kLanes = 16;
-constexpr int kRows = 4;
-
-struct BlockedVocabulary {
-    int dims = 0, words = 0, blocks = 0;
-    std::vector<float> blocked;  // blocks by dims by kLanes
-    std::vector<float> norms;    // blocks * kLanes; +inf for padding lanes
-};
-
-BlockedVocabulary block(const Vocabulary& v) {
-    BlockedVocabulary b;
-    b.dims = v.dims;
-    b.words = v.size();
-    b.blocks = (b.words + kLanes - 1) / kLanes;
-    b.blocked.assign(size_t(b.blocks) * b.dims * kLanes, 0.0f);
-    b.norms.assign(size_t(b.blocks) * kLanes, std::numeric_limits<float>::infinity());
-    for (int c = 0; c < b.words; ++c) {
-        float n2 = 0.0f;
-        for (int d = 0; d < b.dims; ++d) {
-            float x = v.centroids[size_t(c) * b.dims + d];
-            b.blocked[(size_t(c / kLanes) * b.dims + d) * kLanes + size_t(c % kLanes)] = x;
-            n2 += x * x;
-        }
-        b.norms[size_t(c)] = n2;
-    }
-    return b;
-}
-
-// The nearest word of kRows features (x: kRows by dims, padded by the caller). The body is
-// compiled twice, for AVX2+FMA and for baseline x86-64, and chosen by what the CPU supports
-// (GCC's target_clones("arch=...") would test for that exact CPU model instead).
-
-template <int Variant>
-__attribute__((always_inline)) inline void nearest_rows_impl(const BlockedVocabulary& b, const float* x, uint32_t* out) {
-    float best[kRows];
-    uint32_t best_word[kRows];
-    for (int r = 0; r < kRows; ++r) {
-        best[r] = std::numeric_limits<float>::infinity();
-        best_word[r] = 0;
-    }
-    const int dims = b.dims;
-    for (int blk = 0; blk < b.blocks; ++blk) {
-        // kRows x kLanes accumulators held in eight 8-wide vector registers (GCC vector
-        // extensions; plain arrays were kept in memory by the compiler).
-        typedef float v8 __attribute__((vector_size(32)));
-        static_assert(kRows == 4 && kLanes == 16, "the kernel below is written out for 4 x 16");
-        v8 a00 = {}, a01 = {}, a10 = {}, a11 = {}, a20 = {}, a21 = {}, a30 = {}, a31 = {};
-        const float* base = b.blocked.data() + size_t(blk) * size_t(dims) * kLanes;
-        const float *x0 = x, *x1 = x + dims, *x2 = x + 2 * dims, *x3 = x + 3 * dims;
-        for (int d = 0; d < dims; ++d) {
-            v8 c0, c1;
-            __builtin_memcpy(&c0, base + size_t(d) * kLanes, sizeof c0);
-            __builtin_memcpy(&c1, base + size_t(d) * kLanes + 8, sizeof c1);
-            a00 += x0[d] * c0;
-            a01 += x0[d] * c1;
-            a10 += x1[d] * c0;
-            a11 += x1[d] * c1;
-            a20 += x2[d] * c0;
-            a21 += x2[d] * c1;
-            a30 += x3[d] * c0;
-            a31 += x3[d] * c1;
-        }
-        float acc[kRows][kLanes];
-        for (int j = 0; j < 8; ++j) {
-            acc[0][j] = a00[j];
-            acc[0][j + 8] = a01[j];
-            acc[1][j] = a10[j];
-            acc[1][j + 8] = a11[j];
-            acc[2][j] = a20[j];
-            acc[2][j + 8] = a21[j];
-            acc[3][j] = a30[j];
-            acc[3][j + 8] = a31[j];
-        }
-        const float* norms = b.norms.data() + size_t(blk) * kLanes;
-        for (int r = 0; r < kRows; ++r)
-            for (int j = 0; j < kLanes; ++j) {
-                float score = norms[j] - 2.0f * acc[r][j];
-                if (score < best[r]) {  // strict: the lower index wins a tie
-                    best[r] = score;
-                    best_word[r] = uint32_t(blk * kLanes + j);
-                }
-            }
-    }
-    for (int r = 0; r < kRows; ++r) out[r] = best_word[r];
-}
-
-__attribute__((target("avx2,fma"))) void nearest_rows_avx2(const BlockedVocabulary& b, const float* x, uint32_t* out) {
-    nearest_rows_impl<1>(b, x, out);
-}
-
-void nearest_rows_baseline(const BlockedVocabulary& b, const float* x, uint32_t* out) { nearest_rows_impl<0>(b, x, out); }
-
-using NearestRows = void (*)(const BlockedVocabulary&, const float*, uint32_t*);
-
-NearestRows nearest_rows_for_this_cpu() { return cpu_has_avx2_fma() ? nearest_rows_avx2 : nearest_rows_baseline; }
-
 }  // namespace
 
 void assign_words(const Vocabulary& vocabulary, std::span<const float> features, std::span<uint32_t> words) {
-    const int dims = vocabulary.dims;
-    const long long count = (long long)(features.size() / size_t(dims));
-    if (words.size() < size_t(count)) throw std::invalid_argument("assign_words: output too small");
+    if (words.size() < features.size() / size_t(vocabulary.dims)) throw std::invalid_argument("assign_words: output too small");
     if (vocabulary.size() == 0) throw std::invalid_argument("assign_words: empty vocabulary");
-    BlockedVocabulary blocked = block(vocabulary);
-    const NearestRows nearest_rows = nearest_rows_for_this_cpu();
-    const long long groups = (count + kRows - 1) / kRows;
-#pragma omp parallel for schedule(static) if (groups > 8)
-    for (long long g = 0; g < groups; ++g) {
-        long long first = g * kRows;
-        int rows = int(std::min<long long>(kRows, count - first));
-        uint32_t found[kRows];
-        if (rows == kRows) {
-            nearest_rows(blocked, features.data() + size_t(first) * dims, found);
-        } else {  // the tail, padded with zero features whose words are dropped
-            std::vector<float> padded(size_t(kRows) * dims, 0.0f);
-            std::copy_n(features.data() + size_t(first) * dims, size_t(rows) * dims, padded.data());
-            nearest_rows(blocked, padded.data(), found);
-        }
-        std::copy_n(found, rows, words.data() + first);
-    }
+    // Both searches give the same words; the pruned one pays for grouping the words first
+    // (~15 ms for 2,500), which only a few thousand features repay.
+    const size_t count = features.size() / size_t(vocabulary.dims);
+    const bool prune = count * size_t(vocabulary.size()) > size_t(8) << 20;
+    WordSearch search(vocabulary, prune);
+    if (prune) search.nearest(features, words);
+    else search.nearest_exhaustive(features, words);
 }
 
 uint32_t nearest_word_reference(const Vocabulary& vocabulary, std::span<const float> feature, float* distance) {
@@ -220,29 +198,8 @@ Vocabulary train_vocabulary(std::span<const float> features, int dims, const KMe
     v.centroids.reserve(size_t(k) * dims);
     auto feature = [&](size_t i) { return features.data() + i * size_t(dims); };
 
-    // k-means++: each next centre is drawn with probability proportional to D(x)^2.
-    std::vector<float> d2(n);
-    size_t first = std::uniform_int_distribution<size_t>(0, n - 1)(rng);
-    v.centroids.insert(v.centroids.end(), feature(first), feature(first) + dims);
-#pragma omp parallel for schedule(static)
-    for (long long i = 0; i < (long long)n; ++i) d2[size_t(i)] = squared_distance(feature(size_t(i)), v.centroids.data(), dims);
-    for (int c = 1; c < k; ++c) {
-        double total = 0.0;
-        for (float d : d2) total += d;
-        size_t pick = 0;
-        if (total > 0.0) {
-            double r = std::uniform_real_distribution<double>(0.0, total)(rng);
-            double acc = 0.0;
-            for (pick = 0; pick + 1 < n; ++pick) {
-                acc += d2[pick];
-                if (acc >= r) break;
-            }
-        } else {
-            pick = std::uniform_int_distribution<size_t>(0, n - 1)(rng);
-        }
-        v.centroids.insert(v.centroids.end(), feature(pick), feature(pick) + dims);
-        lower_distances(features.data(), n, dims, v.centroids.data() + size_t(c) * dims, d2.data());
-    }
+    // k-means++ (Arthur & Vassilvitskii 2007).
+    v.centroids = seed_centres(features, dims, k, rng);
 
     // Lloyd iterations.
     std::vector<uint32_t> assignment(n);
@@ -251,7 +208,7 @@ Vocabulary train_vocabulary(std::span<const float> features, int dims, const KMe
     KMeansReport& r = report ? *report : local;
     r = {};
     for (int it = 0; it < params.max_iterations; ++it) {
-        assign_words(v, features, assignment);
+        WordSearch(v).nearest(features, assignment);
         double inertia = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : inertia)
         for (long long i = 0; i < (long long)n; ++i) {

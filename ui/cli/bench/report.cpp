@@ -28,14 +28,14 @@ std::string fixed(double v, int decimals) {
     return buf;
 }
 
-double gflops(const StageResult& s, double per_s) { return s.flops_per_item * per_s * 1e-9; }
+double gflops(const StageResult& s, double per_s, double share = 1.0) { return s.flops_per_item * share * per_s * 1e-9; }
 
 // GFLOP/s and the share of the CPU's FMA peak, where the stage's operations are counted. The
 // peak applies to the Vulkan path only on a CPU device.
-std::string rate(const StageResult& s, double per_s, const BenchReport& r, bool peak_applies) {
+std::string rate(const StageResult& s, double per_s, const BenchReport& r, bool peak_applies, double share = 1.0) {
     if (s.flops_per_item <= 0.0 || per_s <= 0.0) return "";
-    std::string out = fixed(gflops(s, per_s), 1) + " GFLOP/s";
-    if (peak_applies && r.cpu_peak.gflops > 0.0) out += " (" + fixed(100.0 * gflops(s, per_s) / r.cpu_peak.gflops, 1) + "% of peak)";
+    std::string out = fixed(gflops(s, per_s, share), 1) + " GFLOP/s";
+    if (peak_applies && r.cpu_peak.gflops > 0.0) out += " (" + fixed(100.0 * gflops(s, per_s, share) / r.cpu_peak.gflops, 1) + "% of peak)";
     return out;
 }
 
@@ -52,7 +52,7 @@ std::string format_table(const BenchReport& r) {
     for (const StageResult& s : r.stages) {
         out += "| " + s.name + " | " + s.unit + " | " + count(s.cpu_per_s) + " | " + count(s.vulkan_per_s) + " | " +
                (s.cpu_per_s > 0.0 && s.vulkan_per_s > 0.0 ? fixed(s.ratio(), s.ratio() < 0.1 ? 3 : 2) : "-") + " | " +
-               rate(s, s.cpu_per_s, r, true) + " | " + rate(s, s.vulkan_per_s, r, device_is_cpu) + " |\n";
+               rate(s, s.cpu_per_s, r, true, s.cpu_work_share) + " | " + rate(s, s.vulkan_per_s, r, device_is_cpu) + " |\n";
     }
     return out;
 }
@@ -81,7 +81,8 @@ nlohmann::json to_json(const BenchReport& r) {
                              {"note", s.note}};
         if (s.flops_per_item > 0.0) {
             st["flops_per_item"] = s.flops_per_item;
-            st["cpu_gflops"] = gflops(s, s.cpu_per_s);
+            st["cpu_work_share"] = s.cpu_work_share;
+            st["cpu_gflops"] = gflops(s, s.cpu_per_s, s.cpu_work_share);
             st["vulkan_gflops"] = gflops(s, s.vulkan_per_s);
         }
         j["stages"].push_back(st);

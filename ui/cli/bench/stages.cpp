@@ -23,6 +23,7 @@
 #include "engine/index/score_gpu.h"
 #include "engine/index/tfidf.h"
 #include "engine/index/vocabulary.h"
+#include "engine/index/word_search.h"
 
 namespace s2d::cli::bench {
 namespace {
@@ -174,9 +175,18 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         const double features_per_image = double(in.features.size() / size_t(dims)) / double(images);
         StageResult s{"assign", "images", images};
         s.flops_per_item = features_per_image * kWords * dims * 2.0;
-        s.note = std::to_string(kWords) + " words, " + std::to_string(int(features_per_image + 0.5)) +
-                 " features an image; CPU: AVX2 kernel on every thread";
-        s.cpu_per_s = double(images) / seconds_per_call([&] { index::assign_words(in.vocabulary, in.features); }, min_seconds);
+        // The CPU runs the build's exact pruned search (made once, as the build makes it); the
+        // exhaustive search it replaced, and the share of the words the pruning still measures,
+        // go in the note.
+        const index::WordSearch search(in.vocabulary);
+        std::vector<uint32_t> words(in.features.size() / size_t(dims));
+        s.cpu_per_s = double(images) / seconds_per_call([&] { search.nearest(in.features, words); }, min_seconds);
+        const double exhaustive_per_s = double(images) / seconds_per_call([&] { search.nearest_exhaustive(in.features, words); }, min_seconds);
+        char note[200];
+        std::snprintf(note, sizeof note, "%d words, %d features an image; CPU: exact pruned search on every thread (%.0f%% of the words measured; exhaustive %.0f images/s)",
+                      kWords, int(features_per_image + 0.5), 100.0 * search.measured_block_fraction(in.features), exhaustive_per_s);
+        s.note = note;
+        s.cpu_work_share = search.measured_block_fraction(in.features) + double(search.centre_blocks()) / double(search.blocks());
         index::WordAssignerGpu gpu(context, in.vocabulary);
         s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.assign(in.features); }, min_seconds);
         report.stages.push_back(s);

@@ -23,6 +23,7 @@ struct StageResult {
     double cpu_per_s = 0.0;     // items per second; 0 when the path was not run
     double vulkan_per_s = 0.0;
     double flops_per_item = 0.0;  // floating-point operations an item costs, where counted
+    double cpu_work_share = 1.0;  // the share of them the CPU path performs (a pruned search: less)
     std::string note;           // how the two paths were run
 
     double ratio() const { return cpu_per_s > 0.0 ? vulkan_per_s / cpu_per_s : 0.0; }
