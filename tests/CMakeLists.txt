@@ -136,6 +136,10 @@ s2d_cli_test(eval_real_sketches_bad_view 1 "--sketch-view 'up': expected AZIMUTH
 set_tests_properties(cli.eval_generated cli.eval_noise_sweep cli.eval_bad_noise cli.eval_real_sketches cli.eval_real_sketches_bad_view PROPERTIES DEPENDS cli.build_generated)
 set_tests_properties(cli.query_generated cli.query_bad_label cli.query_bad_view cli.query_bad_placed cli.query_empty_sketch PROPERTIES DEPENDS cli.build_generated)
 set_tests_properties(cli.build_generated PROPERTIES DEPENDS cli.generate)
+add_test(NAME cli.reproducible_build COMMAND ${CMAKE_COMMAND} "-DS2D=$<TARGET_FILE:s2d>" "-DSOURCE=${cli_out}/generated"
+         "-DOUT=${cli_out}/reproducible" -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/reproducible_build.cmake")
+set_tests_properties(cli.reproducible_build PROPERTIES DEPENDS cli.generate ENVIRONMENT
+                     "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 s2d_cli_test(generate_unwritable 1 "cannot create output folder" generate --count 6 --out /proc/s2d-not-here)
 s2d_cli_test(features_unwritable 1 "cannot create output folder" features ${fixtures}/chair_back_strokes.json --out /proc/s2d-not-here)
 s2d_cli_test(generate_bad_count 1 "--count must be at least 6" generate --count 2 --out ${cli_out}/x)

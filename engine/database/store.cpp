@@ -1,9 +1,11 @@
 #include "engine/database/store.h"
 
+#include <cstdio>
 #include <iomanip>
 #include <map>
 #include <sstream>
 
+#include "engine/io/atomic_file.h"
 #include "engine/io/byte_stream.h"
 #include "engine/io/section_file.h"
 
@@ -217,6 +219,11 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
         out << "  vocabularies: sketch " << db.views->vocabularies[0].size() << ", detail " << db.views->vocabularies[1].size()
             << ", style " << db.views->vocabularies[2].size() << " words; common views of " << db.views->common_view.size()
             << " labels\n";
+        // The same collection and parameters give the same words and vocabularies on every
+        // run and machine: this is what to compare (tests/cli/reproducible_build.cmake).
+        char print[32];
+        std::snprintf(print, sizeof print, "%016llx", (unsigned long long)io::checksum(encode_view_data(*db.views)));
+        out << "  matching data: XXH3 " << print << " (every parameter, vocabulary and word)\n";
     } else {
         out << "  views, features, vocabularies: not built (build with --views N to add them)\n";
     }

@@ -78,14 +78,19 @@ GalfExtractor::GalfExtractor(int image_size, const GalfParams& params) : size_(i
     }
     plans_ = std::make_unique<Plans>();
     std::lock_guard lock(planner_mutex());
-    // FFTW_MEASURE times candidate algorithms once (a fraction of a second) for plans that
-    // then run ~2x faster than FFTW_ESTIMATE's on 320^2.
+    // FFTW_ESTIMATE, not FFTW_MEASURE: a measured plan is chosen by timing, so two processes
+    // (or two machines of a cluster) could pick different algorithms, whose different rounding
+    // moved a few features across word boundaries and, through k-means, every vocabulary: the
+    // same collection built twice gave different databases (tests/cli/reproducible_build
+    // failed 2 runs of 3 with measured plans). Estimated plans are the same on every run; they
+    // cost 0.1-0.3 ms more a drawing here (0.30 ms measured, 0.40-0.60 ms estimated for the
+    // forward 320^2 and four inverse 160^2 transforms).
     float* r = fftwf_alloc_real(size_t(n) * n);
     fftwf_complex* a = fftwf_alloc_complex(size_t(n) * (n / 2 + 1));
     fftwf_complex* b = fftwf_alloc_complex(size_t(m) * m);
     fftwf_complex* c = fftwf_alloc_complex(size_t(m) * m);
-    plans_->forward = fftwf_plan_dft_r2c_2d(n, n, r, a, FFTW_MEASURE);
-    plans_->inverse = fftwf_plan_dft_2d(m, m, b, c, FFTW_BACKWARD, FFTW_MEASURE);
+    plans_->forward = fftwf_plan_dft_r2c_2d(n, n, r, a, FFTW_ESTIMATE);
+    plans_->inverse = fftwf_plan_dft_2d(m, m, b, c, FFTW_BACKWARD, FFTW_ESTIMATE);
     fftwf_free(r);
     fftwf_free(a);
     fftwf_free(b);
