@@ -24,6 +24,7 @@
 #include "engine/index/inverted_index.h"
 #include "engine/index/tfidf.h"
 #include "engine/index/vocabulary.h"
+#include "engine/index/word_search.h"
 
 namespace {
 
@@ -75,22 +76,16 @@ const std::vector<float>& all_features() {
     return values;
 }
 
-// 2500 words: features of the corpus, jittered, as k-means would leave them (a trained
-// vocabulary costs minutes; assignment cost depends only on its size).
+// 2500 words trained on the corpus by k-means (a few iterations): the pruned search's cost
+// depends on how features sit among the words, so jittered features would not do.
 const index::Vocabulary& vocabulary() {
-    static index::Vocabulary v = [] {
-        std::mt19937 rng(1);
-        std::normal_distribution<float> n(0.0f, 0.02f);
-        const std::vector<float>& f = all_features();
-        size_t count = f.size() / 64;
-        index::Vocabulary out;
-        for (int w = 0; w < 2500; ++w) {
-            size_t src = (size_t(w) * 7919) % count;
-            for (int d = 0; d < 64; ++d) out.centroids.push_back(f[src * 64 + d] + n(rng));
-        }
-        return out;
-    }();
+    static index::Vocabulary v = index::train_vocabulary(all_features(), 64, {.words = 2500, .max_iterations = 5, .seed = 1});
     return v;
+}
+
+const index::WordSearch& word_search() {
+    static index::WordSearch s(vocabulary());
+    return s;
 }
 
 void per_image(benchmark::State& state, size_t images_per_iteration) {
@@ -148,10 +143,19 @@ void BM_describe_cpu(benchmark::State& state) {
     per_image(state, skeletons().size());
 }
 
+// The build's search (exact, pruned), and the exhaustive one it replaced: the same words.
 void BM_assign_cpu(benchmark::State& state) {
-    for (auto _ : state) benchmark::DoNotOptimize(index::assign_words(vocabulary(), all_features()).data());
+    std::vector<uint32_t> words(all_features().size() / 64);
+    for (auto _ : state) word_search().nearest(all_features(), words);
     per_image(state, skeletons().size());
     state.counters["features"] = double(all_features().size() / 64);
+    state.counters["measured share"] = word_search().measured_block_fraction(all_features());
+}
+
+void BM_assign_cpu_exhaustive(benchmark::State& state) {
+    std::vector<uint32_t> words(all_features().size() / 64);
+    for (auto _ : state) word_search().nearest_exhaustive(all_features(), words);
+    per_image(state, skeletons().size());
 }
 
 void BM_assign_vulkan(benchmark::State& state) {
@@ -169,7 +173,8 @@ void BM_end_to_end_cpu(benchmark::State& state) {
         for (int i = 0; i < int(images().size()); ++i) {
             features::GalfFeatures f = galf().extract(features::skeletonize(images()[size_t(i)]));
             // One image per thread: the assignment inside runs serially (no nested parallelism).
-            std::vector<uint32_t> w = index::assign_words(vocabulary(), f.values);
+            std::vector<uint32_t> w(f.count());
+            word_search().nearest(f.values, w);
             words[size_t(i)] = std::move(w);
         }
         benchmark::DoNotOptimize(words.data());
@@ -266,6 +271,7 @@ int main(int argc, char** argv) {
     galf();
     all_features();
     vocabulary();
+    word_search();
     auto ms = [](benchmark::internal::Benchmark* b) { b->Unit(benchmark::kMillisecond)->MinTime(0.5)->UseRealTime(); };
     ms(benchmark::RegisterBenchmark("thin/cpu", BM_thin_cpu));
     ms(benchmark::RegisterBenchmark("thin/vulkan", BM_thin_vulkan));
@@ -273,6 +279,7 @@ int main(int argc, char** argv) {
     ms(benchmark::RegisterBenchmark("gabor/vulkan_vkfft", BM_gabor_vulkan));
     ms(benchmark::RegisterBenchmark("describe/cpu", BM_describe_cpu));
     ms(benchmark::RegisterBenchmark("assign_2500/cpu", BM_assign_cpu));
+    ms(benchmark::RegisterBenchmark("assign_2500/cpu_exhaustive", BM_assign_cpu_exhaustive));
     ms(benchmark::RegisterBenchmark("assign_2500/vulkan", BM_assign_vulkan));
     ms(benchmark::RegisterBenchmark("thin+galf+assign/cpu", BM_end_to_end_cpu));
     ms(benchmark::RegisterBenchmark("query_200k/full_sketch_query", BM_query_200k_inverted));

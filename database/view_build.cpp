@@ -127,6 +127,9 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     size_t train_parts = std::clamp<size_t>(params.vocabulary_samples / (per_view * size_t(params.views)) + 1, 1, parts.size());
     if (vocabularies_kept) train_parts = 0;
     std::vector<features::PartDrawings> trained(train_parts);
+    const std::string sampling = "drawing for the vocabularies";
+    const size_t sampling_total = train_parts + (vocabularies_kept ? 0 : parts.size());
+    if (progress && sampling_total) progress(sampling, 0, sampling_total);
 #pragma omp parallel for schedule(dynamic)
     for (long long i = 0; i < (long long)train_parts; ++i) {
         auto [m, p] = parts[order[size_t(i)]];
@@ -149,6 +152,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
 
     for (const features::PartDrawings& d : trained)
         for (const features::GalfFeatures& f : device->features(d.sphere)) append(samples[size_t(index::Term::Sketch)], f);
+    if (progress && train_parts) progress(sampling, train_parts, sampling_total);
     // The style and detail terms have two drawings a part: draw on every part for them, a
     // batch of parts at a time, in the parts' order.
     constexpr size_t kStyleBatch = 64;
@@ -173,6 +177,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
             append(samples[size_t(index::Term::Style)], style_features[k]);
             append(samples[size_t(index::Term::Detail)], detail_features[k]);
         }
+        if (progress) progress(sampling, train_parts + end, sampling_total);
     }
     if (!vocabularies_kept) sampling_clock.record(rep.stage_seconds, "vocabulary_drawings");
     StageClock training_clock;

@@ -1,6 +1,9 @@
 #include "engine/features/skeleton.h"
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
+#include <vector>
 
 namespace s2d::features {
 namespace {
@@ -32,51 +35,51 @@ const std::array<std::array<uint8_t, 256>, 2>& removal_table() {
     return table;
 }
 
-// One sub-iteration on images padded with a one-pixel background border (stride w + 2);
-// returns whether any pixel was removed.
-bool zhang_suen_pass(const std::vector<uint8_t>& src, std::vector<uint8_t>& dst, int w, int h, int pass) {
-    const auto& table = removal_table()[size_t(pass)];
-    const int stride = w + 2;
-    bool changed = false;
-    for (int y = 1; y <= h; ++y) {
-        const uint8_t* up = src.data() + size_t(y - 1) * stride;
-        const uint8_t* row = src.data() + size_t(y) * stride;
-        const uint8_t* down = src.data() + size_t(y + 1) * stride;
-        uint8_t* out = dst.data() + size_t(y) * stride;
-        for (int x = 1; x <= w; ++x) {
-            if (!row[x]) {
-                out[x] = 0;
-                continue;
-            }
-            unsigned code = unsigned(up[x]) | unsigned(up[x + 1]) << 1 | unsigned(row[x + 1]) << 2 | unsigned(down[x + 1]) << 3 |
-                            unsigned(down[x]) << 4 | unsigned(down[x - 1]) << 5 | unsigned(row[x - 1]) << 6 |
-                            unsigned(up[x - 1]) << 7;
-            uint8_t remove = table[code];
-            out[x] = uint8_t(1 - remove);
-            changed |= remove != 0;
-        }
-    }
-    return changed;
-}
-
 }  // namespace
 
 LineImage skeletonize(const LineImage& image, SkeletonReport* report) {
+    // Only line pixels can be removed, and a drawing's lines cover a few percent of it, so each
+    // sub-iteration visits the list of line pixels still set rather than the whole image. Its
+    // decisions are all taken from the state before it (the removals are applied after the
+    // scan), which is the algorithm's parallel update: the same result as scanning every pixel
+    // into a second image.
     const int w = image.width, h = image.height, stride = w + 2;
-    std::vector<uint8_t> a(size_t(stride) * (h + 2), 0), b(a.size(), 0);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) a[size_t(y + 1) * stride + size_t(x + 1)] = image.at(x, y) ? 1 : 0;
+    std::vector<uint8_t> on(size_t(stride) * size_t(h + 2), 0);  // padded with a background border
+    std::vector<uint32_t> line, removed;
+    for (int y = 0; y < h; ++y) {
+        const uint8_t* row = image.pixels.data() + size_t(y) * size_t(w);
+        for (int x = 0; x < w; ++x)
+            if (row[x]) {
+                const uint32_t at = uint32_t((y + 1) * stride + x + 1);
+                on[at] = 1;
+                line.push_back(at);
+            }
+    }
+    const auto& tables = removal_table();
+    const uint8_t* p = on.data();
     int iterations = 0;
     for (;;) {
         ++iterations;
-        bool changed = zhang_suen_pass(a, b, w, h, 0);
-        changed |= zhang_suen_pass(b, a, w, h, 1);
+        bool changed = false;
+        for (int pass = 0; pass < 2; ++pass) {
+            const auto& table = tables[size_t(pass)];
+            removed.clear();
+            for (uint32_t at : line) {
+                const unsigned code = unsigned(p[at - stride]) | unsigned(p[at - stride + 1]) << 1 | unsigned(p[at + 1]) << 2 |
+                                      unsigned(p[at + stride + 1]) << 3 | unsigned(p[at + stride]) << 4 |
+                                      unsigned(p[at + stride - 1]) << 5 | unsigned(p[at - 1]) << 6 | unsigned(p[at - stride - 1]) << 7;
+                if (table[code]) removed.push_back(at);
+            }
+            if (removed.empty()) continue;
+            changed = true;
+            for (uint32_t at : removed) on[at] = 0;
+            line.erase(std::remove_if(line.begin(), line.end(), [&](uint32_t at) { return on[at] == 0; }), line.end());
+        }
         if (!changed) break;
     }
     if (report) report->iterations = iterations;
     LineImage out(w, h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) out.at(x, y) = a[size_t(y + 1) * stride + size_t(x + 1)] ? 255 : 0;
+    for (uint32_t at : line) out.at(int(at % uint32_t(stride)) - 1, int(at / uint32_t(stride)) - 1) = 255;
     return out;
 }
 
