@@ -4,7 +4,7 @@
 # bundled design scripts headlessly through `s2d design`: a chair, a table, an
 # airplane, a vase, a lamp and a bird, each sketched part by part over the class's reference
 # model, retrieved in context, assembled and exported as glb, gltf and OBJ with pictures of
-# every step. The default database is built on first run (about 15 minutes on 2 cores, with a
+# every step. The default database is built on first run (about 6 minutes on 2 cores, with a
 # progress bar; resumable) and cached under ${XDG_CACHE_HOME:-~/.cache}/s2d.
 # Everything goes under ./s2d-output/.
 set -euo pipefail
