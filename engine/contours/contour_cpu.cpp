@@ -169,8 +169,12 @@ LineImages render_contours_cpu(const ContourMesh& mesh, const std::vector<ViewFr
 #pragma omp parallel for schedule(dynamic)
     for (int vi = 0; vi < int(views.size()); ++vi) {
         const ViewFrame& view = views[size_t(vi)];
-        std::vector<float> depth(size_t(size) * size_t(size), 1.0f);
-        std::vector<glm::vec3> screen(mesh.vertices.size());
+        // Per-thread buffers, reused from view to view and part to part (a build draws 200,000
+        // views; a fresh 400 KB depth buffer each time cost page faults).
+        thread_local std::vector<float> depth;
+        thread_local std::vector<glm::vec3> screen;
+        depth.assign(size_t(size) * size_t(size), 1.0f);
+        screen.resize(mesh.vertices.size());
         for (size_t i = 0; i < mesh.vertices.size(); ++i)
             screen[i] = to_screen(glm::vec3(mesh.vertices[i].position_k1), view, setup, size);
         for (uint32_t fi = 0; fi < mesh.face_count(); ++fi) {

@@ -105,11 +105,37 @@ std::vector<std::vector<float>> GalfExtractor::responses(const LineImage& image)
         throw std::invalid_argument("GALF expects " + std::to_string(size_) + "x" + std::to_string(size_) + " images");
     const int n = size_, m = response_size(), half = n / 2 + 1;
     const size_t n2 = size_t(n) * n, m2 = size_t(m) * m;
-    float* in = fftwf_alloc_real(n2);
-    fftwf_complex* spectrum = fftwf_alloc_complex(size_t(n) * half);
-    fftwf_complex* cropped = fftwf_alloc_complex(m2);
-    fftwf_complex* filtered = fftwf_alloc_complex(m2);
-    fftwf_complex* out = fftwf_alloc_complex(m2);
+    // FFTW's arrays, kept per thread and size (FFTW-aligned like the arrays the plans were made
+    // on): a build computes 200,000 responses, each of which allocated ~1 MB before.
+    struct Buffers {
+        size_t n2 = 0, m2 = 0;
+        float* in = nullptr;
+        fftwf_complex *spectrum = nullptr, *cropped = nullptr, *filtered = nullptr, *out = nullptr;
+        void release() {
+            fftwf_free(in);
+            fftwf_free(spectrum);
+            fftwf_free(cropped);
+            fftwf_free(filtered);
+            fftwf_free(out);
+        }
+        ~Buffers() { release(); }
+    };
+    thread_local Buffers buffers;
+    if (buffers.n2 != n2 || buffers.m2 != m2) {
+        buffers.release();
+        buffers.n2 = n2;
+        buffers.m2 = m2;
+        buffers.in = fftwf_alloc_real(n2);
+        buffers.spectrum = fftwf_alloc_complex(size_t(n) * half);
+        buffers.cropped = fftwf_alloc_complex(m2);
+        buffers.filtered = fftwf_alloc_complex(m2);
+        buffers.out = fftwf_alloc_complex(m2);
+    }
+    float* in = buffers.in;
+    fftwf_complex* spectrum = buffers.spectrum;
+    fftwf_complex* cropped = buffers.cropped;
+    fftwf_complex* filtered = buffers.filtered;
+    fftwf_complex* out = buffers.out;
     for (size_t i = 0; i < n2; ++i) in[i] = image.pixels[i] ? 1.0f : 0.0f;
     fftwf_execute_dft_r2c(plans_->forward, in, spectrum);
     // The central m x m frequencies, negative ones wrapped as in a size-m transform; the half
@@ -142,11 +168,6 @@ std::vector<std::vector<float>> GalfExtractor::responses(const LineImage& image)
         for (size_t i = 0; i < m2; ++i) map[i] = std::sqrt(out[i][0] * out[i][0] + out[i][1] * out[i][1]) * inv_n2;
         maps.push_back(std::move(map));
     }
-    fftwf_free(in);
-    fftwf_free(spectrum);
-    fftwf_free(cropped);
-    fftwf_free(filtered);
-    fftwf_free(out);
     return maps;
 }
 
