@@ -147,6 +147,7 @@ Database read_database(const std::filesystem::path& path) {
     db.models = decode_models(file.get("models"), path.string());
     if (file.has("views")) {
         db.views = decode_view_data(file.get("views"), path.string());
+        db.views_checksum = io::checksum(file.get("views"));
         if (db.views->words.size() != db.models.size()) throw io::FileError(path.string() + ": section views does not match the models");
         for (size_t m = 0; m < db.models.size(); ++m)
             if (db.views->words[m].size() != db.models[m].parts.size())
@@ -222,7 +223,8 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
         // The same collection and parameters give the same words and vocabularies on every
         // run and machine: this is what to compare (tests/cli/reproducible_build.cmake).
         char print[32];
-        std::snprintf(print, sizeof print, "%016llx", (unsigned long long)io::checksum(encode_view_data(*db.views)));
+        const uint64_t sum = db.views_checksum ? *db.views_checksum : io::checksum(encode_view_data(*db.views));
+        std::snprintf(print, sizeof print, "%016llx", (unsigned long long)sum);
         out << "  matching data: XXH3 " << print << " (every parameter, vocabulary and word)\n";
     } else {
         out << "  views, features, vocabularies: not built (build with --views N to add them)\n";
