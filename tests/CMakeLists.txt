@@ -115,7 +115,7 @@ add_test(NAME layering.catches_violations COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT
 
 s2d_cli_test(generate 0 "generated 12 models" generate --count 12 --out ${cli_out}/generated)
 s2d_cli_test(build_generated 0 "views, features and vocabularies" build ${cli_out}/generated --views 4 --size 128 --vocab 24 --out ${cli_out}/generated.s2db)
-s2d_cli_test(info_generated 0 "vocabularies: sketch 24, detail 24, style 24 words" info ${cli_out}/generated.s2db --sheet ${cli_out}/generated-sheet.png)
+s2d_cli_test(info_generated 0 "vocabularies: sketch 24, detail 24, style 24 words.*matching data: XXH3 [0-9a-f]+.*build: import and analysis [0-9.]+ s \\([0-9.]+ cores\\);.*drawings for the vocabularies [0-9.]+ s.*k-means [0-9.]+ s \\([0-9.]+ cores\\); every part.s words [0-9.]+ s" info ${cli_out}/generated.s2db --sheet ${cli_out}/generated-sheet.png)
 set_tests_properties(cli.info_generated PROPERTIES DEPENDS cli.build_generated)
 s2d_cli_test(query_generated 0 " 1  chair-[0-9]+ +back +score" query ${cli_out}/generated.s2db --class chair --label back --sketch ${fixtures}/chair_back_strokes.json --view 0,10 --placed chair-0001:seat --gallery ${cli_out}/gallery.png --suggest 2)
 s2d_cli_test(query_bad_label 1 "'cushion' is no chair label" query ${cli_out}/generated.s2db --class chair --label cushion --sketch ${fixtures}/chair_back_strokes.json)
