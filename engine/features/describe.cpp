@@ -38,14 +38,14 @@ void Describer::set_vocabularies(const Vocabularies* vocabularies) {
     for (CpuSearch& s : search_) s = {};
 }
 
-const index::WordSearch& Describer::word_search(index::Term term) const {
+std::shared_ptr<const index::WordSearch> Describer::word_search(index::Term term) const {
     const index::Vocabulary& v = vocabulary(term);
     std::lock_guard lock(search_mutex_);
     CpuSearch& s = search_[size_t(term)];
     if (!s.search || s.centroids != v.centroids.data() || s.size != v.centroids.size()) {
         s = {v.centroids.data(), v.centroids.size(), std::make_shared<const index::WordSearch>(v)};
     }
-    return *s.search;
+    return s.search;  // shared: a search in use outlives a set_vocabularies() on another thread
 }
 
 namespace {
@@ -105,7 +105,7 @@ GalfFeatures Describer::features(const LineImage& normalized) const { return gal
 
 Words Describer::words(index::Term term, const LineImage& normalized) const {
     if (backends_.context) return words(term, std::vector<LineImage>{normalized}).front();
-    return nearest_words(word_search(term), features(normalized).values);
+    return nearest_words(*word_search(term), features(normalized).values);
 }
 
 bool Describer::uses_gpu() const {
@@ -161,7 +161,8 @@ std::vector<Words> Describer::words(index::Term term, const std::vector<LineImag
     std::vector<GalfFeatures> described = features(normalized);
     std::vector<Words> out(described.size());
     if (!(backends_.context && backends_.choice.assign.on_gpu)) {
-        const index::WordSearch& search = word_search(term);
+        const std::shared_ptr<const index::WordSearch> held = word_search(term);
+        const index::WordSearch& search = *held;
 #pragma omp parallel for schedule(dynamic)
         for (long long i = 0; i < (long long)described.size(); ++i) out[size_t(i)] = nearest_words(search, described[size_t(i)].values);
         return out;

@@ -126,7 +126,7 @@ private:
     index::WordAssignerGpu& gpu_assign(index::Term term) const;
     // The CPU's word search of a term, made on first use (from any thread) and remade when the
     // vocabulary it was made from has been replaced.
-    const index::WordSearch& word_search(index::Term term) const;
+    std::shared_ptr<const index::WordSearch> word_search(index::Term term) const;
 
     DescribeParams params_;
     GalfExtractor galf_;

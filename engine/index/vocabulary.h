@@ -34,7 +34,8 @@ Vocabulary train_vocabulary(std::span<const float> features, int dims, const KMe
                             KMeansReport* report = nullptr);
 
 // The nearest word (squared Euclidean distance, lowest index on ties) of each feature,
-// computed as |c|^2 - 2 x.c by a blocked kernel; where two words are equally near within
+// computed as |c|^2 - 2 x.c by WordSearch (word_search.h; build one and keep it when searching
+// repeatedly, this builds one per call); where two words are equally near within
 // float rounding it may pick either (nearest_word_reference() is the plain definition).
 void assign_words(const Vocabulary& vocabulary, std::span<const float> features, std::span<uint32_t> words);
 std::vector<uint32_t> assign_words(const Vocabulary& vocabulary, std::span<const float> features);

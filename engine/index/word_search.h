@@ -1,8 +1,9 @@
 #pragma once
 // Exact nearest-word search: the word assignment of the build, of k-means and of every sketch.
 //
-// A drawing's features sit close to their words (median distance ~0.17 on unit-length GALF
-// descriptors, while a word's neighbours spread ~0.6), so most words can be ruled out without
+// A drawing's features sit close to their words (mean distance 0.165 on unit-length GALF
+// descriptors of the default database, while a block of 16 neighbouring words has a mean
+// radius of 0.58), so most words can be ruled out without
 // being measured. The words are grouped sixteen to a block by recursive bisection along the
 // principal axis (tight groups); each block keeps its centre and radius, and by the triangle
 // inequality a block whose centre lies farther from the feature than its radius plus the best
