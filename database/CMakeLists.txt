@@ -12,8 +12,10 @@ add_library(s2d_build STATIC
   default_database.cpp
   light_field.cpp
   sources.cpp
+  part_queue.cpp
   view_build.cpp
   build.cpp
+  progressive_build.cpp
 )
 target_link_libraries(s2d_build PUBLIC s2d_part_database)
 s2d_set_warnings(s2d_build)

@@ -43,10 +43,21 @@ Database build_database(const BuildRequest& request, const std::filesystem::path
     StageClock light_field_clock;
     meta.representatives = class_representatives(db.models);
     light_field_clock.record(meta.stage_seconds, "light_fields");
+    if (request.schedule.imported) request.schedule.imported(db.models);
 
     if (request.views.views > 0) {
         StageClock views_clock;
-        db.views = build_view_data(db.models, request.views, work_dir, progress, &rep.views, request.backends);
+        const BuildSchedule& wanted = request.schedule;
+        ViewBuildSchedule schedule{.wanted_group = wanted.wanted_group, .part_finished = wanted.part_finished, .stop = wanted.stop};
+        if (wanted.group_ready)
+            schedule.group_ready = [&](int group, const ViewData& so_far) {
+                auto partial = std::make_shared<Database>();
+                partial->models = db.models;  // the part database is not touched while views build
+                partial->meta = db.meta;
+                partial->views = so_far;
+                wanted.group_ready(group, std::move(partial));
+            };
+        db.views = build_view_data(db.models, request.views, work_dir, progress, &rep.views, request.backends, schedule);
         if (rep.views.parts_reused || (rep.views.vocabularies_trained < index::kTermCount && !work_dir.empty())) rep.resumed_from = work_dir;
         views_clock.record(meta.stage_seconds, "views");
         for (const auto& [stage, seconds] : rep.views.stage_seconds) meta.stage_seconds[stage] = seconds;

@@ -4,6 +4,9 @@
 // file atomically. The command line only parses options and prints; `s2d build` and the
 // default database both come through here.
 #include <filesystem>
+#include <functional>
+#include <memory>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -14,12 +17,25 @@
 
 namespace s2d::database {
 
+// How a build that someone is waiting on runs (view_build.h's schedule, one level up): the
+// group wanted first, a stop, and each class group's database as soon as it is usable.
+struct BuildSchedule {
+    std::function<void(const std::vector<Model>& models)> imported;  // once every source is analysed
+    std::function<int()> wanted_group;                  // as ViewBuildSchedule
+    std::function<void(size_t model)> part_finished;    // as ViewBuildSchedule
+    // The database so far: every model, and the words of every finished group's parts
+    // (Database::described). Never written to a file.
+    std::function<void(int group, std::shared_ptr<const Database> so_far)> group_ready;
+    std::stop_token stop;
+};
+
 struct BuildRequest {
     std::vector<SourceRequest> sources;
     std::filesystem::path overrides;  // orientation overrides file (empty: none)
     AnalysisParams analysis;
     ViewBuildParams views;             // views.views == 0: models only, no matching data
     ViewBuildBackends backends;        // where the feature stages run (not part of the result)
+    BuildSchedule schedule;            // order, stop and early groups (not part of the result)
     std::string created_by;            // recorded in the database, e.g. "s2d 0.5.0"
     // The file build() writes. While it builds, finished work waits in OUT.partial/, so a build
     // killed and run again resumes there; the folder goes once the file is written.

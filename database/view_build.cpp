@@ -2,15 +2,19 @@
 
 #include <algorithm>
 #include <cstring>
+#include <mutex>
 #include <optional>
 #include <random>
+#include <set>
 
+#include "database/part_queue.h"
 #include "database/stage_clock.h"
 #include "engine/geometry/obb.h"
 #include "engine/geometry/sampling.h"
 #include "engine/index/vocabulary_file.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/byte_stream.h"
+#include "engine/io/stopped.h"
 
 namespace s2d::database {
 namespace {
@@ -83,7 +87,8 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models) 
 }
 
 ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir,
-                         const BuildProgress& progress, ViewBuildReport* report, const ViewBuildBackends& backends) {
+                         const BuildProgress& progress, ViewBuildReport* report, const ViewBuildBackends& backends,
+                         const ViewBuildSchedule& schedule) {
     ViewBuildReport local;
     ViewBuildReport& rep = report ? *report : local;
     rep = {};
@@ -157,6 +162,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     // batch of parts at a time, in the parts' order.
     constexpr size_t kStyleBatch = 64;
     for (size_t start = 0; start < parts.size() && !vocabularies_kept; start += kStyleBatch) {
+        throw_if_stopped(schedule.stop);
         const size_t end = std::min(parts.size(), start + kStyleBatch);
         std::vector<std::vector<features::LineImage>> common(end - start);
 #pragma omp parallel for schedule(dynamic)
@@ -196,7 +202,8 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
         }
         int words = int(std::min<size_t>(size_t(params.vocabulary_words), count));
         if (words < 1) throw std::runtime_error("no features to train vocabulary " + std::to_string(t) + " (are the parts' drawings empty?)");
-        data.vocabularies[size_t(t)] = index::train_vocabulary(s, dims, {.words = words, .max_iterations = params.kmeans_iterations, .seed = params.seed + uint64_t(t)});
+        data.vocabularies[size_t(t)] = index::train_vocabulary(
+            s, dims, {.words = words, .max_iterations = params.kmeans_iterations, .seed = params.seed + uint64_t(t), .stop = schedule.stop});
         ++rep.vocabularies_trained;
         if (keep) index::write_vocabulary(vocab_file(t), data.vocabularies[size_t(t)]);
     }
@@ -211,11 +218,43 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     }
     rep.backends = choice.summary();
 
-    // Pass 2: every part's drawings, their features and words.
+    // Pass 2: every part's drawings, their features and words, the wanted class group first.
     StageClock words_clock;
     data.words.resize(models.size());
     for (size_t m = 0; m < models.size(); ++m) data.words[m].resize(models[m].parts.size());
+    std::vector<int> group_of(parts.size());
+    for (size_t i = 0; i < parts.size(); ++i) group_of[i] = class_group(models[parts[i].first].object_class);
+    PartQueue queue(group_of, schedule.wanted_group, schedule.stop);
+    std::mutex progress_mutex, snapshot_mutex;
+    std::set<int> ready_groups;
     size_t done = 0;
+    // Every part's work ends here, whether described or kept: the counts, the progress, and
+    // the matching data so far once its group is complete.
+    auto part_done = [&](size_t item, bool reused) {
+        {
+            std::lock_guard lock(progress_mutex);
+            ++done;
+            ++(reused ? rep.parts_reused : rep.parts_described);
+            if (schedule.part_finished) schedule.part_finished(parts[item].first);
+            if (progress) progress("drawing and describing every part", done, parts.size());
+        }
+        const int group = queue.finish(item);
+        if (group < 0 || !schedule.group_ready) return;
+        // The queue's lock orders every finished part's words before this copy; parts of
+        // other groups, still being written, belong to other models and are not touched.
+        std::lock_guard lock(snapshot_mutex);
+        ready_groups.insert(group);
+        ViewData so_far;
+        so_far.params = data.params;
+        so_far.common_view = data.common_view;
+        so_far.vocabularies = data.vocabularies;
+        so_far.words.resize(models.size());
+        for (size_t m = 0; m < models.size(); ++m) {
+            if (ready_groups.count(class_group(models[m].object_class))) so_far.words[m] = data.words[m];
+            else so_far.words[m].resize(models[m].parts.size());
+        }
+        schedule.group_ready(group, so_far);
+    };
     auto kept_words = [&](size_t m, size_t p) -> bool {
         if (!keep) return false;
         std::optional<PartWords> kept = load_part_words(part_file(m, p));
@@ -229,48 +268,45 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     };
     if (!device->uses_gpu()) {
         // On the CPU: a part per thread.
-#pragma omp parallel for schedule(dynamic)
-        for (long long i = 0; i < (long long)parts.size(); ++i) {
-            auto [m, p] = parts[size_t(i)];
+#pragma omp parallel
+        while (std::optional<size_t> item = queue.next()) {
+            auto [m, p] = parts[*item];
             const Part& part = models[m].parts[p];
             bool reused = kept_words(m, p);
             if (!reused) finish(m, p, device->describe_part(part.mesh, sphere.frames(), data.common_view.at(part.label)));
-#pragma omp critical
-            {
-                ++done;
-                ++(reused ? rep.parts_reused : rep.parts_described);
-                if (progress) progress("drawing and describing every part", done, parts.size());
-            }
+            part_done(*item, reused);
         }
-        words_clock.record(rep.stage_seconds, "words");
-        return data;
-    }
-    // With a stage on the device: a batch of parts drawn on every thread, then described at
-    // once (a batch of 8 parts at 169 views is ~1,400 drawings, ~140 MB).
-    constexpr size_t kPartBatch = 8;
-    for (size_t start = 0; start < parts.size(); start += kPartBatch) {
-        std::vector<size_t> todo;
-        for (size_t i = start; i < std::min(parts.size(), start + kPartBatch); ++i) {
-            if (kept_words(parts[i].first, parts[i].second)) {
-                ++rep.parts_reused;
-                ++done;
-            } else {
-                todo.push_back(i);
+    } else {
+        // With a stage on the device: a batch of parts drawn on every thread, then described
+        // at once (a batch of 8 parts at 169 views is ~1,400 drawings, ~140 MB).
+        constexpr size_t kPartBatch = 8;
+        for (;;) {
+            std::vector<size_t> todo;
+            for (size_t k = 0; k < kPartBatch; ++k) {
+                std::optional<size_t> item = queue.next();
+                if (!item) break;
+                if (kept_words(parts[*item].first, parts[*item].second)) part_done(*item, true);
+                else todo.push_back(*item);
             }
-        }
-        std::vector<features::PartDrawings> drawn(todo.size());
+            if (todo.empty()) {
+                if (schedule.stop.stop_requested() || done == parts.size()) break;
+                continue;  // the whole batch was in the work folder
+            }
+            std::vector<features::PartDrawings> drawn(todo.size());
 #pragma omp parallel for schedule(dynamic)
-        for (long long k = 0; k < (long long)todo.size(); ++k) {
-            auto [m, p] = parts[todo[size_t(k)]];
-            const Part& part = models[m].parts[p];
-            drawn[size_t(k)] = describer.draw_part(part.mesh, sphere.frames(), data.common_view.at(part.label));
+            for (long long k = 0; k < (long long)todo.size(); ++k) {
+                auto [m, p] = parts[todo[size_t(k)]];
+                const Part& part = models[m].parts[p];
+                drawn[size_t(k)] = describer.draw_part(part.mesh, sphere.frames(), data.common_view.at(part.label));
+            }
+            std::vector<PartWords> words = device->describe_parts(drawn);
+            for (size_t k = 0; k < todo.size(); ++k) {
+                finish(parts[todo[k]].first, parts[todo[k]].second, std::move(words[k]));
+                part_done(todo[k], false);
+            }
         }
-        std::vector<PartWords> words = device->describe_parts(drawn);
-        for (size_t k = 0; k < todo.size(); ++k) finish(parts[todo[k]].first, parts[todo[k]].second, std::move(words[k]));
-        rep.parts_described += todo.size();
-        done += todo.size();
-        if (progress) progress("drawing and describing every part", done, parts.size());
     }
+    throw_if_stopped(schedule.stop);  // what was finished is in the work folder
     words_clock.record(rep.stage_seconds, "words");
     return data;
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,23 @@ struct ViewBuildBackends {
 
 using BuildProgress = std::function<void(const std::string& stage, size_t done, size_t total)>;
 
+// How a build that someone is waiting on runs (not part of the result: every part's words are
+// the same in any order). The callbacks come from build threads (each callback one call at a
+// time) and must not throw.
+struct ViewBuildSchedule {
+    // Asked before each part: the class group (database::class_group) to describe next; -1
+    // (or a group already done): collection order.
+    std::function<int()> wanted_group;
+    // After every part (described or taken from the work folder): its model's index.
+    std::function<void(size_t model)> part_finished;
+    // Once per class group, as soon as all of its parts have words: the matching data so far,
+    // with the words of every finished group's parts (the other parts' entries are empty).
+    std::function<void(int group, const ViewData& so_far)> group_ready;
+    // Looked at between parts and between k-means steps: the build then throws s2d::Stopped
+    // (engine/io/stopped.h), its finished work kept in the work folder.
+    std::stop_token stop;
+};
+
 // Every label's common view direction over `models`.
 std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models);
 
@@ -44,6 +62,7 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models);
 // With a stage on the Vulkan device, parts are drawn on every thread and described a batch at
 // a time, each term's drawings of the batch in one submission.
 ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir = {},
-                         const BuildProgress& progress = {}, ViewBuildReport* report = nullptr, const ViewBuildBackends& backends = {});
+                         const BuildProgress& progress = {}, ViewBuildReport* report = nullptr, const ViewBuildBackends& backends = {},
+                         const ViewBuildSchedule& schedule = {});
 
 }  // namespace s2d::database

@@ -4,8 +4,8 @@
 # bundled design scripts headlessly through `s2d design`: a chair, a table, an
 # airplane, a vase, a lamp and a bird, each sketched part by part over the class's reference
 # model, retrieved in context, assembled and exported as glb, gltf and OBJ with pictures of
-# every step. The default database is built on first run (about 6 minutes on 2 cores, with a
-# progress bar; resumable) and cached under ${XDG_CACHE_HOME:-~/.cache}/s2d.
+# every step. The default database is built on first run (about 6 minutes on 2 cores, used
+# class by class as it comes; resumable) and cached under ${XDG_CACHE_HOME:-~/.cache}/s2d.
 # Everything goes under ./s2d-output/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -17,12 +17,16 @@ export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
 s2d="$S2D_BUILD_DIR/ui/s2d"
 out=${S2D_OUTPUT_DIR:-$root/s2d-output}
 "$s2d" devices
-"$s2d" default-database
+# On a first run the default database builds beside the work, class group by class group, and
+# is cached once complete (resumable after a kill): the studio opens at once and shows each
+# class's progress; the headless designs start with the smallest group (vases), each waiting
+# only for its own class while the build goes on with the next one's.
 if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]]; then
   exec "$s2d" studio default --out "$out/studio"
 fi
+scripts=()
+for demo in vase lamp chair table airplane bird; do scripts+=(--script "$root/ui/demos/demo-$demo.json"); done
+"$s2d" design default "${scripts[@]}" --out "$out"
+"$s2d" default-database  # finishes and caches what the designs left (nothing, when all six classes were needed)
 "$s2d" generate --out "$out/collection"
-for demo in chair table airplane vase lamp bird; do
-  "$s2d" design default --script "$root/ui/demos/demo-$demo.json" --out "$out/design-$demo"
-done
-echo "main: designs in $out/design-*/ (design.glb, design-shaded.png, steps/*.png); collection sheet $out/collection/contact_sheet.png"
+echo "main: designs in $out/demo-*/ (design.glb, design-shaded.png, steps/*.png); collection sheet $out/collection/contact_sheet.png"

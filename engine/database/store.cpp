@@ -124,7 +124,15 @@ void write_database(const std::filesystem::path& path, const Database& db) {
     std::string meta = meta_to_json(db.meta).dump(2);
     file.set("meta", std::vector<uint8_t>(meta.begin(), meta.end()));
     file.set("models", encode_models(db.models));
-    if (db.views) file.set("views", encode_view_data(*db.views));
+    if (db.views) {
+        // Only a complete database goes to a file: one still building lives in memory.
+        for (size_t m = 0; m < db.models.size(); ++m)
+            for (size_t p = 0; p < db.models[m].parts.size(); ++p)
+                if (!has_words(*db.views, m, p))
+                    throw std::invalid_argument(path.string() + ": part " + std::to_string(p) + " of " + db.models[m].name +
+                                                " has no words yet; only a finished database is written");
+        file.set("views", encode_view_data(*db.views));
+    }
     file.write(path, kMagic, kDatabaseFormatVersion);
 }
 

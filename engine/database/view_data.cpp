@@ -100,6 +100,10 @@ uint64_t drawing_fingerprint(const std::vector<Model>& models, const ViewBuildPa
     return io::checksum(w.bytes());
 }
 
+bool has_words(const ViewData& data, size_t model, size_t part) {
+    return model < data.words.size() && part < data.words[model].size() && data.words[model][part].sketch.size() == size_t(data.params.views);
+}
+
 std::vector<uint8_t> encode_view_data(const ViewData& d) {
     io::ByteWriter w;
     write_view_params(w, d.params);

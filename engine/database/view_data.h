@@ -39,6 +39,10 @@ struct ViewData {
     std::vector<std::vector<PartWords>> words;     // [model][part]
 };
 
+// Whether part `part` of model `model` has its words: always in a database read from a file;
+// in one still building (database/build.h's BuildSchedule), only in its finished class groups.
+bool has_words(const ViewData& data, size_t model, size_t part);
+
 // Serialised form for the .s2db "views" section; decode throws io::FileError naming `origin`.
 std::vector<uint8_t> encode_view_data(const ViewData& data);
 ViewData decode_view_data(const std::vector<uint8_t>& bytes, const std::string& origin);

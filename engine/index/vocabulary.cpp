@@ -1,6 +1,7 @@
 #include "engine/index/vocabulary.h"
 
 #include "engine/index/word_search.h"
+#include "engine/io/stopped.h"
 
 #include <algorithm>
 #include <limits>
@@ -58,7 +59,7 @@ using LowerDistances = void (*)(const float*, size_t, size_t, int, const float*,
 // kernel, so D(x)^2, and every draw, are the plain algorithm's bit for bit. The running total
 // is summed in the plain order (the draw depends on its rounding); the draw's scan starts from
 // the prefix sum recorded at the start of the chunk the draw falls in.
-std::vector<float> seed_centres(std::span<const float> features, int dims, int k, std::mt19937_64& rng) {
+std::vector<float> seed_centres(std::span<const float> features, int dims, int k, std::mt19937_64& rng, const std::stop_token& stop) {
     const size_t n = features.size() / size_t(dims);
     const LowerDistances kernel = cpu_has_avx2_fma() ? lower_distances_avx2 : lower_distances_baseline;
     auto feature = [&](size_t i) { return features.data() + i * size_t(dims); };
@@ -79,6 +80,7 @@ std::vector<float> seed_centres(std::span<const float> features, int dims, int k
     std::vector<double> prefix((n + kChunk - 1) / kChunk + 1);  // running total before each chunk
     std::vector<double> reach(static_cast<size_t>(k));
     for (int c = 1; c < k; ++c) {
+        if (c % 64 == 0) throw_if_stopped(stop);
         double total = 0.0;
         for (size_t i = 0; i < n; ++i) {
             if (i % kChunk == 0) prefix[i / kChunk] = total;
@@ -199,7 +201,7 @@ Vocabulary train_vocabulary(std::span<const float> features, int dims, const KMe
     auto feature = [&](size_t i) { return features.data() + i * size_t(dims); };
 
     // k-means++ (Arthur & Vassilvitskii 2007).
-    v.centroids = seed_centres(features, dims, k, rng);
+    v.centroids = seed_centres(features, dims, k, rng, params.stop);
 
     // Lloyd iterations.
     std::vector<uint32_t> assignment(n);
@@ -208,6 +210,7 @@ Vocabulary train_vocabulary(std::span<const float> features, int dims, const KMe
     KMeansReport& r = report ? *report : local;
     r = {};
     for (int it = 0; it < params.max_iterations; ++it) {
+        throw_if_stopped(params.stop);
         WordSearch(v).nearest(features, assignment);
         double inertia = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : inertia)

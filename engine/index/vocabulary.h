@@ -5,6 +5,7 @@
 // their nearest word.
 #include <cstdint>
 #include <span>
+#include <stop_token>
 #include <vector>
 
 namespace s2d::index {
@@ -21,6 +22,9 @@ struct KMeansParams {
     int max_iterations = 30;
     uint64_t seed = 1;
     double tolerance = 1e-4;  // stop when inertia falls by less than this fraction
+    // Looked at every few seeds and every iteration (a default vocabulary takes ~20 s):
+    // training then throws s2d::Stopped (engine/io/stopped.h).
+    std::stop_token stop;
 };
 
 struct KMeansReport {

@@ -30,15 +30,18 @@ void check(const RetrievalIndex& ix, const Query& q) {
     if (!known) throw std::invalid_argument("'" + q.label + "' is no " + std::string(database::class_name(q.object_class)) + " label");
     if (q.view < 0 || q.view >= ix.views())
         throw std::invalid_argument("view " + std::to_string(q.view) + " is outside the database's " + std::to_string(ix.views()) + " views");
-    for (const PartRef& p : q.placed)
+    for (const PartRef& p : q.placed) {
+        const std::string name = "placed part " + std::to_string(p.model) + ":" + std::to_string(p.part);
         if (p.model >= ix.db().models.size() || p.part >= ix.db().models[p.model].parts.size())
-            throw std::invalid_argument("placed part " + std::to_string(p.model) + ":" + std::to_string(p.part) + " does not exist");
+            throw std::invalid_argument(name + " does not exist");
+        if (!ix.described(ix.id_of(p))) throw std::invalid_argument(name + " has no words yet (its class is still building)");
+    }
 }
 
 bool is_candidate(const RetrievalIndex& ix, const Query& q, uint32_t id) {
     const PartRef& r = ix.part(id);
     const database::Model& m = ix.db().models[r.model];
-    return database::class_group(m.object_class) == database::class_group(q.object_class) &&
+    return ix.described(id) && database::class_group(m.object_class) == database::class_group(q.object_class) &&
            database::labels_compatible(q.label, m.parts[r.part].label);
 }
 
@@ -57,11 +60,16 @@ RetrievalIndex::RetrievalIndex(const database::Database& db) : db_(&db) {
     views_ = v.params.views;
     for (uint32_t m = 0; m < db.models.size(); ++m) {
         first_part_.push_back(uint32_t(parts_.size()));
-        for (uint32_t p = 0; p < db.models[m].parts.size(); ++p) parts_.push_back({m, p});
+        for (uint32_t p = 0; p < db.models[m].parts.size(); ++p) {
+            parts_.push_back({m, p});
+            described_.push_back(database::has_words(v, m, p));
+        }
     }
     // Word statistics of each term over its whole training set: every drawing of the database.
-    for (const auto& model : v.words)
-        for (const database::PartWords& w : model) {
+    // (A database still building: every drawing of its finished class groups.)
+    for (uint32_t id = 0; id < parts_.size(); ++id)
+        if (described_[id]) {
+            const database::PartWords& w = v.words[parts_[id].model][parts_[id].part];
             for (const auto& s : w.sketch) stats_[0].add_image(std::span<const uint16_t>(s));
             for (const auto& s : w.detail) stats_[1].add_image(std::span<const uint16_t>(s));
             for (const auto& s : w.style) stats_[2].add_image(std::span<const uint16_t>(s));
@@ -78,6 +86,7 @@ RetrievalIndex::RetrievalIndex(const database::Database& db) : db_(&db) {
 #pragma omp for schedule(dynamic, 4)
         for (long long i = 0; i < (long long)n; ++i) {
             size_t id = size_t(i);
+            if (!described_[id]) continue;  // empty histograms: in no index, matching nothing
             const database::PartWords& w = v.words[parts_[id].model][parts_[id].part];
             for (int view = 0; view < views_; ++view) sketch_[id * size_t(views_) + size_t(view)] = sketch(w.sketch[size_t(view)]);
             for (int o = 0; o < 2; ++o) {

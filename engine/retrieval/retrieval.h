@@ -38,6 +38,9 @@ public:
     const PartRef& part(uint32_t id) const { return parts_[id]; }
     uint32_t id_of(PartRef p) const { return first_part_[p.model] + p.part; }
     int views() const { return views_; }
+    // Whether the part has words (database::has_words): a database still building has them
+    // for its finished class groups only, and the others are never candidates.
+    bool described(uint32_t id) const { return described_[id]; }
 
     // Histogram of a drawing's words in a term's vocabulary and statistics.
     index::SparseHistogram histogram(index::Term term, const std::vector<uint16_t>& words) const;
@@ -55,6 +58,7 @@ private:
     int views_ = 0;
     std::vector<PartRef> parts_;
     std::vector<uint32_t> first_part_;
+    std::vector<bool> described_;
     std::array<index::WordStatistics, index::kTermCount> stats_;
     std::vector<index::SparseHistogram> sketch_, detail_, style_;
     std::vector<index::InvertedIndex> sketch_index_;  // one per view

@@ -392,4 +392,22 @@ Session Session::load(const std::filesystem::path& path, const retrieval::Retrie
     return s;
 }
 
+Session Session::replay(const retrieval::RetrievalIndex& index, const std::vector<json>& steps, size_t cursor, SessionOptions options) {
+    if (cursor > steps.size()) throw SessionError("the cursor is past the last step");
+    const SessionOptions wanted = options;
+    options.autosave.clear();  // nothing is written while replaying
+    options.defer_retrieval = false;
+    Session s(index, options);
+    for (size_t i = 0; i < steps.size(); ++i) {
+        try {
+            s.apply(steps[i]);
+        } catch (const std::exception& e) {
+            throw SessionError("step " + std::to_string(i + 1) + ": " + e.what());
+        }
+    }
+    s.cursor_ = cursor;
+    s.options_ = wanted;
+    return s;
+}
+
 }  // namespace s2d::session

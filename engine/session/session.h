@@ -74,6 +74,12 @@ public:
     void save(const std::filesystem::path& path) const;
     // Replays a session file against this database. Throws SessionError.
     static Session load(const std::filesystem::path& path, const retrieval::RetrievalIndex& index, SessionOptions options = {});
+    // Recorded steps replayed on an index of the same models (a database that grew while it
+    // was building: more parts with words, other TF-IDF weights), retrieving at every step as
+    // when they were recorded, whatever options.defer_retrieval says; the cursor is kept.
+    // Throws SessionError naming the step that no longer applies.
+    static Session replay(const retrieval::RetrievalIndex& index, const std::vector<nlohmann::json>& steps, size_t cursor,
+                          SessionOptions options = {});
 
 private:
     SessionState execute(const SessionState& before, nlohmann::json& step) const;

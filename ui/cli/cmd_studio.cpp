@@ -34,10 +34,20 @@ int run(const StudioCliOptions& o, const GlobalOptions& global) {
     so.context = context_options_from_environment(global.device);
     // Fail on a missing display before the database loads (which may take a while the first time).
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) return studio::run_studio(so);
-    database::Database db = o.database == "default" ? load_or_build_default_database(false) : database::read_database(o.database);
-    if (!db.views) throw std::runtime_error(o.database + ": has no views to match sketches against (build it with --views N)");
-    so.db = &db;
-    return studio::run_studio(so);
+    // The default database opens at once even on a first run: it builds beside the studio,
+    // which shows its progress (stopped at exit; the next run goes on from there).
+    std::unique_ptr<database::GrowingDatabase> db;
+    if (o.database == "default") {
+        db = open_default_database(database::ObjectClass::Chair);
+    } else {
+        database::Database file = database::read_database(o.database);
+        if (!file.views) throw std::runtime_error(o.database + ": has no views to match sketches against (build it with --views N)");
+        db = database::finished_database(std::move(file));
+    }
+    so.db = db.get();
+    int code = studio::run_studio(so);
+    if (std::string summary = unfinished_build_summary(*db); !summary.empty()) std::printf("%s\n", summary.c_str());
+    return code;
 }
 
 }  // namespace

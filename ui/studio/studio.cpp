@@ -26,6 +26,7 @@
 #include "engine/session/export.h"
 #include "engine/session/line_drawing.h"
 #include "engine/session/script.h"
+#include "ui/studio/database_updates.h"
 #include "ui/studio/image_pipeline.h"
 #include "ui/studio/input_script.h"
 #include "ui/studio/retrieval_worker.h"
@@ -72,39 +73,38 @@ struct Rect {
 class Studio {
 public:
     Studio(const StudioOptions& o, GLFWwindow* window, gpu::Context& context)
-        : o_(o), window_(window), context_(context), vk_(context, window), index_(*o.db) {
-        session::SessionOptions so;
-        so.defer_retrieval = true;
-        so.autosave = o.out_dir / "studio-session.json.autosave";
-        session_ = std::make_unique<session::Session>(index_, so);
-        worker_ = std::make_unique<RetrievalWorker>(*session_);
+        : o_(o), window_(window), context_(context), vk_(context, window), updates_(*o.db) {
+        if (!o.input.empty()) script_ = read_input_script(o.input);  // before anything on the device
         textures_ = std::make_unique<TextureSet>(context, 2 + kThumbs + 2);
         canvas_tex_ = std::make_unique<Texture>(*textures_, kCanvas, kCanvas);
         design_tex_ = std::make_unique<Texture>(*textures_, kCanvas, kCanvas);
         for (int i = 0; i < kThumbs; ++i) thumbs_.push_back(std::make_unique<Texture>(*textures_, kThumb, kThumb));
         init_imgui();
         images_ = std::make_unique<ImagePipeline>(context, *textures_, vk_.render_pass());
-        if (!o.input.empty()) script_ = read_input_script(o.input);
         glfwSetWindowUserPointer(window, this);
         glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int sc, int action, int mods) {
             ImGui_ImplGlfw_KeyCallback(w, key, sc, action, mods);
             if (action == GLFW_PRESS && !ImGui::GetIO().WantTextInput) static_cast<Studio*>(glfwGetWindowUserPointer(w))->shortcut(key, mods);
         });
-        if (!o.session.empty()) open_session(o.session);
-        if (o.session.empty() || session_->steps().empty()) apply({{"op", "class"}, {"class", "chair"}});
-        if (o.bench_strokes > 0) add_bench_content();
+        // A finished database opens at once; one still building opens when the chair's group
+        // is drawn (or the class picked on the waiting screen), and the window shows progress.
+        o.db->prefer(wanted_class_);
+        if (std::shared_ptr<const database::Database> db = o.db->ready_for(wanted_class_)) {
+            IndexedDatabase first;
+            first.db = db;
+            first.index = std::make_unique<retrieval::RetrievalIndex>(*db);
+            adopt(std::move(first));
+        }
     }
 
-    ~Studio() {
-        vk_.wait_idle();
-        ImGui_ImplVulkan_Shutdown();
-        ImGui_ImplGlfw_Shutdown();
-        ImGui::DestroyContext();
-    }
+
+    ~Studio() { vk_.wait_idle(); }  // nothing in flight while the members go
 
     int run() {
         while (!glfwWindowShouldClose(window_) && !quit_) {
-            glfwPollEvents();
+            // The waiting screen changes a few times a second: leave the cores to the build.
+            if (session_) glfwPollEvents();
+            else glfwWaitEventsTimeout(0.1);
             frame();
             if (o_.bench_frames > 0 && frames_ >= o_.bench_frames) break;
         }
@@ -113,14 +113,61 @@ public:
         std::vector<double> v = frame_ms_;
         std::sort(v.begin(), v.end());
         std::printf("studio: %d frames, median %.1f ms, %d swapchain rebuilds; session at step %zu of %zu (autosave %s)\n", frames_,
-                    v.empty() ? 0.0 : v[v.size() / 2], vk_.swapchain_rebuilds(), session_->cursor(), session_->steps().size(),
-                    (o_.out_dir / "studio-session.json.autosave").string().c_str());
+                    v.empty() ? 0.0 : v[v.size() / 2], vk_.swapchain_rebuilds(), session_ ? session_->cursor() : 0,
+                    session_ ? session_->steps().size() : 0, (o_.out_dir / "studio-session.json.autosave").string().c_str());
         return script_error_.empty() ? 0 : 1;
     }
 
     const std::string& script_error() const { return script_error_; }
 
 private:
+    // ---- the database (it may still be building) --------------------------------------------
+    session::SessionOptions session_options() const {
+        session::SessionOptions so;
+        so.defer_retrieval = true;
+        so.autosave = o_.out_dir / "studio-session.json.autosave";
+        return so;
+    }
+
+    // Takes a database and its index: the first one starts the session; a newer one (a class
+    // group finished) replaces the index and the session replayed on it, unless the user has
+    // moved on since the replay started (then it is made again).
+    void adopt(IndexedDatabase next) {
+        if (!session_) {
+            db_ = std::move(next.db);
+            index_ = std::move(next.index);
+            session_ = std::make_unique<session::Session>(*index_, session_options());
+            worker_ = std::make_unique<RetrievalWorker>(*session_);
+            if (!o_.session.empty()) open_session(o_.session);
+            if (o_.session.empty() || session_->steps().empty()) apply({{"op", "class"}, {"class", database::class_name(wanted_class_)}});
+            if (o_.bench_strokes > 0) add_bench_content();
+            return;
+        }
+        if (next.steps != session_->steps() || next.cursor != session_->cursor()) return;
+        worker_.reset();  // joins: nothing may use the old session's encoder while it goes
+        session_ = std::move(next.session);
+        index_ = std::move(next.index);  // after the session that used it
+        db_ = std::move(next.db);
+        worker_ = std::make_unique<RetrievalWorker>(*session_);
+        state_changed();
+    }
+
+    void update_database() {
+        if (drawing_) return;  // never swap under a stroke
+        try {
+            if (std::optional<IndexedDatabase> next = updates_.take()) adopt(std::move(*next));
+            updates_.check(db_.get(), wanted_class_, session_.get(), session_options());
+        } catch (const std::exception& e) {
+            status_ = std::string("the grown database could not be taken in: ") + e.what();
+        }
+    }
+
+    void pick_class(database::ObjectClass c) {
+        wanted_class_ = c;
+        updates_.source().prefer(c);
+        if (session_) apply({{"op", "class"}, {"class", database::class_name(c)}});
+    }
+
     // ---- session -------------------------------------------------------------------------
     void apply(const json& step) {
         try {
@@ -147,6 +194,7 @@ private:
     }
 
     void poll_retrieval() {
+        if (!worker_) return;
         if (std::optional<RetrievalResult> r = worker_->take_result()) {
             last_retrieval_ms_ = r->ms;
             if (session_->offer_candidates(r->serial, std::move(r->candidates), r->ms)) gallery_dirty_ = true;
@@ -166,7 +214,7 @@ private:
         }
         std::string best = database::class_labels(s.object_class).front();
         float best_overlap = -1.0f;
-        for (const database::Part& p : index_.db().models[s.reference_model].parts) {
+        for (const database::Part& p : db_->models[s.reference_model].parts) {
             assembly::Rect r = assembly::projected_rect(p.mesh, canvas);
             glm::vec2 a = glm::max(lo, r.lo), b = glm::min(hi, r.hi);
             float overlap = std::max(0.0f, b.x - a.x) * std::max(0.0f, b.y - a.y);
@@ -206,7 +254,7 @@ private:
         if (i >= s.candidates.size()) return;
         const retrieval::PartRef& p = s.candidates[i].part;
         auto t0 = Clock::now();
-        apply({{"op", "choose"}, {"rank", i}, {"part", {{"model", index_.db().models[p.model].name}, {"part", p.part}}}});
+        apply({{"op", "choose"}, {"rank", i}, {"part", {{"model", db_->models[p.model].name}, {"part", p.part}}}});
         last_assembly_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     }
 
@@ -215,7 +263,7 @@ private:
         if (i >= s.suggestions.size()) return;
         const retrieval::PartRef& p = s.suggestions[i];
         auto t0 = Clock::now();
-        apply({{"op", "suggestion"}, {"index", i}, {"part", {{"model", index_.db().models[p.model].name}, {"part", p.part}}}});
+        apply({{"op", "suggestion"}, {"index", i}, {"part", {{"model", db_->models[p.model].name}, {"part", p.part}}}});
         last_assembly_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     }
 
@@ -232,10 +280,7 @@ private:
     // session; on failure the message says why and names the autosave to open instead.
     void open_session(const std::filesystem::path& path) {
         try {
-            session::SessionOptions so;
-            so.defer_retrieval = true;
-            so.autosave = o_.out_dir / "studio-session.json.autosave";
-            session::Session loaded = session::Session::load(path, index_, so);
+            session::Session loaded = session::Session::load(path, *index_, session_options());
             worker_.reset();  // joins: nothing may use the old session's encoder while it goes
             *session_ = std::move(loaded);
             worker_ = std::make_unique<RetrievalWorker>(*session_);
@@ -252,6 +297,10 @@ private:
     }
 
     void shortcut(int key, int mods) {
+        if (!session_) {  // the waiting screen: only quitting
+            if (key == GLFW_KEY_ESCAPE) quit_ = true;
+            return;
+        }
         bool ctrl = (mods & GLFW_MOD_CONTROL) != 0, shift = (mods & GLFW_MOD_SHIFT) != 0;
         if (ctrl && key == GLFW_KEY_Z && !shift) undo();
         else if (ctrl && (key == GLFW_KEY_Y || (key == GLFW_KEY_Z && shift))) redo();
@@ -288,7 +337,7 @@ private:
         assembly::CanvasView canvas = session::canvas_of(s);
         if (shadow_key_ != std::make_tuple(s.reference_model, s.azimuth, s.elevation)) {
             geometry::Mesh reference;
-            for (const database::Part& p : index_.db().models[s.reference_model].parts) geometry::append(reference, p.mesh);
+            for (const database::Part& p : db_->models[s.reference_model].parts) geometry::append(reference, p.mesh);
             shadow_ = session::canvas_line_drawing(reference, canvas);
             shadow_key_ = {s.reference_model, s.azimuth, s.elevation};
         }
@@ -323,8 +372,8 @@ private:
         contours::ViewFrame frame = session::canvas_of(s).frame;
         for (size_t i = 0; i < size_t(kThumbs); ++i) {
             const database::Part* part = nullptr;
-            if (!s.candidates.empty() && i < s.candidates.size()) part = &index_.db().models[s.candidates[i].part.model].parts[s.candidates[i].part.part];
-            else if (s.candidates.empty() && i < s.suggestions.size()) part = &index_.db().models[s.suggestions[i].model].parts[s.suggestions[i].part];
+            if (!s.candidates.empty() && i < s.candidates.size()) part = &db_->models[s.candidates[i].part.model].parts[s.candidates[i].part.part];
+            else if (s.candidates.empty() && i < s.suggestions.size()) part = &db_->models[s.suggestions[i].model].parts[s.suggestions[i].part];
             if (!part) continue;
             thumbs_[i]->update(render::render_shaded({{&part->mesh, render::label_color(part->label)}}, frame, kThumb));
         }
@@ -340,7 +389,7 @@ private:
             retrieval::PartRef p = !s.candidates.empty() ? s.candidates[*hovered].part : s.suggestions[*hovered];
             preview_ = s.design;
             std::optional<assembly::Rect> rect = !s.candidates.empty() ? assembly::sketch_rect(s.sketch, session::canvas_of(s)) : std::nullopt;
-            assembly::add_part(*preview_, index_.db().models, {p.model, p.part}, session::canvas_of(s), rect);
+            assembly::add_part(*preview_, db_->models, {p.model, p.part}, session::canvas_of(s), rect);
         }
         design_dirty_ = true;
     }
@@ -348,6 +397,7 @@ private:
     // ---- frame -----------------------------------------------------------------------------
     void frame() {
         auto t0 = Clock::now();
+        update_database();
         poll_retrieval();
         ImGui_ImplVulkan_NewFrame();
         ImGui_ImplGlfw_NewFrame();
@@ -358,9 +408,9 @@ private:
         std::vector<std::function<void()>> actions = std::move(deferred_);
         deferred_.clear();
         for (auto& a : actions) a();
-        if (canvas_dirty_) redraw_canvas(), canvas_dirty_ = false;
-        if (design_dirty_) redraw_design(), design_dirty_ = false;
-        if (gallery_dirty_) {
+        if (canvas_dirty_ && session_) redraw_canvas(), canvas_dirty_ = false;
+        if (design_dirty_ && session_) redraw_design(), design_dirty_ = false;
+        if (gallery_dirty_ && session_) {
             redraw_gallery();
             gallery_dirty_ = false;
             // From the end of a stroke to its candidates on screen (this frame shows them).
@@ -397,7 +447,48 @@ private:
     // step changes the session while the UI still reads the state it started from.
     void later(std::function<void()> action) { deferred_.push_back(std::move(action)); }
 
+    // Whether the index in use has words for c's class group.
+    bool covers(database::ObjectClass c) const {
+        if (!index_) return false;
+        for (uint32_t id = 0; id < index_->part_count(); ++id)
+            if (database::class_group(db_->models[index_->part(id).model].object_class) == database::class_group(c)) return index_->described(id);
+        return false;
+    }
+
+    // Before the first class group is usable: the build's progress, and which class to start with.
+    void build_waiting_ui() {
+        ImGuiIO& io = ImGui::GetIO();
+        const database::BuildStatus st = updates_.source().status();
+        ImGui::SetNextWindowPos({io.DisplaySize.x * 0.5f - 260, io.DisplaySize.y * 0.5f - 150});
+        ImGui::SetNextWindowSize({520, 300});
+        ImGui::Begin("preparing the default database", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+        ImGui::TextWrapped("First run: s2d draws every part of its 300 models from 169 views. Sketching opens as soon as the class "
+                           "you start with is drawn (its group: chairs and tables, airplanes and birds, vases, lamps); the rest "
+                           "goes on while you work, and a later run opens at once.");
+        ImGui::Separator();
+        ImGui::Text("now: %s", st.stage.c_str());
+        if (st.total > 0) ImGui::ProgressBar(float(st.done) / float(st.total), {-1, 0}, (std::to_string(st.done) + " / " + std::to_string(st.total)).c_str());
+        if (!st.error.empty()) ImGui::TextColored({0.8f, 0.1f, 0.1f, 1.0f}, "the build failed: %s", st.error.c_str());
+        ImGui::TextUnformatted("start with:");
+        for (database::ObjectClass c : database::kAllClasses) {
+            std::string name = database::class_name(c);
+            ImGui::SameLine();
+            bool current = c == wanted_class_;
+            if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.2f, 0.5f, 0.9f, 1.0f));
+            if (ImGui::Button((name + "##start").c_str())) later([this, c] { pick_class(c); });
+            if (current) ImGui::PopStyleColor();
+            register_widget("class:" + name);
+        }
+        for (database::ObjectClass c : database::kAllClasses) {
+            auto it = st.classes.find(c);
+            float f = it == st.classes.end() || it->second.parts == 0 ? 0.0f : float(it->second.described) / float(it->second.parts);
+            ImGui::ProgressBar(f, {-1, 0}, database::class_progress_text(st, c, false).c_str());
+        }
+        ImGui::End();
+    }
+
     void build_ui() {
+        if (!session_) return build_waiting_ui();
         const session::SessionState& s = session_->state();
         ImGuiIO& io = ImGui::GetIO();
         const float W = io.DisplaySize.x, H = io.DisplaySize.y;
@@ -407,11 +498,14 @@ private:
         ImGui::SetNextWindowPos({0, 0});
         ImGui::SetNextWindowSize({W, 64});
         ImGui::Begin("toolbar", nullptr, fixed | ImGuiWindowFlags_NoTitleBar);
+        const database::BuildStatus building = updates_.source().status();
         for (database::ObjectClass c : database::kAllClasses) {
             std::string name = database::class_name(c);
             bool current = s.has_class && s.object_class == c;
+            // A class still building shows how far it is ("airplane 40%"); its id stays its name.
+            std::string text = database::class_progress_text(building, c, covers(c)) + "##" + name;
             if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.2f, 0.5f, 0.9f, 1.0f));
-            if (ImGui::Button(name.c_str())) later([this, name] { apply({{"op", "class"}, {"class", name}}); });
+            if (ImGui::Button(text.c_str())) later([this, c] { pick_class(c); });
             if (current) ImGui::PopStyleColor();
             register_widget("class:" + name);
             ImGui::SameLine();
@@ -539,7 +633,7 @@ private:
             register_widget((candidates ? "candidate:" : "suggestion:") + std::to_string(i));
             if (ImGui::IsItemHovered()) hover = i;
             if (candidates) ImGui::Text("%zu  %.3f", i + 1, st.candidates[i].score);
-            else ImGui::Text("%zu  %s", i + 1, index_.db().models[st.suggestions[i].model].parts[st.suggestions[i].part].label.c_str());
+            else ImGui::Text("%zu  %s", i + 1, db_->models[st.suggestions[i].model].parts[st.suggestions[i].part].label.c_str());
             ImGui::EndGroup();
             ImGui::PopID();
             if (i % 2 == 0) ImGui::SameLine();
@@ -574,9 +668,15 @@ private:
         ImGui::SetNextWindowPos({0, H - 24});
         ImGui::SetNextWindowSize({W, 24});
         ImGui::Begin("status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar);
+        std::string note = status_.empty() ? (eraser_ ? "eraser on" : "") : status_;
+        if (!building.complete) {
+            note += std::string(note.empty() ? "" : " | ") + "building: " + building.stage;
+            if (building.total) note += " " + std::to_string(building.done) + "/" + std::to_string(building.total);
+            if (st.has_class && !covers(st.object_class))
+                note += std::string(" | ") + database::class_group_name(database::class_group(st.object_class)) + ": candidates once drawn";
+        }
         ImGui::Text("frame %.1f ms | retrieval %.1f ms | assembly %.1f ms | %zu strokes | step %zu of %zu | %s", median, last_retrieval_ms_,
-                    last_assembly_ms_, st.sketch.strokes.size(), session_->cursor(), session_->steps().size(),
-                    status_.empty() ? (eraser_ ? "eraser on" : "") : status_.c_str());
+                    last_assembly_ms_, st.sketch.strokes.size(), session_->cursor(), session_->steps().size(), note.c_str());
         ImGui::End();
 
         if (help_) {
@@ -622,11 +722,17 @@ private:
 
     // Turns a script event into frames of mouse states, or acts on it; false while waiting.
     bool expand(const InputEvent& e) {
+        // On the waiting screen (the database still building) only clicks, pauses, pictures
+        // and window events can happen; the rest waits for the session.
+        const bool needs_session = e.kind == InputEvent::Kind::Draw || e.kind == InputEvent::Kind::DragDesign ||
+                                   e.kind == InputEvent::Kind::Key || e.kind == InputEvent::Kind::Wait;
+        if (!session_ && needs_session) return false;
         try {
             switch (e.kind) {
                 case InputEvent::Kind::Click: {
                     auto it = widgets_.find(e.name);
                     if (it == widgets_.end()) {
+                        if (!session_) return false;  // the studio's widgets come with the session
                         if (++wait_frames_ < 120) return false;  // the widget may appear in a frame or two
                         throw std::runtime_error("no widget named '" + e.name + "'");
                     }
@@ -684,13 +790,13 @@ private:
     // A canvas with `bench_strokes` strokes and a design of several parts, for frame timing.
     void add_bench_content() {
         const session::SessionState& s = session_->state();
-        const database::Model& ref = index_.db().models[s.reference_model];
+        const database::Model& ref = db_->models[s.reference_model];
         for (size_t i = 0; i < ref.parts.size() && session_->state().design.parts.size() < 6; ++i)
             if (ref.parts[i].counterpart < 0 || size_t(ref.parts[i].counterpart) > i)
                 apply({{"op", "choose"}, {"rank", 0}, {"part", {{"model", ref.name}, {"part", i}}}});
         // Fill up to six parts from the class's other models.
-        for (uint32_t m = 0; m < index_.db().models.size() && session_->state().design.parts.size() < 6; ++m) {
-            const database::Model& other = index_.db().models[m];
+        for (uint32_t m = 0; m < db_->models.size() && session_->state().design.parts.size() < 6; ++m) {
+            const database::Model& other = db_->models[m];
             if (m == s.reference_model || other.object_class != s.object_class) continue;
             for (size_t i = 0; i < other.parts.size() && session_->state().design.parts.size() < 6; ++i)
                 if (other.parts[i].counterpart < 0) apply({{"op", "choose"}, {"rank", 0}, {"part", {{"model", other.name}, {"part", i}}}});
@@ -708,7 +814,7 @@ private:
     }
 
     void write_frame_stats() {
-        if (o_.frame_stats.empty() || frame_ms_.size() < 3) return;
+        if (o_.frame_stats.empty() || frame_ms_.size() < 3 || !session_) return;
         // The first frames build pictures and pipelines; leave them out.
         std::vector<double> v(frame_ms_.begin() + std::min<size_t>(frame_ms_.size() / 10, 30), frame_ms_.end());
         std::sort(v.begin(), v.end());
@@ -761,6 +867,7 @@ private:
         info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
         info.CheckVkResultFn = check_vk;
         ImGui_ImplVulkan_Init(&info, vk_.render_pass());
+        imgui_.window = &vk_;
         context_.submit_and_wait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
         ImGui_ImplVulkan_DestroyFontUploadObjects();
     }
@@ -769,10 +876,25 @@ private:
     GLFWwindow* window_;
     gpu::Context& context_;
     VulkanWindow vk_;
-    retrieval::RetrievalIndex index_;
-    std::unique_ptr<session::Session> session_;
+    DatabaseUpdates updates_;
+    std::shared_ptr<const database::Database> db_;  // null until the first class group is usable
+    std::unique_ptr<retrieval::RetrievalIndex> index_;
+    database::ObjectClass wanted_class_ = database::ObjectClass::Chair;
+    std::unique_ptr<session::Session> session_;  // after the index it uses: destroyed first
     std::unique_ptr<RetrievalWorker> worker_;
     gpu::UniqueDescriptorPool imgui_pool_;
+    // Dear ImGui's backends, shut down before their descriptor pool and the window go, also
+    // when the constructor throws after starting them (the destructor would not run then).
+    struct ImGuiBackends {
+        VulkanWindow* window = nullptr;
+        ~ImGuiBackends() {
+            if (!window) return;
+            window->wait_idle();
+            ImGui_ImplVulkan_Shutdown();
+            ImGui_ImplGlfw_Shutdown();
+            ImGui::DestroyContext();
+        }
+    } imgui_;
     std::unique_ptr<TextureSet> textures_;
     std::unique_ptr<ImagePipeline> images_;
     std::unique_ptr<Texture> canvas_tex_, design_tex_;

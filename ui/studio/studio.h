@@ -9,13 +9,15 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/database/store.h"
+#include "engine/database/growing_database.h"
 #include "engine/gpu/context.h"
 
 namespace s2d::studio {
 
 struct StudioOptions {
-    const database::Database* db = nullptr;  // built with views
+    // Built with views, or still building (the first run's default database): the studio
+    // opens at once and shows each class's progress; retrieval for a class waits for its group.
+    database::GrowingDatabase* db = nullptr;
     gpu::ContextOptions context;       // device choice and validation (surface support is added)
     std::filesystem::path out_dir;     // exports, saved sessions, screenshots
     std::filesystem::path input;       // scripted input (input_script.h); empty: interactive
