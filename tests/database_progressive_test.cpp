@@ -11,6 +11,7 @@
 #include "database/build.h"
 #include "database/part_queue.h"
 #include "database/progressive_build.h"
+#include "engine/evaluation/early_database.h"
 #include "engine/io/stopped.h"
 #include "engine/retrieval/retrieval.h"
 #include "engine/session/script.h"
@@ -99,6 +100,9 @@ TEST(ProgressiveBuild, EachGroupIsUsableEarlyWithTheFinishedFilesWords) {
                 }
             }
     }
+    // The evaluation's early database (made from the finished file) is what the build handed over.
+    database::Database from_file = evaluation::early_database(finished, early[0].group);
+    EXPECT_EQ(database::encode_view_data(*from_file.views), database::encode_view_data(*early[0].db->views));
     // Only a finished database goes to a file.
     std::string e = testing::error_of([&] { database::write_database(testing::scratch_dir() / "never.s2db", *early[0].db); });
     EXPECT_NE(e.find("has no words yet"), std::string::npos) << e;

@@ -42,6 +42,10 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
             models_by_group[database::class_group(db.models[m].object_class)].push_back(m);
 
     for (auto& [group, models] : models_by_group) {
+        // A database still building has words for some groups only (has_words): the others
+        // draw their scenarios all the same, so that the groups measured get the scenarios
+        // they get on the finished file, and are left out of the result.
+        const bool described = ix.described(ix.id_of({models.front(), 0}));
         std::map<std::pair<double, double>, int> accurate;
         int count = 0;
         for (int s = 0; s < p.scenarios_per_group; ++s) {
@@ -78,7 +82,7 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
             canvas.frame = sphere[view];
             canvas.size = session::kCanvasSize;
             features::Sketch sketch = human_sketch(t.parts[queried].mesh, canvas, p.sketch, rng());
-            if (sketch.strokes.empty()) continue;  // the part shows no line from this view
+            if (sketch.strokes.empty() || !described) continue;  // the part shows no line from this view
             retrieval::Query q;
             q.object_class = t.object_class;
             q.label = label;
@@ -100,6 +104,7 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
                 accurate[{l1, l2}] += hits >= p.needed;
             }
         }
+        if (!described) continue;
         result.scenarios[group] = count;
         for (auto [l, a] : accurate) result.rate[group][l] = count ? double(a) / double(count) : 0.0;
     }

@@ -9,6 +9,7 @@
 
 #include "engine/database/store.h"
 #include "engine/evaluation/accuracy.h"
+#include "engine/evaluation/early_database.h"
 #include "engine/evaluation/noise_sweep.h"
 #include "engine/evaluation/real_sketches.h"
 #include "engine/evaluation/rebuild.h"
@@ -29,6 +30,7 @@ struct EvalOptions {
     std::vector<float> noise_sweep;  // noise levels to repeat the clicks experiment at
     std::string sketches;            // a folder of real sketches, by class
     std::string sketch_view;         // AZIMUTH,ELEVATION, or empty: searched
+    bool early = false;              // also the accuracy on each class group's early database
 };
 
 int run(const EvalOptions& o) {
@@ -63,6 +65,14 @@ int run(const EvalOptions& o) {
                   " (docs/evaluation.md), per lambda1, lambda2:\n\n" + table + "\n![accuracy](accuracy.png)\n\n";
         evaluation::write_accuracy_plot((dir / "accuracy.png").string(), r, o.accuracy);
         std::printf("consistent lists from %s\n%s\n", source.c_str(), table.c_str());
+    }
+    if (o.early) {
+        evaluation::EarlyDatabaseResult early = evaluation::evaluate_early_databases(ix, o.accuracy);
+        std::string table = evaluation::early_databases_markdown(early, o.accuracy);
+        report += "## While the database builds\n\nThe same scenarios on each class group's early database (what a first run "
+                  "hands over when that group is the first to finish: the finished file's models and words for that group "
+                  "alone, so TF-IDF weights counted over its drawings only) / on the finished file:\n\n" + table + "\n";
+        std::printf("early database / finished file:\n%s\n", table.c_str());
     }
     double accuracy_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     image::write_png(dir / "sketches.png", evaluation::sketch_gallery(db, o.rebuild.sketch, {0.0f, 0.5f, 1.0f, 2.0f}, o.rebuild.azimuth,
@@ -157,6 +167,7 @@ void add_eval_command(CLI::App& app, Action& action) {
         ->check(CLI::ExistingDirectory);
     cmd->add_option("--sketch-view", o->sketch_view, "AZIMUTH,ELEVATION the real sketches were drawn from (default: the best of 25 views)");
     cmd->add_flag("!--no-suggestions", o->rebuild.take_suggestions, "the simulated user never takes a suggestion, it sketches every part");
+    cmd->add_flag("--early", o->early, "also the accuracy on each class group's database while a first run builds it (its words alone)");
     cmd->add_option("--noise-sweep", o->noise_sweep, "repeat the clicks experiment at these noise levels (e.g. 0,0.5,1,2) and plot it")
         ->delimiter(',')
         ->check(CLI::Range(0.0f, 4.0f));
