@@ -43,6 +43,7 @@ s2d_add_test(render_shaded_test)
 s2d_add_test_program(retrieval_test)
 s2d_add_test_program(assembly_test)
 s2d_add_test_program(session_test)
+target_compile_definitions(session_test PRIVATE S2D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/xdg-runtime")
 file(CHMOD "${CMAKE_BINARY_DIR}/xdg-runtime" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)

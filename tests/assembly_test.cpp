@@ -10,6 +10,7 @@
 #include "database/default_database.h"
 #include "engine/assembly/assemble.h"
 #include "engine/assembly/placement.h"
+#include "engine/assembly/snapping.h"
 #include "engine/geometry/primitives.h"
 
 namespace s2d {
@@ -193,6 +194,35 @@ TEST(Assembly, SnappingDragsContactsOntoNeighboursOfAnotherModel) {
         size_t i = assembly::add_part(design, db().models, part_of(b, label), canvas, std::nullopt).at(0);
         expect_snapped(design.parts[i], label);
     }
+}
+
+TEST(Assembly, ABackIsPlacedAndSnappedOnATableTopServingAsTheSeat) {
+    // Issue 15: the studio's round back floated above a table top chosen as the seat, since
+    // the back's seat neighbour was looked for by its exact label only.
+    uint32_t chair = find_chair(false), table = 0;
+    for (uint32_t m = 0; m < db().models.size(); ++m)
+        if (db().models[m].object_class == database::ObjectClass::Table && !db().models[m].parts_labelled("top").empty()) table = m;
+    ASSERT_EQ(db().models[table].object_class, database::ObjectClass::Table);
+    assembly::Design design;
+    assembly::CanvasView canvas;
+    assembly::add_part(design, db().models, part_of(table, "top"), canvas, std::nullopt);
+    size_t back = assembly::add_part(design, db().models, part_of(chair, "back"), canvas, std::nullopt).at(0);
+    EXPECT_GT(design.parts[back].report.contacts_snapped, 0) << "the top is the back's seat neighbour";
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const assembly::PlacedPart& p : design.parts)
+        for (const glm::vec3& v : p.mesh.positions) lo = glm::min(lo, v), hi = glm::max(hi, v);
+    const float diagonal = glm::length(hi - lo);
+    EXPECT_LT(assembly::mesh_gap(design.parts[back].mesh, design.parts[0].mesh, diagonal), 0.01f * diagonal);
+}
+
+TEST(Assembly, MeshGapIsTheLeastVertexToSurfaceDistance) {
+    geometry::Mesh a = geometry::make_box({0.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f}, 2);
+    geometry::Mesh b = geometry::make_box({1.25f, 0.2f, 0.2f}, {2.0f, 0.8f, 0.8f}, 2);
+    EXPECT_NEAR(assembly::mesh_gap(a, b, 10.0f), 0.25f, 1e-5f);
+    EXPECT_NEAR(assembly::mesh_gap(b, a, 10.0f), 0.25f, 1e-5f);
+    EXPECT_FLOAT_EQ(assembly::mesh_gap(a, b, 0.1f), 0.1f);  // farther than asked: capped
+    geometry::Mesh touching = geometry::make_box({1.0f, 0.2f, 0.2f}, {2.0f, 0.8f, 0.8f}, 2);
+    EXPECT_NEAR(assembly::mesh_gap(a, touching, 10.0f), 0.0f, 1e-6f);
 }
 
 TEST(Assembly, ShapeMatchingStretchesOnlyAsMuchAsTheContactsAsk) {

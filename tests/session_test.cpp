@@ -482,3 +482,38 @@ TEST(Accuracy, GeometricConsistentListsWithoutGeneratorStyles) {
 
 }  // namespace
 }  // namespace s2d
+
+namespace s2d {
+namespace {
+
+// Issue 15: after every step of the six demos, every placed part touches another one (its
+// nearest is within 1% of the design's diagonal); the worst case is printed.
+TEST(Session, EveryPartOfTheDemosTouchesTheDesignAfterEveryStep) {
+    float worst = 0.0f;
+    std::string worst_at;
+    for (const char* demo : {"chair", "table", "airplane", "vase", "lamp", "bird"}) {
+        const std::filesystem::path file = std::filesystem::path(S2D_SOURCE_DIR) / "ui" / "demos" / ("demo-" + std::string(demo) + ".json");
+        json steps = session::read_script(file);
+        session::Session s(ix());
+        session::ScriptOptions options;
+        options.step_pictures = false;
+        options.out_dir = temp_dir() / demo;
+        std::filesystem::create_directories(options.out_dir);
+        for (size_t k = 0; k < steps.size(); ++k) {
+            session::run_script(s, json::array({steps[k]}), file.parent_path(), options);
+            const assembly::Design& d = s.state().design;
+            if (d.parts.size() < 2) continue;
+            for (size_t i = 0; i < d.parts.size(); ++i) {
+                const float share = assembly::gap_to_design(d, i);
+                std::string at = std::string(demo) + " step " + std::to_string(k + 1) + " (" + steps[k].value("op", "") + "), " +
+                                 d.parts[i].label + " of " + db().models[d.parts[i].source.model].name;
+                EXPECT_LT(share, 0.01f) << at << ": " << 100.0f * share << "% of the diagonal from the nearest other part";
+                if (share > worst) worst = share, worst_at = at;
+            }
+        }
+    }
+    std::printf("worst gap over the six demos: %.3f%% of the design's diagonal (%s)\n", 100.0 * worst, worst_at.c_str());
+}
+
+}  // namespace
+}  // namespace s2d

@@ -1,8 +1,10 @@
 #include "engine/assembly/assemble.h"
 
 #include <chrono>
+#include <limits>
 
 #include "engine/assembly/placement.h"
+#include "engine/assembly/snapping.h"
 
 namespace s2d::assembly {
 namespace {
@@ -107,6 +109,18 @@ std::vector<size_t> add_part(Design& design, const std::vector<database::Model>&
         design.parts.push_back(std::move(mirror));
     }
     return added;
+}
+
+float gap_to_design(const Design& design, size_t index) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const PlacedPart& p : design.parts)
+        for (const glm::vec3& v : p.mesh.positions) lo = glm::min(lo, v), hi = glm::max(hi, v);
+    const float diagonal = glm::length(hi - lo);
+    if (!(diagonal > 0.0f)) return 1.0f;
+    float gap = diagonal;
+    for (size_t j = 0; j < design.parts.size(); ++j)
+        if (j != index) gap = std::min(gap, mesh_gap(design.parts.at(index).mesh, design.parts[j].mesh, gap));
+    return gap / diagonal;
 }
 
 void remove_part(Design& design, size_t index) {

@@ -30,6 +30,10 @@ std::vector<size_t> add_part(Design& design, const std::vector<database::Model>&
 // Removes design part `index` and the parts mirrored from it.
 void remove_part(Design& design, size_t index);
 
+// How far design part `index` is from the nearest other part (snapping::mesh_gap), as a share
+// of the design's bounding-box diagonal: 0 where it touches one; 1 for a design of one part.
+float gap_to_design(const Design& design, size_t index);
+
 // The design parts that stand for `part`'s neighbours in its source model, with the contact
 // between them: what snapping and stitching work against.
 struct PlacedNeighbour {

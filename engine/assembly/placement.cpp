@@ -45,14 +45,19 @@ std::optional<size_t> counterpart_in_design(const Design& design, const database
                                             const std::vector<bool>& usable) {
     const database::Part& sq = source.parts[size_t(q)];
     glm::vec3 where = box_of(sq.mesh).centre();
-    std::optional<size_t> best;
-    float best_d = std::numeric_limits<float>::max();
-    for (size_t i = 0; i < design.parts.size(); ++i) {
-        if (!usable[i] || design.parts[i].label != sq.label) continue;
-        float d = glm::distance(box_of(design.parts[i].mesh).centre(), where);
-        if (d < best_d) best_d = d, best = i;
-    }
-    return best;
+    auto nearest = [&](bool exact) {
+        std::optional<size_t> best;
+        float best_d = std::numeric_limits<float>::max();
+        for (size_t i = 0; i < design.parts.size(); ++i) {
+            const std::string& label = design.parts[i].label;
+            if (!usable[i] || (exact ? label != sq.label : !database::labels_compatible(sq.label, label))) continue;
+            float d = glm::distance(box_of(design.parts[i].mesh).centre(), where);
+            if (d < best_d) best_d = d, best = i;
+        }
+        return best;
+    };
+    std::optional<size_t> same = nearest(true);
+    return same ? same : nearest(false);
 }
 
 geometry::Plane placed_plane(const database::Model& source, const PartTransform& t) {

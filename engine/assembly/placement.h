@@ -32,7 +32,9 @@ InsertionRatios insertion_ratios(const Box& p, const Box& q);
 glm::vec3 place_centre(const InsertionRatios& ratios, glm::vec3 p_size, const Box& q_placed);
 
 // The design part that plays source part `q`'s role: a placed part with q's label, the one
-// nearest q's position when there are several (the left armrest for the left armrest).
+// nearest q's position when there are several (the left armrest for the left armrest); when
+// none has it, a placed part of a compatible label (database::labels_compatible: the table top
+// chosen as a chair's seat plays the seat, so the back is placed and snapped against it).
 std::optional<size_t> counterpart_in_design(const Design& design, const database::Model& source, int q,
                                             const std::vector<bool>& usable);
 

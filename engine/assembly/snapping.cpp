@@ -121,6 +121,21 @@ glm::vec3 closest_point_on_mesh(const geometry::Mesh& mesh, glm::vec3 q) {
     return best;
 }
 
+float mesh_gap(const geometry::Mesh& a, const geometry::Mesh& b, float beyond) {
+    float gap = beyond;
+    auto one_way = [&](const geometry::Mesh& from, const geometry::Mesh& to) {
+        const Box box = box_of(to);
+        for (const glm::vec3& v : from.positions) {
+            glm::vec3 outside = glm::max(glm::max(box.lo - v, v - box.hi), glm::vec3(0.0f));
+            if (glm::length(outside) >= gap) continue;  // no nearer than the box: cannot beat the best
+            gap = std::min(gap, glm::distance(v, closest_point_on_mesh(to, v)));
+        }
+    };
+    one_way(a, b);
+    one_way(b, a);
+    return gap;
+}
+
 SnapResult snap_by_shape_matching(geometry::Mesh& mesh, const std::vector<SnapTarget>& targets, const SnapParams& params) {
     SnapResult result;
     if (targets.empty() || mesh.positions.empty()) {

@@ -50,4 +50,11 @@ SnapResult snap_by_shape_matching(geometry::Mesh& mesh, const std::vector<SnapTa
 // The nearest point of a mesh's surface to `q` (every triangle tested).
 glm::vec3 closest_point_on_mesh(const geometry::Mesh& mesh, glm::vec3 q);
 
+// How far apart two meshes are: the least distance from a vertex of either to the other's
+// surface (0 where they touch at a vertex, as snapped contacts do; meshes that cross without a
+// vertex inside the other read as apart by up to their edge length). Vertices farther than
+// `beyond` from the other's bounding box are skipped, and a gap above `beyond` is reported
+// as `beyond`.
+float mesh_gap(const geometry::Mesh& a, const geometry::Mesh& b, float beyond);
+
 }  // namespace s2d::assembly

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "engine/assembly/assemble.h"
 #include "engine/assembly/part_transform.h"
 #include "engine/image/png.h"
 #include "engine/io/json_file.h"
@@ -30,12 +31,16 @@ std::string describe_assembly(const Session& s) {
                                         ? st.design.parts[st.design.parts.size() - 2]
                                         : st.design.parts.back();
     const assembly::AssemblyReport& r = p.report;
-    char buf[320];
+    const size_t index = size_t(&p - st.design.parts.data());
+    char touch[96] = "";
+    if (st.design.parts.size() > 1)
+        std::snprintf(touch, sizeof touch, "; nearest other part %.2f%% of the design's diagonal away", 100.0 * assembly::gap_to_design(st.design, index));
+    char buf[400];
     std::snprintf(buf, sizeof buf,
                   "placed %s from %s: assembly %.2f ms (fit %.2f, placement %.2f, snapping %.2f, stitching %.2f); %d contacts, "
-                  "max gap %.4f, rigidity error %.4f",
+                  "max gap %.4f, rigidity error %.4f%s",
                   p.label.c_str(), s.db().models[p.source.model].name.c_str(), r.total_ms(), r.fit_ms, r.placement_ms, r.snapping_ms,
-                  r.stitching_ms, r.contacts_snapped, r.max_contact_distance, r.rigidity_error);
+                  r.stitching_ms, r.contacts_snapped, r.max_contact_distance, r.rigidity_error, touch);
     return buf;
 }
 
