@@ -43,6 +43,8 @@ s2d_add_test(render_shaded_test)
 s2d_add_test_program(retrieval_test)
 s2d_add_test_program(assembly_test)
 s2d_add_test_program(session_test)
+s2d_add_test(studio_input_test)
+target_link_libraries(studio_input_test PRIVATE s2d_studio)
 target_compile_definitions(session_test PRIVATE S2D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/xdg-runtime")
@@ -180,6 +182,16 @@ add_test(NAME studio.session COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_
          -P "${expect}")
 set_tests_properties(studio.session PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
                      "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
+# Strokes from events, not from frames: 20 strokes sent in real time 30 ms apart while every
+# frame takes 50 ms are recorded whole (issue 15).
+add_test(NAME studio.timed_strokes COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_REGEX=studio: [0-9]+ frames"
+         "-DCOMMAND=${XVFB_RUN};-a;-s;-screen 0 1400x900x24;$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db;--input;${fixtures}/studio_timed_strokes.json;--out;${cli_out}/studio-timed;--slow-frames;50"
+         -P "${expect}")
+set_tests_properties(studio.timed_strokes PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
+                     "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
+add_test(NAME studio.timed_strokes_whole COMMAND ${CMAKE_COMMAND} -DSESSION=${cli_out}/studio-timed/studio-session.json -DSTROKES=20 -DPOINTS=15
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_timed_strokes.cmake)
+set_tests_properties(studio.timed_strokes_whole PROPERTIES DEPENDS studio.timed_strokes)
 add_executable(studio_screenshots_test studio_screenshots_test.cpp)
 target_link_libraries(studio_screenshots_test PRIVATE s2d_test_support GTest::gtest_main)
 s2d_set_warnings(studio_screenshots_test)

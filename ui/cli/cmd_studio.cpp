@@ -17,7 +17,7 @@ struct StudioCliOptions {
     std::string session;
     std::string frame_stats;
     std::string size = "1280x800";
-    int bench_strokes = 0, bench_frames = 0;
+    int bench_strokes = 0, bench_frames = 0, slow_frames = 0;
 };
 
 int run(const StudioCliOptions& o, const GlobalOptions& global) {
@@ -31,6 +31,7 @@ int run(const StudioCliOptions& o, const GlobalOptions& global) {
     so.frame_stats = o.frame_stats;
     so.bench_strokes = o.bench_strokes;
     so.bench_frames = o.bench_frames;
+    so.slow_frame_ms = o.slow_frames;
     so.context = context_options_from_environment(global.device);
     // Fail on a missing display before the database loads (which may take a while the first time).
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) return studio::run_studio(so);
@@ -63,6 +64,7 @@ void add_studio_command(CLI::App& app, const GlobalOptions& global, Action& acti
     cmd->add_option("--size", o->size, "window size")->capture_default_str();
     cmd->add_option("--bench-strokes", o->bench_strokes, "start with this many strokes and a design of the reference's parts");
     cmd->add_option("--bench-frames", o->bench_frames, "quit after this many frames");
+    cmd->add_option("--slow-frames", o->slow_frames, "make every frame at least this many milliseconds (input under load)")->check(CLI::Range(0, 1000));
     cmd->callback([o, &global, &action] { action = [o, &global] { return run(*o, global); }; });
 }
 

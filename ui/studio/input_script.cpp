@@ -27,6 +27,22 @@ std::vector<InputEvent> read_input_script(const std::filesystem::path& path) {
                 ev.points.push_back({p[0].get<float>(), p[1].get<float>()});
             }
             if (ev.points.size() < 2) throw fail("a stroke needs two points or more");
+        } else if (e.contains("timed_strokes")) {
+            ev.kind = InputEvent::Kind::TimedStrokes;
+            const nlohmann::json& t = e["timed_strokes"];
+            if (!t.is_object() || !t.contains("strokes") || !t["strokes"].is_array()) throw fail("timed_strokes needs \"strokes\": [[[x, y], ...], ...]");
+            for (const auto& stroke : t["strokes"]) {
+                std::vector<glm::vec2>& points = ev.strokes.emplace_back();
+                if (!stroke.is_array()) throw fail("each timed stroke is a list of [x, y]");
+                for (const auto& p : stroke) {
+                    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) throw fail("stroke points must be [x, y]");
+                    points.push_back({p[0].get<float>(), p[1].get<float>()});
+                }
+                if (points.size() < 2) throw fail("a stroke needs two points or more");
+            }
+            ev.point_ms = t.value("point_ms", 2);
+            ev.gap_ms = t.value("gap_ms", 30);
+            if (ev.point_ms < 0 || ev.point_ms > 1000 || ev.gap_ms < 0 || ev.gap_ms > 10000) throw fail("point_ms and gap_ms must lie within 0..1000 and 0..10000");
         } else if (e.contains("drag_design")) {
             ev.kind = InputEvent::Kind::DragDesign;
             ev.delta = {e["drag_design"].at(0).get<float>(), e["drag_design"].at(1).get<float>()};

@@ -8,6 +8,11 @@
 //                                    redo, clear, export, save, eraser, help)
 //   {"draw": [[x, y], ...]}          a stroke on the canvas, canvas pixels (480 square), one
 //                                    point per frame with the button held
+//   {"timed_strokes": {"strokes": [[[x, y], ...], ...], "point_ms": 2, "gap_ms": 30}}
+//                                    strokes on the canvas in real time, whatever the frame
+//                                    rate: a thread sends each point point_ms after the last and
+//                                    each stroke gap_ms after the last one's release, as a
+//                                    person's mouse would; the next event waits for the last
 //   {"drag_design": [dx, dy]}        orbit the design view by dragging in the design panel
 //   {"key": "ctrl+z"}                a keyboard shortcut (see the help panel)
 //   {"wait": "gallery"}              until the gallery shows candidates and no retrieval is running
@@ -25,9 +30,11 @@
 namespace s2d::studio {
 
 struct InputEvent {
-    enum class Kind { Click, Draw, DragDesign, Key, Wait, WaitFrames, Screenshot, Resize, Minimize, Restore, Quit } kind;
+    enum class Kind { Click, Draw, TimedStrokes, DragDesign, Key, Wait, WaitFrames, Screenshot, Resize, Minimize, Restore, Quit } kind;
     std::string name;                // widget, key, wait condition, screenshot name
     std::vector<glm::vec2> points;   // draw
+    std::vector<std::vector<glm::vec2>> strokes;  // timed_strokes
+    int point_ms = 0, gap_ms = 0;                  // timed_strokes
     glm::vec2 delta{0.0f};           // drag_design
     glm::ivec2 size{0};              // resize
     int frames = 0;                  // wait_frames

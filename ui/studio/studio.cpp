@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <atomic>
 #include <deque>
+#include <thread>
 #include <functional>
 #include <map>
 #include <memory>
@@ -30,6 +32,7 @@
 #include "ui/studio/image_pipeline.h"
 #include "ui/studio/input_script.h"
 #include "ui/studio/retrieval_worker.h"
+#include "ui/studio/stroke_input.h"
 #include "ui/studio/texture.h"
 #include "ui/studio/vulkan_window.h"
 
@@ -85,6 +88,19 @@ public:
         glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int sc, int action, int mods) {
             ImGui_ImplGlfw_KeyCallback(w, key, sc, action, mods);
             if (action == GLFW_PRESS && !ImGui::GetIO().WantTextInput) static_cast<Studio*>(glfwGetWindowUserPointer(w))->shortcut(key, mods);
+        });
+        // Every cursor position and button change as it comes, for the canvas (stroke_input.h);
+        // Dear ImGui still gets the buttons (its backend here reads the cursor once a frame).
+        glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
+            static_cast<Studio*>(glfwGetWindowUserPointer(w))->pointer_.push({PointerEvent::Kind::Move, {float(x), float(y)}});
+        });
+        glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
+            ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods);
+            if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+            double x = 0, y = 0;
+            glfwGetCursorPos(w, &x, &y);
+            static_cast<Studio*>(glfwGetWindowUserPointer(w))
+                ->pointer_.push({action == GLFW_PRESS ? PointerEvent::Kind::Press : PointerEvent::Kind::Release, {float(x), float(y)}});
         });
         // A finished database opens at once; one still building opens when the chair's group
         // is drawn (or the class picked on the waiting screen), and the window shows progress.
@@ -153,7 +169,7 @@ private:
     }
 
     void update_database() {
-        if (drawing_) return;  // never swap under a stroke
+        if (stroke_input_.drawing()) return;  // never swap under a stroke
         try {
             if (std::optional<IndexedDatabase> next = updates_.take()) adopt(std::move(*next));
             updates_.check(db_.get(), wanted_class_, session_.get(), session_options());
@@ -225,18 +241,30 @@ private:
         return best;
     }
 
-    void finish_stroke() {
-        if (stroke_.size() < 2) {
-            stroke_.clear();
-            return;
-        }
-        if (session_->state().label.empty()) apply({{"op", "label"}, {"label", guess_label(stroke_)}});
+    void finish_stroke(std::vector<glm::vec2> stroke) {
+        if (stroke.size() < 2) return;
+        if (session_->state().label.empty()) apply({{"op", "label"}, {"label", guess_label(stroke)}});
         json pts = json::array();
-        for (glm::vec2 p : stroke_) pts.push_back({p.x, p.y});
-        stroke_.clear();
+        for (glm::vec2 p : stroke) pts.push_back({p.x, p.y});
         apply({{"op", "stroke"}, {"points", pts}});
         stroke_ended_ = Clock::now();
         canvas_dirty_ = false;  // the stroke is already on the canvas; nothing to redraw
+    }
+
+    // The pointer events since the last frame, in order, on the canvas laid out last frame.
+    void handle_pointer_events() {
+        std::vector<PointerEvent> events = pointer_.take();
+        if (!session_) return;
+        for (StrokeAction& a : stroke_input_.feed(events, canvas_area_, eraser_)) {
+            switch (a.kind) {
+                case StrokeAction::Kind::Segment:  // drawn into the canvas texture as it comes
+                    stamp_segment(canvas_tex_->pixels(), kCanvas, kCanvas, a.a, a.b, 1.4f, kStrokeColor);
+                    canvas_tex_->mark_dirty();
+                    break;
+                case StrokeAction::Kind::Finished: finish_stroke(std::move(a.points)); break;
+                case StrokeAction::Kind::Erase: erase_near(a.a); break;
+            }
+        }
     }
 
     void erase_near(glm::vec2 p) {
@@ -397,6 +425,7 @@ private:
     // ---- frame -----------------------------------------------------------------------------
     void frame() {
         auto t0 = Clock::now();
+        handle_pointer_events();
         update_database();
         poll_retrieval();
         ImGui_ImplVulkan_NewFrame();
@@ -435,6 +464,8 @@ private:
         if (!drawn && !shot.empty()) pending_screenshot_ = shot;  // minimised: take it when there is a frame again
         if (!drawn) glfwWaitEventsTimeout(0.05);
         ++frames_;
+        // --slow-frames: a frame at least this long, as on a loaded machine.
+        if (o_.slow_frame_ms > 0) std::this_thread::sleep_until(t0 + std::chrono::milliseconds(o_.slow_frame_ms));
         double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         frame_ms_.push_back(ms);
         recent_ms_.push_back(ms);
@@ -570,24 +601,7 @@ private:
         images_->image(*canvas_tex_, {panel, panel});
         register_widget("canvas");
         canvas_origin_ = origin;
-        bool hovered = ImGui::IsItemHovered();
-        glm::vec2 mouse(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
-        if (hovered && ImGui::IsMouseClicked(0)) {
-            if (eraser_) later([this, mouse] { erase_near(mouse); });
-            else drawing_ = true, stroke_.clear();
-        }
-        if (drawing_ && io.MouseDown[0]) {
-            glm::vec2 p = glm::clamp(mouse, glm::vec2(0.0f), glm::vec2(panel - 1));
-            if (stroke_.empty() || glm::distance(stroke_.back(), p) >= 1.5f) {
-                // Incremental: only the new segment is drawn into the canvas texture.
-                if (!stroke_.empty()) {
-                    stamp_segment(canvas_tex_->pixels(), kCanvas, kCanvas, stroke_.back(), p, 1.4f, kStrokeColor);
-                    canvas_tex_->mark_dirty();
-                }
-                stroke_.push_back(p);
-            }
-        }
-        if (drawing_ && !io.MouseDown[0]) drawing_ = false, later([this] { finish_stroke(); });
+        canvas_area_ = {{origin.x, origin.y}, panel, !help_};  // strokes come from events (handle_pointer_events)
         ImGui::End();
 
         // Design.
@@ -644,7 +658,7 @@ private:
             });
         }
         ImGui::End();
-        if (!drawing_ && !orbiting_) later([this, hover] { preview(hover); });
+        if (!stroke_input_.drawing() && !orbiting_) later([this, hover] { preview(hover); });
 
         // Design parts: removal.
         ImGui::SetNextWindowPos({4, top_y + panel + 44});
@@ -708,11 +722,15 @@ private:
             ++script_pos_;
             if (synthetic_.empty()) return;
         }
-        // One synthetic mouse state per frame, overriding the platform's.
+        // One synthetic mouse state per frame, overriding the platform's; the canvas gets it as
+        // the events GLFW would have sent.
         MouseState m = synthetic_.front();
         synthetic_.pop_front();
         io.MousePos = {m.pos.x, m.pos.y};
         io.MouseDown[0] = m.down;
+        if (m.pos != synthetic_last_.pos) pointer_.push({PointerEvent::Kind::Move, m.pos});
+        if (m.down != synthetic_last_.down) pointer_.push({m.down ? PointerEvent::Kind::Press : PointerEvent::Kind::Release, m.pos});
+        synthetic_last_ = m;
     }
 
     struct MouseState {
@@ -724,7 +742,7 @@ private:
     bool expand(const InputEvent& e) {
         // On the waiting screen (the database still building) only clicks, pauses, pictures
         // and window events can happen; the rest waits for the session.
-        const bool needs_session = e.kind == InputEvent::Kind::Draw || e.kind == InputEvent::Kind::DragDesign ||
+        const bool needs_session = e.kind == InputEvent::Kind::Draw || e.kind == InputEvent::Kind::TimedStrokes || e.kind == InputEvent::Kind::DragDesign ||
                                    e.kind == InputEvent::Kind::Key || e.kind == InputEvent::Kind::Wait;
         if (!session_ && needs_session) return false;
         try {
@@ -749,6 +767,30 @@ private:
                     synthetic_.push_back({o + e.points.front(), false});
                     for (glm::vec2 p : e.points) synthetic_.push_back({o + p, true});
                     synthetic_.push_back({o + e.points.back(), false});
+                    return true;
+                }
+                case InputEvent::Kind::TimedStrokes: {
+                    // Started once; done when the thread has sent the last release.
+                    if (!injector_.joinable()) {
+                        injector_done_ = false;
+                        injector_ = std::jthread([this, e, origin = canvas_area_.origin](std::stop_token stop) {
+                            for (const std::vector<glm::vec2>& stroke : e.strokes) {
+                                pointer_.push({PointerEvent::Kind::Move, origin + stroke.front()});
+                                pointer_.push({PointerEvent::Kind::Press, origin + stroke.front()});
+                                for (glm::vec2 p : stroke) {
+                                    if (stop.stop_requested()) return;
+                                    std::this_thread::sleep_for(std::chrono::milliseconds(e.point_ms));
+                                    pointer_.push({PointerEvent::Kind::Move, origin + p});
+                                }
+                                pointer_.push({PointerEvent::Kind::Release, origin + stroke.back()});
+                                std::this_thread::sleep_for(std::chrono::milliseconds(e.gap_ms));
+                            }
+                            injector_done_ = true;
+                        });
+                        return false;
+                    }
+                    if (!injector_done_) return false;
+                    injector_.join();
                     return true;
                 }
                 case InputEvent::Kind::DragDesign: {
@@ -902,8 +944,10 @@ private:
     features::LineImage shadow_;
     std::tuple<uint32_t, float, float> shadow_key_{UINT32_MAX, 0.0f, 0.0f};
     bool canvas_dirty_ = true, design_dirty_ = true, gallery_dirty_ = true;
-    std::vector<glm::vec2> stroke_;
-    bool drawing_ = false, orbiting_ = false, eraser_ = false, help_ = false, quit_ = false;
+    PointerQueue pointer_;
+    StrokeInput stroke_input_;
+    CanvasArea canvas_area_;
+    bool orbiting_ = false, eraser_ = false, help_ = false, quit_ = false;
     glm::vec2 orbit_{0.0f}, pan_{0.0f};
     float zoom_ = 1.0f;
     std::optional<glm::vec2> pending_lambdas_;
@@ -914,6 +958,9 @@ private:
     std::vector<InputEvent> script_;
     size_t script_pos_ = 0;
     std::deque<MouseState> synthetic_;
+    std::jthread injector_;  // timed_strokes: sends pointer events in real time
+    std::atomic<bool> injector_done_ = false;
+    MouseState synthetic_last_{{-1.0f, -1.0f}, false};
     int wait_frames_ = 0;
     std::string script_error_;
     std::filesystem::path pending_screenshot_;

@@ -26,6 +26,7 @@ struct StudioOptions {
     int width = 1280, height = 800;
     int bench_strokes = 0;             // start with this many strokes on the canvas (frame-rate measurement)
     int bench_frames = 0;              // with bench_strokes: quit after this many frames
+    int slow_frame_ms = 0;             // make every frame at least this long (tests: input under load)
 };
 
 // Returns the process exit code. Throws std::runtime_error for a missing display and other

@@ -1,0 +1,23 @@
+# Reads a studio session file (-DSESSION=...) and checks that it holds -DSTROKES stroke steps of
+# -DPOINTS points each: the timed strokes of tests/fixtures/studio_timed_strokes.json, sent in
+# real time while frames were slowed, recorded whole and none merged.
+file(READ "${SESSION}" text)
+string(JSON steps GET "${text}" steps)
+string(JSON count LENGTH "${steps}")
+set(strokes 0)
+set(bad "")
+math(EXPR last "${count} - 1")
+foreach(i RANGE 0 ${last})
+  string(JSON op GET "${steps}" ${i} op)
+  if(op STREQUAL "stroke")
+    string(JSON points LENGTH "${steps}" ${i} points)
+    math(EXPR strokes "${strokes} + 1")
+    if(NOT points EQUAL POINTS)
+      string(APPEND bad " stroke ${strokes} has ${points} points;")
+    endif()
+  endif()
+endforeach()
+if(NOT strokes EQUAL STROKES OR NOT bad STREQUAL "")
+  message(FATAL_ERROR "${SESSION}: ${strokes} strokes recorded (${STROKES} sent of ${POINTS} points each);${bad}")
+endif()
+message(STATUS "${strokes} strokes of ${POINTS} points recorded")
