@@ -27,6 +27,7 @@ add_library(s2d_engine STATIC
   image/png.cpp
   image/text.cpp
   render/shaded_cpu.cpp
+  render/shaded_gpu.cpp
   features/line_image.cpp
   features/line_picture.cpp
   features/strokes.cpp

@@ -5,6 +5,8 @@ s2d_add_shaders(TARGET s2d_shaders SOURCES
   contour_depth.vert.glsl
   contour_lines.vert.glsl
   contour_lines.frag.glsl
+  shaded_mesh.vert.glsl
+  shaded_mesh.frag.glsl
   contour_raster_depth.comp.glsl
   contour_raster_lines.comp.glsl
   skeleton_zhang_suen.comp.glsl

@@ -25,6 +25,7 @@
 #include "engine/gpu/check.h"
 #include "engine/io/atomic_file.h"
 #include "engine/render/shaded_cpu.h"
+#include "engine/render/shaded_gpu.h"
 #include "engine/session/export.h"
 #include "engine/session/line_drawing.h"
 #include "engine/session/script.h"
@@ -76,7 +77,7 @@ struct Rect {
 class Studio {
 public:
     Studio(const StudioOptions& o, GLFWwindow* window, gpu::Context& context)
-        : o_(o), window_(window), context_(context), vk_(context, window), updates_(*o.db) {
+        : o_(o), window_(window), context_(context), vk_(context, window), shaded_(context), updates_(*o.db) {
         if (!o.input.empty()) script_ = read_input_script(o.input);  // before anything on the device
         textures_ = std::make_unique<TextureSet>(context, 2 + kThumbs + 2);
         canvas_tex_ = std::make_unique<Texture>(*textures_, kCanvas, kCanvas);
@@ -392,7 +393,15 @@ private:
         view.half_extent /= zoom_;
         const assembly::Design& d = preview_ ? *preview_ : s.design;
         glm::vec3 centre = pan_.x * view.frame.right + pan_.y * view.frame.up;
-        design_tex_->update(session::render_design_shaded(d, view, centre));
+        // session::render_design_shaded's picture, drawn with Vulkan.
+        // The hovered candidate (the parts the preview adds) stands out in a light gold.
+        std::vector<render::ColoredMesh> meshes;
+        for (size_t i = 0; i < d.parts.size(); ++i) {
+            glm::vec3 colour = render::label_color(d.parts[i].label);
+            if (preview_ && i >= s.design.parts.size()) colour = glm::mix(colour, glm::vec3(1.0f, 0.86f, 0.35f), 0.6f);
+            meshes.push_back({&d.parts[i].mesh, colour});
+        }
+        design_tex_->update(shaded_.render_framed(meshes, view.frame, view.size, centre, view.half_extent));
     }
 
     void redraw_gallery() {
@@ -403,7 +412,7 @@ private:
             if (!s.candidates.empty() && i < s.candidates.size()) part = &db_->models[s.candidates[i].part.model].parts[s.candidates[i].part.part];
             else if (s.candidates.empty() && i < s.suggestions.size()) part = &db_->models[s.suggestions[i].model].parts[s.suggestions[i].part];
             if (!part) continue;
-            thumbs_[i]->update(render::render_shaded({{&part->mesh, render::label_color(part->label)}}, frame, kThumb));
+            thumbs_[i]->update(shaded_.render({{&part->mesh, render::label_color(part->label)}}, frame, kThumb));
         }
     }
 
@@ -918,6 +927,7 @@ private:
     GLFWwindow* window_;
     gpu::Context& context_;
     VulkanWindow vk_;
+    render::ShadedRendererGpu shaded_;  // the design panel and the thumbnails
     DatabaseUpdates updates_;
     std::shared_ptr<const database::Database> db_;  // null until the first class group is usable
     std::unique_ptr<retrieval::RetrievalIndex> index_;

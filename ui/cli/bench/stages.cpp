@@ -24,6 +24,7 @@
 #include "engine/index/tfidf.h"
 #include "engine/index/vocabulary.h"
 #include "engine/index/word_search.h"
+#include "engine/render/shaded_gpu.h"
 
 namespace s2d::cli::bench {
 namespace {
@@ -65,6 +66,8 @@ index::Vocabulary jittered_vocabulary(const std::vector<float>& features, int di
 }
 
 struct Input {
+    std::vector<geometry::Mesh> parts;
+    std::vector<std::string> labels;  // of the parts
     std::vector<contours::ContourMesh> meshes;
     std::vector<contours::ViewFrame> views;
     std::vector<features::LineImage> normalized;  // every view of every mesh
@@ -78,7 +81,11 @@ Input make_input(const BenchOptions& options, BenchReport& report) {
     Input in;
     database::GeneratedModel chair = database::generate_model(database::ObjectClass::Chair, 0, {});
     const size_t pieces = options.quick ? std::min<size_t>(2, chair.pieces.size()) : chair.pieces.size();
-    for (size_t p = 0; p < pieces; ++p) in.meshes.push_back(contours::prepare_contour_mesh(chair.pieces[p].mesh));
+    for (size_t p = 0; p < pieces; ++p) {
+        in.parts.push_back(chair.pieces[p].mesh);
+        in.labels.push_back(database::label_of_node(chair.pieces[p].name));
+        in.meshes.push_back(contours::prepare_contour_mesh(chair.pieces[p].mesh));
+    }
     in.views = contours::ViewSphere(options.quick ? 42 : 169).frames();
     size_t triangles = 0;
     for (const contours::ContourMesh& m : in.meshes) triangles += m.indices.size() / 3;
@@ -141,6 +148,24 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         contours::ContourRenderer compute_renderer(context, compute_params);
         c.vulkan_per_s = double(c.items) / seconds_per_call([&] { compute_renderer.render_all(meshes, in.views); }, min_seconds);
         report.stages.push_back(c);
+    }
+    {
+        say("shaded pictures");
+        // The studio's design picture (its design panel, 480 x 480) of the chair from every view.
+        std::vector<render::ColoredMesh> coloured;
+        for (size_t p = 0; p < in.parts.size(); ++p) coloured.push_back({&in.parts[p], render::label_color(in.labels[p])});
+        StageResult s{"shaded", "pictures", in.views.size()};
+        s.note = "the design panel's picture, 480 x 480, the chair's parts by label; CPU: shaded_cpu, views in parallel; Vulkan: a submission "
+                 "and a read-back a picture, the meshes kept on the device";
+        s.cpu_per_s = double(s.items) / seconds_per_call([&] {
+#pragma omp parallel for schedule(dynamic)
+            for (long long v = 0; v < (long long)in.views.size(); ++v) render::render_shaded(coloured, in.views[size_t(v)], 480);
+        }, min_seconds);
+        render::ShadedRendererGpu gpu(context);
+        s.vulkan_per_s = double(s.items) / seconds_per_call([&] {
+            for (const contours::ViewFrame& v : in.views) gpu.render(coloured, v, 480);
+        }, min_seconds);
+        report.stages.push_back(s);
     }
     {
         say("thinning");
