@@ -193,6 +193,20 @@ set_tests_properties(studio.timed_strokes PROPERTIES DEPENDS cli.build_generated
 add_test(NAME studio.timed_strokes_whole COMMAND ${CMAKE_COMMAND} -DSESSION=${cli_out}/studio-timed/studio-session.json -DSTROKES=20 -DPOINTS=15
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_timed_strokes.cmake)
 set_tests_properties(studio.timed_strokes_whole PROPERTIES DEPENDS studio.timed_strokes)
+# Replace in one action: the studio's replace button, then a candidate: one replace step,
+# replayed headlessly to the same session (issue 15).
+add_test(NAME studio.replace COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_REGEX=studio: [0-9]+ frames"
+         "-DCOMMAND=${XVFB_RUN};-a;-s;-screen 0 1400x900x24;$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db;--input;${fixtures}/studio_replace.json;--out;${cli_out}/studio-replace"
+         -P "${expect}")
+set_tests_properties(studio.replace PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
+                     "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
+add_test(NAME studio.replace_step COMMAND ${CMAKE_COMMAND} -DSESSION=${cli_out}/studio-replace/studio-session.json -DOP=replace -DCOUNT=1
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_session_ops.cmake)
+set_tests_properties(studio.replace_step PROPERTIES DEPENDS studio.replace)
+s2d_cli_test(studio_replace_replay 0 "design: 2 parts; wrote" design ${cli_out}/generated.s2db --script ${cli_out}/studio-replace/studio-session.json --out ${cli_out}/studio-replace-replay --no-pictures)
+set_tests_properties(cli.studio_replace_replay PROPERTIES DEPENDS studio.replace)
+add_test(NAME studio.replace_replay_identical COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_out}/studio-replace/studio-session.json ${cli_out}/studio-replace-replay/session.json)
+set_tests_properties(studio.replace_replay_identical PROPERTIES DEPENDS cli.studio_replace_replay)
 add_executable(studio_screenshots_test studio_screenshots_test.cpp)
 target_link_libraries(studio_screenshots_test PRIVATE s2d_test_support GTest::gtest_main)
 s2d_set_warnings(studio_screenshots_test)

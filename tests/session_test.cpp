@@ -517,3 +517,47 @@ TEST(Session, EveryPartOfTheDemosTouchesTheDesignAfterEveryStep) {
 
 }  // namespace
 }  // namespace s2d
+
+namespace s2d {
+namespace {
+
+// Issue 15: replace in one action. The back is sketched again and another candidate replaces
+// it where it was; one undo brings the old back (and the whole earlier state) back exactly.
+TEST(Session, ReplaceSwapsAPartInOneStepAndOneUndoBringsItBack) {
+    session::Session s = chair_session();
+    auto index_of = [&](const std::string& label) {
+        const auto& parts = s.state().design.parts;
+        for (size_t i = 0; i < parts.size(); ++i)
+            if (parts[i].label == label && parts[i].mirror_of < 0) return i;
+        return parts.size();
+    };
+    const size_t back = index_of("back");
+    ASSERT_LT(back, s.state().design.parts.size());
+    const retrieval::PartRef old_back{s.state().design.parts[back].source.model, s.state().design.parts[back].source.part};
+    s.apply({{"op", "label"}, {"label", "back"}});
+    for (const json& st : traced_strokes(s, "back")) s.apply(st);
+    size_t rank = 0;
+    while (rank < s.state().candidates.size() && s.state().candidates[rank].part == old_back) ++rank;
+    ASSERT_LT(rank, s.state().candidates.size()) << "no other back to replace it with";
+    const retrieval::PartRef new_back = s.state().candidates[rank].part;
+    const size_t parts = s.state().design.parts.size();
+    apply_undo_redo(s, {{"op", "replace"}, {"index", back}, {"rank", rank}});  // undo restores the state before, exactly
+    const auto& d = s.state().design;
+    EXPECT_EQ(d.parts.size(), parts);
+    size_t backs = 0;
+    for (size_t i = 0; i < d.parts.size(); ++i)
+        if (d.parts[i].label == "back") {
+            ++backs;
+            EXPECT_EQ(d.parts[i].source.model, new_back.model);
+            EXPECT_LT(assembly::gap_to_design(d, i), 0.01f) << "the new back is assembled in place";
+        }
+    EXPECT_EQ(backs, 1u);
+    EXPECT_EQ(s.steps().back().value("op", ""), "replace");
+    ASSERT_TRUE(s.undo());
+    EXPECT_EQ(s.state().design.parts[back].source.model, old_back.model);
+    // Bad indexes are refused and change nothing.
+    EXPECT_THROW(s.apply({{"op", "replace"}, {"index", 99}, {"rank", 0}}), session::SessionError);
+}
+
+}  // namespace
+}  // namespace s2d

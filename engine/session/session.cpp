@@ -234,12 +234,20 @@ SessionState Session::execute(const SessionState& before, json& step) const {
         s.top = n;
         canonical["top"] = n;
         refresh_candidates(s);
-    } else if (op == "choose" || op == "suggestion") {
+    } else if (op == "choose" || op == "suggestion" || op == "replace") {
         need_class();
         retrieval::PartRef part;
         std::vector<retrieval::Candidate> context;
         std::optional<assembly::Rect> rect;
-        if (op == "choose") {
+        std::optional<size_t> replaced;
+        if (op == "replace") {
+            size_t i = count(step, "index");
+            if (i >= s.design.parts.size()) throw SessionError("the design has no part " + std::to_string(i));
+            if (s.design.parts[i].mirror_of >= 0) i = size_t(s.design.parts[i].mirror_of);  // a mirror goes with its part
+            replaced = i;
+            canonical["index"] = i;
+        }
+        if (op == "choose" || op == "replace") {
             if (step.contains("part")) {
                 part = part_from_json(d, step["part"]);
             } else {
@@ -252,6 +260,8 @@ SessionState Session::execute(const SessionState& before, json& step) const {
             canonical["rank"] = step.value("rank", 0);
             context = s.candidates;
             rect = assembly::sketch_rect(s.sketch, canvas_of(s));
+            // A replacement with nothing sketched takes the place the old part had on the canvas.
+            if (replaced && !rect) rect = assembly::projected_rect(s.design.parts[*replaced].mesh, canvas_of(s));
         } else {
             if (step.contains("part")) {
                 part = part_from_json(d, step["part"]);
@@ -266,6 +276,7 @@ SessionState Session::execute(const SessionState& before, json& step) const {
         if (database::class_group(d.models[part.model].object_class) != database::class_group(s.object_class))
             throw SessionError("part " + d.models[part.model].name + " is not of the design's class group");
         canonical["part"] = part_json(d, part);
+        if (replaced) assembly::remove_part(s.design, *replaced);
         assembly::add_part(s.design, d.models, {part.model, part.part}, canvas_of(s), rect, options_.assembly);
         // What to add next: the neighbours of the parts the choice was made among.
         if (std::none_of(context.begin(), context.end(), [&](const retrieval::Candidate& c) { return c.part == part; }))

@@ -2,7 +2,9 @@
 // A design session: a history of steps, each a small JSON object, and the state after each.
 //
 // Steps ("op" names the kind): class, view, label, stroke, erase_stroke, clear_sketch, lambda,
-// top, choose (a candidate), suggestion (accept one), remove (a design part). Every step is
+// top, choose (a candidate), suggestion (accept one), remove (a design part), replace (a design
+// part and its mirror by a candidate, assembled where the old one was: one step, so one undo
+// brings the old part back). Every step is
 // recorded in a canonical form that says everything needed to apply it again (a chosen
 // candidate also names the part it resolved to), so the state is a pure function of the
 // database and the steps: a saved session is its steps, and loading replays them.

@@ -198,6 +198,7 @@ private:
 
     void state_changed() {
         const session::SessionState& s = session_->state();
+        if (replace_target_ && (*replace_target_ >= s.design.parts.size() || s.design.parts[*replace_target_].mirror_of >= 0)) replace_target_.reset();
         if (s.retrieval_pending) worker_->request(s);
         canvas_dirty_ = design_dirty_ = gallery_dirty_ = true;
         preview_.reset();
@@ -283,7 +284,10 @@ private:
         if (i >= s.candidates.size()) return;
         const retrieval::PartRef& p = s.candidates[i].part;
         auto t0 = Clock::now();
-        apply({{"op", "choose"}, {"rank", i}, {"part", {{"model", db_->models[p.model].name}, {"part", p.part}}}});
+        json step = {{"op", "choose"}, {"rank", i}, {"part", {{"model", db_->models[p.model].name}, {"part", p.part}}}};
+        if (replace_target_) step["op"] = "replace", step["index"] = *replace_target_;
+        replace_target_.reset();
+        apply(step);
         last_assembly_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     }
 
@@ -398,7 +402,7 @@ private:
         std::vector<render::ColoredMesh> meshes;
         for (size_t i = 0; i < d.parts.size(); ++i) {
             glm::vec3 colour = render::label_color(d.parts[i].label);
-            if (preview_ && i >= s.design.parts.size()) colour = glm::mix(colour, glm::vec3(1.0f, 0.86f, 0.35f), 0.6f);
+            if (preview_ && i >= preview_first_new_) colour = glm::mix(colour, glm::vec3(1.0f, 0.86f, 0.35f), 0.6f);
             meshes.push_back({&d.parts[i].mesh, colour});
         }
         design_tex_->update(shaded_.render_framed(meshes, view.frame, view.size, centre, view.half_extent));
@@ -426,6 +430,11 @@ private:
             retrieval::PartRef p = !s.candidates.empty() ? s.candidates[*hovered].part : s.suggestions[*hovered];
             preview_ = s.design;
             std::optional<assembly::Rect> rect = !s.candidates.empty() ? assembly::sketch_rect(s.sketch, session::canvas_of(s)) : std::nullopt;
+            if (replace_target_ && !s.candidates.empty()) {  // as the replace step will do it
+                if (!rect) rect = assembly::projected_rect(s.design.parts[*replace_target_].mesh, session::canvas_of(s));
+                assembly::remove_part(*preview_, *replace_target_);
+            }
+            preview_first_new_ = preview_->parts.size();
             assembly::add_part(*preview_, db_->models, {p.model, p.part}, session::canvas_of(s), rect);
         }
         design_dirty_ = true;
@@ -681,6 +690,18 @@ private:
             std::string label = "x " + p.label + "##" + std::to_string(i);
             if (ImGui::SmallButton(label.c_str())) later([this, i] { apply({{"op", "remove"}, {"index", i}}); });
             register_widget("remove:" + std::to_string(i));
+            // Replace: pick the part, sketch its new shape (or not), click a candidate.
+            ImGui::SameLine();
+            const bool picked = replace_target_ == i;
+            if (picked) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.95f, 0.75f, 0.25f, 1.0f));
+            std::string swap = "replace " + p.label + "##r" + std::to_string(i);
+            if (ImGui::SmallButton(swap.c_str())) later([this, i, picked, part_label = p.label] {
+                if (picked) return replace_target_.reset();
+                replace_target_ = i;
+                apply({{"op", "label"}, {"label", part_label}});
+            });
+            if (picked) ImGui::PopStyleColor();
+            register_widget("replace:" + std::to_string(i));
         }
         ImGui::End();
 
@@ -692,6 +713,8 @@ private:
         ImGui::SetNextWindowSize({W, 24});
         ImGui::Begin("status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar);
         std::string note = status_.empty() ? (eraser_ ? "eraser on" : "") : status_;
+        if (replace_target_ && *replace_target_ < st.design.parts.size())
+            note += std::string(note.empty() ? "" : " | ") + "replacing the " + st.design.parts[*replace_target_].label + ": sketch it anew (or not) and click a candidate";
         if (!building.complete) {
             note += std::string(note.empty() ? "" : " | ") + "building: " + building.stage;
             if (building.total) note += " " + std::to_string(building.done) + "/" + std::to_string(building.total);
@@ -963,6 +986,8 @@ private:
     std::optional<glm::vec2> pending_lambdas_;
     std::optional<assembly::Design> preview_;
     std::optional<size_t> preview_index_;
+    std::optional<size_t> replace_target_;  // the design part a candidate click replaces
+    size_t preview_first_new_ = 0;          // the preview's parts from here on are the hovered candidate
     ImVec2 canvas_origin_{0, 0};
     std::map<std::string, Rect> widgets_;
     std::vector<InputEvent> script_;
