@@ -46,6 +46,8 @@ s2d_add_test_program(assembly_test)
 s2d_add_test_program(session_test)
 s2d_add_test(studio_input_test)
 target_link_libraries(studio_input_test PRIVATE s2d_studio)
+s2d_add_test(studio_background_test)
+target_link_libraries(studio_background_test PRIVATE s2d_studio)
 target_compile_definitions(session_test PRIVATE S2D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/xdg-runtime")

@@ -130,8 +130,11 @@ json read_script(const std::filesystem::path& path) {
 }
 
 void export_all(const Session& session, const std::filesystem::path& dir, const std::string& name) {
-    const SessionState& s = session.state();
-    for (const char* ext : {".glb", ".gltf", ".obj"}) export_design(dir / (name + ext), session.db(), s.design);
+    export_all(session.db(), session.state(), dir, name);
+}
+
+void export_all(const database::Database& db, const SessionState& s, const std::filesystem::path& dir, const std::string& name) {
+    for (const char* ext : {".glb", ".gltf", ".obj"}) export_design(dir / (name + ext), db, s.design);
     // Shaded from the current view and three others; the line drawing from the current view.
     std::vector<image::Image8> views;
     views.push_back(render_design_shaded(s.design, canvas_of(s)));

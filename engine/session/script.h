@@ -35,5 +35,7 @@ void run_script(Session& session, const nlohmann::json& steps, const std::filesy
 
 // Writes NAME.glb, NAME.gltf, NAME.obj, NAME-shaded.png (four views) and NAME-lines.png.
 void export_all(const Session& session, const std::filesystem::path& dir, const std::string& name);
+// The same from a copy of a state (the studio exports on a worker while the session goes on).
+void export_all(const database::Database& db, const SessionState& state, const std::filesystem::path& dir, const std::string& name);
 
 }  // namespace s2d::session

@@ -29,6 +29,7 @@
 #include "engine/session/export.h"
 #include "engine/session/line_drawing.h"
 #include "engine/session/script.h"
+#include "ui/studio/background_task.h"
 #include "ui/studio/database_updates.h"
 #include "ui/studio/image_pipeline.h"
 #include "ui/studio/input_script.h"
@@ -125,6 +126,7 @@ public:
             frame();
             if (o_.bench_frames > 0 && frames_ >= o_.bench_frames) break;
         }
+        for (const std::string& error : background_.drain()) std::fprintf(stderr, "s2d studio: %s\n", error.c_str());  // nothing asked is lost
         vk_.wait_idle();
         write_frame_stats();
         std::vector<double> v = frame_ms_;
@@ -155,7 +157,7 @@ private:
             index_ = std::move(next.index);
             session_ = std::make_unique<session::Session>(*index_, session_options());
             worker_ = std::make_unique<RetrievalWorker>(*session_);
-            if (!o_.session.empty()) open_session(o_.session);
+            if (!o_.session.empty()) open_session(o_.session, true);
             if (o_.session.empty() || session_->steps().empty()) apply({{"op", "class"}, {"class", database::class_name(wanted_class_)}});
             if (o_.bench_strokes > 0) add_bench_content();
             return;
@@ -170,7 +172,7 @@ private:
     }
 
     void update_database() {
-        if (stroke_input_.drawing()) return;  // never swap under a stroke
+        if (stroke_input_.drawing() || background_.busy()) return;  // never swap under a stroke or a job
         try {
             if (std::optional<IndexedDatabase> next = updates_.take()) adopt(std::move(*next));
             updates_.check(db_.get(), wanted_class_, session_.get(), session_options());
@@ -300,33 +302,57 @@ private:
         last_assembly_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     }
 
+    // Export, save and open run on the background task with copies of what they need; the
+    // status line says what is running (background_task.h).
     void export_design() {
         if (session_->state().design.parts.empty()) {
             status_ = "nothing to export yet";
             return;
         }
-        session::export_all(*session_, o_.out_dir, "studio-design");
-        status_ = "exported " + (o_.out_dir / "studio-design").string() + ".{glb,gltf,obj,png}";
+        background_.start("exporting", [this, db = db_, state = session_->state(), dir = o_.out_dir]() -> BackgroundTask::Completion {
+            session::export_all(*db, state, dir, "studio-design");
+            return [this, dir] { status_ = "exported " + (dir / "studio-design").string() + ".{glb,gltf,obj,png}"; };
+        });
     }
 
     // Opens a saved session (the one this studio saves, or --session): replayed into a fresh
     // session; on failure the message says why and names the autosave to open instead.
-    void open_session(const std::filesystem::path& path) {
-        try {
-            session::Session loaded = session::Session::load(path, *index_, session_options());
+    // `now`: on this thread (at start-up, before the first frame).
+    void open_session(const std::filesystem::path& path, bool now = false) {
+        auto adopt_session = [this, path](session::Session loaded) {
             worker_.reset();  // joins: nothing may use the old session's encoder while it goes
             *session_ = std::move(loaded);
             worker_ = std::make_unique<RetrievalWorker>(*session_);
             status_ = "opened " + path.string();
             state_changed();
-        } catch (const std::exception& e) {
-            status_ = e.what();
+        };
+        if (now) {
+            try {
+                adopt_session(session::Session::load(path, *index_, session_options()));
+            } catch (const std::exception& e) {
+                status_ = e.what();
+            }
+            return;
         }
+        // The replay runs on the worker against the index of now; the database does not move on
+        // while a job runs (update_database waits for the background task).
+        background_.start("opening " + path.filename().string(),
+                          [this, path, index = index_.get(), options = session_options(), adopt_session]() -> BackgroundTask::Completion {
+                              try {
+                                  auto loaded = std::make_shared<session::Session>(session::Session::load(path, *index, options));
+                                  return [loaded, adopt_session] { adopt_session(std::move(*loaded)); };
+                              } catch (const std::exception& e) {
+                                  return [this, message = std::string(e.what())] { status_ = message; };
+                              }
+                          });
     }
 
     void save_session() {
-        session_->save(o_.out_dir / "studio-session.json");
-        status_ = "saved " + (o_.out_dir / "studio-session.json").string();
+        const std::filesystem::path path = o_.out_dir / "studio-session.json";
+        background_.start("saving", [this, path, text = session_->to_json_text()]() -> BackgroundTask::Completion {
+            io::write_file_atomically(path, text);
+            return [this, path] { status_ = "saved " + path.string(); };
+        });
     }
 
     void shortcut(int key, int mods) {
@@ -443,6 +469,7 @@ private:
     // ---- frame -----------------------------------------------------------------------------
     void frame() {
         auto t0 = Clock::now();
+        for (const std::string& error : background_.poll()) status_ = error;
         handle_pointer_events();
         update_database();
         poll_retrieval();
@@ -713,6 +740,7 @@ private:
         ImGui::SetNextWindowSize({W, 24});
         ImGui::Begin("status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar);
         std::string note = status_.empty() ? (eraser_ ? "eraser on" : "") : status_;
+        if (background_.busy()) note += std::string(note.empty() ? "" : " | ") + background_.what() + "...";
         if (replace_target_ && *replace_target_ < st.design.parts.size())
             note += std::string(note.empty() ? "" : " | ") + "replacing the " + st.design.parts[*replace_target_].label + ": sketch it anew (or not) and click a candidate";
         if (!building.complete) {
@@ -957,6 +985,7 @@ private:
     database::ObjectClass wanted_class_ = database::ObjectClass::Chair;
     std::unique_ptr<session::Session> session_;  // after the index it uses: destroyed first
     std::unique_ptr<RetrievalWorker> worker_;
+    BackgroundTask background_;  // destroyed before the session and the index its jobs may use
     gpu::UniqueDescriptorPool imgui_pool_;
     // Dear ImGui's backends, shut down before their descriptor pool and the window go, also
     // when the constructor throws after starting them (the destructor would not run then).
