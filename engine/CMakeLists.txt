@@ -4,6 +4,8 @@ add_library(s2d_engine STATIC
   gpu/validation.cpp
   gpu/context.cpp
   gpu/buffer.cpp
+  gpu/device_memory.cpp
+  gpu/offscreen.cpp
   gpu/image.cpp
   gpu/pipeline.cpp
   gpu/timer.cpp

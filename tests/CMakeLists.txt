@@ -187,21 +187,22 @@ set_tests_properties(studio.session PROPERTIES DEPENDS cli.build_generated ENVIR
                      "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 # Strokes from events, not from frames: 20 strokes sent in real time 30 ms apart while every
 # frame takes 50 ms are recorded whole (issue 15).
-add_test(NAME studio.timed_strokes COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_REGEX=studio: [0-9]+ frames"
-         "-DCOMMAND=${XVFB_RUN};-a;-s;-screen 0 1400x900x24;$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db;--input;${fixtures}/studio_timed_strokes.json;--out;${cli_out}/studio-timed;--slow-frames;50"
-         -P "${expect}")
-set_tests_properties(studio.timed_strokes PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
-                     "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
+# A scripted studio run under Xvfb on the test database, validation layer on: the fixture's
+# input, the output folder, the exit line to expect, then any other studio options.
+function(s2d_studio_test name input out regex)
+  add_test(NAME studio.${name} COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_REGEX=${regex}"
+           "-DCOMMAND=${XVFB_RUN};-a;-s;-screen 0 1400x900x24;$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db;--input;${fixtures}/${input};--out;${cli_out}/${out};${ARGN}"
+           -P "${expect}")
+  set_tests_properties(studio.${name} PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
+                       "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
+endfunction()
+s2d_studio_test(timed_strokes studio_timed_strokes.json studio-timed "studio: [0-9]+ frames" --slow-frames 50)
 add_test(NAME studio.timed_strokes_whole COMMAND ${CMAKE_COMMAND} -DSESSION=${cli_out}/studio-timed/studio-session.json -DSTROKES=20 -DPOINTS=15
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_timed_strokes.cmake)
 set_tests_properties(studio.timed_strokes_whole PROPERTIES DEPENDS studio.timed_strokes)
 # Replace in one action: the studio's replace button, then a candidate: one replace step,
 # replayed headlessly to the same session (issue 15).
-add_test(NAME studio.replace COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_REGEX=studio: [0-9]+ frames"
-         "-DCOMMAND=${XVFB_RUN};-a;-s;-screen 0 1400x900x24;$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db;--input;${fixtures}/studio_replace.json;--out;${cli_out}/studio-replace"
-         -P "${expect}")
-set_tests_properties(studio.replace PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
-                     "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
+s2d_studio_test(replace studio_replace.json studio-replace "studio: [0-9]+ frames")
 add_test(NAME studio.replace_step COMMAND ${CMAKE_COMMAND} -DSESSION=${cli_out}/studio-replace/studio-session.json -DOP=replace -DCOUNT=1
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_session_ops.cmake)
 set_tests_properties(studio.replace_step PROPERTIES DEPENDS studio.replace)
@@ -209,6 +210,11 @@ s2d_cli_test(studio_replace_replay 0 "design: 2 parts; wrote" design ${cli_out}/
 set_tests_properties(cli.studio_replace_replay PROPERTIES DEPENDS studio.replace)
 add_test(NAME studio.replace_replay_identical COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_out}/studio-replace/studio-session.json ${cli_out}/studio-replace-replay/session.json)
 set_tests_properties(studio.replace_replay_identical PROPERTIES DEPENDS cli.studio_replace_replay)
+# The soak (issue 15): ~2,000 frames of resizing, minimising, sketching, hovering, placing and
+# undoing under the validation layer; every device memory block freed at exit, none piling up.
+s2d_studio_test(soak studio_soak.json studio-soak "studio: device memory back to its [0-9]+ blocks at exit" --frame-stats ${cli_out}/studio-soak/frames.json)
+add_test(NAME studio.soak_memory COMMAND ${CMAKE_COMMAND} -DSTATS=${cli_out}/studio-soak/frames.json -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_soak.cmake)
+set_tests_properties(studio.soak_memory PROPERTIES DEPENDS studio.soak)
 add_executable(studio_screenshots_test studio_screenshots_test.cpp)
 target_link_libraries(studio_screenshots_test PRIVATE s2d_test_support GTest::gtest_main)
 s2d_set_warnings(studio_screenshots_test)

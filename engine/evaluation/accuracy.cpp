@@ -111,13 +111,19 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
     return result;
 }
 
-std::string accuracy_markdown(const AccuracyResult& r, const AccuracyParams& p) {
+std::string accuracy_table_header(const AccuracyParams& p) {
     std::ostringstream out;
     out << "| class group | scenarios |";
     for (auto [l1, l2] : p.lambdas) out << " l=(" << l1 << "," << l2 << ") |";
     out << "\n|---|---|";
     for (size_t i = 0; i < p.lambdas.size(); ++i) out << "---|";
     out << "\n";
+    return out.str();
+}
+
+std::string accuracy_markdown(const AccuracyResult& r, const AccuracyParams& p) {
+    std::ostringstream out;
+    out << accuracy_table_header(p);
     for (const auto& [group, rates] : r.rate) {
         out << "| " << database::class_group_name(group) << " | " << r.scenarios.at(group) << " |";
         for (auto l : p.lambdas) {

@@ -41,6 +41,8 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& index, const A
 
 // The report: a Markdown table, and a bar chart PNG of the rates.
 std::string accuracy_markdown(const AccuracyResult& r, const AccuracyParams& p);
+// Its first two lines: class group, scenarios and a column per (lambda1, lambda2).
+std::string accuracy_table_header(const AccuracyParams& p);
 void write_accuracy_plot(const std::string& path, const AccuracyResult& r, const AccuracyParams& p);
 
 }  // namespace s2d::evaluation

@@ -35,11 +35,7 @@ EarlyDatabaseResult evaluate_early_databases(const retrieval::RetrievalIndex& fi
 
 std::string early_databases_markdown(const EarlyDatabaseResult& r, const AccuracyParams& p) {
     std::ostringstream out;
-    out << "| class group | scenarios |";
-    for (auto [l1, l2] : p.lambdas) out << " l=(" << l1 << "," << l2 << ") |";
-    out << "\n|---|---|";
-    for (size_t i = 0; i < p.lambdas.size(); ++i) out << "---|";
-    out << "\n";
+    out << accuracy_table_header(p);
     for (const auto& [group, rates] : r.early.rate) {
         out << "| " << database::class_group_name(group) << " | " << r.early.scenarios.at(group) << " |";
         for (auto l : p.lambdas) {

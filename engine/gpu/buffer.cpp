@@ -1,6 +1,7 @@
 #include "engine/gpu/buffer.h"
 
 #include "engine/gpu/check.h"
+#include "engine/gpu/device_memory.h"
 
 namespace s2d::gpu {
 
@@ -35,9 +36,8 @@ Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, Me
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, &flags};
     alloc.allocationSize = req.size;
     alloc.memoryTypeIndex = type;
-    VkDeviceMemory memory;
-    S2D_VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory));
-    memory_ = UniqueMemory(device_, memory);
+    memory_ = allocate_device_memory(device_, alloc);
+    VkDeviceMemory memory = memory_.get();
     S2D_VK_CHECK(vkBindBufferMemory(device_, buffer, memory, 0));
 
     VkBufferDeviceAddressInfo address_info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};

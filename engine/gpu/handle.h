@@ -35,7 +35,9 @@ private:
 };
 
 using UniqueBuffer = DeviceHandle<VkBuffer, vkDestroyBuffer>;
-using UniqueMemory = DeviceHandle<VkDeviceMemory, vkFreeMemory>;
+// Device memory is freed through device_memory.h, which counts the blocks alive.
+void free_device_memory(VkDevice device, VkDeviceMemory memory, const VkAllocationCallbacks* callbacks);
+using UniqueMemory = DeviceHandle<VkDeviceMemory, free_device_memory>;
 using UniqueImage = DeviceHandle<VkImage, vkDestroyImage>;
 using UniqueImageView = DeviceHandle<VkImageView, vkDestroyImageView>;
 using UniquePipeline = DeviceHandle<VkPipeline, vkDestroyPipeline>;

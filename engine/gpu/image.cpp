@@ -1,6 +1,7 @@
 #include "engine/gpu/image.h"
 
 #include "engine/gpu/check.h"
+#include "engine/gpu/device_memory.h"
 
 namespace s2d::gpu {
 
@@ -33,10 +34,8 @@ Image::Image(Context& context, const ImageDesc& desc) : desc_(desc) {
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     alloc.allocationSize = req.size;
     alloc.memoryTypeIndex = context.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VkDeviceMemory memory;
-    S2D_VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-    memory_ = UniqueMemory(device, memory);
-    S2D_VK_CHECK(vkBindImageMemory(device, image, memory, 0));
+    memory_ = allocate_device_memory(device, alloc);
+    S2D_VK_CHECK(vkBindImageMemory(device, image, memory_.get(), 0));
 
     view_ = create_image_view(device, image, desc.format, desc.array_view ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D, aspect(),
                               desc.layers);

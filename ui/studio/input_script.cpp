@@ -20,6 +20,9 @@ std::vector<InputEvent> read_input_script(const std::filesystem::path& path) {
         if (e.contains("click")) {
             ev.kind = InputEvent::Kind::Click;
             ev.name = e["click"].get<std::string>();
+        } else if (e.contains("hover")) {
+            ev.kind = InputEvent::Kind::Hover;
+            ev.name = e["hover"].get<std::string>();
         } else if (e.contains("draw")) {
             ev.kind = InputEvent::Kind::Draw;
             for (const auto& p : e["draw"]) {

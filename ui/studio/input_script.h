@@ -13,6 +13,7 @@
 //                                    rate: a thread sends each point point_ms after the last and
 //                                    each stroke gap_ms after the last one's release, as a
 //                                    person's mouse would; the next event waits for the last
+//   {"hover": "WIDGET"}              the mouse over a named widget for 10 frames, no button
 //   {"drag_design": [dx, dy]}        orbit the design view by dragging in the design panel
 //   {"key": "ctrl+z"}                a keyboard shortcut (see the help panel)
 //   {"wait": "gallery"}              until the gallery shows candidates and no retrieval is running
@@ -30,7 +31,7 @@
 namespace s2d::studio {
 
 struct InputEvent {
-    enum class Kind { Click, Draw, TimedStrokes, DragDesign, Key, Wait, WaitFrames, Screenshot, Resize, Minimize, Restore, Quit } kind;
+    enum class Kind { Click, Hover, Draw, TimedStrokes, DragDesign, Key, Wait, WaitFrames, Screenshot, Resize, Minimize, Restore, Quit } kind;
     std::string name;                // widget, key, wait condition, screenshot name
     std::vector<glm::vec2> points;   // draw
     std::vector<std::vector<glm::vec2>> strokes;  // timed_strokes

@@ -15,6 +15,8 @@
 #include <random>
 #include <tuple>
 
+#include <unistd.h>
+
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -23,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/gpu/check.h"
+#include "engine/gpu/device_memory.h"
 #include "engine/io/atomic_file.h"
 #include "engine/render/shaded_cpu.h"
 #include "engine/render/shaded_gpu.h"
@@ -69,6 +72,16 @@ void stamp_segment(uint8_t* rgba, int w, int h, glm::vec2 a, glm::vec2 b, float 
 }
 
 const uint8_t kStrokeColor[3] = {20, 60, 200};
+
+// This process's resident memory in MB (Linux: /proc/self/statm), 0 where unknown.
+double resident_mb() {
+    std::FILE* f = std::fopen("/proc/self/statm", "r");
+    if (!f) return 0.0;
+    long pages = 0, resident = 0;
+    const int read = std::fscanf(f, "%ld %ld", &pages, &resident);
+    std::fclose(f);
+    return read == 2 ? double(resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0) : 0.0;
+}
 
 struct Rect {
     ImVec2 lo, hi;
@@ -509,6 +522,7 @@ private:
         if (!drawn && !shot.empty()) pending_screenshot_ = shot;  // minimised: take it when there is a frame again
         if (!drawn) glfwWaitEventsTimeout(0.05);
         ++frames_;
+        if (frames_ == kWarmUpFrames) rss_after_warmup_mb_ = resident_mb(), blocks_after_warmup_ = gpu::live_device_allocations();
         // --slow-frames: a frame at least this long, as on a loaded machine.
         if (o_.slow_frame_ms > 0) std::this_thread::sleep_until(t0 + std::chrono::milliseconds(o_.slow_frame_ms));
         double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -807,6 +821,16 @@ private:
         if (!session_ && needs_session) return false;
         try {
             switch (e.kind) {
+                case InputEvent::Kind::Hover: {
+                    auto it = widgets_.find(e.name);
+                    if (it == widgets_.end()) {
+                        if (!session_ || ++wait_frames_ < 120) return false;
+                        throw std::runtime_error("no widget named '" + e.name + "'");
+                    }
+                    wait_frames_ = 0;
+                    for (int i = 0; i < 10; ++i) synthetic_.push_back({{it->second.centre().x, it->second.centre().y}, false});
+                    return true;
+                }
                 case InputEvent::Kind::Click: {
                     auto it = widgets_.find(e.name);
                     if (it == widgets_.end()) {
@@ -927,6 +951,12 @@ private:
                   {"design_parts", session_->state().design.parts.size()}, {"width", vk_.extent().width},
                   {"height", vk_.extent().height},   {"device", context_.device_info().name},
                   {"swapchain_rebuilds", vk_.swapchain_rebuilds()}};
+        // Memory over a long session: resident set and the engine's device memory blocks, after
+        // the warm-up frames and at the last frame (the soak test reads them).
+        if (frames_ >= kWarmUpFrames)
+            j["memory"] = {{"warm_up_frames", kWarmUpFrames},         {"resident_mb_after_warm_up", rss_after_warmup_mb_},
+                           {"resident_mb_at_end", resident_mb()},     {"device_blocks_after_warm_up", blocks_after_warmup_},
+                           {"device_blocks_at_end", gpu::live_device_allocations()}, {"steps", session_->steps().size()}};
         if (!gallery_ms_.empty()) {
             std::vector<double> g = gallery_ms_;
             std::sort(g.begin(), g.end());
@@ -1036,6 +1066,9 @@ private:
     std::optional<Clock::time_point> stroke_ended_;
     std::vector<double> gallery_ms_;  // stroke end to gallery shown
     std::deque<double> recent_ms_;
+    static constexpr int kWarmUpFrames = 200;
+    double rss_after_warmup_mb_ = 0.0;
+    long blocks_after_warmup_ = 0;
 };
 
 }  // namespace
@@ -1061,10 +1094,15 @@ int run_studio(const StudioOptions& o) {
     GLFWwindow* window = glfwCreateWindow(o.width, o.height, "s2d studio", nullptr, nullptr);
     if (!window) throw std::runtime_error("cannot create a window on the display");
     int code = 0;
+    const long blocks_before = gpu::live_device_allocations();
     {
         Studio studio(o, window, context);
         code = studio.run();
     }
+    // Everything the studio allocated on the device is freed with it.
+    const long left = gpu::live_device_allocations() - blocks_before;
+    if (left == 0) std::printf("studio: device memory back to its %ld blocks at exit\n", blocks_before);
+    else std::fprintf(stderr, "s2d studio: %ld device memory blocks still allocated at exit (a leak)\n", left), code = code ? code : 1;
     glfwDestroyWindow(window);
     return code;
 }
