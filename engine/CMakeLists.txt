@@ -29,6 +29,7 @@ add_library(s2d_engine STATIC
   image/png.cpp
   image/text.cpp
   render/shaded_cpu.cpp
+  render/device_meshes.cpp
   render/shaded_gpu.cpp
   features/line_image.cpp
   features/line_picture.cpp

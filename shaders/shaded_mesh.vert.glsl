@@ -7,7 +7,6 @@
 
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
-layout(location = 2) in vec3 color;
 
 layout(location = 0) flat out vec3 shaded;
 
@@ -16,5 +15,5 @@ void main() {
     float r = pc.centre_radius.w;
     // Image x along `right`, y down along -`up`; nearer the camera is smaller depth.
     gl_Position = vec4(dot(q, pc.right.xyz) / r, -dot(q, pc.up.xyz) / r, 0.5 - 0.25 * dot(q, pc.toward.xyz) / r, 1.0);
-    shaded = color * (0.35 + 0.65 * abs(dot(normal, pc.light.xyz)));
+    shaded = pc.color.rgb * (0.35 + 0.65 * abs(dot(normal, pc.light.xyz)));
 }

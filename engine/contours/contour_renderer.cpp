@@ -217,7 +217,7 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
         if (params_.batching == ViewBatching::Compute) {
             raster_in_compute(cmd, mesh, setup, views, capacity);
         } else {
-            gpu::begin_offscreen_rendering(cmd, {&color_, &depth_image_, {}, width, height, layers});
+            gpu::begin_offscreen_rendering(cmd, {&color_, &depth_image_, nullptr, {}, width, height, layers});
             VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
             VkRect2D scissor{{0, 0}, {width, height}};
 

@@ -13,6 +13,7 @@ struct ImageDesc {
     uint32_t layers = 1;
     VkImageUsageFlags usage = 0;
     bool array_view = true;  // the view is 2D_ARRAY (the contour targets); false: a plain 2D view (sampled pictures)
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // more: a multisampled attachment (anti-aliased pictures)
 };
 
 // A view of `layers` layers of `image` (the engine's images, and the studio's swapchain images).

@@ -42,6 +42,7 @@ struct GraphicsPipelineDesc {
     bool straight_alpha = false; // with blend: the source is not premultiplied
     bool dynamic_cull = false;   // cull mode set with vkCmdSetCullMode; otherwise none
     VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the attachments' sample count
     uint32_t push_size = 0;
     std::vector<VkVertexInputBindingDescription> vertex_bindings;      // none: vertices from buffers by address
     std::vector<VkVertexInputAttributeDescription> vertex_attributes;

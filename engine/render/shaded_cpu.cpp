@@ -82,3 +82,20 @@ image::Image8 render_shaded_framed(const std::vector<ColoredMesh>& meshes, const
 }
 
 }  // namespace s2d::render
+
+namespace s2d::render {
+
+image::Image8 render_shaded_framed_antialiased(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
+                                               glm::vec3 centre, float radius) {
+    const image::Image8 big = render_shaded_framed(meshes, view, 2 * size, centre, radius);
+    image::Image8 out(size, size, 3);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const int sum = big.at(2 * x, 2 * y)[c] + big.at(2 * x + 1, 2 * y)[c] + big.at(2 * x, 2 * y + 1)[c] + big.at(2 * x + 1, 2 * y + 1)[c];
+                out.at(x, y)[c] = uint8_t((sum + 2) / 4);
+            }
+    return out;
+}
+
+}  // namespace s2d::render

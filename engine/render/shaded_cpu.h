@@ -23,6 +23,10 @@ image::Image8 render_shaded(const std::vector<ColoredMesh>& meshes, const contou
 // The same with a fixed framing: `centre` in the middle, `radius` from it to the image edge.
 image::Image8 render_shaded_framed(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
                                    glm::vec3 centre, float radius);
+// Anti-aliased: drawn at twice the size and each 2 x 2 block averaged (four samples a pixel, as
+// the Vulkan renderer's multisampled pictures).
+image::Image8 render_shaded_framed_antialiased(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
+                                               glm::vec3 centre, float radius);
 
 // A distinct, stable colour for a label (hashing its name into a pleasant palette).
 glm::vec3 label_color(const std::string& label);

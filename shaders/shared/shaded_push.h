@@ -12,6 +12,7 @@ struct ShadedPush {
     vec4 centre_radius;  // xyz: the picture's centre; w: object-space distance from it to the picture's edge
     vec4 right, up, toward;  // the view frame (xyz)
     vec4 light;          // xyz: toward the light, unit
+    vec4 color;          // rgb: the mesh's colour (one draw per mesh)
 };
 
 #ifdef __cplusplus
