@@ -31,6 +31,7 @@ add_library(s2d_engine STATIC
   render/shaded_cpu.cpp
   render/device_meshes.cpp
   render/shaded_gpu.cpp
+  render/shaded_painter.cpp
   features/line_image.cpp
   features/line_picture.cpp
   features/strokes.cpp

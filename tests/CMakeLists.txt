@@ -163,11 +163,17 @@ s2d_cli_test(design_replay 0 "design: [0-9]+ parts; wrote" design ${cli_out}/gen
 add_test(NAME cli.design_replay_identical COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_out}/design/session.json ${cli_out}/design-replay/session.json)
 s2d_cli_test(design_not_a_script 1 "chair_back_strokes\\.json: not a design script" design ${cli_out}/generated.s2db --script ${fixtures}/chair_back_strokes.json --out ${cli_out}/x)
 s2d_cli_test(design_bad_step 1 "bad_design_script\\.json: script step 2 \\(label\\): 'wings' is no chair label" design ${cli_out}/generated.s2db --script ${fixtures}/bad_design_script.json --out ${cli_out}/x)
+# The step pictures and exports painted by the Vulkan renderer (validation layer on), and a renderer that does not exist.
+s2d_cli_test(design_vulkan_pictures 0 "pictures painted by vulkan.*design: [0-9]+ parts; wrote" design ${cli_out}/generated.s2db
+             --script ${fixtures}/design_script.json --out ${cli_out}/design-vulkan --renderer vulkan)
+s2d_cli_test(design_bad_renderer 1 "--renderer: unknown renderer 'opengl' \\(auto, vulkan, cpu\\)" design ${cli_out}/generated.s2db
+             --script ${fixtures}/design_script.json --out ${cli_out}/x --renderer opengl)
 s2d_cli_test(design_unwritable 1 "cannot create output folder" design ${cli_out}/generated.s2db --script ${fixtures}/design_script.json --out /proc/s2d-not-here)
 # Several scripts in one run: each design in its own folder, named after its script.
 s2d_cli_test(design_two_scripts 0 "wrote .*/designs/design_script/design\\.\\{glb.*wrote .*/designs/demo-vase/design\\.\\{glb" design ${cli_out}/generated.s2db
              --script ${fixtures}/design_script.json --script ${CMAKE_SOURCE_DIR}/ui/demos/demo-vase.json --out ${cli_out}/designs --no-pictures)
-set_tests_properties(cli.design_script cli.design_not_a_script cli.design_bad_step cli.design_two_scripts PROPERTIES DEPENDS cli.build_generated)
+set_tests_properties(cli.design_script cli.design_not_a_script cli.design_bad_step cli.design_two_scripts cli.design_vulkan_pictures cli.design_bad_renderer
+                     PROPERTIES DEPENDS cli.build_generated)
 set_tests_properties(cli.design_replay PROPERTIES DEPENDS cli.design_script)
 set_tests_properties(cli.design_replay_identical PROPERTIES DEPENDS cli.design_replay)
 # The exported glTF files against the Khronos glTF Validator (installed by scripts/install-test-tools.sh).

@@ -1,7 +1,6 @@
 #include "engine/render/shaded_gpu.h"
 
 #include <cstring>
-#include <limits>
 
 #include "engine/gpu/offscreen.h"
 #include "shaders/shared/shaded_push.h"
@@ -24,14 +23,6 @@ gpu_layout::ShadedPush push_for(const ShadedPicture& p) {
 }
 
 }  // namespace
-
-ShadedPicture shaded_framing(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view) {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (const ColoredMesh& m : meshes)
-        for (const glm::vec3& p : m.mesh->positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    if (lo.x > hi.x) return {{}, view, glm::vec3(0.0f), 1.0f};  // nothing to frame: a white picture
-    return {meshes, view, 0.5f * (lo + hi), 0.5f * glm::length(hi - lo) * 1.05f};  // as render_shaded
-}
 
 ShadedTarget::ShadedTarget(gpu::Context& context, int tile, int columns, int rows, VkSampleCountFlagBits samples)
     : tile_(tile), columns_(columns), rows_(rows), samples_(samples) {

@@ -18,19 +18,9 @@
 #include "engine/gpu/image.h"
 #include "engine/gpu/pipeline.h"
 #include "engine/render/device_meshes.h"
-#include "engine/render/shaded_cpu.h"
+#include "engine/render/shaded_painter.h"
 
 namespace s2d::render {
-
-// One picture: meshes seen along `view`, `centre` in the middle of its tile and `radius` from
-// it to the tile's edge (shaded_framing gives render_shaded's framing).
-struct ShadedPicture {
-    std::vector<ColoredMesh> meshes;
-    contours::ViewFrame view;
-    glm::vec3 centre{0.0f};
-    float radius = 1.0f;
-};
-ShadedPicture shaded_framing(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view);
 
 // Where pictures are drawn: a colour image (multisampled, with a single-sampled image it is
 // averaged into, when samples > 1) and a depth buffer, `tile` x `tile` pixels per picture,
@@ -58,7 +48,7 @@ private:
 // What the picture image is left ready for after `record`.
 enum class ShadedUse { Sampled, Copied };
 
-class ShadedRendererGpu {
+class ShadedRendererGpu final : public ShadedPainter {
 public:
     // `samples`: 1 (the reference's rasterisation) or 4 (anti-aliased).
     explicit ShadedRendererGpu(gpu::Context& context, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
@@ -76,6 +66,7 @@ public:
     image::Image8 render(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size);
     // Several size x size pictures drawn in one pass and read back together.
     std::vector<image::Image8> render_many(const std::vector<ShadedPicture>& pictures, int size);
+    std::vector<image::Image8> paint(const std::vector<ShadedPicture>& pictures, int size) override { return render_many(pictures, size); }
 
     const DeviceMeshes& meshes() const { return meshes_; }
 

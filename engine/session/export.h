@@ -9,6 +9,7 @@
 #include "engine/assembly/canvas.h"
 #include "engine/assembly/design.h"
 #include "engine/image/png.h"
+#include "engine/render/shaded_painter.h"
 
 namespace s2d::session {
 
@@ -21,7 +22,9 @@ void export_design(const std::filesystem::path& path, const database::Database& 
 
 // The design from `canvas`'s view with the canvas's framing, so pictures of successive steps line up.
 // `centre`: the point shown in the middle (the studio pans by moving it).
-image::Image8 render_design_shaded(const assembly::Design& design, const assembly::CanvasView& canvas, glm::vec3 centre = glm::vec3(0.0f));
+render::ShadedPicture design_picture(const assembly::Design& design, const assembly::CanvasView& canvas, glm::vec3 centre = glm::vec3(0.0f));
+image::Image8 render_design_shaded(const assembly::Design& design, const assembly::CanvasView& canvas,
+                                   render::ShadedPainter& painter = render::cpu_painter());
 image::Image8 render_design_lines(const assembly::Design& design, const assembly::CanvasView& canvas);
 
 }  // namespace s2d::session

@@ -129,29 +129,30 @@ json read_script(const std::filesystem::path& path) {
     return steps;
 }
 
-void export_all(const Session& session, const std::filesystem::path& dir, const std::string& name) {
-    export_all(session.db(), session.state(), dir, name);
+void export_all(const Session& session, const std::filesystem::path& dir, const std::string& name, render::ShadedPainter& painter) {
+    export_all(session.db(), session.state(), dir, name, painter);
 }
 
-void export_all(const database::Database& db, const SessionState& s, const std::filesystem::path& dir, const std::string& name) {
+void export_all(const database::Database& db, const SessionState& s, const std::filesystem::path& dir, const std::string& name,
+                render::ShadedPainter& painter) {
     for (const char* ext : {".glb", ".gltf", ".obj"}) export_design(dir / (name + ext), db, s.design);
-    // Shaded from the current view and three others; the line drawing from the current view.
-    std::vector<image::Image8> views;
-    views.push_back(render_design_shaded(s.design, canvas_of(s)));
+    // Shaded from the current view and three others, painted together; the line drawing from the current view.
+    std::vector<render::ShadedPicture> views{design_picture(s.design, canvas_of(s))};
     for (auto [az, el] : {std::pair{0.0f, 0.0f}, {90.0f, 0.0f}, {215.0f, 30.0f}})
-        views.push_back(render_design_shaded(s.design, assembly::canvas_view(az, el, kCanvasSize)));
-    image::write_png(dir / (name + "-shaded.png"), image::tile_row_major(views, 4, 2));
+        views.push_back(design_picture(s.design, assembly::canvas_view(az, el, kCanvasSize)));
+    image::write_png(dir / (name + "-shaded.png"), image::tile_row_major(painter.paint(views, kCanvasSize), 4, 2));
     image::write_png(dir / (name + "-lines.png"), render_design_lines(s.design, canvas_of(s)));
 }
 
 void run_script(Session& session, const json& steps, const std::filesystem::path& base_dir, const ScriptOptions& options) {
+    render::ShadedPainter& painter = options.painter ? *options.painter : render::cpu_painter();
     if (options.step_pictures) std::filesystem::create_directories(options.out_dir / "steps");
     size_t picture = 0;
     auto picture_of = [&](const std::string& op, const std::string& caption) {
         if (!options.step_pictures) return;
         char name[64];
         std::snprintf(name, sizeof name, "%03zu-%s.png", picture++, op.c_str());
-        image::write_png(options.out_dir / "steps" / name, render_step_picture(session, caption));
+        image::write_png(options.out_dir / "steps" / name, render_step_picture(session, caption, painter));
     };
     for (size_t i = 0; i < steps.size(); ++i) {
         const json& step = steps[i];
@@ -164,7 +165,7 @@ void run_script(Session& session, const json& steps, const std::filesystem::path
             } else if (op == "export") {
                 std::string name = step.value("name", "design");
                 if (name.empty() || name.find('/') != std::string::npos) throw SessionError("'name' must be a plain file name");
-                export_all(session, options.out_dir, name);
+                export_all(session, options.out_dir, name, painter);
                 options.log(where + ": wrote " + (options.out_dir / name).string() + ".{glb,gltf,obj} and pictures");
                 continue;
             } else if (op == "strokes" || op == "trace") {

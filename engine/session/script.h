@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/render/shaded_painter.h"
 #include "engine/session/session.h"
 
 namespace s2d::session {
@@ -27,6 +28,7 @@ nlohmann::json read_script(const std::filesystem::path& path);
 struct ScriptOptions {
     std::filesystem::path out_dir;   // pictures and exports go here
     bool step_pictures = true;       // OUT/steps/NNN-OP.png after every step
+    render::ShadedPainter* painter = nullptr;  // who draws the shaded pictures (nullptr: render::cpu_painter())
     std::function<void(const std::string&)> log = [](const std::string&) {};
 };
 
@@ -34,8 +36,10 @@ struct ScriptOptions {
 void run_script(Session& session, const nlohmann::json& steps, const std::filesystem::path& base_dir, const ScriptOptions& options);
 
 // Writes NAME.glb, NAME.gltf, NAME.obj, NAME-shaded.png (four views) and NAME-lines.png.
-void export_all(const Session& session, const std::filesystem::path& dir, const std::string& name);
+void export_all(const Session& session, const std::filesystem::path& dir, const std::string& name,
+                render::ShadedPainter& painter = render::cpu_painter());
 // The same from a copy of a state (the studio exports on a worker while the session goes on).
-void export_all(const database::Database& db, const SessionState& state, const std::filesystem::path& dir, const std::string& name);
+void export_all(const database::Database& db, const SessionState& state, const std::filesystem::path& dir, const std::string& name,
+                render::ShadedPainter& painter = render::cpu_painter());
 
 }  // namespace s2d::session

@@ -26,8 +26,7 @@ void frame(image::Image8& img, int x0, int y0, int w, int h, uint8_t v) {
         for (int c = 0; c < 3; ++c) img.at(x0, y)[c] = img.at(x0 + w - 1, y)[c] = v;
 }
 
-image::Image8 thumbnail(const database::Part& part, const contours::ViewFrame& view, const std::string& text) {
-    image::Image8 t = render::render_shaded({{&part.mesh, render::label_color(part.label)}}, view, kThumb);
+image::Image8 thumbnail(image::Image8 t, const std::string& text) {
     draw_text(t, 3, kThumb - 12, text, 1, kInk);
     frame(t, 0, 0, kThumb, kThumb, 200);
     return t;
@@ -59,17 +58,18 @@ image::Image8 render_canvas(const Session& session) {
     return out;
 }
 
-image::Image8 render_step_picture(const Session& session, const std::string& caption) {
+image::Image8 render_step_picture(const Session& session, const std::string& caption, render::ShadedPainter& painter) {
     const SessionState& s = session.state();
     const int bar = 22;
     image::Image8 out(3 * kCanvasSize + 4, kCanvasSize + 2 * bar, 3, 240);
     draw_text(out, 6, 5, caption, 2, kInk);
     blit(out, render_canvas(session), 0, bar);
     assembly::CanvasView canvas = canvas_of(s);
-    blit(out, render_design_shaded(s.design, canvas), kCanvasSize + 2, bar);
-    // The gallery: candidates while sketching, suggestions after a placement.
+    blit(out, render_design_shaded(s.design, canvas, painter), kCanvasSize + 2, bar);
+    // The gallery: candidates while sketching, suggestions after a placement, painted together.
     bool candidates = !s.candidates.empty();
-    size_t shown = 0;
+    std::vector<render::ShadedPicture> thumbs;
+    std::vector<std::string> labels;
     for (size_t i = 0; i < 16; ++i) {
         const database::Part* part = nullptr;
         char label[64];
@@ -82,9 +82,13 @@ image::Image8 render_step_picture(const Session& session, const std::string& cap
             std::snprintf(label, sizeof label, "%zu  %s", i, part->label.c_str());
         }
         if (!part) break;
-        blit(out, thumbnail(*part, canvas.frame, label), 2 * kCanvasSize + 4 + int(i % 4) * kThumb, bar + int(i / 4) * kThumb);
-        ++shown;
+        thumbs.push_back(render::shaded_framing({{&part->mesh, render::label_color(part->label)}}, canvas.frame));
+        labels.push_back(label);
     }
+    const size_t shown = thumbs.size();
+    std::vector<image::Image8> pictures = painter.paint(thumbs, kThumb);
+    for (size_t i = 0; i < shown; ++i)
+        blit(out, thumbnail(std::move(pictures[i]), labels[i]), 2 * kCanvasSize + 4 + int(i % 4) * kThumb, bar + int(i / 4) * kThumb);
     char footer[256];
     std::snprintf(footer, sizeof footer, "canvas (view %.0f, %.0f; drawing: %s)     design: %zu parts     %s: %zu", s.azimuth, s.elevation,
                   s.label.empty() ? "-" : s.label.c_str(), s.design.parts.size(), candidates ? "candidates" : "suggestions", shown);

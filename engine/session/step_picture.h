@@ -6,11 +6,12 @@
 #include <string>
 
 #include "engine/image/png.h"
+#include "engine/render/shaded_painter.h"
 #include "engine/session/session.h"
 
 namespace s2d::session {
 
-image::Image8 render_step_picture(const Session& session, const std::string& caption);
+image::Image8 render_step_picture(const Session& session, const std::string& caption, render::ShadedPainter& painter = render::cpu_painter());
 
 // The canvas alone: shadow and strokes.
 image::Image8 render_canvas(const Session& session);

@@ -4,12 +4,16 @@
 // every step, so a crash loses nothing); with several scripts each design goes to DIR/NAME
 // (the script's file name without .json). DB "default" is the embedded default database: on a
 // first run it builds beside the designs, each design waiting only for its own classes.
+// --renderer picks who paints the shaded pictures (the Vulkan renderer or the CPU reference).
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <optional>
 
 #include "engine/database/store.h"
+#include "engine/gpu/context.h"
+#include "engine/render/shaded_gpu.h"
 #include "engine/session/script.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/config.h"
@@ -24,7 +28,39 @@ struct DesignOptions {
     std::vector<std::string> scripts;
     std::string out;
     bool no_pictures = false;
+    std::string renderer = "auto";
 };
+
+// Who paints the shaded pictures: the Vulkan renderer (multisampled) or the CPU reference
+// (supersampled). "auto" takes Vulkan on a GPU and the CPU on a CPU Vulkan device such as
+// lavapipe, where `s2d bench`'s "shaded" row measures the CPU reference faster.
+struct Painter {
+    std::unique_ptr<gpu::Context> context;
+    std::unique_ptr<render::ShadedRendererGpu> vulkan;
+    render::ShadedPainter* painter = &render::cpu_painter();
+    std::string name = "cpu";
+};
+
+Painter choose_painter(const std::string& renderer, const GlobalOptions& global) {
+    Painter p;
+    if (renderer != "auto" && renderer != "vulkan" && renderer != "cpu")
+        throw std::invalid_argument("--renderer: unknown renderer '" + renderer + "' (auto, vulkan, cpu)");
+    if (renderer == "cpu") return p;
+    try {
+        p.context = std::make_unique<gpu::Context>(context_options_from_environment(global.device));
+    } catch (const std::exception&) {
+        if (renderer == "vulkan") throw;
+        return p;  // no device: the CPU paints, as it would on lavapipe
+    }
+    if (renderer == "auto" && p.context->device_info().type == "cpu") {
+        p.context.reset();
+        return p;
+    }
+    p.vulkan = std::make_unique<render::ShadedRendererGpu>(*p.context, VK_SAMPLE_COUNT_4_BIT);
+    p.painter = p.vulkan.get();
+    p.name = "vulkan (" + p.context->device_info().name + ")";
+    return p;
+}
 
 // The classes a script designs in, in order (a script that names none designs a chair, the
 // session's first state).
@@ -44,13 +80,14 @@ struct Design {
     std::filesystem::path out;
 };
 
-void run_one(const Design& d, const retrieval::RetrievalIndex& index, bool pictures) {
+void run_one(const Design& d, const retrieval::RetrievalIndex& index, bool pictures, render::ShadedPainter& painter) {
     session::SessionOptions options;
     options.autosave = d.out / "session.json.autosave";
     session::Session s(index, options);
     session::ScriptOptions so;
     so.out_dir = d.out;
     so.step_pictures = pictures;
+    so.painter = &painter;
     so.log = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
     try {
         session::run_script(s, d.steps, std::filesystem::path(d.script).parent_path(), so);
@@ -59,12 +96,13 @@ void run_one(const Design& d, const retrieval::RetrievalIndex& index, bool pictu
         throw std::runtime_error(d.script + ": " + e.what() + " (the session up to there is in " + options.autosave.string() + ")");
     }
     s.save(d.out / "session.json");
-    if (!s.state().design.parts.empty()) session::export_all(s, d.out, "design");
+    if (!s.state().design.parts.empty()) session::export_all(s, d.out, "design", painter);
     std::printf("design: %zu parts; wrote %s/design.{glb,gltf,obj}, design-shaded.png, design-lines.png, session.json%s\n",
                 s.state().design.parts.size(), d.out.string().c_str(), pictures ? ", steps/*.png" : "");
 }
 
-int run_design(const DesignOptions& o) {
+int run_design(const DesignOptions& o, const GlobalOptions& global) {
+    Painter painter = choose_painter(o.renderer, global);
     // Every script is read (and every folder made) before anything long starts.
     std::vector<Design> designs;
     for (const std::string& script : o.scripts) {
@@ -103,7 +141,8 @@ int run_design(const DesignOptions& o) {
             std::printf("database %s: %zu models, ready after %.0f ms%s\n", o.database.c_str(), db->models.size(),
                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), still_building.c_str());
         }
-        run_one(designs[i], *index, !o.no_pictures);
+        if (i == 0) std::printf("pictures painted by %s\n", painter.name.c_str());
+        run_one(designs[i], *index, !o.no_pictures, *painter.painter);
     }
     if (std::string summary = unfinished_build_summary(*growing); !summary.empty()) std::printf("%s\n", summary.c_str());
     return 0;
@@ -111,7 +150,7 @@ int run_design(const DesignOptions& o) {
 
 }  // namespace
 
-void add_design_command(CLI::App& app, Action& action) {
+void add_design_command(CLI::App& app, const GlobalOptions& global, Action& action) {
     auto o = std::make_shared<DesignOptions>();
     CLI::App* cmd = app.add_subcommand("design", "Run headless design sessions from scripts or recorded sessions");
     cmd->add_option("database", o->database, ".s2db built with views, or \"default\" for the embedded default database")->required();
@@ -121,7 +160,9 @@ void add_design_command(CLI::App& app, Action& action) {
     cmd->add_option("--out", o->out, "folder for the pictures, the exports and the session file (with several scripts: one folder each inside it)")
         ->required();
     cmd->add_flag("--no-pictures", o->no_pictures, "skip the picture after every step");
-    cmd->callback([o, &action] { action = [o] { return run_design(*o); }; });
+    cmd->add_option("--renderer", o->renderer, "who paints the shaded pictures: auto (Vulkan on a GPU, the CPU on lavapipe), vulkan, cpu")
+        ->capture_default_str();
+    cmd->callback([o, &global, &action] { action = [o, &global] { return run_design(*o, global); }; });
 }
 
 }  // namespace s2d::cli

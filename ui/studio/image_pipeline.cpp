@@ -31,7 +31,7 @@ ImagePipeline::ImagePipeline(gpu::Context& context, const TextureSet& set, VkRen
 void ImagePipeline::bind(const ImDrawList*, const ImDrawCmd* cmd) {
     auto* request = static_cast<BindRequest*>(cmd->UserCallbackData);
     ImagePipeline& self = *request->pipeline;
-    VkDescriptorSet set = request->texture->descriptor_set();
+    VkDescriptorSet set = request->set;
     vkCmdBindPipeline(self.commands_, VK_PIPELINE_BIND_POINT_GRAPHICS, self.pipeline_.get());
     vkCmdBindDescriptorSets(self.commands_, VK_PIPELINE_BIND_POINT_GRAPHICS, self.layout_.get(), 0, 1, &set, 0, nullptr);
     // ImGui's transform: display rectangle to clip space.
@@ -42,24 +42,24 @@ void ImagePipeline::bind(const ImDrawList*, const ImDrawCmd* cmd) {
     vkCmdPushConstants(self.commands_, self.layout_.get(), VK_SHADER_STAGE_ALL, 0, sizeof t, t);
 }
 
-void ImagePipeline::add(ImDrawList* list, Texture& texture, ImVec2 lo, ImVec2 hi) {
-    // A callback's data must outlive ImGui::Render: one request per texture, kept here.
-    std::unique_ptr<BindRequest>& request = requests_[&texture];
-    if (!request) request = std::make_unique<BindRequest>(BindRequest{this, &texture});
+void ImagePipeline::add(ImDrawList* list, const ShownImage& picture, ImVec2 lo, ImVec2 hi) {
+    // A callback's data must outlive ImGui::Render: one request per picture, kept here.
+    std::unique_ptr<BindRequest>& request = requests_[picture.set];
+    if (!request) request = std::make_unique<BindRequest>(BindRequest{this, picture.set});
     list->AddCallback(&ImagePipeline::bind, request.get());
-    list->AddImage(texture.imgui_id(), lo, hi);
+    list->AddImage(reinterpret_cast<ImTextureID>(picture.set), lo, hi, {picture.u0, picture.v0}, {picture.u1, picture.v1});
     list->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
 }
 
-void ImagePipeline::image(Texture& texture, ImVec2 size) {
+void ImagePipeline::image(const ShownImage& picture, ImVec2 size) {
     ImGui::Dummy(size);
-    add(ImGui::GetWindowDrawList(), texture, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+    add(ImGui::GetWindowDrawList(), picture, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
 }
 
-bool ImagePipeline::image_button(const char* id, Texture& texture, ImVec2 size) {
+bool ImagePipeline::image_button(const char* id, const ShownImage& picture, ImVec2 size) {
     bool clicked = ImGui::InvisibleButton(id, size);
     ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-    add(ImGui::GetWindowDrawList(), texture, lo, hi);
+    add(ImGui::GetWindowDrawList(), picture, lo, hi);
     ImU32 frame = ImGui::IsItemHovered() ? IM_COL32(40, 110, 230, 255) : IM_COL32(190, 190, 200, 255);
     ImGui::GetWindowDrawList()->AddRect(lo, hi, frame, 0.0f, 0, ImGui::IsItemHovered() ? 3.0f : 1.0f);
     return clicked;

@@ -38,6 +38,7 @@
 #include "ui/studio/input_script.h"
 #include "ui/studio/retrieval_worker.h"
 #include "ui/studio/stroke_input.h"
+#include "ui/studio/shaded_panel.h"
 #include "ui/studio/texture.h"
 #include "ui/studio/vulkan_window.h"
 
@@ -50,6 +51,7 @@ using Clock = std::chrono::steady_clock;
 constexpr int kCanvas = session::kCanvasSize;
 constexpr int kThumb = 112;
 constexpr int kThumbs = 12;
+constexpr int kThumbColumns = 4;  // of the thumbnail atlas
 
 void check_vk(VkResult r) {
     if (r != VK_SUCCESS) throw std::runtime_error(std::string("Dear ImGui's Vulkan backend: ") + gpu::result_name(r));
@@ -91,12 +93,12 @@ struct Rect {
 class Studio {
 public:
     Studio(const StudioOptions& o, GLFWwindow* window, gpu::Context& context)
-        : o_(o), window_(window), context_(context), vk_(context, window), shaded_(context), updates_(*o.db) {
+        : o_(o), window_(window), context_(context), vk_(context, window), shaded_(context, VK_SAMPLE_COUNT_4_BIT), updates_(*o.db) {
         if (!o.input.empty()) script_ = read_input_script(o.input);  // before anything on the device
-        textures_ = std::make_unique<TextureSet>(context, 2 + kThumbs + 2);
+        textures_ = std::make_unique<TextureSet>(context, 4);
         canvas_tex_ = std::make_unique<Texture>(*textures_, kCanvas, kCanvas);
-        design_tex_ = std::make_unique<Texture>(*textures_, kCanvas, kCanvas);
-        for (int i = 0; i < kThumbs; ++i) thumbs_.push_back(std::make_unique<Texture>(*textures_, kThumb, kThumb));
+        design_panel_ = std::make_unique<ShadedPanel>(*textures_, shaded_, kCanvas, 1, 1);
+        thumbs_ = std::make_unique<ShadedPanel>(*textures_, shaded_, kThumb, kThumbColumns, (kThumbs + kThumbColumns - 1) / kThumbColumns);
         init_imgui();
         images_ = std::make_unique<ImagePipeline>(context, *textures_, vk_.render_pass());
         glfwSetWindowUserPointer(window, this);
@@ -436,26 +438,28 @@ private:
         view.half_extent /= zoom_;
         const assembly::Design& d = preview_ ? *preview_ : s.design;
         glm::vec3 centre = pan_.x * view.frame.right + pan_.y * view.frame.up;
-        // session::render_design_shaded's picture, drawn with Vulkan.
+        // session::render_design_shaded's picture, drawn with Vulkan in this frame.
         // The hovered candidate (the parts the preview adds) stands out in a light gold.
-        std::vector<render::ColoredMesh> meshes;
+        render::ShadedPicture picture{{}, view.frame, centre, view.half_extent};
         for (size_t i = 0; i < d.parts.size(); ++i) {
             glm::vec3 colour = render::label_color(d.parts[i].label);
             if (preview_ && i >= preview_first_new_) colour = glm::mix(colour, glm::vec3(1.0f, 0.86f, 0.35f), 0.6f);
-            meshes.push_back({&d.parts[i].mesh, colour});
+            picture.meshes.push_back({&d.parts[i].mesh, colour});
         }
-        design_tex_->update(shaded_.render_framed(meshes, view.frame, view.size, centre, view.half_extent));
+        design_pictures_ = {std::move(picture)};
     }
 
     void redraw_gallery() {
         const session::SessionState& s = session_->state();
         contours::ViewFrame frame = session::canvas_of(s).frame;
+        // Each candidate (or suggestion) in its tile of the atlas, drawn in this frame.
+        thumb_pictures_.emplace();
         for (size_t i = 0; i < size_t(kThumbs); ++i) {
             const database::Part* part = nullptr;
             if (!s.candidates.empty() && i < s.candidates.size()) part = &db_->models[s.candidates[i].part.model].parts[s.candidates[i].part.part];
             else if (s.candidates.empty() && i < s.suggestions.size()) part = &db_->models[s.suggestions[i].model].parts[s.suggestions[i].part];
-            if (!part) continue;
-            thumbs_[i]->update(shaded_.render({{&part->mesh, render::label_color(part->label)}}, frame, kThumb));
+            if (!part) break;
+            thumb_pictures_->push_back(render::shaded_framing({{&part->mesh, render::label_color(part->label)}}, frame));
         }
     }
 
@@ -511,8 +515,9 @@ private:
         bool drawn = vk_.draw(
             [&](VkCommandBuffer cmd) {
                 canvas_tex_->record_upload(cmd);
-                design_tex_->record_upload(cmd);
-                for (auto& t : thumbs_) t->record_upload(cmd);
+                // The pictures redrawn this frame; meshes they reference live until it is recorded.
+                if (design_pictures_) design_panel_->draw(cmd, *design_pictures_), design_pictures_.reset();
+                if (thumb_pictures_) thumbs_->draw(cmd, *thumb_pictures_), thumb_pictures_.reset();
             },
             [&](VkCommandBuffer cmd) {
                 images_->begin_frame(cmd);
@@ -520,6 +525,9 @@ private:
             },
             shot);
         if (!drawn && !shot.empty()) pending_screenshot_ = shot;  // minimised: take it when there is a frame again
+        // Minimised: pictures not drawn are made again for the next frame drawn (their meshes may be gone by then).
+        if (design_pictures_) design_pictures_.reset(), design_dirty_ = true;
+        if (thumb_pictures_) thumb_pictures_.reset(), gallery_dirty_ = true;
         if (!drawn) glfwWaitEventsTimeout(0.05);
         ++frames_;
         if (frames_ == kWarmUpFrames) rss_after_warmup_mb_ = resident_mb(), blocks_after_warmup_ = gpu::live_device_allocations();
@@ -657,7 +665,7 @@ private:
         ImGui::SetNextWindowSize({panel + 16, panel + 40});
         ImGui::Begin("canvas (sketch here)", nullptr, fixed);
         ImVec2 origin = ImGui::GetCursorScreenPos();
-        images_->image(*canvas_tex_, {panel, panel});
+        images_->image(canvas_tex_->shown(), {panel, panel});
         register_widget("canvas");
         canvas_origin_ = origin;
         canvas_area_ = {{origin.x, origin.y}, panel, !help_};  // strokes come from events (handle_pointer_events)
@@ -667,7 +675,7 @@ private:
         ImGui::SetNextWindowPos({panel + 24, top_y});
         ImGui::SetNextWindowSize({panel + 16, panel + 40});
         ImGui::Begin("design (drag to orbit, wheel to zoom)", nullptr, fixed);
-        images_->image(*design_tex_, {panel, panel});
+        images_->image(design_panel_->tile(0), {panel, panel});
         register_widget("design");
         if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) zoom_ = std::clamp(zoom_ * std::pow(1.1f, io.MouseWheel), 0.5f, 4.0f), design_dirty_ = true;
         if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(0)) orbiting_ = true;
@@ -702,7 +710,7 @@ private:
         for (size_t i = 0; i < n; ++i) {
             ImGui::PushID(int(i));
             ImGui::BeginGroup();
-            bool clicked = images_->image_button("thumb", *thumbs_[i], {float(kThumb), float(kThumb)});
+            bool clicked = images_->image_button("thumb", thumbs_->tile(i), {float(kThumb), float(kThumb)});
             register_widget((candidates ? "candidate:" : "suggestion:") + std::to_string(i));
             if (ImGui::IsItemHovered()) hover = i;
             if (candidates) ImGui::Text("%zu  %.3f", i + 1, st.candidates[i].score);
@@ -1031,8 +1039,10 @@ private:
     } imgui_;
     std::unique_ptr<TextureSet> textures_;
     std::unique_ptr<ImagePipeline> images_;
-    std::unique_ptr<Texture> canvas_tex_, design_tex_;
-    std::vector<std::unique_ptr<Texture>> thumbs_;
+    std::unique_ptr<Texture> canvas_tex_;
+    std::unique_ptr<ShadedPanel> design_panel_, thumbs_;
+    // What the next frame draws into them (set by redraw_design / redraw_gallery).
+    std::optional<std::vector<render::ShadedPicture>> design_pictures_, thumb_pictures_;
     features::LineImage shadow_;
     std::tuple<uint32_t, float, float> shadow_key_{UINT32_MAX, 0.0f, 0.0f};
     bool canvas_dirty_ = true, design_dirty_ = true, gallery_dirty_ = true;

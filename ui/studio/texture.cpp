@@ -18,8 +18,19 @@ TextureSet::TextureSet(gpu::Context& context, uint32_t max_textures)
     sampler_ = UniqueSampler(context.device(), s);
 }
 
+VkDescriptorSet TextureSet::allocate_for(VkImageView view) {
+    VkDescriptorSet set = allocate();
+    VkDescriptorImageInfo info{sampler(), view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = set;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w.pImageInfo = &info;
+    vkUpdateDescriptorSets(context_.device(), 1, &w, 0, nullptr);
+    return set;
+}
+
 Texture::Texture(TextureSet& set, int width, int height) : context_(set.context()), width_(width), height_(height) {
-    VkDevice d = context_.device();
     gpu::ImageDesc desc;
     desc.format = VK_FORMAT_R8G8B8A8_UNORM;
     desc.width = uint32_t(width);
@@ -31,14 +42,7 @@ Texture::Texture(TextureSet& set, int width, int height) : context_(set.context(
     mapped_ = staging_.mapped();
     std::memset(mapped_, 255, size_t(width) * height * 4);
 
-    set_ = set.allocate();
-    VkDescriptorImageInfo info{set.sampler(), image_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstSet = set_;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    w.pImageInfo = &info;
-    vkUpdateDescriptorSets(d, 1, &w, 0, nullptr);
+    set_ = set.allocate_for(image_.view());
 }
 
 void Texture::update(const image::Image8& picture) {

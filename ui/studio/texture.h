@@ -19,6 +19,13 @@ namespace s2d::studio {
 
 using UniqueSampler = gpu::DeviceHandle<VkSampler, vkDestroySampler>;
 
+// A picture as the studio's image pipeline shows it: the descriptor set that samples it and the
+// part of it to show (a tile of an atlas, or all of it).
+struct ShownImage {
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    float u0 = 0.0f, v0 = 0.0f, u1 = 1.0f, v1 = 1.0f;
+};
+
 // What every texture shares: the sampler, the set layout and a pool for their sets.
 class TextureSet {
 public:
@@ -27,6 +34,8 @@ public:
     VkSampler sampler() const { return sampler_.get(); }
     VkDescriptorSetLayout layout() const { return sets_.layout(); }
     VkDescriptorSet allocate() { return sets_.allocate(); }
+    // A set that samples `view` (in SHADER_READ_ONLY_OPTIMAL layout when drawn).
+    VkDescriptorSet allocate_for(VkImageView view);
 
 private:
     gpu::Context& context_;
@@ -39,8 +48,8 @@ public:
     Texture(TextureSet& set, int width, int height);
     int width() const { return width_; }
     int height() const { return height_; }
-    void* imgui_id() const { return reinterpret_cast<void*>(set_); }
     VkDescriptorSet descriptor_set() const { return set_; }
+    ShownImage shown() const { return {set_}; }
     // Copies an RGB or RGBA picture of the texture's size into the staging buffer.
     void update(const image::Image8& picture);
     // Direct access to the staging pixels (RGBA), for incremental drawing; call mark_dirty() after.
