@@ -422,3 +422,18 @@ Session Session::replay(const retrieval::RetrievalIndex& index, const std::vecto
 }
 
 }  // namespace s2d::session
+
+namespace s2d::session {
+
+size_t Session::history_bytes() const {
+    size_t bytes = 0;
+    for (const SessionState& s : states_) {
+        for (const assembly::PlacedPart& p : s.design.parts)
+            bytes += p.mesh.positions.capacity() * sizeof(glm::vec3) + p.mesh.faces.capacity() * sizeof(glm::uvec3) + sizeof p;
+        for (const features::Stroke& st : s.sketch.strokes) bytes += st.points.capacity() * sizeof(st.points[0]);
+        bytes += s.candidates.capacity() * sizeof(retrieval::Candidate) + s.suggestions.capacity() * sizeof(retrieval::PartRef) + sizeof s;
+    }
+    return bytes;
+}
+
+}  // namespace s2d::session

@@ -62,6 +62,9 @@ public:
     const std::vector<nlohmann::json>& steps() const { return steps_; }
     size_t cursor() const { return cursor_; }
     const retrieval::RetrievalIndex& index() const { return *index_; }
+    // What the kept states hold (their meshes, strokes and candidate lists), in bytes: the
+    // memory undo costs, which grows with every step.
+    size_t history_bytes() const;
     const database::Database& db() const { return index_->db(); }
 
     // Eq. 1 for a state's sketch (thread-safe against the session: reads `s` and the index only,

@@ -963,7 +963,10 @@ private:
         // the warm-up frames and at the last frame (the soak test reads them).
         if (frames_ >= kWarmUpFrames)
             j["memory"] = {{"warm_up_frames", kWarmUpFrames},         {"resident_mb_after_warm_up", rss_after_warmup_mb_},
-                           {"resident_mb_at_end", resident_mb()},     {"device_blocks_after_warm_up", blocks_after_warmup_},
+                           {"resident_mb_at_end", resident_mb()},
+                           {"session_history_mb", session_ ? double(session_->history_bytes()) / 1048576.0 : 0.0},
+                           {"meshes_on_device_mb", double(shaded_.meshes().resident_bytes()) / 1048576.0},
+                           {"meshes_on_device", shaded_.meshes().resident_meshes()},     {"device_blocks_after_warm_up", blocks_after_warmup_},
                            {"device_blocks_at_end", gpu::live_device_allocations()}, {"steps", session_->steps().size()}};
         if (!gallery_ms_.empty()) {
             std::vector<double> g = gallery_ms_;
