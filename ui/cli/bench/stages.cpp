@@ -18,6 +18,7 @@
 #include "engine/features/normalize.h"
 #include "engine/features/skeleton.h"
 #include "engine/features/skeleton_gpu.h"
+#include "engine/geometry/primitives.h"
 #include "engine/index/assign_gpu.h"
 #include "engine/index/inverted_index.h"
 #include "engine/index/score_gpu.h"
@@ -169,6 +170,37 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
                 gpu.render_many({pictures.begin() + long(first), pictures.begin() + long(std::min(first + 8, pictures.size()))}, 480);
         }, min_seconds);
         report.stages.push_back(s);
+    }
+    {
+        say("orbiting a 100k-triangle design");
+        // The design panel while orbiting: one 480 x 480 picture after another (each frame waits
+        // for its picture), of six parts of 20,480 triangles each (icospheres, 122,880 in all).
+        std::vector<geometry::Mesh> parts;
+        for (int i = 0; i < 6; ++i) {
+            parts.push_back(geometry::make_icosphere(0.3f, 5));
+            for (glm::vec3& p : parts.back().positions) p += glm::vec3(0.5f * float(i % 3) - 0.5f, 0.6f * float(i / 3) - 0.3f, 0.0f);
+        }
+        std::vector<render::ColoredMesh> coloured;
+        for (size_t p = 0; p < parts.size(); ++p) coloured.push_back({&parts[p], render::label_color("part" + std::to_string(p))});
+        for (const VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_4_BIT, VK_SAMPLE_COUNT_1_BIT}) {
+            const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
+            StageResult s{msaa ? "orbit" : "orbit-1x", "frames", in.views.size()};
+            s.note = std::string("the design panel's picture of a 122,880-triangle design, 480 x 480, one at a time as frames come; CPU: shaded_cpu ") +
+                     "single-sampled; Vulkan: " + (msaa ? "4x multisampled" : "single-sampled") +
+                     ", recorded and waited for, sampled where drawn (no read-back), as in the studio";
+            s.cpu_per_s = double(s.items) / seconds_per_call([&] {
+                for (const contours::ViewFrame& v : in.views) render::render_shaded(coloured, v, 480);
+            }, min_seconds);
+            render::ShadedRendererGpu gpu(context, samples);
+            render::ShadedTarget target(context, 480, 1, 1, samples);
+            s.vulkan_per_s = double(s.items) / seconds_per_call([&] {
+                for (const contours::ViewFrame& v : in.views) {
+                    const std::vector<render::ShadedPicture> frame{render::shaded_framing(coloured, v)};
+                    context.submit_and_wait([&](VkCommandBuffer cmd) { gpu.record(cmd, target, frame, render::ShadedUse::Sampled); });
+                }
+            }, min_seconds);
+            report.stages.push_back(s);
+        }
     }
     {
         say("thinning");
