@@ -7,6 +7,9 @@ s2d_add_shaders(TARGET s2d_shaders SOURCES
   contour_lines.frag.glsl
   shaded_mesh.vert.glsl
   shaded_mesh.frag.glsl
+  shaded_outline.vert.glsl
+  shaded_outline.frag.glsl
+  shaded_outline_ms.frag.glsl
   contour_raster_depth.comp.glsl
   contour_raster_lines.comp.glsl
   skeleton_zhang_suen.comp.glsl

@@ -164,8 +164,8 @@ add_test(NAME cli.design_replay_identical COMMAND ${CMAKE_COMMAND} -E compare_fi
 s2d_cli_test(design_not_a_script 1 "chair_back_strokes\\.json: not a design script" design ${cli_out}/generated.s2db --script ${fixtures}/chair_back_strokes.json --out ${cli_out}/x)
 s2d_cli_test(design_bad_step 1 "bad_design_script\\.json: script step 2 \\(label\\): 'wings' is no chair label" design ${cli_out}/generated.s2db --script ${fixtures}/bad_design_script.json --out ${cli_out}/x)
 # The step pictures and exports painted by the Vulkan renderer (validation layer on), and a renderer that does not exist.
-s2d_cli_test(design_vulkan_pictures 0 "pictures painted by vulkan.*design: [0-9]+ parts; wrote" design ${cli_out}/generated.s2db
-             --script ${fixtures}/design_script.json --out ${cli_out}/design-vulkan --renderer vulkan)
+s2d_cli_test(design_vulkan_pictures 0 "pictures painted by vulkan.*, with outlines.*design: [0-9]+ parts; wrote" design ${cli_out}/generated.s2db
+             --script ${fixtures}/design_script.json --out ${cli_out}/design-vulkan --renderer vulkan --outlines)
 s2d_cli_test(design_bad_renderer 1 "--renderer: unknown renderer 'opengl' \\(auto, vulkan, cpu\\)" design ${cli_out}/generated.s2db
              --script ${fixtures}/design_script.json --out ${cli_out}/x --renderer opengl)
 s2d_cli_test(design_unwritable 1 "cannot create output folder" design ${cli_out}/generated.s2db --script ${fixtures}/design_script.json --out /proc/s2d-not-here)

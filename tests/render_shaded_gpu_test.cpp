@@ -195,6 +195,63 @@ TEST_F(ShadedGpu, MeshesPastTheBudgetLeaveAndComeBack) {
     EXPECT_EQ(meshes.resident_meshes(), 4u);
 }
 
+// Outlines: single-sampled, the Vulkan pass marks the pixels the reference marks (the same rule
+// on the same depths; a pixel may flip where two depths differ by about the step, or where
+// the faces' edges differ: under 1% of the object's pixels, measured at most 0.18%);
+// multisampled against the reference's supersampled outlines (the sample patterns differ
+// along every outline): mean difference under 16 levels (measured 3.1 to 11.3). The outline is
+// there (dark pixels along the silhouette) and only when asked for.
+TEST_F(ShadedGpu, OutlinesAgreeWithTheReference) {
+    database::GeneratorParams g;
+    g.count = 6;
+    database::GeneratedCollection collection = database::analyse_generated_collection(g);
+    render::ShadedRendererGpu single(context()), multi(context(), VK_SAMPLE_COUNT_4_BIT);
+    contours::ViewSphere sphere(12);
+    auto dark = [](const image::Image8& im) {
+        size_t n = 0;
+        for (int y = 0; y < im.height; ++y)
+            for (int x = 0; x < im.width; ++x) n += im.at(x, y)[0] < 60 && im.at(x, y)[1] < 60 && im.at(x, y)[2] < 70;
+        return n;
+    };
+    for (size_t m = 0; m < collection.models.size(); m += 2) {
+        std::vector<render::ColoredMesh> meshes;
+        for (const database::Part& p : collection.models[m].parts) meshes.push_back({&p.mesh, render::label_color(p.label)});
+        for (int view : {1, 6}) {
+            const int size = 240;
+            render::ShadedPicture picture = render::shaded_framing(meshes, sphere[view]);
+            const image::Image8 plain = single.paint_one(picture, size);
+            picture.outlines = true;
+            const image::Image8 vk = single.paint_one(picture, size);
+            const image::Image8 cpu = render::render_shaded_framed(meshes, sphere[view], size, picture.centre, picture.radius, true);
+            const Agreement a = compare(cpu, vk);
+            EXPECT_LT(double(a.differ) / double(a.object), 0.01) << collection.models[m].name << " view " << view;
+            EXPECT_GT(dark(vk), dark(plain) + size_t(size)) << "no outline drawn";  // faces in shadow may be dark too
+            const image::Image8 vk_aa = multi.paint_one(picture, size);
+            const image::Image8 cpu_aa =
+                render::render_shaded_framed_antialiased(meshes, sphere[view], size, picture.centre, picture.radius, true);
+            double sum = 0.0;
+            size_t object = 0;
+            for (int y = 0; y < size; ++y)
+                for (int x = 0; x < size; ++x) {
+                    const uint8_t *p = cpu_aa.at(x, y), *q = vk_aa.at(x, y);
+                    if (p[0] == 255 && p[1] == 255 && p[2] == 255 && q[0] == 255 && q[1] == 255 && q[2] == 255) continue;
+                    ++object;
+                    int d = 0;
+                    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(p[c]) - int(q[c])));
+                    sum += d;
+                }
+            EXPECT_LT(sum / double(object), 16.0) << collection.models[m].name << " view " << view;
+            std::printf("%s view %d: single-sampled %.2f%% of %zu pixels differ; multisampled mean difference %.2f levels; %zu dark pixels\n",
+                        collection.models[m].name.c_str(), view, 100.0 * double(a.differ) / double(a.object), a.object,
+                        sum / double(object), dark(vk));
+            if (m == 0 && view == 1) {
+                image::write_png(testing::scratch_dir() / "outlines-cpu.png", cpu_aa);
+                image::write_png(testing::scratch_dir() / "outlines-vulkan.png", vk_aa);
+            }
+        }
+    }
+}
+
 TEST_F(ShadedGpu, AnEmptyDesignIsAWhitePicture) {
     render::ShadedRendererGpu gpu(context());
     image::Image8 picture = gpu.render({}, contours::ViewSphere(1)[0], 64);

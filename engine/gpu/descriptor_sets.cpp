@@ -48,12 +48,17 @@ VkDescriptorSet DescriptorSets::allocate() {
 }
 
 void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, const VkDescriptorBufferInfo& range) const {
-    write(set, binding, &range, nullptr);
+    write(set, binding, &range, nullptr, nullptr);
 }
 
-void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, VkBufferView view) const { write(set, binding, nullptr, &view); }
+void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, VkBufferView view) const { write(set, binding, nullptr, &view, nullptr); }
 
-void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, const VkDescriptorBufferInfo* range, const VkBufferView* view) const {
+void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, const VkDescriptorImageInfo& image) const {
+    write(set, binding, nullptr, nullptr, &image);
+}
+
+void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, const VkDescriptorBufferInfo* range, const VkBufferView* view,
+                           const VkDescriptorImageInfo* image) const {
     if (binding >= types_.size()) throw std::invalid_argument("descriptor binding out of range");
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = set;
@@ -62,6 +67,7 @@ void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, const VkDescri
     write.descriptorType = types_[binding];
     write.pBufferInfo = range;
     write.pTexelBufferView = view;
+    write.pImageInfo = image;
     vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
 }
 

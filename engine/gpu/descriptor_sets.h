@@ -34,9 +34,11 @@ public:
     // not be in use by a submission that has not finished.
     void write(VkDescriptorSet set, uint32_t binding, const VkDescriptorBufferInfo& range) const;
     void write(VkDescriptorSet set, uint32_t binding, VkBufferView view) const;
+    void write(VkDescriptorSet set, uint32_t binding, const VkDescriptorImageInfo& image) const;
 
 private:
-    void write(VkDescriptorSet set, uint32_t binding, const VkDescriptorBufferInfo* range, const VkBufferView* view) const;
+    void write(VkDescriptorSet set, uint32_t binding, const VkDescriptorBufferInfo* range, const VkBufferView* view,
+               const VkDescriptorImageInfo* image) const;
 
     Context& context_;
     std::vector<VkDescriptorType> types_;

@@ -50,5 +50,6 @@ using UniqueSemaphore = DeviceHandle<VkSemaphore, vkDestroySemaphore>;
 using UniqueDescriptorPool = DeviceHandle<VkDescriptorPool, vkDestroyDescriptorPool>;
 using UniqueDescriptorSetLayout = DeviceHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
 using UniqueBufferView = DeviceHandle<VkBufferView, vkDestroyBufferView>;
+using UniqueSampler = DeviceHandle<VkSampler, vkDestroySampler>;
 
 }  // namespace s2d::gpu

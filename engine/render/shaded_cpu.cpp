@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace s2d::render {
@@ -24,19 +25,34 @@ glm::vec3 label_color(const std::string& label) {
     return palette[h % (sizeof(palette) / sizeof(palette[0]))];
 }
 
-image::Image8 render_shaded(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size) {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (const ColoredMesh& m : meshes)
-        for (const glm::vec3& p : m.mesh->positions) {
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
+namespace {
+
+// Darkens each object pixel whose neighbour `reach` pixels away along x or y (or the image's
+// edge) is background, or whose depth differs from that neighbour's by more than `step`.
+void draw_outlines(image::Image8& out, const std::vector<float>& depth, float step, int reach) {
+    const int w = out.width, h = out.height;
+    constexpr float kNone = std::numeric_limits<float>::max();
+    const uint8_t ink[3] = {uint8_t(kOutlineColor.r * 255.0f + 0.5f), uint8_t(kOutlineColor.g * 255.0f + 0.5f),
+                            uint8_t(kOutlineColor.b * 255.0f + 0.5f)};
+    std::vector<uint8_t> edge(size_t(w) * size_t(h), 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float c = depth[size_t(y) * size_t(w) + size_t(x)];
+            if (c == kNone) continue;
+            for (auto [dx, dy] : {std::pair{reach, 0}, {-reach, 0}, {0, reach}, {0, -reach}}) {
+                const int nx = x + dx, ny = y + dy;
+                const float n = nx < 0 || ny < 0 || nx >= w || ny >= h ? kNone : depth[size_t(ny) * size_t(w) + size_t(nx)];
+                if (n == kNone || std::abs(n - c) > step) edge[size_t(y) * size_t(w) + size_t(x)] = 1;
+            }
         }
-    if (lo.x > hi.x) return image::Image8(size, size, 3, 255);
-    return render_shaded_framed(meshes, view, size, 0.5f * (lo + hi), 0.5f * glm::length(hi - lo) * 1.05f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (edge[size_t(y) * size_t(w) + size_t(x)]) std::memcpy(out.at(x, y), ink, 3);
 }
 
-image::Image8 render_shaded_framed(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
-                                   glm::vec3 centre, float radius) {
+// render_shaded_framed with outlines `outline_reach` pixels wide (0: none).
+image::Image8 render_with_outlines(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size, glm::vec3 centre,
+                                   float radius, int outline_reach) {
     image::Image8 out(size, size, 3, 255);
     std::vector<float> depth(size_t(size) * size, std::numeric_limits<float>::max());
     const glm::vec3 light = glm::normalize(view.toward_camera + 0.5f * view.up - 0.4f * view.right);
@@ -78,7 +94,26 @@ image::Image8 render_shaded_framed(const std::vector<ColoredMesh>& meshes, const
                 }
         }
     }
+    if (outline_reach > 0) draw_outlines(out, depth, kOutlineDepthStep * radius, outline_reach);
     return out;
+}
+
+}  // namespace
+
+image::Image8 render_shaded(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const ColoredMesh& m : meshes)
+        for (const glm::vec3& p : m.mesh->positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+    if (lo.x > hi.x) return image::Image8(size, size, 3, 255);
+    return render_shaded_framed(meshes, view, size, 0.5f * (lo + hi), 0.5f * glm::length(hi - lo) * 1.05f);
+}
+
+image::Image8 render_shaded_framed(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
+                                   glm::vec3 centre, float radius, bool outlines) {
+    return render_with_outlines(meshes, view, size, centre, radius, outlines ? 1 : 0);
 }
 
 }  // namespace s2d::render
@@ -86,8 +121,9 @@ image::Image8 render_shaded_framed(const std::vector<ColoredMesh>& meshes, const
 namespace s2d::render {
 
 image::Image8 render_shaded_framed_antialiased(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
-                                               glm::vec3 centre, float radius) {
-    const image::Image8 big = render_shaded_framed(meshes, view, 2 * size, centre, radius);
+                                               glm::vec3 centre, float radius, bool outlines) {
+    // The outlines two pixels wide at twice the size: one pixel, anti-aliased, at the size asked for.
+    const image::Image8 big = render_with_outlines(meshes, view, 2 * size, centre, radius, outlines ? 2 : 0);
     image::Image8 out(size, size, 3);
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x)

@@ -6,6 +6,9 @@
 // edges of triangles, where the rasterisation rules differ; multisampled, it agrees with the
 // reference's supersampled picture).
 //
+// Outlines (a picture's `outlines`) are a second pass over its tile that reads the depth
+// buffer, sample by sample, and blends a dark line where it steps: render/shaded_cpu's rule.
+//
 // Two ways out: `record` draws into a ShadedTarget inside a command buffer the caller submits
 // (the studio draws its design panel and its thumbnail atlas in its frame and samples them
 // where they are, with nothing read back); `render*` draw, wait and read back (pictures of
@@ -14,7 +17,10 @@
 // one renderer per thread.
 #include <vector>
 
+#include <memory>
+
 #include "engine/gpu/buffer.h"
+#include "engine/gpu/descriptor_sets.h"
 #include "engine/gpu/image.h"
 #include "engine/gpu/pipeline.h"
 #include "engine/render/device_meshes.h"
@@ -43,6 +49,10 @@ private:
     int tile_ = 0, columns_ = 0, rows_ = 0;
     VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
     gpu::Image color_, resolved_, depth_;
+    // The outline pass reads the depth buffer through this set.
+    gpu::UniqueSampler sampler_;
+    std::unique_ptr<gpu::DescriptorSets> depth_sets_;
+    VkDescriptorSet depth_set_ = VK_NULL_HANDLE;
 };
 
 // What the picture image is left ready for after `record`.
@@ -71,9 +81,13 @@ public:
     const DeviceMeshes& meshes() const { return meshes_; }
 
 private:
+    void record_outlines(VkCommandBuffer commands, ShadedTarget& target, const std::vector<ShadedPicture>& pictures);
+
     gpu::Context& context_;
     VkSampleCountFlagBits samples_;
     gpu::Pipeline pipeline_;
+    gpu::DescriptorSets outline_layout_;  // the layout of ShadedTarget's depth set (no sets allocated)
+    gpu::Pipeline outline_pipeline_;
     DeviceMeshes meshes_;
     ShadedTarget target_;  // render*'s
     gpu::Buffer readback_;

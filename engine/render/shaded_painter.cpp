@@ -16,9 +16,15 @@ std::vector<image::Image8> CpuShadedPainter::paint(const std::vector<ShadedPictu
     std::vector<image::Image8> out;
     out.reserve(pictures.size());
     for (const ShadedPicture& p : pictures)
-        out.push_back(antialiased_ ? render_shaded_framed_antialiased(p.meshes, p.view, size, p.centre, p.radius)
-                                   : render_shaded_framed(p.meshes, p.view, size, p.centre, p.radius));
+        out.push_back(antialiased_ ? render_shaded_framed_antialiased(p.meshes, p.view, size, p.centre, p.radius, p.outlines)
+                                   : render_shaded_framed(p.meshes, p.view, size, p.centre, p.radius, p.outlines));
     return out;
+}
+
+std::vector<image::Image8> OutlinedPainter::paint(const std::vector<ShadedPicture>& pictures, int size) {
+    std::vector<ShadedPicture> outlined(pictures);
+    for (ShadedPicture& p : outlined) p.outlines = true;
+    return inner_.paint(outlined, size);
 }
 
 ShadedPainter& cpu_painter() {

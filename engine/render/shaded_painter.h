@@ -16,6 +16,7 @@ struct ShadedPicture {
     contours::ViewFrame view;
     glm::vec3 centre{0.0f};
     float radius = 1.0f;
+    bool outlines = false;  // dark silhouette and occluding-edge lines (render_shaded_framed's `outlines`)
 };
 ShadedPicture shaded_framing(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view);
 
@@ -35,6 +36,16 @@ public:
 
 private:
     bool antialiased_;
+};
+
+// Another painter's pictures with outlines (s2d design --outlines, the studio's "outlines").
+class OutlinedPainter final : public ShadedPainter {
+public:
+    explicit OutlinedPainter(ShadedPainter& inner) : inner_(inner) {}
+    std::vector<image::Image8> paint(const std::vector<ShadedPicture>& pictures, int size) override;
+
+private:
+    ShadedPainter& inner_;
 };
 
 // The anti-aliased CPU painter, shared: what session code draws with unless given another.

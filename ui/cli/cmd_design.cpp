@@ -29,6 +29,7 @@ struct DesignOptions {
     std::string out;
     bool no_pictures = false;
     std::string renderer = "auto";
+    bool outlines = false;
 };
 
 // Who paints the shaded pictures: the Vulkan renderer (multisampled) or the CPU reference
@@ -37,6 +38,7 @@ struct DesignOptions {
 struct Painter {
     std::unique_ptr<gpu::Context> context;
     std::unique_ptr<render::ShadedRendererGpu> vulkan;
+    std::unique_ptr<render::OutlinedPainter> outlined;
     render::ShadedPainter* painter = &render::cpu_painter();
     std::string name = "cpu";
 };
@@ -103,6 +105,11 @@ void run_one(const Design& d, const retrieval::RetrievalIndex& index, bool pictu
 
 int run_design(const DesignOptions& o, const GlobalOptions& global) {
     Painter painter = choose_painter(o.renderer, global);
+    if (o.outlines) {
+        painter.outlined = std::make_unique<render::OutlinedPainter>(*painter.painter);
+        painter.painter = painter.outlined.get();
+        painter.name += ", with outlines";
+    }
     // Every script is read (and every folder made) before anything long starts.
     std::vector<Design> designs;
     for (const std::string& script : o.scripts) {
@@ -162,6 +169,7 @@ void add_design_command(CLI::App& app, const GlobalOptions& global, Action& acti
     cmd->add_flag("--no-pictures", o->no_pictures, "skip the picture after every step");
     cmd->add_option("--renderer", o->renderer, "who paints the shaded pictures: auto (Vulkan on a GPU, the CPU on lavapipe), vulkan, cpu")
         ->capture_default_str();
+    cmd->add_flag("--outlines", o->outlines, "draw silhouette and occluding-edge outlines on the shaded pictures");
     cmd->callback([o, &global, &action] { action = [o, &global] { return run_design(*o, global); }; });
 }
 

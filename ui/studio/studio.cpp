@@ -324,8 +324,10 @@ private:
             status_ = "nothing to export yet";
             return;
         }
-        background_.start("exporting", [this, db = db_, state = session_->state(), dir = o_.out_dir]() -> BackgroundTask::Completion {
-            session::export_all(*db, state, dir, "studio-design");
+        // On the worker the CPU paints (the Vulkan renderer belongs to the UI thread).
+        background_.start("exporting", [this, db = db_, state = session_->state(), dir = o_.out_dir, outlines = outlines_]() -> BackgroundTask::Completion {
+            render::OutlinedPainter outlined(render::cpu_painter());
+            session::export_all(*db, state, dir, "studio-design", outlines ? static_cast<render::ShadedPainter&>(outlined) : render::cpu_painter());
             return [this, dir] { status_ = "exported " + (dir / "studio-design").string() + ".{glb,gltf,obj,png}"; };
         });
     }
@@ -440,7 +442,7 @@ private:
         glm::vec3 centre = pan_.x * view.frame.right + pan_.y * view.frame.up;
         // session::render_design_shaded's picture, drawn with Vulkan in this frame.
         // The hovered candidate (the parts the preview adds) stands out in a light gold.
-        render::ShadedPicture picture{{}, view.frame, centre, view.half_extent};
+        render::ShadedPicture picture{{}, view.frame, centre, view.half_extent, outlines_};
         for (size_t i = 0; i < d.parts.size(); ++i) {
             glm::vec3 colour = render::label_color(d.parts[i].label);
             if (preview_ && i >= preview_first_new_) colour = glm::mix(colour, glm::vec3(1.0f, 0.86f, 0.35f), 0.6f);
@@ -460,6 +462,7 @@ private:
             else if (s.candidates.empty() && i < s.suggestions.size()) part = &db_->models[s.suggestions[i].model].parts[s.suggestions[i].part];
             if (!part) break;
             thumb_pictures_->push_back(render::shaded_framing({{&part->mesh, render::label_color(part->label)}}, frame));
+            thumb_pictures_->back().outlines = outlines_;
         }
     }
 
@@ -628,6 +631,9 @@ private:
         ImGui::SameLine();
         if (ImGui::Checkbox("eraser", &eraser_)) {}
         register_widget("eraser");
+        ImGui::SameLine();
+        if (ImGui::Checkbox("outlines", &outlines_)) design_dirty_ = gallery_dirty_ = true;
+        register_widget("outlines");
         ImGui::SameLine();
         ImGui::SetNextItemWidth(110);
         float l1 = float(s.lambda1), l2 = float(s.lambda2);
@@ -1049,6 +1055,7 @@ private:
     features::LineImage shadow_;
     std::tuple<uint32_t, float, float> shadow_key_{UINT32_MAX, 0.0f, 0.0f};
     bool canvas_dirty_ = true, design_dirty_ = true, gallery_dirty_ = true;
+    bool outlines_ = false;  // the "outlines" checkbox: the design and thumbnails (and exports) drawn with outlines
     PointerQueue pointer_;
     StrokeInput stroke_input_;
     CanvasArea canvas_area_;

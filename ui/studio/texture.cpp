@@ -15,7 +15,7 @@ TextureSet::TextureSet(gpu::Context& context, uint32_t max_textures)
     si.maxLod = 1.0f;
     VkSampler s = VK_NULL_HANDLE;
     S2D_VK_CHECK(vkCreateSampler(context.device(), &si, nullptr, &s));
-    sampler_ = UniqueSampler(context.device(), s);
+    sampler_ = gpu::UniqueSampler(context.device(), s);
 }
 
 VkDescriptorSet TextureSet::allocate_for(VkImageView view) {

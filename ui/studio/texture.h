@@ -17,8 +17,6 @@
 
 namespace s2d::studio {
 
-using UniqueSampler = gpu::DeviceHandle<VkSampler, vkDestroySampler>;
-
 // A picture as the studio's image pipeline shows it: the descriptor set that samples it and the
 // part of it to show (a tile of an atlas, or all of it).
 struct ShownImage {
@@ -39,7 +37,7 @@ public:
 
 private:
     gpu::Context& context_;
-    UniqueSampler sampler_;
+    gpu::UniqueSampler sampler_;
     gpu::DescriptorSets sets_;  // one combined image sampler, fragment stage
 };
 
