@@ -5,7 +5,10 @@ project(s2d VERSION 0.1.0 LANGUAGES C CXX)
 # Every dependency is a Debian 12 package; see README.md for why each one is here.
 
 option(S2D_WERROR "Treat compiler warnings as errors" OFF)
-option(S2D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# S2D_SANITIZE: "address" (AddressSanitizer with UndefinedBehaviorSanitizer; ON means the
+# same), "thread" (ThreadSanitizer), or OFF. scripts/sanitize.sh builds and runs each.
+set(S2D_SANITIZE OFF CACHE STRING "Sanitizer build: OFF, address (ASan + UBSan) or thread (TSan)")
+set_property(CACHE S2D_SANITIZE PROPERTY STRINGS OFF address thread)
 option(S2D_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(S2D_BUILD_BENCH "Build the Google Benchmark programs" ON)
 set(S2D_DATASETS_DIR "${CMAKE_SOURCE_DIR}/../shared/datasets" CACHE PATH
@@ -38,9 +41,15 @@ find_program(SPIRV_VAL spirv-val REQUIRED)
 include(cmake/S2DWarnings.cmake)
 include(cmake/S2DShaders.cmake)
 
-if(S2D_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+if(S2D_SANITIZE STREQUAL "address" OR S2D_SANITIZE STREQUAL "ON")
+  # Undefined behaviour is an error, not a message the run goes past.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+elseif(S2D_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(S2D_SANITIZE AND NOT S2D_SANITIZE STREQUAL "OFF")
+  message(FATAL_ERROR "S2D_SANITIZE=${S2D_SANITIZE}: use OFF, address or thread")
 endif()
 
 add_subdirectory(shaders)

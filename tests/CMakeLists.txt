@@ -6,12 +6,18 @@ target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_build s2d_retrieval
 target_compile_definitions(s2d_test_support PUBLIC S2D_DATASETS_DIR="${S2D_DATASETS_DIR}")
 
 # One test program per stage; every test runs under the validation layer (support/gpu_test.h).
+# LABELS: CTest labels for its tests ("threads": what scripts/sanitize.sh thread runs).
 function(s2d_add_test name)
+  cmake_parse_arguments(ARG "" "" "LABELS" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE s2d_test_support GTest::gtest_main)
   s2d_set_warnings(${name})
+  set(labels "")
+  if(ARG_LABELS)
+    set(labels LABELS "${ARG_LABELS}")
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+                       PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime" ${labels})
 endfunction()
 
 # A program whose tests share one expensive fixture (a corpus it builds) runs as one CTest
@@ -36,7 +42,7 @@ s2d_add_test(database_import_test)
 s2d_add_test(database_store_test)
 s2d_add_test(database_generator_test)
 s2d_add_test(database_sources_test)
-s2d_add_test(database_progressive_test)
+s2d_add_test(database_progressive_test LABELS threads)
 s2d_add_test(view_build_gpu_test)
 s2d_add_test_program(describe_test)
 s2d_add_test(render_shaded_test)
@@ -46,8 +52,10 @@ s2d_add_test_program(assembly_test)
 s2d_add_test_program(session_test)
 s2d_add_test(studio_input_test)
 target_link_libraries(studio_input_test PRIVATE s2d_studio)
-s2d_add_test(studio_background_test)
+s2d_add_test(studio_background_test LABELS threads)
 target_link_libraries(studio_background_test PRIVATE s2d_studio)
+s2d_add_test(studio_retrieval_worker_test LABELS threads)
+target_link_libraries(studio_retrieval_worker_test PRIVATE s2d_studio)
 target_compile_definitions(session_test PRIVATE S2D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/xdg-runtime")

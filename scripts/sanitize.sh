@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Builds s2d with a sanitizer into build-<kind>/ and runs tests under it:
+#   scripts/sanitize.sh address   AddressSanitizer + UndefinedBehaviorSanitizer, the whole suite
+#   scripts/sanitize.sh thread    ThreadSanitizer, the tests labelled "threads" (the studio's
+#                                 retrieval worker and background task, the progressive build
+#                                 on its own thread)
+# A report fails the test it came from. What is suppressed, and why, is in tests/sanitizers/.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+kind=${1:?usage: sanitize.sh address|thread}
+build=${S2D_BUILD_DIR:-$root/build-$kind}
+supp="$root/tests/sanitizers"
+# -O1: sanitized code near full speed at a fraction of the optimiser's compile time; -g1: line
+# numbers in the reports without full debug information (both matter on CI's 2 cores).
+flags="-O1 -g1"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags" \
+      -DS2D_SANITIZE="$kind" -DS2D_BUILD_BENCH=OFF -DS2D_WERROR=ON >/dev/null
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
+case "$kind" in
+  address)
+    cmake --build "$build" -j "$(nproc)"
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=23:strict_string_checks=1:detect_stack_use_after_return=1"
+    export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
+    cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 1800
+    ;;
+  thread)
+    cmake --build "$build" -j "$(nproc)" --target database_progressive_test studio_background_test studio_retrieval_worker_test
+    export TSAN_OPTIONS="halt_on_error=1:exitcode=66:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
+    cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 1800 -L threads
+    ;;
+  *) echo "sanitize: unknown sanitizer '$kind' (address, thread)" >&2; exit 2 ;;
+esac
