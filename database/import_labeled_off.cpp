@@ -16,7 +16,7 @@ namespace s2d::database {
 
 std::vector<std::string> read_psb_labels(const std::filesystem::path& path, size_t face_count) {
     const std::string name = path.string();
-    std::istringstream in(io::read_file(path));
+    std::istringstream in(io::read_text_file(path));
     std::vector<std::string> labels(face_count);
     std::vector<size_t> labelled_at(face_count, 0);
     std::string label_line, faces_line;
@@ -56,7 +56,7 @@ std::vector<std::string> read_psb_labels(const std::filesystem::path& path, size
 
 std::vector<std::string> read_coseg_labels(const std::filesystem::path& path, size_t face_count, const std::map<int, std::string>& names) {
     const std::string name = path.string();
-    std::istringstream in(io::read_file(path));
+    std::istringstream in(io::read_text_file(path));
     std::vector<std::string> labels;
     std::string token;
     size_t line = 0;

@@ -7,6 +7,7 @@
 
 #include "engine/io/atomic_file.h"
 #include "engine/io/byte_stream.h"
+#include "engine/io/json_file.h"
 #include "engine/io/section_file.h"
 
 namespace s2d::database {
@@ -145,12 +146,8 @@ Database read_database(const std::filesystem::path& path) {
                             "sources with `s2d build SOURCES --out " + path.string() + "`, or `s2d default-database --rebuild` for the default database");
     Database db;
     const std::vector<uint8_t>& meta = file.get("meta");
-    nlohmann::json meta_json;
-    try {
-        meta_json = nlohmann::json::parse(meta.begin(), meta.end());
-    } catch (const nlohmann::json::parse_error& e) {
-        throw io::FileError(path.string() + ": section meta is not valid JSON (" + e.what() + ")");
-    }
+    const nlohmann::json meta_json =
+        io::parse_json(std::string_view(reinterpret_cast<const char*>(meta.data()), meta.size()), path.string() + ": section meta");
     db.meta = meta_from_json(meta_json, path.string());
     db.models = decode_models(file.get("models"), path.string());
     if (file.has("views")) {

@@ -1,5 +1,8 @@
 #include "engine/features/strokes.h"
 
+#include "engine/io/atomic_file.h"
+#include "engine/io/json_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -20,9 +23,9 @@ constexpr float kAbsurdFactor = 10.0f;
 Sketch parse_sketch(const std::string& text, const std::string& origin) {
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        fail(origin, std::string("not valid JSON (") + e.what() + ")");
+        j = io::parse_json(text, origin);
+    } catch (const io::FileError& e) {
+        throw SketchError(e.what());
     }
     if (!j.is_object()) fail(origin, "expected a JSON object");
     if (j.value("format", "") != "s2d-strokes") fail(origin, "not an s2d stroke file (\"format\" must be \"s2d-strokes\")");
@@ -79,12 +82,14 @@ Sketch parse_sketch(const std::string& text, const std::string& origin) {
 }
 
 Sketch read_sketch(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SketchError(path.string() + ": cannot open file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (ss.str().empty()) throw SketchError(path.string() + ": file is empty");
-    return parse_sketch(ss.str(), path.string());
+    std::string text;
+    try {
+        text = io::read_text_file(path);
+    } catch (const io::FileError& e) {
+        throw SketchError(e.what());
+    }
+    if (text.empty()) throw SketchError(path.string() + ": file is empty");
+    return parse_sketch(text, path.string());
 }
 
 std::string sketch_to_json(const Sketch& sketch) {

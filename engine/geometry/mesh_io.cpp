@@ -16,7 +16,14 @@ MeshError::MeshError(const std::string& file, size_t line, const std::string& wh
 
 namespace {
 
+// Meshes of a few million triangles are real; a file past this is refused before it is read.
+constexpr std::uintmax_t kMostMeshBytes = std::uintmax_t(256) << 20;
+
 std::string read_whole(const std::filesystem::path& path) {
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    if (!ec && bytes > kMostMeshBytes)
+        throw MeshError(path.string(), 0, std::to_string(bytes) + " bytes, more than s2d reads from a mesh file (256 MiB)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw MeshError(path.string(), 0, "cannot open file");
     std::ostringstream ss;

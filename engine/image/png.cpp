@@ -27,6 +27,11 @@ void write_png(const std::filesystem::path& path, const Image8& image) {
 
 Image8 read_image(const std::filesystem::path& path, int channels) {
     int w = 0, h = 0, c = 0;
+    // The size from the header first: a picture that claims more pixels is refused before
+    // anything is allocated for it.
+    if (stbi_info(path.string().c_str(), &w, &h, &c) && int64_t(w) * int64_t(h) > kMostImagePixels)
+        throw std::runtime_error(path.string() + ": " + std::to_string(w) + " x " + std::to_string(h) +
+                                 " pixels: too large (s2d reads pictures of at most 8192 x 8192)");
     unsigned char* data = stbi_load(path.string().c_str(), &w, &h, &c, channels);
     if (!data) throw std::runtime_error(path.string() + ": cannot read image (" + std::string(stbi_failure_reason()) + ")");
     Image8 out(w, h, channels);

@@ -23,6 +23,8 @@ struct Image8 {
 // Writes a PNG; throws std::runtime_error naming the path when it cannot.
 void write_png(const std::filesystem::path& path, const Image8& image);
 // Reads a PNG (or any format stb_image reads) as `channels` channels; throws naming the path.
+// The most pixels read_image accepts (8192 x 8192).
+constexpr int64_t kMostImagePixels = int64_t(8192) * 8192;
 Image8 read_image(const std::filesystem::path& path, int channels);
 
 // A line mask (255 = line) as a drawing: dark lines on white paper.

@@ -51,7 +51,12 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
     write_file_atomically(path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
-std::string read_file(const std::filesystem::path& path) {
+std::string read_file(const std::filesystem::path& path, std::uintmax_t most_bytes) {
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    if (!ec && bytes > most_bytes)
+        throw FileError(path.string() + ": " + std::to_string(bytes) + " bytes, more than s2d reads from such a file (" +
+                        std::to_string(most_bytes >> 20) + " MiB)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw FileError(path.string() + ": cannot open file");
     std::ostringstream ss;

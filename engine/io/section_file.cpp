@@ -1,5 +1,9 @@
 #include "engine/io/section_file.h"
 
+#include <algorithm>
+#include <cstring>
+#include <memory>
+
 #include <zstd.h>
 
 #include "engine/io/byte_stream.h"
@@ -47,6 +51,40 @@ void SectionFile::write(const std::filesystem::path& path, const char magic[4], 
     write_file_atomically(path, bytes);
 }
 
+namespace {
+
+// Decompresses a section, growing the buffer with what actually comes out (doubling, from 1
+// MiB), so a header or a frame that claims gigabytes it does not hold costs no more memory
+// than the data there; more or less data than `claimed` is an error.
+std::vector<uint8_t> inflate(std::span<const uint8_t> stored, uint64_t claimed, const std::string& what) {
+    std::unique_ptr<ZSTD_DCtx, size_t (*)(ZSTD_DCtx*)> context(ZSTD_createDCtx(), ZSTD_freeDCtx);
+    if (!context) throw FileError(what + ": no memory to decompress it");
+    std::vector<uint8_t> out;
+    ZSTD_inBuffer in{stored.data(), stored.size(), 0};
+    size_t produced = 0;
+    for (;;) {
+        if (produced == out.size()) {
+            // One byte past the claim, so a section holding more than it claims is caught.
+            const uint64_t next = std::min<uint64_t>(claimed + 1, std::max<uint64_t>(2 * out.size(), uint64_t(1) << 20));
+            if (next <= out.size()) throw FileError(what + ": holds more than the " + std::to_string(claimed) + " bytes it claims");
+            out.resize(size_t(next));
+        }
+        ZSTD_outBuffer o{out.data(), out.size(), produced};
+        const size_t left = ZSTD_decompressStream(context.get(), &o, &in);
+        if (ZSTD_isError(left)) throw FileError(what + " does not decompress (" + ZSTD_getErrorName(left) + ")");
+        produced = o.pos;
+        if (produced > claimed) throw FileError(what + ": holds more than the " + std::to_string(claimed) + " bytes it claims");
+        if (left == 0) break;                                     // the frame is complete
+        if (in.pos == in.size && o.pos < o.size) throw FileError(what + " is cut short (it claims " + std::to_string(claimed) + " bytes)");
+    }
+    if (produced != claimed)
+        throw FileError(what + " claims " + std::to_string(claimed) + " bytes but holds " + std::to_string(produced));
+    out.resize(produced);
+    return out;
+}
+
+}  // namespace
+
 SectionFile SectionFile::read(const std::filesystem::path& path, const char magic[4], uint32_t newest_version, uint32_t* version_out) {
     const std::string name = path.string();
     std::string data = read_file(path);
@@ -85,9 +123,7 @@ SectionFile SectionFile::read(const std::filesystem::path& path, const char magi
                             ", the file has " + std::to_string(bytes.size()));
         std::span<const uint8_t> stored = bytes.subspan(size_t(e.offset), size_t(e.stored));
         if (checksum(stored) != e.sum) throw FileError(name + ": section " + e.name + " is damaged (checksum mismatch)");
-        std::vector<uint8_t> raw(size_t(e.raw));
-        size_t n = ZSTD_decompress(raw.data(), raw.size(), stored.data(), stored.size());
-        if (ZSTD_isError(n) || n != e.raw) throw FileError(name + ": section " + e.name + " does not decompress");
+        std::vector<uint8_t> raw = inflate(stored, e.raw, name + ": section " + e.name);
         file.sections_[e.name] = std::move(raw);
     }
     return file;

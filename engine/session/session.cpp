@@ -7,6 +7,7 @@
 #include "engine/assembly/fit.h"
 #include "engine/contours/view_sphere.h"
 #include "engine/io/atomic_file.h"
+#include "engine/io/json_file.h"
 #include "engine/retrieval/suggestions.h"
 
 namespace s2d::session {
@@ -358,7 +359,7 @@ Session Session::load(const std::filesystem::path& path, const retrieval::Retrie
         std::filesystem::path backup = path.string() + ".autosave";
         if (path.extension() != ".autosave" && std::filesystem::exists(backup)) {
             try {
-                json a = json::parse(io::read_file(backup));
+                json a = io::read_json_file(backup);
                 msg += "; its autosave " + backup.string() + " (" + std::to_string(a.value("steps", json::array()).size()) +
                        " steps) can be opened instead";
             } catch (const std::exception&) {
@@ -369,10 +370,10 @@ Session Session::load(const std::filesystem::path& path, const retrieval::Retrie
     };
     json file;
     try {
-        file = json::parse(io::read_file(path));
+        file = io::parse_json(io::read_text_file(path), path.string());
     } catch (const io::FileError& e) {
-        throw SessionError(e.what());
-    } catch (const json::exception&) {
+        // Unreadable or too large: said as it is; not JSON: damaged, and the autosave is offered.
+        if (std::string(e.what()).find("not valid JSON") == std::string::npos) throw SessionError(e.what());
         throw refuse("damaged or truncated (not complete JSON)");
     }
     if (!file.is_object() || file.value("format", "") != "s2d-session") throw refuse("not an s2d session file");
