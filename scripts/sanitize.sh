@@ -27,6 +27,10 @@ case "$kind" in
   thread)
     cmake --build "$build" -j "$(nproc)" --target database_progressive_test studio_background_test studio_retrieval_worker_test
     export TSAN_OPTIONS="halt_on_error=1:exitcode=66:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
+    # OpenMP loops run on one thread here: GCC's libgomp synchronises its pool with futexes
+    # ThreadSanitizer cannot see (every parallel loop would report races that are not there),
+    # and Debian 12's LLVM OpenMP ships without Archer, the tool that would tell it.
+    export OMP_NUM_THREADS=1
     cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 1800 -L threads
     ;;
   *) echo "sanitize: unknown sanitizer '$kind' (address, thread)" >&2; exit 2 ;;
