@@ -45,6 +45,9 @@ if(S2D_SANITIZE STREQUAL "address" OR S2D_SANITIZE STREQUAL "ON")
   # Undefined behaviour is an error, not a message the run goes past.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Every program keeps the libraries it loads (engine/gpu/keep_libraries_loaded.cpp says why).
+  add_library(s2d_keep_libraries_loaded OBJECT engine/gpu/keep_libraries_loaded.cpp)
+  link_libraries(s2d_keep_libraries_loaded)
 elseif(S2D_SANITIZE STREQUAL "thread")
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)

@@ -30,7 +30,7 @@ glm::vec2 apply(const Affine& m, glm::vec2 p) {
 // whitespace and commas separate them, and a sign or a second point starts a new one.
 class NumberReader {
 public:
-    NumberReader(const std::string& text, std::string where) : s_(text), where_(std::move(where)) {}
+    NumberReader(std::string text, std::string where) : s_(std::move(text)), where_(std::move(where)) {}
 
     void skip_separators() {
         while (i_ < s_.size() && (std::isspace(static_cast<unsigned char>(s_[i_])) || s_[i_] == ',')) ++i_;
@@ -79,7 +79,9 @@ public:
     [[noreturn]] void fail(const std::string& what) const { throw SketchError(where_ + ": " + what); }
 
 private:
-    const std::string& s_;
+    // A copy: callers pass attribute values (const char*), whose std::string temporary would not
+    // outlive the constructor (AddressSanitizer found the reader reading it after its scope).
+    std::string s_;
     std::string where_;
     size_t i_ = 0;
 };
