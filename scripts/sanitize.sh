@@ -16,6 +16,8 @@ flags="-O1 -g1"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags" \
       -DS2D_SANITIZE="$kind" -DS2D_BUILD_BENCH=OFF -DS2D_WERROR=ON >/dev/null
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
+# The CLI tests' hang limit (tests/cli/expect.cmake), for code running several times slower.
+export S2D_TEST_TIMEOUT=900
 case "$kind" in
   address)
     cmake --build "$build" -j "$(nproc)"

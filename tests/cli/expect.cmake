@@ -1,5 +1,10 @@
 # Runs COMMAND; passes when its exit code is EXPECT_EXIT and its output matches EXPECT_REGEX.
-execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+# A command that hangs fails after 120 s, or $S2D_TEST_TIMEOUT (sanitizer builds run slower).
+set(timeout 120)
+if(DEFINED ENV{S2D_TEST_TIMEOUT})
+  set(timeout $ENV{S2D_TEST_TIMEOUT})
+endif()
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT ${timeout})
 message("exit ${code}\n--- stdout\n${out}--- stderr\n${err}")
 if(NOT "${code}" STREQUAL "${EXPECT_EXIT}")
   message(FATAL_ERROR "expected exit code ${EXPECT_EXIT}, got ${code}")
