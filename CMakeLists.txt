@@ -9,6 +9,9 @@ option(S2D_WERROR "Treat compiler warnings as errors" OFF)
 # same), "thread" (ThreadSanitizer), or OFF. scripts/sanitize.sh builds and runs each.
 set(S2D_SANITIZE OFF CACHE STRING "Sanitizer build: OFF, address (ASan + UBSan) or thread (TSan)")
 set_property(CACHE S2D_SANITIZE PROPERTY STRINGS OFF address thread)
+# S2D_FUZZ: the libFuzzer targets of tests/fuzz (clang only), every library instrumented for
+# coverage and built with AddressSanitizer + UndefinedBehaviorSanitizer. scripts/fuzz.sh runs them.
+option(S2D_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(S2D_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(S2D_BUILD_BENCH "Build the Google Benchmark programs" ON)
 set(S2D_DATASETS_DIR "${CMAKE_SOURCE_DIR}/../shared/datasets" CACHE PATH
@@ -41,6 +44,20 @@ find_program(SPIRV_VAL spirv-val REQUIRED)
 include(cmake/S2DWarnings.cmake)
 include(cmake/S2DShaders.cmake)
 
+if(S2D_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "S2D_FUZZ needs clang (libFuzzer): CC=clang CXX=clang++ cmake ...")
+  endif()
+  # Coverage feedback for the fuzzer in every library it drives; the targets link libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  # At -O1 and instrumented, clang cannot vectorise the `omp simd` loops, and says so.
+  add_compile_options(-Wno-pass-failed)
+  add_compile_definitions(FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
+  # Fuzzing builds take wrong checksums (io::kChecksumsRefuse): no test may run on them.
+  set(S2D_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+  set(S2D_BUILD_BENCH OFF CACHE BOOL "" FORCE)
+  set(S2D_SANITIZE address CACHE STRING "" FORCE)
+endif()
 if(S2D_SANITIZE STREQUAL "address" OR S2D_SANITIZE STREQUAL "ON")
   # Undefined behaviour is an error, not a message the run goes past.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -71,4 +88,7 @@ if(S2D_BUILD_TESTS)
 endif()
 if(S2D_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(S2D_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

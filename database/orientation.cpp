@@ -137,11 +137,16 @@ AxisFrame infer_frame(const geometry::Mesh& mesh, const std::vector<std::string>
 OrientationOverrides read_orientation_overrides(const std::filesystem::path& path) {
     const std::string name = path.string();
     nlohmann::json j = io::read_json_file(path);
+    if (!j.is_object()) throw std::runtime_error(name + ": expected an object of models, {\"Table/145\": {\"up\": \"-z\", \"front\": \"+x\"}}");
     OrientationOverrides out;
     for (auto& [model, entry] : j.items()) {
         AxisFrame f;
-        auto up = parse_signed_axis(entry.value("up", ""));
-        auto front = parse_signed_axis(entry.value("front", ""));
+        auto axis = [&](const char* key) -> std::optional<glm::vec3> {
+            if (!entry.is_object() || !entry.contains(key) || !entry[key].is_string()) return std::nullopt;
+            return parse_signed_axis(entry[key].get<std::string>());
+        };
+        auto up = axis("up");
+        auto front = axis("front");
         if (!up || !front) throw std::runtime_error(name + ": " + model + " needs \"up\" and \"front\" as +x, -y, ...");
         if (glm::dot(*up, *front) != 0.0f) throw std::runtime_error(name + ": " + model + ": up and front must differ in axis");
         f.up = *up;

@@ -18,6 +18,7 @@
 #include "engine/io/json_file.h"
 #include "engine/io/section_file.h"
 #include "engine/session/script.h"
+#include "database/orientation.h"
 
 namespace s2d {
 namespace {
@@ -157,6 +158,34 @@ TEST(HostileInput, ADatabaseWhoseSectionsClaimGigabytes) {
     EXPECT_LT(mib, kBoundMiB);
     // Through the database reader too, with its own message.
     EXPECT_LT(refused([&] { database::read_database(path); }, {"claims.s2db"}), kBoundMiB);
+}
+
+// What the fuzz targets found (tests/fuzz/regressions/), kept here too so the plain suite
+// catches them without clang.
+TEST(HostileInput, FoundByFuzzing_APngChunkClaimingAGigabyte) {
+    // stb_image grew its buffer to the IDAT chunk's claimed length (1.19 GB for 70 bytes).
+    const auto path = dir() / "idat-claims.png";
+    io::write_file_atomically(path, io::read_file(std::filesystem::path(S2D_SOURCE_DIR) / "tests/fuzz/regressions/fuzz_line_picture/idat-claims-a-gigabyte.png"));
+    const double mib = refused([&] { image::read_image(path, 1); }, {"idat-claims.png", "damaged PNG", "claims"});
+    EXPECT_LT(mib, kBoundMiB);
+}
+
+TEST(HostileInput, FoundByFuzzing_NumbersPastADouble) {
+    // nlohmann's out_of_range escaped the readers without the file's name.
+    const auto path = dir() / "overflow.json";
+    io::write_file_atomically(path, std::string(R"({"format": "s2d-strokes", "version": 1, "strokes": [{"points": [[1e400, 1]]}]})"));
+    refused([&] { features::read_sketch(path); }, {"overflow.json", "out of range"});
+}
+
+TEST(HostileInput, FoundByFuzzing_JsonOfTheWrongShape) {
+    // A string where an object belongs: nlohmann's type_error escaped without the file's name.
+    const auto path = dir() / "shape.json";
+    io::write_file_atomically(path, std::string(R"("")"));
+    refused([&] { database::read_orientation_overrides(path); }, {"shape.json", "expected an object"});
+    io::write_file_atomically(path, std::string(R"({"format": 7, "version": 1, "strokes": []})"));
+    refused([&] { features::read_sketch(path); }, {"shape.json"});
+    io::write_file_atomically(path, std::string(R"({"format": ["s2d-design-script"], "steps": []})"));
+    refused([&] { session::read_script(path); }, {"shape.json"});
 }
 
 }  // namespace

@@ -62,7 +62,6 @@ private:
     gpu::GpuTimer timer_;
     gpu::Image color_;
     gpu::Image depth_image_;
-    int target_views_ = 0;
     uint32_t target_width_ = 0, target_height_ = 0, target_layers_ = 0;
     gpu::Buffer vertex_buffer_, index_buffer_, boundary_buffer_, crease_buffer_, view_buffer_;
     gpu::Buffer perview_buffer_, segment_buffer_, counter_buffer_, counter_readback_, pixel_readback_;

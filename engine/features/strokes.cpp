@@ -20,7 +20,7 @@ constexpr float kAbsurdFactor = 10.0f;
 
 }  // namespace
 
-Sketch parse_sketch(const std::string& text, const std::string& origin) {
+Sketch parse_sketch(const std::string& text, const std::string& origin) try {
     nlohmann::json j;
     try {
         j = io::parse_json(text, origin);
@@ -79,6 +79,10 @@ Sketch parse_sketch(const std::string& text, const std::string& origin) {
         ++si;
     }
     return sketch;
+} catch (const nlohmann::json::exception& e) {
+    // A value of the wrong type where the checks above do not look (nlohmann's value() and
+    // get() throw their own errors): refused like any other damage, naming the file.
+    throw SketchError(origin + ": " + e.what());
 }
 
 Sketch read_sketch(const std::filesystem::path& path) {

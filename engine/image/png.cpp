@@ -25,19 +25,46 @@ void write_png(const std::filesystem::path& path, const Image8& image) {
     io::write_file_atomically(path, bytes);
 }
 
+namespace {
+
+// stb_image grows its buffer to what a PNG chunk claims before it looks for the bytes, so a
+// chunk that claims a gigabyte costs a gigabyte: every chunk must fit in the file before stb
+// sees it. (Other formats stb reads have no such length fields.)
+void check_png_chunks(std::span<const uint8_t> bytes, const std::string& name) {
+    static const uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (bytes.size() < 8 || !std::equal(signature, signature + 8, bytes.begin())) return;
+    size_t at = 8;
+    while (at + 8 <= bytes.size()) {
+        const uint64_t length = uint64_t(bytes[at]) << 24 | uint64_t(bytes[at + 1]) << 16 | uint64_t(bytes[at + 2]) << 8 | bytes[at + 3];
+        const std::string type(reinterpret_cast<const char*>(bytes.data() + at + 4), 4);
+        if (length + 12 > bytes.size() - at)
+            throw std::runtime_error(name + ": damaged PNG: chunk '" + type + "' at byte " + std::to_string(at) + " claims " +
+                                     std::to_string(length) + " bytes, the file has " + std::to_string(bytes.size() - at - 12) + " left");
+        at += size_t(length) + 12;
+        if (type == "IEND") return;
+    }
+}
+
+}  // namespace
+
 Image8 read_image(const std::filesystem::path& path, int channels) {
+    const std::string name = path.string();
+    const std::string file = io::read_file(path, kMostImageFileBytes);
+    const std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(file.data()), file.size());
+    check_png_chunks(bytes, name);
+    if (bytes.size() > size_t(INT32_MAX)) throw std::runtime_error(name + ": too large to read as a picture");
     int w = 0, h = 0, c = 0;
     // The size from the header first: a picture that claims more pixels is refused before
     // anything is allocated for it.
-    if (stbi_info(path.string().c_str(), &w, &h, &c) && int64_t(w) * int64_t(h) > kMostImagePixels)
-        throw std::runtime_error(path.string() + ": " + std::to_string(w) + " x " + std::to_string(h) +
+    if (stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &c) && int64_t(w) * int64_t(h) > kMostImagePixels)
+        throw std::runtime_error(name + ": " + std::to_string(w) + " x " + std::to_string(h) +
                                  " pixels: too large (s2d reads pictures of at most 8192 x 8192)");
-    unsigned char* data = stbi_load(path.string().c_str(), &w, &h, &c, channels);
-    if (!data) throw std::runtime_error(path.string() + ": cannot read image (" + std::string(stbi_failure_reason()) + ")");
+    unsigned char* data = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &c, channels);
+    if (!data) throw std::runtime_error(name + ": cannot read image (" + std::string(stbi_failure_reason()) + ")");
     Image8 out(w, h, channels);
     std::copy(data, data + out.pixels.size(), out.pixels.begin());
     stbi_image_free(data);
-    if (w == 0 || h == 0) throw std::runtime_error(path.string() + ": image has zero size");
+    if (w == 0 || h == 0) throw std::runtime_error(name + ": image has zero size");
     return out;
 }
 

@@ -25,6 +25,8 @@ void write_png(const std::filesystem::path& path, const Image8& image);
 // Reads a PNG (or any format stb_image reads) as `channels` channels; throws naming the path.
 // The most pixels read_image accepts (8192 x 8192).
 constexpr int64_t kMostImagePixels = int64_t(8192) * 8192;
+// The largest picture file read_image reads (an 8192 x 8192 RGBA PNG stored raw is 256 MiB).
+constexpr std::uintmax_t kMostImageFileBytes = std::uintmax_t(272) << 20;
 Image8 read_image(const std::filesystem::path& path, int channels);
 
 // A line mask (255 = line) as a drawing: dark lines on white paper.

@@ -21,6 +21,9 @@ nlohmann::json parse_json(std::string_view text, const std::string& origin) {
         throw FileError(origin + ": nested more than " + std::to_string(kMostJsonDepth) + " deep, deeper than any s2d file");
     } catch (const nlohmann::json::parse_error& e) {
         throw FileError(origin + ": not valid JSON (" + e.what() + ")");
+    } catch (const nlohmann::json::out_of_range& e) {
+        // A number past what a double holds (1e400): JSON allows it, s2d's files never have one.
+        throw FileError(origin + ": a number out of range (" + e.what() + ")");
     }
 }
 

@@ -18,8 +18,9 @@ using nlohmann::json;
 std::string describe_state(const Session& s) {
     const SessionState& st = s.state();
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%zu strokes, %zu candidates (retrieval %.1f ms), design %zu parts, %zu suggestions",
-                  st.sketch.strokes.size(), st.candidates.size(), st.last_retrieval_ms, st.design.parts.size(), st.suggestions.size());
+    std::snprintf(buf, sizeof buf, "%zu strokes, %zu candidates (retrieval %.1f ms), design %zu parts, %zu suggestions; session at step %zu of %zu",
+                  st.sketch.strokes.size(), st.candidates.size(), st.last_retrieval_ms, st.design.parts.size(), st.suggestions.size(),
+                  s.cursor(), s.steps().size());
     return buf;
 }
 
@@ -110,7 +111,7 @@ std::vector<json> expand(const Session& s, const json& step, const std::filesyst
 
 }  // namespace
 
-json read_script(const std::filesystem::path& path) {
+json read_script(const std::filesystem::path& path) try {
     json j;
     try {
         j = io::read_json_file(path);
@@ -127,6 +128,10 @@ json read_script(const std::filesystem::path& path) {
     if (format == "s2d-session")
         for (size_t i = j.value("cursor", steps.size()); i < j["steps"].size(); ++i) steps.push_back({{"op", "undo"}});
     return steps;
+} catch (const nlohmann::json::exception& e) {
+    // A value of the wrong type where the checks above do not look (nlohmann's value() and
+    // get() throw their own errors): refused like any other damage, naming the file.
+    throw SessionError(path.string() + ": " + e.what());
 }
 
 void export_all(const Session& session, const std::filesystem::path& dir, const std::string& name, render::ShadedPainter& painter) {

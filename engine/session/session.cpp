@@ -353,7 +353,7 @@ void Session::autosave() const {
     if (!options_.autosave.empty()) save(options_.autosave);
 }
 
-Session Session::load(const std::filesystem::path& path, const retrieval::RetrievalIndex& index, SessionOptions options) {
+Session Session::load(const std::filesystem::path& path, const retrieval::RetrievalIndex& index, SessionOptions options) try {
     auto refuse = [&](const std::string& why) -> SessionError {
         std::string msg = path.string() + ": " + why;
         std::filesystem::path backup = path.string() + ".autosave";
@@ -384,7 +384,7 @@ Session Session::load(const std::filesystem::path& path, const retrieval::Retrie
     std::string stored = file.value("checksum", "");
     json body = file;
     body.erase("checksum");
-    if (stored != hex64(text_checksum(body.dump()))) throw refuse("damaged (checksum mismatch)");
+    if (io::kChecksumsRefuse && stored != hex64(text_checksum(body.dump()))) throw refuse("damaged (checksum mismatch)");
     if (!file.contains("database") || file["database"].value("fingerprint", "") != database_fingerprint(index.db()))
         throw refuse("made with another database (fingerprints differ)");
     if (!file.contains("steps") || !file["steps"].is_array()) throw refuse("has no steps");
@@ -402,6 +402,10 @@ Session Session::load(const std::filesystem::path& path, const retrieval::Retrie
     s.cursor_ = cursor;
     s.options_.autosave = options.autosave;
     return s;
+} catch (const nlohmann::json::exception& e) {
+    // A value of the wrong type where the checks above do not look (nlohmann's value() and
+    // get() throw their own errors): refused like any other damage, naming the file.
+    throw SessionError(path.string() + ": " + e.what());
 }
 
 Session Session::replay(const retrieval::RetrievalIndex& index, const std::vector<json>& steps, size_t cursor, SessionOptions options) {

@@ -1,0 +1,136 @@
+// Writes the seed corpora that come from s2d's own writers (corpus/README.md lists which), so
+// every seed is a well-formed file of its kind: `make_seeds CORPUS_DIR`. The hand-written seeds
+// (strokes, SVG, label maps, orientation overrides, .seg files) are kept as they are.
+#include <cstdio>
+#include <fstream>
+
+#include "engine/database/store.h"
+#include "engine/geometry/gltf_io.h"
+#include "engine/geometry/mesh_io.h"
+#include "engine/image/png.h"
+#include "engine/index/vocabulary_file.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/section_file.h"
+#include "engine/session/script.h"
+#include "tests/fuzz/fuzz_database.h"
+#include "tests/fuzz/fuzz_input.h"
+#include "tests/support/small_views.h"
+
+namespace fs = std::filesystem;
+using namespace s2d;
+
+namespace {
+
+void write_text(const fs::path& path, const std::string& text) {
+    fs::create_directories(path.parent_path());
+    io::write_file_atomically(path, text);
+}
+
+std::string bytes_of(const fs::path& path) { return io::read_file(path); }
+
+// A model's parts as one mesh whose groups are the part labels.
+geometry::Mesh whole_mesh(const database::Model& m) {
+    geometry::Mesh all;
+    for (const database::Part& p : m.parts) {
+        geometry::Mesh part = p.mesh;
+        part.group_names = {p.label};
+        part.face_groups.assign(part.faces.size(), 0);
+        geometry::append(all, part);
+    }
+    return all;
+}
+
+std::string off_text(const geometry::Mesh& mesh) {
+    std::string s = "OFF\n" + std::to_string(mesh.positions.size()) + " " + std::to_string(mesh.faces.size()) + " 0\n";
+    for (const auto& p : mesh.positions) s += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+    for (const auto& f : mesh.faces) s += "3 " + std::to_string(f.x) + " " + std::to_string(f.y) + " " + std::to_string(f.z) + "\n";
+    return s;
+}
+
+// Labeled PSB labels: a label line, then the 1-based faces of that label.
+std::string psb_labels_text(const geometry::Mesh& mesh) {
+    std::string s;
+    for (uint32_t g = 0; g < mesh.group_names.size(); ++g) {
+        s += mesh.group_names[g] + "\n";
+        for (size_t f = 0; f < mesh.faces.size(); ++f)
+            if (mesh.face_groups[f] == g) s += std::to_string(f + 1) + " ";
+        s += "\n";
+    }
+    return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: make_seeds CORPUS_DIR\n");
+        return 2;
+    }
+    const fs::path out = argv[1];
+    const retrieval::RetrievalIndex& index = fuzz::fuzz_index();
+    const database::Database& db = index.db();
+    const std::string sep(fuzz::kPartSeparator);
+
+    // Meshes: the smallest generated model whole (OFF, OBJ, glTF, glb, OFF + labels).
+    const database::Model* smallest = &db.models[0];
+    for (const auto& m : db.models)
+        if (whole_mesh(m).faces.size() < whole_mesh(*smallest).faces.size()) smallest = &m;
+    const geometry::Mesh mesh = whole_mesh(*smallest);
+    write_text(out / "fuzz_off/model.off", off_text(mesh));
+    fs::create_directories(out / "fuzz_obj");
+    geometry::write_obj(out / "fuzz_obj/model.obj", mesh);
+    std::vector<geometry::NamedMesh> nodes;
+    for (const auto& p : smallest->parts) nodes.push_back({p.label, p.mesh});
+    fs::create_directories(out / "fuzz_gltf");
+    fs::create_directories(out / "fuzz_glb");
+    geometry::write_gltf(out / "fuzz_gltf/model.gltf", nodes, {{"s2d_class", database::class_name(smallest->object_class)}});
+    geometry::write_gltf(out / "fuzz_glb/model.glb", nodes, {{"s2d_class", database::class_name(smallest->object_class)}});
+    write_text(out / "fuzz_labeled_off/model.off+lab", off_text(mesh) + sep + psb_labels_text(mesh));
+
+    // A database of two models, whole and as its raw sections; a vocabulary.
+    database::Database two;
+    two.meta = db.meta;
+    two.models = {db.models[0], db.models[1]};
+    const fs::path scratch = fuzz::scratch_folder() / "seed.s2db";
+    database::write_database(scratch, two);
+    write_text(out / "fuzz_s2db/two-models.s2db", bytes_of(scratch));
+    io::SectionFile sections = io::SectionFile::read(scratch, "S2DB", database::kDatabaseFormatVersion);
+    auto raw = [&](const char* name) {
+        const auto& b = sections.get(name);
+        return std::string(b.begin(), b.end());
+    };
+    write_text(out / "fuzz_s2db_sections/two-models", raw("meta") + sep + raw("models"));
+    two.views = database::build_view_data(two.models, testing::small_view_params(2, 64, 8, 2000, 2));
+    database::write_database(scratch, two);  // with small views: 2 directions, 64 px, 8 words
+    sections = io::SectionFile::read(scratch, "S2DB", database::kDatabaseFormatVersion);
+    write_text(out / "fuzz_s2db_sections/with-views", raw("meta") + sep + raw("models") + sep + raw("views"));
+    fs::create_directories(out / "fuzz_s2dv");
+    index::write_vocabulary(out / "fuzz_s2dv/sketch.s2dv", db.views->vocabularies[0]);
+
+    // A line picture: a square and its diagonal, dark on white, as the PNG a scanner gives.
+    const int size = 64;
+    std::vector<uint8_t> mask(size * size, 0);
+    for (int i = 8; i < 56; ++i) mask[8 * size + i] = mask[55 * size + i] = mask[i * size + 8] = mask[i * size + 55] = mask[i * size + i] = 255;
+    fs::create_directories(out / "fuzz_line_picture");
+    image::write_png(out / "fuzz_line_picture/square.png", image::mask_to_drawing(mask, size));
+
+    // A design script and the session it makes.
+    const std::string script = R"({"format": "s2d-design-script", "version": 1, "steps": [
+  {"op": "class", "class": "chair"}, {"op": "view", "azimuth": 30, "elevation": 20},
+  {"op": "label", "label": "seat"}, {"op": "trace", "label": "seat", "seed": 1}, {"op": "choose", "rank": 0},
+  {"op": "label", "label": "back"}, {"op": "trace", "label": "back", "seed": 2}, {"op": "erase_stroke", "index": 0},
+  {"op": "undo"}, {"op": "redo"}, {"op": "choose", "rank": 0}, {"op": "suggestion", "index": 0},
+  {"op": "lambda", "lambda1": 0.5, "lambda2": 0.5}, {"op": "export", "name": "chair"}]})";
+    write_text(out / "fuzz_design_script/chair.json", script);
+    const fs::path script_file = fuzz::scratch_folder() / "script.json";
+    io::write_file_atomically(script_file, script);
+    session::Session session(index);
+    session::ScriptOptions options;
+    options.out_dir = fuzz::scratch_folder() / "out";
+    fs::create_directories(options.out_dir);
+    options.step_pictures = false;
+    session::run_script(session, session::read_script(script_file), fuzz::scratch_folder(), options);
+    write_text(out / "fuzz_session/chair.json", session.to_json_text());
+    std::printf("make_seeds: seeds written under %s\n", out.c_str());
+    return 0;
+}
