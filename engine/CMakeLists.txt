@@ -57,6 +57,7 @@ add_library(s2d_engine STATIC
   io/atomic_file.cpp
   io/section_file.cpp
   io/json_file.cpp
+  faults/injected_faults.cpp
 )
 target_include_directories(s2d_engine PUBLIC "${CMAKE_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/shaders")
 target_link_libraries(s2d_engine PUBLIC Vulkan::Vulkan s2d_shaders OpenMP::OpenMP_CXX PkgConfig::STB PkgConfig::FFTW3F PkgConfig::XXHASH PkgConfig::ZSTD PkgConfig::TINYXML2 TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstring>
 
+#include "engine/faults/injected_faults.h"
 #include "engine/gpu/check.h"
 
 namespace s2d::gpu {
@@ -367,7 +368,9 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
         submit.pCommandBuffers = &commands;
         VkFence fence = submit_fence_.get();
         S2D_VK_CHECK(vkResetFences(device_, 1, &fence));
-        S2D_VK_CHECK(vkQueueSubmit(queue_, 1, &submit, fence));
+        // Tests: S2D_INJECT_FAULT=vk-device-lost:N loses the device at the N-th submission.
+        const VkResult submitted = faults::fail_now("vk-device-lost") ? VK_ERROR_DEVICE_LOST : vkQueueSubmit(queue_, 1, &submit, fence);
+        if (submitted != VK_SUCCESS) throw_vulkan_error(submitted, "vkQueueSubmit", __FILE__, __LINE__);
         S2D_VK_CHECK(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX));
     } catch (...) {
         free_commands(commands);

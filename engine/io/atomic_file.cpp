@@ -1,6 +1,7 @@
 #include "engine/io/atomic_file.h"
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
@@ -8,6 +9,8 @@
 #include <unistd.h>
 
 #include <xxhash.h>
+
+#include "engine/faults/injected_faults.h"
 
 namespace s2d::io {
 
@@ -17,6 +20,12 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const ui
     int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) throw FileError(path.string() + ": cannot write (" + std::strerror(errno) + ")");
     size_t done = 0;
+    // A kill in the middle of the write (tests: S2D_INJECT_FAULT=kill-in-write:NAME): half the
+    // bytes reach the temporary file, the target is not touched.
+    if (auto name = faults::injected_fault("kill-in-write"); name && path.filename() == *name) {
+        if (::write(fd, bytes.data(), bytes.size() / 2) >= 0) ::fsync(fd);
+        ::kill(::getpid(), SIGKILL);
+    }
     while (done < bytes.size()) {
         ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
         if (n < 0) {

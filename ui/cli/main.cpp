@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "engine/gpu/check.h"
 #include "engine/gpu/validation.h"
 #include "ui/cli/commands.h"
 
@@ -34,6 +35,15 @@ int main(int argc, char** argv) {
     int code = 1;
     try {
         code = action ? action() : 1;
+    } catch (const s2d::gpu::VulkanError& e) {
+        // The device failed under the command: say what it means and what to do.
+        const VkResult r = e.result();
+        const char* hint = r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY
+                               ? "the device ran out of memory: a smaller job (fewer views, smaller drawings) or --backend cpu avoids it"
+                           : r == VK_ERROR_DEVICE_LOST ? "the device was lost (a driver reset or a GPU fault): run the command again, or with --backend cpu"
+                                                       : "the Vulkan device failed";
+        std::fprintf(stderr, "s2d: error: %s\ns2d: %s\n", e.what(), hint);
+        code = 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "s2d: error: %s\n", e.what());
         code = 1;

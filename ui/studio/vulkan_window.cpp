@@ -7,6 +7,11 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "engine/faults/injected_faults.h"
 #include "engine/gpu/check.h"
 #include "engine/gpu/image.h"
 
@@ -87,7 +92,10 @@ void VulkanWindow::create_swapchain() {
     info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
     info.presentMode = mode;
     info.clipped = VK_TRUE;
-    S2D_VK_CHECK(vkCreateSwapchainKHR(d, &info, nullptr, &swapchain_));
+    // Tests: S2D_INJECT_FAULT=swapchain:N fails the N-th creation (the first is the window's own).
+    swapchain_ = VK_NULL_HANDLE;
+    const VkResult created = faults::fail_now("swapchain") ? VK_ERROR_SURFACE_LOST_KHR : vkCreateSwapchainKHR(d, &info, nullptr, &swapchain_);
+    if (created != VK_SUCCESS) gpu::throw_vulkan_error(created, "vkCreateSwapchainKHR", __FILE__, __LINE__);
     S2D_VK_CHECK(vkGetSwapchainImagesKHR(d, swapchain_, &n, nullptr));
     images_.resize(n);
     S2D_VK_CHECK(vkGetSwapchainImagesKHR(d, swapchain_, &n, images_.data()));
@@ -164,7 +172,21 @@ bool VulkanWindow::recreate_if_resized() {
     if (w == 0 || h == 0) return false;  // minimised
     wait_idle();
     destroy_swapchain();
-    create_swapchain();
+    // A rebuild may fail for a moment (a surface the window system is busy with); it is tried
+    // again a few times, a little later each time, before the failure ends the studio.
+    constexpr int kAttempts = 4;
+    for (int attempt = 1;; ++attempt) {
+        try {
+            create_swapchain();
+            break;
+        } catch (const gpu::VulkanError& e) {
+            destroy_swapchain();
+            if (attempt == kAttempts)
+                throw gpu::VulkanError(e.result(), "the window's swapchain could not be rebuilt (" + std::to_string(kAttempts) + " tries): " + e.what());
+            std::fprintf(stderr, "s2d studio: rebuilding the swapchain failed (try %d of %d), trying again: %s\n", attempt, kAttempts, e.what());
+            std::this_thread::sleep_for(std::chrono::milliseconds(50 * attempt));
+        }
+    }
     needs_rebuild_ = false;
     ++rebuilds_;
     return swapchain_ != VK_NULL_HANDLE;
@@ -240,7 +262,9 @@ bool VulkanWindow::draw(const std::function<void(VkCommandBuffer)>& before_pass,
     submit.pCommandBuffers = &commands_;
     submit.signalSemaphoreCount = 1;
     submit.pSignalSemaphores = &rendered;
-    S2D_VK_CHECK(vkQueueSubmit(context_.queue(), 1, &submit, fence));
+    // Tests: S2D_INJECT_FAULT=vk-device-lost:N (counted with the engine's submissions).
+    const VkResult submitted = faults::fail_now("vk-device-lost") ? VK_ERROR_DEVICE_LOST : vkQueueSubmit(context_.queue(), 1, &submit, fence);
+    if (submitted != VK_SUCCESS) gpu::throw_vulkan_error(submitted, "vkQueueSubmit", __FILE__, __LINE__);
 
     VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
     present.waitSemaphoreCount = 1;
