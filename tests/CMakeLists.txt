@@ -3,7 +3,7 @@ include(GoogleTest)
 
 add_library(s2d_test_support STATIC support/gpu_test.cpp support/test_meshes.cpp support/image_compare.cpp)
 target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_build s2d_retrieval s2d_assembly s2d_session s2d_evaluation GTest::gtest)
-target_compile_definitions(s2d_test_support PUBLIC S2D_DATASETS_DIR="${S2D_DATASETS_DIR}")
+target_compile_definitions(s2d_test_support PUBLIC S2D_DATASETS_DIR="${S2D_DATASETS_DIR}" S2D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # One test program per stage; every test runs under the validation layer (support/gpu_test.h).
 # LABELS: CTest labels for its tests ("threads": what scripts/sanitize.sh thread runs).
@@ -57,7 +57,6 @@ s2d_add_test(studio_background_test LABELS threads)
 target_link_libraries(studio_background_test PRIVATE s2d_studio)
 s2d_add_test(studio_retrieval_worker_test LABELS threads)
 target_link_libraries(studio_retrieval_worker_test PRIVATE s2d_studio)
-target_compile_definitions(session_test PRIVATE S2D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/xdg-runtime")
 file(CHMOD "${CMAKE_BINARY_DIR}/xdg-runtime" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
@@ -252,3 +251,40 @@ add_test(NAME cli.no_vulkan_driver COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DE
          "-DCOMMAND=$<TARGET_FILE:s2d>;contours;builtin:sphere;--views;2;--out;${cli_out}/nodev" -P "${expect}")
 set_tests_properties(cli.no_vulkan_driver PROPERTIES ENVIRONMENT
   "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json")
+
+# Kill trials (issue 16): s2d design and the studio killed at random steps (their autosave at
+# most one step behind, kept and offered by the next run), and kills in the middle of the final
+# write of a session and of a database (the previous file intact). Under Xvfb for the studio.
+add_executable(kill_trials_test kill_trials_test.cpp)
+target_link_libraries(kill_trials_test PRIVATE s2d_test_support GTest::gtest_main)
+target_compile_definitions(kill_trials_test PRIVATE S2D_FIXTURES_DIR="${fixtures}")
+s2d_set_warnings(kill_trials_test)
+add_test(NAME kill_trials COMMAND ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:kill_trials_test>)
+set_tests_properties(kill_trials PROPERTIES DEPENDS cli.build_generated TIMEOUT 1800 ENVIRONMENT
+                     "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_BINARY=$<TARGET_FILE:s2d>;S2D_TEST_DATABASE=${cli_out}/generated.s2db;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
+
+# Device faults (issue 16), injected (engine/faults/injected_faults.h): a failed allocation and a
+# lost device end a command with the reason and what to do, never a hang; the studio retries a
+# failed swapchain rebuild, and when rebuilds keep failing or the device is lost it ends with
+# the session saved.
+function(s2d_fault_test name fault expected_exit regex)
+  add_test(NAME fault.${name} COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=${expected_exit} "-DEXPECT_REGEX=${regex}"
+           "-DCOMMAND=${ARGN}" -P "${expect}")
+  set_tests_properties(fault.${name} PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
+                       "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache;S2D_INJECT_FAULT=${fault}")
+endfunction()
+set(studio_run ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:s2d> studio ${cli_out}/generated.s2db --input ${fixtures}/studio_input.json)
+s2d_fault_test(contours_out_of_memory vk-out-of-memory:3 1 "VK_ERROR_OUT_OF_DEVICE_MEMORY.*the device ran out of memory"
+               $<TARGET_FILE:s2d> contours builtin:sphere --views 4 --size 64 --backend vulkan --out ${cli_out}/fault-oom)
+s2d_fault_test(contours_device_lost vk-device-lost:1 1 "VK_ERROR_DEVICE_LOST.*the device was lost"
+               $<TARGET_FILE:s2d> contours builtin:sphere --views 4 --size 64 --backend vulkan --out ${cli_out}/fault-lost)
+s2d_fault_test(build_device_lost vk-device-lost:4 1 "VK_ERROR_DEVICE_LOST.*the device was lost"
+               $<TARGET_FILE:s2d> build ${cli_out}/generated --views 2 --size 64 --vocab 8 --backend vulkan --out ${cli_out}/fault-build.s2db)
+s2d_fault_test(build_out_of_memory vk-out-of-memory:6 1 "VK_ERROR_OUT_OF_DEVICE_MEMORY.*the device ran out of memory"
+               $<TARGET_FILE:s2d> build ${cli_out}/generated --views 2 --size 64 --vocab 8 --backend vulkan --out ${cli_out}/fault-build.s2db)
+s2d_fault_test(studio_swapchain_once swapchain:2 0 "studio: [0-9]+ frames.*rebuilding the swapchain failed \\(try 1 of 4\\)"
+               ${studio_run} --out ${cli_out}/fault-swapchain-once)
+s2d_fault_test(studio_swapchain_keeps_failing swapchain:2+ 4 "swapchain could not be rebuilt \\(4 tries\\).*the session \\([1-9][0-9]* steps\\) is saved in"
+               ${studio_run} --out ${cli_out}/fault-swapchain)
+s2d_fault_test(studio_device_lost vk-device-lost:60 4 "VK_ERROR_DEVICE_LOST.*the session \\([1-9][0-9]* steps\\) is saved in"
+               ${studio_run} --out ${cli_out}/fault-studio-lost)

@@ -14,6 +14,7 @@
 #include "engine/database/store.h"
 #include "engine/gpu/context.h"
 #include "engine/render/shaded_gpu.h"
+#include "engine/session/recovery.h"
 #include "engine/session/script.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/config.h"
@@ -85,12 +86,22 @@ struct Design {
 void run_one(const Design& d, const retrieval::RetrievalIndex& index, bool pictures, render::ShadedPainter& painter) {
     session::SessionOptions options;
     options.autosave = d.out / "session.json.autosave";
+    // An earlier run into this folder that was killed before its end left its work in the
+    // autosave this run is about to overwrite: kept under a name of its own, and offered.
+    if (std::optional<session::RecoveredSession> r = session::keep_unsaved_autosave(options.autosave, d.out / "session.json"))
+        std::printf("design: an earlier run into %s ended unsaved; its %zu steps are kept in %s (replay them with `s2d design DATABASE "
+                    "--script %s --out FOLDER`)\n",
+                    d.out.string().c_str(), r->steps, r->path.string().c_str(), r->path.string().c_str());
     session::Session s(index, options);
     session::ScriptOptions so;
     so.out_dir = d.out;
     so.step_pictures = pictures;
     so.painter = &painter;
-    so.log = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
+    // A line per step, out at once: whoever watches (or kills) the run sees where it is.
+    so.log = [](const std::string& line) {
+        std::printf("%s\n", line.c_str());
+        std::fflush(stdout);
+    };
     try {
         session::run_script(s, d.steps, std::filesystem::path(d.script).parent_path(), so);
     } catch (const session::SessionError& e) {

@@ -29,6 +29,7 @@
 #include "engine/io/atomic_file.h"
 #include "engine/render/shaded_cpu.h"
 #include "engine/render/shaded_gpu.h"
+#include "engine/session/recovery.h"
 #include "engine/session/export.h"
 #include "engine/session/line_drawing.h"
 #include "engine/session/script.h"
@@ -95,6 +96,12 @@ public:
     Studio(const StudioOptions& o, GLFWwindow* window, gpu::Context& context)
         : o_(o), window_(window), context_(context), vk_(context, window), shaded_(context, VK_SAMPLE_COUNT_4_BIT), updates_(*o.db) {
         if (!o.input.empty()) script_ = read_input_script(o.input);  // before anything on the device
+        // A run killed or crashed before it saved left its work in the autosave, which this run
+        // is about to overwrite: it is kept under a name of its own and offered (restore button).
+        recovered_ = session::keep_unsaved_autosave(o_.out_dir / "studio-session.json.autosave", o_.out_dir / "studio-session.json");
+        if (recovered_)
+            std::printf("studio: the last session ended unsaved; its %zu steps are kept in %s (restore button)\n", recovered_->steps,
+                        recovered_->path.string().c_str());
         textures_ = std::make_unique<TextureSet>(context, 4);
         canvas_tex_ = std::make_unique<Texture>(*textures_, kCanvas, kCanvas);
         design_panel_ = std::make_unique<ShadedPanel>(*textures_, shaded_, kCanvas, 1, 1);
@@ -131,15 +138,22 @@ public:
     }
 
 
-    ~Studio() { vk_.wait_idle(); }  // nothing in flight while the members go
+    // Nothing in flight while the members go; after a device failure waiting can only fail too.
+    ~Studio() {
+        if (!device_lost_) vk_.wait_idle();
+    }
 
     int run() {
-        while (!glfwWindowShouldClose(window_) && !quit_) {
-            // The waiting screen changes a few times a second: leave the cores to the build.
-            if (session_) glfwPollEvents();
-            else glfwWaitEventsTimeout(0.1);
-            frame();
-            if (o_.bench_frames > 0 && frames_ >= o_.bench_frames) break;
+        try {
+            while (!glfwWindowShouldClose(window_) && !quit_) {
+                // The waiting screen changes a few times a second: leave the cores to the build.
+                if (session_) glfwPollEvents();
+                else glfwWaitEventsTimeout(0.1);
+                frame();
+                if (o_.bench_frames > 0 && frames_ >= o_.bench_frames) break;
+            }
+        } catch (const gpu::VulkanError& e) {
+            return device_failed(e);
         }
         for (const std::string& error : background_.drain()) std::fprintf(stderr, "s2d studio: %s\n", error.c_str());  // nothing asked is lost
         vk_.wait_idle();
@@ -153,6 +167,25 @@ public:
     }
 
     const std::string& script_error() const { return script_error_; }
+
+    // The device or the window's swapchain failed for good (lost, out of memory, a rebuild that
+    // kept failing): nothing more can be drawn, so the session is saved where the user will look
+    // for it and the studio ends with the reason. The session itself needs no device.
+    int device_failed(const gpu::VulkanError& e) {
+        std::fprintf(stderr, "s2d studio: the Vulkan device failed, the studio cannot go on: %s\n", e.what());
+        if (session_) {
+            const std::filesystem::path path = o_.out_dir / "studio-session.json.autosave";
+            try {
+                session_->save(path);
+                std::fprintf(stderr, "s2d studio: the session (%zu steps) is saved in %s; open it again with `s2d studio --session %s`\n",
+                             session_->steps().size(), path.string().c_str(), path.string().c_str());
+            } catch (const std::exception& save_error) {
+                std::fprintf(stderr, "s2d studio: and the session could not be saved: %s\n", save_error.what());
+            }
+        }
+        device_lost_ = true;
+        return 4;
+    }
 
 private:
     // ---- the database (it may still be building) --------------------------------------------
@@ -219,6 +252,13 @@ private:
         if (s.retrieval_pending) worker_->request(s);
         canvas_dirty_ = design_dirty_ = gallery_dirty_ = true;
         preview_.reset();
+        // A scripted run says where the session is after each change, as it happens (the kill
+        // trials read it to know what the autosave must hold).
+        if (!o_.input.empty() && (logged_steps_ != session_->steps().size() || logged_cursor_ != session_->cursor())) {
+            logged_steps_ = session_->steps().size(), logged_cursor_ = session_->cursor();
+            std::printf("studio: session at step %zu of %zu\n", logged_cursor_, logged_steps_);
+            std::fflush(stdout);
+        }
     }
 
     void undo() {
@@ -663,6 +703,12 @@ private:
         ImGui::SameLine();
         if (ImGui::Button("help (F1)")) help_ = !help_;
         register_widget("help");
+        if (recovered_) {
+            ImGui::SameLine();
+            const std::string text = "restore unsaved session (" + std::to_string(recovered_->steps) + " steps)";
+            if (ImGui::Button(text.c_str())) later([this] { open_session(recovered_->path), recovered_.reset(); });
+            register_widget("restore");
+        }
         ImGui::End();
 
         const float top_y = 68, panel = float(kCanvas);
@@ -1079,6 +1125,9 @@ private:
     std::string script_error_;
     std::filesystem::path pending_screenshot_;
     std::string status_;
+    std::optional<session::RecoveredSession> recovered_;
+    bool device_lost_ = false;
+    size_t logged_steps_ = SIZE_MAX, logged_cursor_ = SIZE_MAX;  // an earlier run's unsaved session, until restored
     double last_retrieval_ms_ = 0.0, last_assembly_ms_ = 0.0;
     int frames_ = 0;
     std::vector<double> frame_ms_;
