@@ -141,9 +141,10 @@ OrientationOverrides read_orientation_overrides(const std::filesystem::path& pat
     OrientationOverrides out;
     for (auto& [model, entry] : j.items()) {
         AxisFrame f;
-        auto axis = [&](const char* key) -> std::optional<glm::vec3> {
-            if (!entry.is_object() || !entry.contains(key) || !entry[key].is_string()) return std::nullopt;
-            return parse_signed_axis(entry[key].get<std::string>());
+        const nlohmann::json& fields = entry;  // (clang 14 cannot capture a structured binding)
+        auto axis = [&fields](const char* key) -> std::optional<glm::vec3> {
+            if (!fields.is_object() || !fields.contains(key) || !fields[key].is_string()) return std::nullopt;
+            return parse_signed_axis(fields[key].get<std::string>());
         };
         auto up = axis("up");
         auto front = axis("front");

@@ -12,6 +12,7 @@
 
 #include "engine/database/store.h"
 #include "engine/features/strokes.h"
+#include "engine/geometry/gltf_io.h"
 #include "engine/geometry/mesh_io.h"
 #include "engine/image/png.h"
 #include "engine/io/atomic_file.h"
@@ -186,6 +187,36 @@ TEST(HostileInput, FoundByFuzzing_JsonOfTheWrongShape) {
     refused([&] { features::read_sketch(path); }, {"shape.json"});
     io::write_file_atomically(path, std::string(R"({"format": ["s2d-design-script"], "steps": []})"));
     refused([&] { session::read_script(path); }, {"shape.json"});
+}
+
+TEST(HostileInput, FoundByFuzzing_GltfIndicesTheFileDoesNotHave) {
+    // A glb whose accessor names a buffer view that is not there: vector::at's out_of_range
+    // escaped without the file's name.
+    const auto path = dir() / "missing-view.glb";
+    io::write_file_atomically(path, io::read_file(std::filesystem::path(S2D_SOURCE_DIR) / "tests/fuzz/regressions/fuzz_glb/buffer-view-missing.glb"));
+    refused([&] { geometry::read_gltf(path); }, {"missing-view.glb", "does not exist"});
+}
+
+// A glTF buffer of 36 bytes (three vertices) as a data URI, and accessors over it.
+std::string gltf_with(const std::string& accessors, const std::string& nodes) {
+    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": )" + nodes +
+           R"(, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "accessors": )" + accessors +
+           R"(, "bufferViews": [{"buffer": 0, "byteLength": 36}], "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
+}
+
+TEST(HostileInput, AGltfAccessorClaimingABillionElements) {
+    const auto path = dir() / "billion.gltf";
+    io::write_file_atomically(path, gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 1000000000, "type": "VEC3"}])", R"([{"mesh": 0}])"));
+    const double mib = refused([&] { geometry::read_gltf(path); }, {"billion.gltf", "claims 1000000000 elements, more than its buffer holds"});
+    EXPECT_LT(mib, kBoundMiB);
+}
+
+TEST(HostileInput, AGltfNodeTreeWithACycle) {
+    // Node 0's child is node 1, whose child is node 0: walking the tree would never end.
+    const auto path = dir() / "cycle.gltf";
+    io::write_file_atomically(path, gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}])",
+                                              R"([{"mesh": 0, "children": [1]}, {"children": [0]}])"));
+    refused([&] { geometry::read_gltf(path); }, {"cycle.gltf", "reached twice"});
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "engine/geometry/gltf_io.h"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -76,15 +77,32 @@ glm::mat4 node_matrix(const tinygltf::Node& n) {
     return t * r * s;
 }
 
+// Entry `index` of one of the file's arrays (accessors, buffer views, nodes, ...); an index
+// the file does not have is refused naming the file and the array.
+template <typename T>
+const T& entry(const std::vector<T>& items, int index, const char* what, const std::string& file) {
+    if (index < 0 || size_t(index) >= items.size())
+        throw std::runtime_error(file + ": " + what + " " + std::to_string(index) + " does not exist (the file has " + std::to_string(items.size()) + ")");
+    return items[size_t(index)];
+}
+
 // Reads accessor `index` as floats or integers into `out` (components per element `width`).
 template <typename T>
 std::vector<T> read_accessor(const tinygltf::Model& model, int index, int width, const std::string& file) {
-    if (index < 0 || size_t(index) >= model.accessors.size()) throw std::runtime_error(file + ": accessor " + std::to_string(index) + " missing");
-    const tinygltf::Accessor& a = model.accessors[size_t(index)];
-    const tinygltf::BufferView& v = model.bufferViews.at(size_t(a.bufferView));
-    const tinygltf::Buffer& b = model.buffers.at(size_t(v.buffer));
+    const tinygltf::Accessor& a = entry(model.accessors, index, "accessor", file);
+    const tinygltf::BufferView& v = entry(model.bufferViews, a.bufferView, "buffer view", file);
+    const tinygltf::Buffer& b = entry(model.buffers, v.buffer, "buffer", file);
     size_t component = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType)));
+    if (component == 0 || component > 8) throw std::runtime_error(file + ": accessor " + std::to_string(index) + " has an unknown component type");
     size_t stride = v.byteStride ? v.byteStride : component * size_t(width);
+    // The last element must lie inside the buffer before anything is allocated for a count the
+    // file claims (a hostile one claims billions).
+    const size_t element = component * size_t(width);
+    const size_t start = v.byteOffset + a.byteOffset;
+    if (a.count > 0 && (start > b.data.size() || (a.count - 1) > (b.data.size() - start) / std::max<size_t>(stride, 1) ||
+                        start + (a.count - 1) * stride + element > b.data.size()))
+        throw std::runtime_error(file + ": accessor " + std::to_string(index) + " claims " + std::to_string(a.count) +
+                                 " elements, more than its buffer holds");
     std::vector<T> out(a.count * size_t(width));
     for (size_t i = 0; i < a.count; ++i)
         for (int c = 0; c < width; ++c) {
@@ -183,7 +201,7 @@ GltfScene read_gltf(const std::filesystem::path& path) {
     GltfScene scene;
     int scene_index = model.defaultScene >= 0 ? model.defaultScene : 0;
     if (model.scenes.empty()) throw std::runtime_error(file + ": glTF has no scene");
-    const tinygltf::Scene& s = model.scenes.at(size_t(scene_index));
+    const tinygltf::Scene& s = entry(model.scenes, scene_index, "scene", file);
     // Extras may be any JSON value, or absent; GltfScene promises an object.
     scene.extras = from_value(s.extras);
     if (!scene.extras.is_object()) scene.extras = nlohmann::json::object();
@@ -191,14 +209,18 @@ GltfScene read_gltf(const std::filesystem::path& path) {
     std::vector<std::pair<int, glm::mat4>> stack;
     // Depth first, in file order: push in reverse so the first node comes off first.
     for (auto it = s.nodes.rbegin(); it != s.nodes.rend(); ++it) stack.push_back({*it, glm::mat4(1.0f)});
+    // glTF's nodes form trees: a node met twice is a cycle (which would never end) or a shared child.
+    std::vector<bool> seen(model.nodes.size(), false);
     while (!stack.empty()) {
         auto [index, parent] = stack.back();
         stack.pop_back();
-        const tinygltf::Node& node = model.nodes.at(size_t(index));
+        const tinygltf::Node& node = entry(model.nodes, index, "node", file);
+        if (seen[size_t(index)]) throw std::runtime_error(file + ": node " + std::to_string(index) + " is reached twice (a cycle in the node tree, or a node with two parents)");
+        seen[size_t(index)] = true;
         glm::mat4 world = parent * node_matrix(node);
         for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back({*it, world});
         if (node.mesh < 0) continue;
-        const tinygltf::Mesh& mesh = model.meshes.at(size_t(node.mesh));
+        const tinygltf::Mesh& mesh = entry(model.meshes, node.mesh, "mesh", file);
         NamedMesh out;
         out.name = !node.name.empty() ? node.name : mesh.name;
         out.extras = from_value(node.extras);

@@ -74,7 +74,9 @@ public:
         uint64_t n = u64(field);
         if (n > (bytes_.size() - at_) / sizeof(T)) fail(field, "claims " + std::to_string(n) + " elements, more than remain");
         std::vector<T> v(static_cast<size_t>(n));
-        std::memcpy(v.data(), bytes_.data() + at_, size_t(n) * sizeof(T));
+        // An empty vector's data() may be null, and memcpy from or to null is undefined even
+        // for no bytes (UBSan, found by fuzzing).
+        if (n != 0) std::memcpy(v.data(), bytes_.data() + at_, size_t(n) * sizeof(T));
         at_ += size_t(n) * sizeof(T);
         return v;
     }

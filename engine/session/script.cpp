@@ -161,7 +161,7 @@ void run_script(Session& session, const json& steps, const std::filesystem::path
     };
     for (size_t i = 0; i < steps.size(); ++i) {
         const json& step = steps[i];
-        std::string op = step.is_object() ? step.value("op", "") : "";
+        std::string op = step.is_object() && step.contains("op") && step["op"].is_string() ? step["op"].get<std::string>() : "";
         std::string where = "script step " + std::to_string(i + 1) + " (" + op + ")";
         try {
             if (op == "undo" || op == "redo") {
@@ -179,6 +179,9 @@ void run_script(Session& session, const json& steps, const std::filesystem::path
                 session.apply(step);
             }
         } catch (const SessionError& e) {
+            throw SessionError(where + ": " + e.what());
+        } catch (const nlohmann::json::exception& e) {
+            // A field of the wrong type (found by fuzzing): the step is refused like any other.
             throw SessionError(where + ": " + e.what());
         }
         std::string line = where + ": " + describe_state(session);

@@ -313,7 +313,13 @@ SessionState Session::execute(const SessionState& before, json& step) const {
 const json& Session::apply(const json& step) {
     json recorded = step;
     SessionState next;
-    next = execute(state(), recorded);
+    try {
+        next = execute(state(), recorded);
+    } catch (const nlohmann::json::exception& e) {
+        // A field of the wrong type that execute's own checks do not look at: a refused step,
+        // not an error of another kind (found by fuzzing design scripts).
+        throw SessionError(std::string("a field of the wrong type (") + e.what() + ")");
+    }
     steps_.resize(cursor_);
     states_.resize(cursor_ + 1);
     steps_.push_back(std::move(recorded));

@@ -1,5 +1,7 @@
 // Design scripts, read and run against a small database (fuzz_database.h): strokes, traces,
-// undo and redo, exports (written to the scratch folder, without step pictures). Reading must
+// undo and redo and every session step, without step pictures. Export steps are left out:
+// they write (the glTF, OBJ and pictures, which the tests check) rather than read, and painting
+// four views takes longer than the 1 s a fuzz input may take in this instrumented build. Reading must
 // succeed or refuse naming the file; running may refuse a step (`s2d design` puts the script's
 // name in front of that message), but never with a bare JSON type error or a crash.
 #include <cstdio>
@@ -26,13 +28,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         read = true;
     });
     if (!read) return 0;
+    nlohmann::json kept = nlohmann::json::array();
+    for (const nlohmann::json& step : steps)
+        if (!(step.is_object() && step.contains("op") && step["op"] == "export")) kept.push_back(step);
     s2d::session::Session session(index);
     s2d::session::ScriptOptions options;
     options.out_dir = s2d::fuzz::scratch_folder() / "out";
     std::filesystem::create_directories(options.out_dir);
     options.step_pictures = false;
     try {
-        s2d::session::run_script(session, steps, s2d::fuzz::scratch_folder(), options);
+        s2d::session::run_script(session, kept, s2d::fuzz::scratch_folder(), options);
     } catch (const nlohmann::json::exception& e) {
         std::fprintf(stderr, "fuzz: a step refused with a bare JSON error: %s\n", e.what());
         std::abort();

@@ -1,6 +1,7 @@
 // Writes the seed corpora that come from s2d's own writers (corpus/README.md lists which), so
 // every seed is a well-formed file of its kind: `make_seeds CORPUS_DIR`. The hand-written seeds
 // (strokes, SVG, label maps, orientation overrides, .seg files) are kept as they are.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
@@ -28,10 +29,16 @@ void write_text(const fs::path& path, const std::string& text) {
 
 std::string bytes_of(const fs::path& path) { return io::read_file(path); }
 
-// A model's parts as one mesh whose groups are the part labels.
+// A model's two smallest parts as one mesh whose groups are the part labels: a real model's
+// geometry, small enough that the fuzzer runs thousands of times a second.
 geometry::Mesh whole_mesh(const database::Model& m) {
+    std::vector<const database::Part*> parts;
+    for (const database::Part& p : m.parts) parts.push_back(&p);
+    std::sort(parts.begin(), parts.end(), [](const database::Part* a, const database::Part* b) { return a->mesh.faces.size() < b->mesh.faces.size(); });
+    parts.resize(std::min<size_t>(parts.size(), 2));
     geometry::Mesh all;
-    for (const database::Part& p : m.parts) {
+    for (const database::Part* pp : parts) {
+        const database::Part& p = *pp;
         geometry::Mesh part = p.mesh;
         part.group_names = {p.label};
         part.face_groups.assign(part.faces.size(), 0);
@@ -80,7 +87,21 @@ int main(int argc, char** argv) {
     fs::create_directories(out / "fuzz_obj");
     geometry::write_obj(out / "fuzz_obj/model.obj", mesh);
     std::vector<geometry::NamedMesh> nodes;
-    for (const auto& p : smallest->parts) nodes.push_back({p.label, p.mesh});
+    for (uint32_t g = 0; g < mesh.group_names.size(); ++g) {
+        geometry::NamedMesh n{mesh.group_names[g], {}};
+        std::vector<uint32_t> remap(mesh.positions.size(), UINT32_MAX);
+        for (size_t f = 0; f < mesh.faces.size(); ++f) {
+            if (mesh.face_groups[f] != g) continue;
+            glm::uvec3 face;
+            for (int k = 0; k < 3; ++k) {
+                uint32_t& r = remap[mesh.faces[f][k]];
+                if (r == UINT32_MAX) r = uint32_t(n.mesh.positions.size()), n.mesh.positions.push_back(mesh.positions[mesh.faces[f][k]]);
+                face[k] = r;
+            }
+            n.mesh.faces.push_back(face);
+        }
+        nodes.push_back(std::move(n));
+    }
     fs::create_directories(out / "fuzz_gltf");
     fs::create_directories(out / "fuzz_glb");
     geometry::write_gltf(out / "fuzz_gltf/model.gltf", nodes, {{"s2d_class", database::class_name(smallest->object_class)}});
