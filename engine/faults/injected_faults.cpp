@@ -1,7 +1,6 @@
 #include "engine/faults/injected_faults.h"
 
 #include <atomic>
-#include <cstdlib>
 
 namespace s2d::faults {
 namespace {
@@ -11,15 +10,8 @@ struct Armed {
     std::string arg;
 };
 
-const std::optional<Armed>& armed() {
-    static const std::optional<Armed> a = []() -> std::optional<Armed> {
-        const char* v = std::getenv("S2D_INJECT_FAULT");
-        if (!v || !*v) return std::nullopt;
-        const std::string s = v;
-        const size_t colon = s.find(':');
-        if (colon == std::string::npos) return Armed{s, ""};
-        return Armed{s.substr(0, colon), s.substr(colon + 1)};
-    }();
+std::optional<Armed>& armed() {
+    static std::optional<Armed> a;
     return a;
 }
 
@@ -41,6 +33,17 @@ long nth() {
 bool and_later() { return !armed()->arg.empty() && armed()->arg.back() == '+'; }
 
 }  // namespace
+
+void arm_fault(std::string_view spec) {
+    calls = 0;
+    if (spec.empty()) {
+        armed().reset();
+        return;
+    }
+    const size_t colon = spec.find(':');
+    if (colon == std::string_view::npos) armed() = Armed{std::string(spec), ""};
+    else armed() = Armed{std::string(spec.substr(0, colon)), std::string(spec.substr(colon + 1))};
+}
 
 std::optional<std::string> injected_fault(std::string_view point) {
     const auto& a = armed();

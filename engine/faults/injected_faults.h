@@ -1,7 +1,8 @@
 #pragma once
 // Faults injected on purpose, so tests can prove what happens when the disk, the process or
-// the device fails at a chosen moment (issue 16). The environment variable S2D_INJECT_FAULT
-// arms one point as "POINT" or "POINT:ARG"; unset, every check below is a load and a compare.
+// the device fails at a chosen moment (issue 16). One point is armed at a time, as "POINT" or
+// "POINT:ARG" (the s2d tool arms what the environment variable S2D_INJECT_FAULT says, in
+// ui/cli/config); unarmed, every check below is a load and a compare.
 //
 //   kill-in-write:NAME     the atomic write of a file named NAME writes half of its bytes to
 //                          the temporary file, then the process kills itself (SIGKILL)
@@ -17,6 +18,9 @@
 #include <string_view>
 
 namespace s2d::faults {
+
+// Arms `spec` ("POINT" or "POINT:ARG"; empty: none). Call once, before other threads start.
+void arm_fault(std::string_view spec);
 
 // ARG of the armed point when it is `point` (empty for "POINT" alone), else nullopt.
 std::optional<std::string> injected_fault(std::string_view point);

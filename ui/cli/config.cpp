@@ -1,11 +1,17 @@
 #include "ui/cli/config.h"
 
+#include "engine/faults/injected_faults.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
 
 namespace s2d::cli {
+
+void arm_injected_fault_from_environment() {
+    if (const char* fault = std::getenv("S2D_INJECT_FAULT"); fault && *fault) faults::arm_fault(fault);
+}
 
 gpu::ContextOptions context_options_from_environment(const std::string& device_flag) {
     gpu::ContextOptions options;

@@ -10,6 +10,8 @@
 namespace s2d::cli {
 
 gpu::ContextOptions context_options_from_environment(const std::string& device_flag);
+// Arms the fault S2D_INJECT_FAULT names (engine/faults/injected_faults.h), for the tests.
+void arm_injected_fault_from_environment();
 
 // Creates `dir` (and its parents) and checks that files can be written into it; throws
 // naming the folder otherwise, before any work is done.

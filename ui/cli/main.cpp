@@ -6,8 +6,10 @@
 #include "engine/gpu/check.h"
 #include "engine/gpu/validation.h"
 #include "ui/cli/commands.h"
+#include "ui/cli/config.h"
 
 int main(int argc, char** argv) {
+    s2d::cli::arm_injected_fault_from_environment();
     CLI::App app{"s2d - Sketch-to-Design: design 3D objects by sketching their parts (Xie et al.)"};
     app.set_version_flag("--version", std::string("s2d ") + S2D_VERSION);
     app.require_subcommand(1);
