@@ -24,7 +24,10 @@ case "$kind" in
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=23:strict_string_checks=1:detect_stack_use_after_return=1"
     export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
-    cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 1800
+    # Fewer kill trials (each starts s2d several times, six times slower here), and no speed
+    # benchmark: cli.bench_quick times kernels the unit tests already run under the sanitizers.
+    export S2D_KILL_TRIALS=${S2D_KILL_TRIALS:-5} S2D_STUDIO_KILL_TRIALS=${S2D_STUDIO_KILL_TRIALS:-2}
+    cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 1800 -E '^cli\.bench_quick$'
     ;;
   thread)
     cmake --build "$build" -j "$(nproc)" --target database_progressive_test studio_background_test studio_retrieval_worker_test
