@@ -47,6 +47,9 @@ for t in "${targets[@]}"; do
   artifacts="$build/artifacts/$t/"
   mkdir -p "$corpus" "$artifacts"
   common=(-timeout=1 -rss_limit_mb=1024 -artifact_prefix="$artifacts")
+  # The importers analyse the geometry they read (symmetry, parts, contacts), work that grows
+  # with the mesh: inputs are kept to the seeds' size, where an input over 1 s is a hang.
+  case "$t" in fuzz_obj|fuzz_gltf|fuzz_glb|fuzz_labeled_off) common+=(-max_len=8192) ;; esac
   dict=$(dictionary "$t")
   [[ -n "$dict" ]] && common+=(-dict="$dict")
   regressions="$fuzz/regressions/$t"
@@ -54,8 +57,13 @@ for t in "${targets[@]}"; do
     echo "fuzz: $t: the inputs that once broke it"
     "$exe" "${common[@]}" "$regressions"/* 2>&1 | tail -n 3
   fi
-  if [[ -n "$runs" ]]; then limit=(-runs="$runs"); else limit=(-max_total_time="$seconds"); fi
-  echo "fuzz: $t: ${runs:+$runs executions}${runs:-$seconds s}"
+  if [[ -n "$runs" ]]; then
+    limit=(-runs="$runs")
+    echo "fuzz: $t: $runs executions"
+  else
+    limit=(-max_total_time="$seconds")
+    echo "fuzz: $t: $seconds s"
+  fi
   log="$build/$t.log"
   start=$(date +%s.%N)
   if ! "$exe" "${common[@]}" "${limit[@]}" -print_final_stats=1 "$corpus" "$fuzz/corpus/$t" > "$log" 2>&1; then

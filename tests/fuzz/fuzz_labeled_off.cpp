@@ -2,6 +2,7 @@
 // as a model, which runs the part analysis on whatever geometry and labels the files hold.
 #include "database/import_labeled_off.h"
 #include "engine/geometry/mesh_io.h"
+#include "tests/fuzz/fuzz_import.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -24,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     });
     if (!read) return 0;
     s2d::fuzz::expect_read_or_refusal(mesh, [&] {
-        s2d::database::import_labeled_mesh(mesh, face_labels, s2d::database::ObjectClass::Chair, "Chair/1", {});
+        s2d::database::import_labeled_mesh(mesh, face_labels, s2d::database::ObjectClass::Chair, "Chair/1", s2d::fuzz::fuzz_import_options());
     });
     return 0;
 }

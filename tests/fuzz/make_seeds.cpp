@@ -29,8 +29,9 @@ void write_text(const fs::path& path, const std::string& text) {
 
 std::string bytes_of(const fs::path& path) { return io::read_file(path); }
 
-// A model's two smallest parts as one mesh whose groups are the part labels: a real model's
-// geometry, small enough that the fuzzer runs thousands of times a second.
+// A model's two smallest parts as one mesh whose groups are the part labels, each cut to its
+// first 48 faces: a real model's geometry, small enough (a few KB) that the importers' part
+// analysis runs in milliseconds even instrumented, as scripts/fuzz.sh's -max_len keeps it.
 geometry::Mesh whole_mesh(const database::Model& m) {
     std::vector<const database::Part*> parts;
     for (const database::Part& p : m.parts) parts.push_back(&p);
@@ -40,6 +41,15 @@ geometry::Mesh whole_mesh(const database::Model& m) {
     for (const database::Part* pp : parts) {
         const database::Part& p = *pp;
         geometry::Mesh part = p.mesh;
+        part.faces.resize(std::min<size_t>(part.faces.size(), 48));
+        std::vector<uint32_t> remap(part.positions.size(), UINT32_MAX);
+        std::vector<glm::vec3> used;
+        for (glm::uvec3& f : part.faces)
+            for (int k = 0; k < 3; ++k) {
+                if (remap[f[k]] == UINT32_MAX) remap[f[k]] = uint32_t(used.size()), used.push_back(part.positions[f[k]]);
+                f[k] = remap[f[k]];
+            }
+        part.positions = used;
         part.group_names = {p.label};
         part.face_groups.assign(part.faces.size(), 0);
         geometry::append(all, part);
