@@ -15,10 +15,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <random>
-#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -132,10 +132,10 @@ private:
 
 // "... session at step C of S": (C, S).
 std::optional<std::pair<size_t, size_t>> session_position(const std::string& line) {
-    static const std::regex re("session at step ([0-9]+) of ([0-9]+)");
-    std::smatch m;
-    if (!std::regex_search(line, m, re)) return std::nullopt;
-    return std::make_pair(size_t(std::stoul(m[1])), size_t(std::stoul(m[2])));
+    const size_t at = line.find("session at step ");
+    size_t c = 0, n = 0;
+    if (at == std::string::npos || std::sscanf(line.c_str() + at, "session at step %zu of %zu", &c, &n) != 2) return std::nullopt;
+    return std::make_pair(c, n);
 }
 
 std::vector<nlohmann::json> steps_of(const fs::path& session_file) {
