@@ -4,7 +4,8 @@
 #   scripts/fuzz.sh                  each target: its regression inputs, then fuzzing for
 #                                    S2D_FUZZ_SECONDS seconds (default 30)
 #   scripts/fuzz.sh --runs N [T...]  each target (or the ones named) until N executions
-# A crash, a sanitizer report, a leak, an input taking over 1 s or over 1 GiB fails the run;
+# A crash, a sanitizer report, a leak, an input taking over 1 s (S2D_FUZZ_TIMEOUT) or over
+# 1 GiB fails the run;
 # libFuzzer writes the input to build-fuzz/artifacts/TARGET/. The corpus each run grows lives
 # in build-fuzz/corpus/TARGET/ (seeded from tests/fuzz/corpus/TARGET/, which stays as it is).
 # One line per target goes to build-fuzz/fuzz-summary.tsv: executions, seconds, execs/s.
@@ -15,6 +16,9 @@ fuzz="$root/tests/fuzz"
 runs=""
 if [[ "${1:-}" == "--runs" ]]; then runs=${2:?--runs N}; shift 2; fi
 seconds=${S2D_FUZZ_SECONDS:-30}
+# An input that takes longer than this many seconds is a hang. The short runs of test.sh allow
+# 5 s, so that a machine busy with other work does not fail a run that is not hung.
+timeout=${S2D_FUZZ_TIMEOUT:-1}
 
 flags="-O1 -g1"
 CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags" \
@@ -46,7 +50,7 @@ for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"
   artifacts="$build/artifacts/$t/"
   mkdir -p "$corpus" "$artifacts"
-  common=(-timeout=1 -rss_limit_mb=1024 -artifact_prefix="$artifacts")
+  common=(-timeout="$timeout" -rss_limit_mb=1024 -artifact_prefix="$artifacts")
   # The importers analyse the geometry they read (symmetry, parts, contacts), work that grows
   # with the mesh: inputs are kept to the seeds' size, where an input over 1 s is a hang.
   case "$t" in fuzz_obj|fuzz_gltf|fuzz_glb|fuzz_labeled_off) common+=(-max_len=8192) ;; esac

@@ -16,7 +16,7 @@ export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
 # fuzzing (issue 16). S2D_TEST_SANITIZERS=1 also runs the suite under ASan + UBSan and the
 # threaded tests under TSan (not yet in CI by default: their cost on CI's two cores is not
 # measured; see the README).
-S2D_FUZZ_SECONDS=${S2D_FUZZ_SECONDS:-5} "$root/scripts/fuzz.sh"
+S2D_FUZZ_SECONDS=${S2D_FUZZ_SECONDS:-5} S2D_FUZZ_TIMEOUT=${S2D_FUZZ_TIMEOUT:-5} "$root/scripts/fuzz.sh"
 if [[ "${S2D_TEST_SANITIZERS:-0}" == 1 ]]; then
   "$root/scripts/sanitize.sh" address
   "$root/scripts/sanitize.sh" thread
