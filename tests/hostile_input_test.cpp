@@ -211,6 +211,16 @@ TEST(HostileInput, AGltfAccessorClaimingABillionElements) {
     EXPECT_LT(mib, kBoundMiB);
 }
 
+TEST(HostileInput, FoundByFuzzing_GltfIndicesThatAreFloats) {
+    // Indices read from a float accessor: -1 converted to an unsigned index is undefined (UBSan).
+    const auto path = dir() / "float-indices.gltf";
+    std::string text = gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}, {"bufferView": 0, "componentType": 5126, "count": 3, "type": "SCALAR"}])",
+                                 R"([{"mesh": 0}])");
+    text.replace(text.find(R"({"POSITION": 0})"), 15, R"({"POSITION": 0}, "indices": 1)");
+    io::write_file_atomically(path, text);
+    refused([&] { geometry::read_gltf(path); }, {"float-indices.gltf", "holds floats where indices belong"});
+}
+
 TEST(HostileInput, AGltfNodeTreeWithACycle) {
     // Node 0's child is node 1, whose child is node 0: walking the tree would never end.
     const auto path = dir() / "cycle.gltf";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <type_traits>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -103,6 +104,10 @@ std::vector<T> read_accessor(const tinygltf::Model& model, int index, int width,
                         start + (a.count - 1) * stride + element > b.data.size()))
         throw std::runtime_error(file + ": accessor " + std::to_string(index) + " claims " + std::to_string(a.count) +
                                  " elements, more than its buffer holds");
+    // Indices are unsigned integers in glTF; floats read as indices could be anything (-1,
+    // 1e30, NaN), and converting them is undefined (UBSan, found by fuzzing).
+    if (std::is_integral_v<T> && a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
+        throw std::runtime_error(file + ": accessor " + std::to_string(index) + " holds floats where indices belong");
     std::vector<T> out(a.count * size_t(width));
     for (size_t i = 0; i < a.count; ++i)
         for (int c = 0; c < width; ++c) {
