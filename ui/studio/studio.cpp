@@ -177,8 +177,11 @@ public:
             const std::filesystem::path path = o_.out_dir / "studio-session.json.autosave";
             try {
                 session_->save(path);
-                std::fprintf(stderr, "s2d studio: the session (%zu steps) is saved in %s; open it again with `s2d studio --session %s`\n",
-                             session_->steps().size(), path.string().c_str(), path.string().c_str());
+                // Not "--session PATH": the next start moves an unsaved autosave aside (recovery.h)
+                // before it opens anything, and offers it with its restore button.
+                std::fprintf(stderr, "s2d studio: the session (%zu steps) is saved in %s; the next studio started on %s offers it "
+                             "(restore button)\n",
+                             session_->steps().size(), path.string().c_str(), o_.out_dir.string().c_str());
             } catch (const std::exception& save_error) {
                 std::fprintf(stderr, "s2d studio: and the session could not be saved: %s\n", save_error.what());
             }
