@@ -7,6 +7,7 @@ add_library(s2d_build STATIC
   orientation.cpp
   part_cutting.cpp
   import_labeled_off.cpp
+  import_partnet.cpp
   import_gltf.cpp
   generator.cpp
   default_database.cpp

@@ -88,9 +88,13 @@ Model import_labeled_mesh(const std::filesystem::path& mesh_path, const std::vec
                           const std::string& key, const ImportOptions& options, ImportReport* report) {
     geometry::MeshReadOptions read;
     read.allow_degenerate = false;
-    geometry::Mesh mesh = geometry::read_mesh(mesh_path, read);
+    return import_labeled_mesh(geometry::read_mesh(mesh_path, read), source_labels, c, key, mesh_path.string(), options, report);
+}
+
+Model import_labeled_mesh(geometry::Mesh mesh, const std::vector<std::string>& source_labels, ObjectClass c, const std::string& key,
+                          const std::string& source, const ImportOptions& options, ImportReport* report) {
     if (source_labels.size() != mesh.faces.size())
-        throw std::runtime_error(mesh_path.string() + ": " + std::to_string(source_labels.size()) + " face labels for " +
+        throw std::runtime_error(source + ": " + std::to_string(source_labels.size()) + " face labels for " +
                                  std::to_string(mesh.faces.size()) + " faces");
     std::vector<std::string> labels(source_labels.size());
     std::map<std::string, std::string> seen;
@@ -99,7 +103,7 @@ Model import_labeled_mesh(const std::filesystem::path& mesh_path, const std::vec
         if (it == seen.end()) {
             auto mapped = options.mapping.map(c, source_labels[i]);
             if (!mapped)
-                throw std::runtime_error(mesh_path.string() + ": label '" + source_labels[i] + "' has no mapping to a " +
+                throw std::runtime_error(source + ": label '" + source_labels[i] + "' has no mapping to a " +
                                          class_name(c) + " label; add it to the label mapping file");
             it = seen.emplace(source_labels[i], *mapped).first;
         }
@@ -130,11 +134,11 @@ Model import_labeled_mesh(const std::filesystem::path& mesh_path, const std::vec
             scale = normalize_into_frame(mesh, rotation);
         }
     }
-    Model model = cut_into_parts(mesh, labels, c, key, mesh_path.string(), options.analysis);
+    Model model = cut_into_parts(mesh, labels, c, key, source, options.analysis);
     model.orientation = rotation;
     model.scale = scale;
     if (report && !model.symmetry.found)
-        report->warnings.push_back(mesh_path.string() + ": no global reflection plane found (best error " +
+        report->warnings.push_back(source + ": no global reflection plane found (best error " +
                                    std::to_string(model.symmetry.error) + " of the diagonal)");
     return model;
 }

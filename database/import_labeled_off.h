@@ -24,6 +24,8 @@ struct ImportOptions {
 
 struct ImportReport {
     std::vector<std::string> warnings;
+    // Parts left out because no label maps them (PartNet), by path: in how many models.
+    std::map<std::string, size_t> left_out;
 };
 
 // Per-face source labels from a Labeled PSB labels file; throws naming the file and line for
@@ -39,5 +41,9 @@ std::vector<std::string> read_coseg_labels(const std::filesystem::path& path, si
 // One labelled mesh as a model; `key` names it for overrides and in the model name.
 Model import_labeled_mesh(const std::filesystem::path& mesh_path, const std::vector<std::string>& source_labels, ObjectClass c,
                           const std::string& key, const ImportOptions& options, ImportReport* report = nullptr);
+// The same for a mesh already read (or put together from several files); `source` names it in
+// messages and in the model's record.
+Model import_labeled_mesh(geometry::Mesh mesh, const std::vector<std::string>& source_labels, ObjectClass c, const std::string& key,
+                          const std::string& source, const ImportOptions& options, ImportReport* report = nullptr);
 
 }  // namespace s2d::database

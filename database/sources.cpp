@@ -9,6 +9,7 @@
 
 #include "database/default_database.h"
 #include "database/import_gltf.h"
+#include "database/import_partnet.h"
 #include "engine/geometry/mesh_io.h"
 #include "engine/io/json_file.h"
 
@@ -151,6 +152,8 @@ std::string model_key(const fs::path& root, const fs::path& file) {
 }
 
 LabelMapping mapping_for(const SourceRequest& request, SourceKind kind) {
+    if (kind == SourceKind::PartNet)
+        return request.mapping.empty() ? partnet_mapping() : partnet_mapping_with(read_label_mapping(request.mapping));
     if (!request.mapping.empty()) return read_label_mapping(request.mapping);
     if (kind == SourceKind::Coseg) return coseg_mapping();
     return labeled_psb_mapping();
@@ -162,6 +165,7 @@ const char* source_kind_name(SourceKind kind) {
     switch (kind) {
     case SourceKind::LabeledPsb: return "labeled-psb";
     case SourceKind::Coseg: return "coseg";
+    case SourceKind::PartNet: return "partnet";
     case SourceKind::ObjFolder: return "obj-folder";
     case SourceKind::GltfFolder: return "gltf-folder";
     case SourceKind::Generator: return "generator";
@@ -221,6 +225,13 @@ DetectedSource detect_source(const SourceRequest& request) {
         require_classes(d, root);
         return d;
     };
+    // PartNet before the OBJ folders: its shapes keep their meshes in objs/*.obj. The class of
+    // each shape is in its meta.json, read when the source is imported.
+    if (std::vector<fs::path> shapes = find_units(root, is_partnet_shape); !shapes.empty()) {
+        d.kind = SourceKind::PartNet;
+        for (const fs::path& dir : shapes) d.units.push_back({dir, request.object_class, ""});
+        return d;
+    }
     if (std::vector<fs::path> coseg = find_units(root, [](const fs::path& p) { return coseg_pair(p).has_value(); }); !coseg.empty())
         return take(SourceKind::Coseg, coseg);
     if (!files_with(root, {".glb", ".gltf"}).empty()) {
@@ -232,7 +243,8 @@ DetectedSource detect_source(const SourceRequest& request) {
     if (std::vector<fs::path> obj = find_units(root, [](const fs::path& p) { return !files_with(p, {".obj"}).empty(); }); !obj.empty())
         return take(SourceKind::ObjFolder, obj);
     throw std::runtime_error(root.string() + ": not a source s2d can build from. Looked for: a Labeled PSB folder (<Category>/<id>.off "
-                             "with <id>_labels.txt), a COSEG folder (shapes/*.off with gt/*.seg, or *.off beside *.seg), a folder "
+                             "with <id>_labels.txt), a COSEG folder (shapes/*.off with gt/*.seg, or *.off beside *.seg), PartNet shape "
+                             "folders (meta.json, result.json, objs/), a folder "
                              "of OBJ files whose groups name the parts, a folder of glTF/glb files whose nodes name the parts. "
                              "Found: " + contents_of(root));
 }
@@ -265,7 +277,40 @@ ImportedSource import_source(const SourceRequest& request, const OrientationOver
     };
     std::vector<Job> jobs;
     std::vector<fs::path> gltf_files;
+    if (d.kind == SourceKind::PartNet) {
+        // Each shape's category from its meta.json, read here, so that --categories, --limit and
+        // the shapes of categories s2d has no labels for are settled before any is imported.
+        std::map<ObjectClass, size_t> taken;
+        std::map<std::string, size_t> skipped;
+        auto lower = [](std::string t) {
+            std::transform(t.begin(), t.end(), t.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+            return t;
+        };
+        std::set<std::string> wanted;
+        for (const std::string& c : request.categories) wanted.insert(lower(c));
+        for (const SourceUnit& u : d.units) {
+            const PartNetMeta meta = read_partnet_meta(u.dir);
+            if (!wanted.empty() && !wanted.count(lower(meta.category))) continue;
+            const std::optional<ObjectClass> c = u.object_class ? u.object_class : partnet_class(meta.category);
+            if (!c) {
+                ++skipped[meta.category];
+                continue;
+            }
+            if (request.limit && taken[*c] >= request.limit) continue;
+            ++taken[*c];
+            jobs.push_back({u.dir, {}, *c, "partnet/" + meta.anno_id});
+        }
+        for (const auto& [category, n] : skipped)
+            if (report)
+                report->warnings.push_back(request.path.string() + ": " + std::to_string(n) + " PartNet shape" + (n == 1 ? "" : "s") + " of category '" +
+                              category + "' skipped: s2d has no labels for it (import them as a class with --categories " + category +
+                              " --class CLASS and a --mapping file)");
+        if (jobs.empty())
+            throw std::runtime_error(request.path.string() + ": PartNet shapes, but none of a category s2d can import" +
+                                     (wanted.empty() ? std::string(" (Chair, Table, Lamp, Vase)") : std::string(" among --categories")));
+    }
     for (const SourceUnit& u : d.units) {
+        if (d.kind == SourceKind::PartNet) break;
         size_t taken = 0;
         auto room = [&] { return request.limit == 0 || taken < request.limit; };
         if (d.kind == SourceKind::LabeledPsb) {
@@ -319,6 +364,8 @@ ImportedSource import_source(const SourceRequest& request, const OrientationOver
                 const Job& j = jobs[k];
                 if (d.kind == SourceKind::ObjFolder) {
                     models[k] = import_obj_model(j.file, j.object_class, options, &reports[k], j.key);
+                } else if (d.kind == SourceKind::PartNet) {
+                    models[k] = import_partnet_shape(read_partnet_shape(j.file), j.object_class, options, &reports[k]);
                 } else {
                     geometry::Mesh probe = geometry::read_off(j.file);
                     std::vector<std::string> labels = d.kind == SourceKind::LabeledPsb
@@ -341,8 +388,21 @@ ImportedSource import_source(const SourceRequest& request, const OrientationOver
     // The first failure in file order, so the message does not depend on thread timing.
     for (const std::string& e : errors)
         if (!e.empty()) throw std::runtime_error(e);
-    if (report)
-        for (const ImportReport& r : reports) report->warnings.insert(report->warnings.end(), r.warnings.begin(), r.warnings.end());
+    if (report) {
+        std::map<std::string, size_t> left_out;
+        for (const ImportReport& r : reports) {
+            report->warnings.insert(report->warnings.end(), r.warnings.begin(), r.warnings.end());
+            for (const auto& [path, n] : r.left_out) left_out[path] += n;
+        }
+        // One line for the whole source: a collection of thousands of shapes has the same few.
+        if (!left_out.empty()) {
+            std::string list;
+            for (const auto& [path, n] : left_out) list += (list.empty() ? "" : ", ") + path + " (" + std::to_string(n) + (n == 1 ? " shape)" : " shapes)");
+            report->warnings.push_back(request.path.string() + ": parts no label maps, left out: " + list +
+                                       "; to keep them, map their names in a --mapping file");
+        }
+        for (const auto& [path, n] : left_out) report->left_out[path] += n;
+    }
     out.models = std::move(models);
 
     // A generated collection says which style each model has: keep it for evaluation.

@@ -7,6 +7,8 @@
 //                class per folder, named by the folder (Large-Chairs, vases, ...) or --class
 //   OBJ folder   *.obj whose groups or objects name the parts, in the folder or in class-named
 //                subfolders (chair/, tables/, ...)
+//   PartNet      data_v0 shape folders (meta.json, result.json, objs/), or one such folder;
+//                each shape's class from its model_cat (database/import_partnet.h)
 //   glTF folder  *.glb / *.gltf whose nodes name the parts (s2d generate writes these)
 #include <filesystem>
 #include <optional>
@@ -22,15 +24,17 @@
 
 namespace s2d::database {
 
-enum class SourceKind { LabeledPsb, Coseg, ObjFolder, GltfFolder, Generator };
-const char* source_kind_name(SourceKind kind);  // "labeled-psb", "coseg", "obj-folder", "gltf-folder", "generator"
+enum class SourceKind { LabeledPsb, Coseg, PartNet, ObjFolder, GltfFolder, Generator };
+const char* source_kind_name(SourceKind kind);  // "labeled-psb", "coseg", "partnet", "obj-folder", ...
 
 struct SourceRequest {
     std::filesystem::path path;              // the folder (unused for the generator)
     std::optional<GeneratorParams> generator;  // set: the procedural collection instead of a folder
     std::optional<ObjectClass> object_class; // for folders that do not say which class they hold
-    std::filesystem::path mapping;           // label-mapping file for this source (empty: the format's own)
-    std::vector<std::string> categories;     // Labeled PSB: these category folders (empty: every one present)
+    std::filesystem::path mapping;           // label-mapping file for this source (empty: the format's own;
+                                             // PartNet: entries on top of its default)
+    std::vector<std::string> categories;     // Labeled PSB: these category folders; PartNet: these model_cat
+                                             // values, any case (empty: every one present)
     size_t limit = 0;                        // at most this many models per category or class (0: all)
 };
 

@@ -12,6 +12,7 @@ add_library(s2d_engine STATIC
   gpu/descriptor_sets.cpp
   geometry/mesh.cpp
   geometry/mesh_io.cpp
+  geometry/one_sided.cpp
   geometry/curvature.cpp
   geometry/primitives.cpp
   geometry/sampling.cpp
