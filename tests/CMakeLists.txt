@@ -233,6 +233,8 @@ set_tests_properties(studio.replace_replay_identical PROPERTIES DEPENDS cli.stud
 # The soak (issue 15): ~2,000 frames of resizing, minimising, sketching, hovering, placing and
 # undoing under the validation layer; every device memory block freed at exit, none piling up.
 s2d_studio_test(soak studio_soak.json studio-soak "studio: device memory back to its [0-9]+ blocks at exit" --frame-stats ${cli_out}/studio-soak/frames.json)
+# 32 s on a quiet 2-core machine; 120 s was not enough beside a build of the same size.
+set_property(TEST studio.soak APPEND PROPERTY ENVIRONMENT "S2D_TEST_HANG_LIMIT=480")
 add_test(NAME studio.soak_memory COMMAND ${CMAKE_COMMAND} -DSTATS=${cli_out}/studio-soak/frames.json -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_soak.cmake)
 set_tests_properties(studio.soak_memory PROPERTIES DEPENDS studio.soak)
 add_executable(studio_screenshots_test studio_screenshots_test.cpp)

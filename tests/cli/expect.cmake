@@ -1,7 +1,11 @@
 # Runs COMMAND; passes when its exit code is EXPECT_EXIT and its output matches EXPECT_REGEX.
-# A command that hangs fails after 120 s, or $S2D_TEST_TIMEOUT (sanitizer builds run slower).
+# A command that hangs fails after 120 s, or the test's own $S2D_TEST_HANG_LIMIT (a long test),
+# or $S2D_TEST_TIMEOUT where that is longer (sanitizer builds run slower).
 set(timeout 120)
-if(DEFINED ENV{S2D_TEST_TIMEOUT})
+if(DEFINED ENV{S2D_TEST_HANG_LIMIT})
+  set(timeout $ENV{S2D_TEST_HANG_LIMIT})
+endif()
+if(DEFINED ENV{S2D_TEST_TIMEOUT} AND $ENV{S2D_TEST_TIMEOUT} GREATER timeout)
   set(timeout $ENV{S2D_TEST_TIMEOUT})
 endif()
 execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT ${timeout})
