@@ -13,6 +13,8 @@ add_library(s2d_build STATIC
   default_database.cpp
   light_field.cpp
   sources.cpp
+  shards.cpp
+  vocabulary_set.cpp
   part_queue.cpp
   view_build.cpp
   build.cpp

@@ -13,6 +13,7 @@
 #include "database/part_cutting.h"
 #include "database/sources.h"
 #include "database/view_build.h"
+#include "database/vocabulary_set.h"
 #include "engine/database/store.h"
 
 namespace s2d::database {
@@ -40,6 +41,12 @@ struct BuildRequest {
     // The file build() writes. While it builds, finished work waits in OUT.partial/, so a build
     // killed and run again resumes there; the folder goes once the file is written.
     std::filesystem::path out;
+    // Which models of every source (default: all). With shards > 1 the database is a shard of a
+    // sharded build (database/shards.h) and records which (BuildMeta::shard).
+    ModelSelection selection;
+    // Describe with these (s2d vocabularies) instead of training vocabularies on this build's own
+    // drawings; its parameters must be `views`. Required for a shard.
+    const VocabularySet* vocabularies = nullptr;
 };
 
 struct BuildReport {
@@ -58,5 +65,13 @@ Database build_database(const BuildRequest& request, const std::filesystem::path
 Database build(const BuildRequest& request, const BuildProgress& progress = {}, BuildReport* report = nullptr);
 
 std::filesystem::path resume_folder(const std::filesystem::path& out);
+
+// The collection a build reads, as one XXH3 in hex: every source's kind and model files in
+// order (ImportedSource::listing, ::listed) and the analysis parameters. Shards and vocabulary
+// sets record it, so a merge can tell a shard of another collection.
+std::string collection_id(const std::vector<uint64_t>& listings, const std::vector<size_t>& listed, const AnalysisParams& analysis);
+
+// The analysis parameters as the database's meta records them.
+nlohmann::json analysis_record(const AnalysisParams& analysis);
 
 }  // namespace s2d::database

@@ -18,8 +18,14 @@ Model analyse_generated(const GeneratedModel& g, const AnalysisParams& analysis)
     return m;
 }
 
-GeneratedCollection analyse_generated_collection(const GeneratorParams& generator, const AnalysisParams& analysis, const Progress& progress) {
-    std::vector<GeneratedModel> models = generate_collection(generator);
+GeneratedCollection analyse_generated_collection(const GeneratorParams& generator, const AnalysisParams& analysis, const Progress& progress,
+                                                 const std::vector<size_t>* places) {
+    std::vector<GeneratedModel> all = generate_collection(generator);
+    std::vector<GeneratedModel> models;
+    if (places)
+        for (size_t i : *places) models.push_back(std::move(all.at(i)));
+    else
+        models = std::move(all);
     GeneratedCollection out;
     out.models.resize(models.size());
     size_t done = 0;

@@ -20,8 +20,9 @@ struct GeneratedCollection {
 };
 
 // Generates and analyses the collection, in parallel (no files written).
+// `places`: only the models at these indices, in this order (nullptr: every one).
 GeneratedCollection analyse_generated_collection(const GeneratorParams& generator, const AnalysisParams& analysis = {},
-                                                 const Progress& progress = {});
+                                                 const Progress& progress = {}, const std::vector<size_t>* places = nullptr);
 
 // The collection as a database without views, through the build driver (database/build.h).
 Database build_default_database(const GeneratorParams& generator, const AnalysisParams& analysis = {}, const Progress& progress = {});

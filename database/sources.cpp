@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "database/import_gltf.h"
 #include "database/import_partnet.h"
 #include "engine/geometry/mesh_io.h"
+#include "engine/io/atomic_file.h"
 #include "engine/io/json_file.h"
 
 namespace s2d::database {
@@ -249,14 +251,34 @@ DetectedSource detect_source(const SourceRequest& request) {
                              "Found: " + contents_of(root));
 }
 
+std::vector<size_t> selected_places(const ModelSelection& selection, size_t listed) {
+    if (selection.shards == 0 || selection.shard >= selection.shards)
+        throw std::invalid_argument("shard " + std::to_string(selection.shard) + " of " + std::to_string(selection.shards) + " does not exist");
+    std::vector<size_t> places;
+    for (size_t i = selection.shard; i < listed; i += selection.shards) places.push_back(i);
+    if (selection.sample && selection.sample < places.size()) {
+        std::mt19937_64 rng(selection.seed);
+        std::shuffle(places.begin(), places.end(), rng);
+        places.resize(selection.sample);
+        std::sort(places.begin(), places.end());
+    }
+    return places;
+}
+
 ImportedSource import_source(const SourceRequest& request, const OrientationOverrides& overrides, const AnalysisParams& analysis,
-                             ImportReport* report, const std::function<void(size_t, size_t)>& progress) {
+                             ImportReport* report, const std::function<void(size_t, size_t)>& progress, const ModelSelection& selection) {
     DetectedSource d = detect_source(request);
     ImportedSource out;
     out.record.kind = source_kind_name(d.kind);
     if (report) report->warnings.insert(report->warnings.end(), d.notes.begin(), d.notes.end());
     if (d.kind == SourceKind::Generator) {
-        GeneratedCollection g = analyse_generated_collection(*request.generator, analysis, progress);
+        const GeneratorParams& g_params = *request.generator;
+        out.listed = size_t(std::max(g_params.count, 0));
+        out.places = selected_places(selection, out.listed);
+        const std::string listing = "generator " + std::to_string(g_params.seed) + " " + std::to_string(g_params.count) + " " +
+                                    std::to_string(g_params.coherence);
+        out.listing = io::checksum({reinterpret_cast<const uint8_t*>(listing.data()), listing.size()});
+        GeneratedCollection g = analyse_generated_collection(g_params, analysis, progress, selection.whole() ? nullptr : &out.places);
         out.models = std::move(g.models);
         out.styles = std::move(g.styles);
         out.record.details = {{"seed", request.generator->seed}, {"count", request.generator->count}, {"coherence", request.generator->coherence}};
@@ -305,9 +327,13 @@ ImportedSource import_source(const SourceRequest& request, const OrientationOver
                 report->warnings.push_back(request.path.string() + ": " + std::to_string(n) + " PartNet shape" + (n == 1 ? "" : "s") + " of category '" +
                               category + "' skipped: s2d has no labels for it (import them as a class with --categories " + category +
                               " --class CLASS and a --mapping file)");
-        if (jobs.empty())
+        if (jobs.empty()) {
+            std::string found;
+            for (const auto& [category, n] : skipped) found += (found.empty() ? "" : ", ") + std::to_string(n) + " " + category;
             throw std::runtime_error(request.path.string() + ": PartNet shapes, but none of a category s2d can import" +
-                                     (wanted.empty() ? std::string(" (Chair, Table, Lamp, Vase)") : std::string(" among --categories")));
+                                     (wanted.empty() ? std::string(" (Chair, Table, Lamp, Vase)") : std::string(" among --categories")) +
+                                     (found.empty() ? std::string() : "; found " + found + " (import one as a class with --categories NAME --class CLASS)"));
+        }
     }
     for (const SourceUnit& u : d.units) {
         if (d.kind == SourceKind::PartNet) break;
@@ -351,6 +377,24 @@ ImportedSource import_source(const SourceRequest& request, const OrientationOver
         }
     }
 
+    // The source's order (one of the two lists is empty: a source is of one kind), fingerprinted,
+    // then the places the selection takes.
+    out.listed = jobs.size() + gltf_files.size();
+    std::string listing = out.record.kind + "\n";
+    for (const Job& j : jobs) listing += j.key + "\n";
+    for (const fs::path& f : gltf_files) listing += fs::relative(f, request.path).generic_string() + "\n";
+    out.listing = io::checksum({reinterpret_cast<const uint8_t*>(listing.data()), listing.size()});
+    out.places = selected_places(selection, out.listed);
+    if (!selection.whole()) {
+        std::vector<Job> kept_jobs;
+        std::vector<fs::path> kept_gltf;
+        for (size_t i : out.places) {
+            if (i < jobs.size()) kept_jobs.push_back(jobs[i]);
+            else kept_gltf.push_back(gltf_files[i - jobs.size()]);
+        }
+        jobs = std::move(kept_jobs);
+        gltf_files = std::move(kept_gltf);
+    }
     const size_t total = jobs.size() + gltf_files.size();
     std::vector<Model> models(total);
     std::vector<ImportReport> reports(total);

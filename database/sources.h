@@ -38,6 +38,18 @@ struct SourceRequest {
     size_t limit = 0;                        // at most this many models per category or class (0: all)
 };
 
+// Which of a source's models an import takes, by their place in the source's own order (the
+// order of a whole import: file order within each unit, the generator's index order). A sharded
+// build (database/shards.h) takes every N-th model of every source, starting at the K-th, so
+// the shards together are the whole collection and each model is in one shard; the vocabulary
+// stage takes a seeded sample.
+struct ModelSelection {
+    uint32_t shard = 0, shards = 1;  // models whose place % shards == shard
+    size_t sample = 0;               // then, at most this many of those, picked with `seed` (0: all)
+    uint64_t seed = 1;
+    bool whole() const { return shards == 1 && sample == 0; }
+};
+
 // One unit of a source: a folder of one class's files, or a PSB category.
 struct SourceUnit {
     std::filesystem::path dir;
@@ -63,11 +75,18 @@ LabelMapping coseg_mapping();
 struct ImportedSource {
     SourceRecord record;
     std::vector<Model> models;
+    std::vector<size_t> places;  // each model's place in the source's order (ModelSelection)
+    size_t listed = 0;           // the models the whole source has
+    uint64_t listing = 0;        // XXH3 of the source's kind and every model's file (or index), in order
     std::map<std::string, nlohmann::json> styles;  // the generator's styles, by model name, where known
 };
 
-// Detects and imports one source; models are analysed in parallel.
+// The places `selection` takes among `listed` models, in order.
+std::vector<size_t> selected_places(const ModelSelection& selection, size_t listed);
+
+// Detects and imports one source, the models `selection` takes; models are analysed in parallel.
 ImportedSource import_source(const SourceRequest& request, const OrientationOverrides& overrides, const AnalysisParams& analysis,
-                             ImportReport* report = nullptr, const std::function<void(size_t, size_t)>& progress = {});
+                             ImportReport* report = nullptr, const std::function<void(size_t, size_t)>& progress = {},
+                             const ModelSelection& selection = {});
 
 }  // namespace s2d::database

@@ -86,16 +86,24 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models) 
     return out;
 }
 
-ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir,
-                         const BuildProgress& progress, ViewBuildReport* report, const ViewBuildBackends& backends,
-                         const ViewBuildSchedule& schedule) {
+namespace {
+
+// Both halves of the build (pass 1 trains, pass 2 describes every part); `given` skips pass 1,
+// `describe_parts` false stops after it.
+ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir,
+                        const BuildProgress& progress, ViewBuildReport* report, const ViewBuildBackends& backends,
+                        const ViewBuildSchedule& schedule, const ViewData* given, bool describe_parts) {
     ViewBuildReport local;
     ViewBuildReport& rep = report ? *report : local;
     rep = {};
+    if (given && !(given->params == params))
+        throw std::invalid_argument("the vocabularies were trained with other drawing parameters than this build's");
     const bool keep = !work_dir.empty();
     if (keep) {
         std::filesystem::create_directories(work_dir);
         std::string print = std::to_string(drawing_fingerprint(models, params));
+        // Words kept from a build with other vocabularies are no words of this one.
+        if (given) print += " vocabularies " + std::to_string(io::checksum(encode_view_data(*given)));
         std::filesystem::path stamp = work_dir / "fingerprint";
         bool same = std::filesystem::exists(stamp) && io::read_file(stamp) == print;
         if (!same) {  // another build's leftovers: start this one afresh
@@ -107,7 +115,15 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     auto part_file = [&](size_t m, size_t p) { return work_dir / ("part-" + std::to_string(m) + "-" + std::to_string(p) + ".words"); };
     ViewData data;
     data.params = params;
-    data.common_view = common_views(models);
+    data.common_view = given ? given->common_view : common_views(models);
+    // Given vocabularies were trained on a sample: every label here must have its common view
+    // there (checked before the parallel loops, where an exception would end the process).
+    for (const Model& m : models)
+        for (const Part& part : m.parts)
+            if (!data.common_view.count(part.label))
+                throw std::runtime_error(m.name + ": label '" + part.label + "' (" + class_name(m.object_class) +
+                                         ") has no common view in the vocabulary set: none of its sampled models has it; train the set "
+                                         "on a larger sample (s2d vocabularies --sample)");
     contours::ViewSphere sphere(params.views);
     features::Describer describer(params.describe, &data.vocabularies);
     const int dims = params.describe.galf.dims();
@@ -118,8 +134,12 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
 
     bool vocabularies_kept = keep;
     for (int t = 0; t < index::kTermCount && keep; ++t) vocabularies_kept = vocabularies_kept && std::filesystem::exists(vocab_file(t));
-    if (vocabularies_kept)
+    if (given) {
+        data.vocabularies = given->vocabularies;
+        vocabularies_kept = true;
+    } else if (vocabularies_kept) {
         for (int t = 0; t < index::kTermCount; ++t) data.vocabularies[size_t(t)] = index::read_vocabulary(vocab_file(t));
+    }
 
     // Pass 1: features of a random subset of the parts, to train the three vocabularies.
     StageClock sampling_clock;
@@ -217,6 +237,7 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
         device = std::make_unique<features::Describer>(params.describe, &data.vocabularies, features::DescribeBackends{backends.context, choice});
     }
     rep.backends = choice.summary();
+    if (!describe_parts) return data;
 
     // Pass 2: every part's drawings, their features and words, the wanted class group first.
     StageClock words_clock;
@@ -309,6 +330,19 @@ ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams
     throw_if_stopped(schedule.stop);  // what was finished is in the work folder
     words_clock.record(rep.stage_seconds, "words");
     return data;
+}
+
+}  // namespace
+
+ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir,
+                         const BuildProgress& progress, ViewBuildReport* report, const ViewBuildBackends& backends,
+                         const ViewBuildSchedule& schedule, const ViewData* trained) {
+    return run_view_build(models, params, work_dir, progress, report, backends, schedule, trained, true);
+}
+
+ViewData train_vocabularies(const std::vector<Model>& models, const ViewBuildParams& params, const BuildProgress& progress,
+                            ViewBuildReport* report, const ViewBuildBackends& backends, std::stop_token stop) {
+    return run_view_build(models, params, {}, progress, report, backends, ViewBuildSchedule{.stop = stop}, nullptr, false);
 }
 
 }  // namespace s2d::database

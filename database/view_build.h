@@ -61,8 +61,15 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models);
 // every part already described instead of redoing them.
 // With a stage on the Vulkan device, parts are drawn on every thread and described a batch at
 // a time, each term's drawings of the batch in one submission.
+// `trained`: the common views and vocabularies to describe with, trained before (s2d
+// vocabularies; its params must be `params`) instead of trained here from `models`.
 ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir = {},
                          const BuildProgress& progress = {}, ViewBuildReport* report = nullptr, const ViewBuildBackends& backends = {},
-                         const ViewBuildSchedule& schedule = {});
+                         const ViewBuildSchedule& schedule = {}, const ViewData* trained = nullptr);
+
+// The first half alone: the common views over `models` and the three vocabularies trained on
+// their drawings, as a ViewData without words (what a sharded build's shards all describe with).
+ViewData train_vocabularies(const std::vector<Model>& models, const ViewBuildParams& params, const BuildProgress& progress = {},
+                            ViewBuildReport* report = nullptr, const ViewBuildBackends& backends = {}, std::stop_token stop = {});
 
 }  // namespace s2d::database

@@ -15,6 +15,8 @@ add_executable(s2d
   cli/cmd_devices.cpp
   cli/cmd_features.cpp
   cli/cmd_build.cpp
+  cli/build_options.cpp
+  cli/cmd_shards.cpp
   cli/cmd_generate.cpp
   cli/cmd_default_database.cpp
   cli/cmd_query.cpp

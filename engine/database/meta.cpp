@@ -26,6 +26,13 @@ nlohmann::json meta_to_json(const BuildMeta& m) {
     j["representatives"] = nlohmann::json::object();
     for (const auto& [c, name] : m.representatives) j["representatives"][class_name(c)] = name;
     j["styles"] = m.styles;
+    if (!m.vocabularies.empty()) j["vocabularies"] = m.vocabularies;
+    if (m.shard) {
+        nlohmann::json places = nlohmann::json::array();
+        for (const auto& [source, place] : m.shard->places) places.push_back({source, place});
+        j["shard"] = {{"index", m.shard->index},       {"count", m.shard->count},   {"vocabularies", m.shard->vocabularies},
+                      {"collection", m.shard->collection}, {"listed", m.shard->listed}, {"places", places}};
+    }
     return j;
 }
 
@@ -62,6 +69,26 @@ BuildMeta meta_from_json(const nlohmann::json& j, const std::string& origin) {
             m.representatives[*c] = model.get<std::string>();
         }
         m.styles = get(j, "styles", std::map<std::string, nlohmann::json>{});
+        m.vocabularies = get(j, "vocabularies", std::string());
+        if (auto shard = j.find("shard"); shard != j.end()) {
+            if (!shard->is_object()) fail("shard", "not an object");
+            ShardRecord r;
+            r.index = get(*shard, "index", uint32_t(0), "shard.index");
+            r.count = get(*shard, "count", uint32_t(0), "shard.count");
+            if (r.count == 0 || r.index >= r.count) fail("shard", "shard " + std::to_string(r.index) + " of " + std::to_string(r.count) + " does not exist");
+            r.vocabularies = get(*shard, "vocabularies", std::string(), "shard.vocabularies");
+            r.collection = get(*shard, "collection", std::string(), "shard.collection");
+            r.listed = get(*shard, "listed", std::vector<size_t>{}, "shard.listed");
+            field = "shard.places";
+            for (const auto& p : get(*shard, "places", nlohmann::json::array(), "shard.places")) {
+                if (!p.is_array() || p.size() != 2) fail("shard.places", "an entry is not a [source, place] pair");
+                const auto source = p[0].get<uint32_t>();
+                const auto place = p[1].get<size_t>();
+                if (source >= r.listed.size() || place >= r.listed[source]) fail("shard.places", "a place outside the collection");
+                r.places.emplace_back(source, place);
+            }
+            m.shard = std::move(r);
+        }
     } catch (const nlohmann::json::exception& e) {
         fail(field, std::string("wrong type (") + e.what() + ")");
     }

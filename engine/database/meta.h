@@ -23,6 +23,18 @@ struct SourceRecord {
     bool operator==(const SourceRecord&) const = default;
 };
 
+// What a shard of a sharded build (database/shards.h) is: which of how many, the vocabulary set
+// it was described with and the collection it is a shard of (XXH3s, in hex), and where each of
+// its models lies in that collection (its source, and its place in the source's order).
+struct ShardRecord {
+    uint32_t index = 0, count = 1;
+    std::string vocabularies;
+    std::string collection;
+    std::vector<size_t> listed;                       // models per source, in the whole collection
+    std::vector<std::pair<uint32_t, size_t>> places;  // per model: (source, place)
+    bool operator==(const ShardRecord&) const = default;
+};
+
 struct BuildMeta {
     std::string created_by;                        // "s2d 0.5.0"
     std::vector<SourceRecord> sources;
@@ -30,6 +42,8 @@ struct BuildMeta {
     std::map<std::string, double> stage_seconds;   // "import_and_analysis", "light_fields", "views"
     std::map<ObjectClass, std::string> representatives;  // the light-field centre of each class
     std::map<std::string, nlohmann::json> styles;  // by model name (generated collections only)
+    std::string vocabularies;             // XXH3 of the vocabulary set described with (empty: trained here)
+    std::optional<ShardRecord> shard;     // set in a shard of a sharded build only
 
     std::optional<std::string> representative(ObjectClass c) const;
     bool has_styles() const { return !styles.empty(); }

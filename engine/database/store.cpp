@@ -150,6 +150,9 @@ Database read_database(const std::filesystem::path& path) {
         io::parse_json(std::string_view(reinterpret_cast<const char*>(meta.data()), meta.size()), path.string() + ": section meta");
     db.meta = meta_from_json(meta_json, path.string());
     db.models = decode_models(file.get("models"), path.string());
+    if (db.meta.shard && db.meta.shard->places.size() != db.models.size())
+        throw io::FileError(path.string() + ": section meta, shard.places: " + std::to_string(db.meta.shard->places.size()) + " places for " +
+                            std::to_string(db.models.size()) + " models");
     if (file.has("views")) {
         db.views = decode_view_data(file.get("views"), path.string());
         db.views_checksum = io::checksum(file.get("views"));

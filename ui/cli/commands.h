@@ -16,6 +16,7 @@ struct GlobalOptions {
 void add_contours_command(CLI::App& app, const GlobalOptions& global, Action& action);
 void add_devices_command(CLI::App& app, Action& action);
 void add_build_commands(CLI::App& app, const GlobalOptions& global, Action& action);
+void add_shard_commands(CLI::App& app, const GlobalOptions& global, Action& action);
 void add_generate_command(CLI::App& app, Action& action);
 void add_default_database_command(CLI::App& app, Action& action);
 void add_query_command(CLI::App& app, Action& action);

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     s2d::cli::add_contours_command(app, global, action);
     s2d::cli::add_devices_command(app, action);
     s2d::cli::add_build_commands(app, global, action);
+    s2d::cli::add_shard_commands(app, global, action);
     s2d::cli::add_generate_command(app, action);
     s2d::cli::add_default_database_command(app, action);
     s2d::cli::add_query_command(app, action);
