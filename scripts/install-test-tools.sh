@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # What the tests need beyond the build: clang with libFuzzer and its OpenMP (the fuzz targets,
-# scripts/fuzz.sh), Node.js and the Khronos glTF Validator (npm package gltf-validator, pinned),
-# installed into .cache/gltf-validator of the checkout.
+# scripts/fuzz.sh), Slurm and munge (a single-node cluster the sharded-build test starts,
+# scripts/slurm/local-cluster.sh runs its own daemons; nothing here configures the system's), Node.js and the Khronos
+# glTF Validator (npm package gltf-validator, pinned), installed into .cache/gltf-validator of
+# the checkout.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 validator_version=2.0.0-dev.3.10
 dir=${S2D_GLTF_VALIDATOR_DIR:-$root/.cache/gltf-validator}
-fuzz_packages=(clang-14 libclang-rt-14-dev libomp-14-dev)
+packages=(clang-14 libclang-rt-14-dev libomp-14-dev slurmctld slurmd slurm-client munge)
 missing=()
-for p in "${fuzz_packages[@]}"; do
+for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if ((${#missing[@]})); then

@@ -108,6 +108,10 @@ if(EXISTS "${S2D_DATASETS_DIR}/coseg-chairs-sample")
   s2d_cli_test(info_coseg 0 "chair \\(chairs\\+tables\\): 5 models; parts:.* back 4 legs 5 seat 5.*vocabularies: sketch 64" info ${cli_out}/coseg.s2db)
   set_tests_properties(cli.info_coseg PROPERTIES DEPENDS cli.build_coseg)
 endif()
+# The sharded build through a single-node Slurm cluster the test starts (issue 17).
+add_test(NAME slurm.sharded_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sharded_build.sh $<TARGET_FILE:s2d> ${CMAKE_SOURCE_DIR} ${cli_out}/slurm)
+set_tests_properties(slurm.sharded_build PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1200 ENVIRONMENT
+                     "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 # The one real PartNet shape of the sample, a mug: a vase with body and handle when asked for.
 if(EXISTS "${S2D_DATASETS_DIR}/partnet-sample/8554")
   s2d_cli_test(build_partnet_mug 0 "partnet-sample: 1 models \\(partnet\\).*wrote .*partnet\\.s2db" build ${S2D_DATASETS_DIR}/partnet-sample --categories Mug --class vase --views 0 --out ${cli_out}/partnet.s2db)

@@ -211,6 +211,18 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
         for (const auto& [label, count] : parts[c]) out << " " << label << " " << count;
         out << "\n";
     }
+    {
+        // Every model's parts, pieces, analysis and order: with the matching data's checksum,
+        // what a merged sharded build and the one-machine build are compared by.
+        char print[32];
+        std::snprintf(print, sizeof print, "%016llx", (unsigned long long)io::checksum(encode_models(db.models)));
+        out << "  models: XXH3 " << print << "\n";
+    }
+    if (db.meta.shard)
+        out << "  shard " << db.meta.shard->index << " of " << db.meta.shard->count << " (vocabularies " << db.meta.shard->vocabularies
+            << ", collection " << db.meta.shard->collection << ")\n";
+    else if (!db.meta.vocabularies.empty())
+        out << "  described with the vocabulary set " << db.meta.vocabularies << "\n";
     if (!db.meta.representatives.empty()) {
         out << "  representatives (light-field centres):";
         for (const auto& [c, name] : db.meta.representatives) out << " " << class_name(c) << " " << name;
