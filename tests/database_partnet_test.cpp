@@ -25,13 +25,6 @@ namespace fs = std::filesystem;
 using database::ObjectClass;
 using nlohmann::json;
 
-fs::path fresh(const std::string& name) {
-    fs::path p = testing::scratch_dir() / name;
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-}
-
 // An OBJ as PartNet writes it: every triangle twice, once per winding.
 void write_two_sided_obj(const fs::path& file, const geometry::Mesh& mesh) {
     std::ofstream out(file);
@@ -124,7 +117,7 @@ TEST(OneSided, ATwoSidedScrambledBoxBecomesOneClosedOutwardBox) {
 }
 
 TEST(PartNet, ShapesTakeLabelsAtTheLevelTheirNamesAppearAndReportWhatNothingMaps) {
-    fs::path root = fresh("partnet-chairs");
+    fs::path root = testing::fresh_scratch_dir("partnet-chairs");
     write_chair(root / "1000", 0, true);
     write_chair(root / "1001", 1, true);
     write_chair(root / "1002", 2, false);
@@ -154,7 +147,7 @@ TEST(PartNet, ShapesTakeLabelsAtTheLevelTheirNamesAppearAndReportWhatNothingMaps
 }
 
 TEST(PartNet, AMappingFileAddsNamesOnTopOfTheDefault) {
-    fs::path root = fresh("partnet-mapped");
+    fs::path root = testing::fresh_scratch_dir("partnet-mapped");
     write_chair(root / "1000", 0, true);
     std::ofstream(root.parent_path() / "partnet-mapping.json") << R"({"chair": {"footrest": "legs"}})";
     database::ImportReport report;
@@ -170,7 +163,7 @@ TEST(PartNet, AMappingFileAddsNamesOnTopOfTheDefault) {
 }
 
 TEST(PartNet, TablesAreLabelledThroughTheirIsALevel) {
-    fs::path root = fresh("partnet-tables");
+    fs::path root = testing::fresh_scratch_dir("partnet-tables");
     ShapeWriter w = start_shape(root / "2000");
     json top = w.inner("tabletop", {w.leaf("tabletop_surface", geometry::make_box({-1, 0.9f, -0.6f}, {1, 1, 0.6f}, 2))});
     std::vector<json> legs;
@@ -192,7 +185,7 @@ TEST(PartNet, TablesAreLabelledThroughTheirIsALevel) {
 }
 
 TEST(PartNet, CategoriesWithoutS2dLabelsAreSkippedAndSaidSo) {
-    fs::path root = fresh("partnet-mixed");
+    fs::path root = testing::fresh_scratch_dir("partnet-mixed");
     write_chair(root / "1000", 0, false);
     ShapeWriter w = start_shape(root / "3000");
     w.finish("Bag", "3000", w.inner("bag", {w.leaf("bag_body", geometry::make_box({0, 0, 0}, {1, 1, 1}, 1))}));
@@ -208,7 +201,7 @@ TEST(PartNet, CategoriesWithoutS2dLabelsAreSkippedAndSaidSo) {
 }
 
 TEST(PartNet, HostileFoldersAreRefusedNamingTheFileAndWhatIsWrong) {
-    fs::path root = fresh("partnet-hostile");
+    fs::path root = testing::fresh_scratch_dir("partnet-hostile");
     auto shape = [&](const std::string& name, const std::string& result, const std::string& meta) {
         fs::path dir = root / name;
         fs::create_directories(dir / "objs");

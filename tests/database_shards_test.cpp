@@ -39,9 +39,7 @@ struct Sharded {
 // The collection's vocabulary set (trained on `sample` of its models) and its N shards as files.
 Sharded build_shards(const std::string& name, int count, uint32_t n, size_t sample) {
     Sharded s;
-    s.dir = testing::scratch_dir() / name;
-    fs::remove_all(s.dir);
-    fs::create_directories(s.dir);
+    s.dir = testing::fresh_scratch_dir(name);
     database::BuildRequest request = request_for(count);
     s.set = database::build_vocabulary_set(request, sample);
     database::write_vocabulary_set(s.dir / "V.s2dv", s.set);

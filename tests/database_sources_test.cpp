@@ -20,13 +20,6 @@ namespace fs = std::filesystem;
 using database::ObjectClass;
 using database::SourceKind;
 
-fs::path fresh(const std::string& name) {
-    fs::path p = testing::scratch_dir() / name;
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-}
-
 // A generated model written as OBJ, one group per piece (named "seat", "legs.2", ...).
 void write_obj_model(const fs::path& file, ObjectClass c, int index) {
     database::GeneratedModel g = database::generate_model(c, index, {});
@@ -64,7 +57,7 @@ size_t count_label(const std::vector<database::Model>& models, const std::string
 }
 
 TEST(Sources, AFolderOfNoKnownKindSaysWhatWasLookedForAndFound) {
-    fs::path dir = fresh("not-a-source");
+    fs::path dir = testing::fresh_scratch_dir("not-a-source");
     std::ofstream(dir / "notes.txt") << "hello";
     fs::create_directories(dir / "misc");
     std::string e = error_of([&] { database::detect_source({.path = dir}); });
@@ -76,7 +69,7 @@ TEST(Sources, AFolderOfNoKnownKindSaysWhatWasLookedForAndFound) {
 }
 
 TEST(Sources, ObjFoldersTakeTheirClassFromTheFolderOrAsked) {
-    fs::path dir = fresh("my-chairs");
+    fs::path dir = testing::fresh_scratch_dir("my-chairs");
     for (int i = 0; i < 2; ++i) write_obj_model(dir / ("c" + std::to_string(i) + ".obj"), ObjectClass::Chair, i);
     database::DetectedSource d = database::detect_source({.path = dir});
     EXPECT_EQ(d.kind, SourceKind::ObjFolder);
@@ -90,12 +83,12 @@ TEST(Sources, ObjFoldersTakeTheirClassFromTheFolderOrAsked) {
     EXPECT_EQ(s.record.kind, "obj-folder");
 
     // A folder whose name names no class needs --class; class-named subfolders need none.
-    fs::path things = fresh("things");
+    fs::path things = testing::fresh_scratch_dir("things");
     write_obj_model(things / "a.obj", ObjectClass::Table, 0);
     std::string e = error_of([&] { database::detect_source({.path = things}); });
     EXPECT_NE(e.find("things: obj-folder models, but no class in the folder's name; name it with --class"), std::string::npos) << e;
     EXPECT_EQ(database::import_source({.path = things, .object_class = ObjectClass::Table}, {}, {}).models.size(), 1u);
-    fs::path by_class = fresh("collection");
+    fs::path by_class = testing::fresh_scratch_dir("collection");
     fs::create_directories(by_class / "tables");
     fs::create_directories(by_class / "lamp");
     write_obj_model(by_class / "tables" / "t.obj", ObjectClass::Table, 1);
@@ -107,7 +100,7 @@ TEST(Sources, ObjFoldersTakeTheirClassFromTheFolderOrAsked) {
 }
 
 TEST(Sources, GltfFilesKeepTheClassTheirSceneNamesWhateverTheFolderSays) {
-    fs::path dir = fresh("chairs-and-more");  // the folder's name speaks of chairs
+    fs::path dir = testing::fresh_scratch_dir("chairs-and-more");  // the folder's name speaks of chairs
     database::GeneratedModel table = database::generate_model(ObjectClass::Table, 0, {});
     geometry::write_gltf(dir / "t.glb", table.pieces, {{"s2d_class", "table"}, {"s2d_frame", "y-up z-front"}});
     database::GeneratedModel chair = database::generate_model(ObjectClass::Chair, 0, {});
@@ -122,7 +115,7 @@ TEST(Sources, GltfFilesKeepTheClassTheirSceneNamesWhateverTheFolderSays) {
 }
 
 TEST(Sources, CosegFoldersSideBySideOrAsShapesAndGt) {
-    fs::path dir = fresh("coseg-vases");
+    fs::path dir = testing::fresh_scratch_dir("coseg-vases");
     std::map<std::string, int> ids = {{"body", 1}, {"neck", 2}, {"handle", 3}, {"base", 4}};
     write_coseg_model(dir / "0.off", dir / "0.seg", ObjectClass::Vase, 0, ids);
     write_coseg_model(dir / "1.off", dir / "1.seg", ObjectClass::Vase, 1, ids);
@@ -158,7 +151,7 @@ TEST(Sources, TheRealCosegSample) {
 
 // A Labeled PSB folder holding only some categories, made of links to the real files.
 fs::path psb_subset(const std::vector<std::pair<std::string, std::vector<int>>>& categories) {
-    fs::path dir = fresh("psb-subset");
+    fs::path dir = testing::fresh_scratch_dir("psb-subset");
     fs::path psb = *testing::datasets_dir() / "labeled-psb";
     for (const auto& [category, ids] : categories) {
         fs::create_directories(dir / category);
@@ -183,7 +176,7 @@ TEST(Sources, LabeledPsbWithSomeCategoriesOnly) {
 TEST(Sources, MixedSourcesInOneBuild) {
     if (!testing::datasets_dir()) GTEST_SKIP() << "datasets not present";
     fs::path psb = psb_subset({{"Chair", {103}}});
-    fs::path obj = fresh("mixed-tables");
+    fs::path obj = testing::fresh_scratch_dir("mixed-tables");
     write_obj_model(obj / "t.obj", ObjectClass::Table, 2);
     database::BuildRequest request;
     request.sources = {{.path = psb}, {.path = obj}, {.generator = database::GeneratorParams{.count = 6}}};

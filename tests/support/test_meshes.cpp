@@ -29,6 +29,13 @@ std::filesystem::path scratch_dir() {
     return dir;
 }
 
+std::filesystem::path fresh_scratch_dir(const std::string& name) {
+    std::filesystem::path p = scratch_dir() / name;
+    std::filesystem::remove_all(p);
+    std::filesystem::create_directories(p);
+    return p;
+}
+
 std::string error_of(const std::function<void()>& f) {
     try {
         f();

@@ -18,6 +18,8 @@ std::optional<geometry::Mesh> labeled_psb(const std::string& category, int id);
 
 // A scratch folder for this test program, emptied at first use.
 std::filesystem::path scratch_dir();
+// scratch_dir() / name, emptied now.
+std::filesystem::path fresh_scratch_dir(const std::string& name);
 
 // The message of what `f` throws, or "" when it throws nothing.
 std::string error_of(const std::function<void()>& f);
