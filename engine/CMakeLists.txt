@@ -29,6 +29,7 @@ add_library(s2d_engine STATIC
   contours/contour_backend.cpp
   image/png.cpp
   image/text.cpp
+  image/draw.cpp
   render/shaded_cpu.cpp
   render/device_meshes.cpp
   render/shaded_gpu.cpp

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "engine/image/draw.h"
 #include "engine/image/png.h"
 #include "engine/image/text.h"
 
@@ -15,19 +16,6 @@ double mean_excess(const std::vector<DesignRun>& runs) {
     double sum = 0.0;
     for (const DesignRun& d : runs) sum += d.excess();
     return runs.empty() ? 0.0 : sum / double(runs.size());
-}
-
-void put(image::Image8& im, int x, int y, const uint8_t rgb[3]) {
-    if (x >= 0 && y >= 0 && x < im.width && y < im.height) std::copy(rgb, rgb + 3, im.at(x, y));
-}
-
-void line(image::Image8& im, int x0, int y0, int x1, int y1, const uint8_t rgb[3]) {
-    const int steps = std::max({std::abs(x1 - x0), std::abs(y1 - y0), 1});
-    for (int i = 0; i <= steps; ++i) {
-        const int x = x0 + (x1 - x0) * i / steps, y = y0 + (y1 - y0) * i / steps;
-        put(im, x, y, rgb);
-        put(im, x, y + 1, rgb);
-    }
 }
 
 }  // namespace
@@ -92,7 +80,7 @@ void write_noise_sweep_plot(const std::string& path, const NoiseSweep& sweep, co
         const int y0 = py + 14, y1 = y0 + panel_h;
         for (int g = 0; g <= 4; ++g) {
             const int y = y1 - g * panel_h / 4;
-            for (int x = px; x < px + panel_w; ++x) put(im, x, y, grid);
+            for (int x = px; x < px + panel_w; ++x) image::put_pixel(im, x, y, grid);
             char label[16];
             std::snprintf(label, sizeof label, "%.1f", y_max * double(g) / 4.0);
             image::draw_text(im, px - 30, y - 4, label, 1, ink);
@@ -104,11 +92,10 @@ void write_noise_sweep_plot(const std::string& path, const NoiseSweep& sweep, co
             const uint8_t* colour = which == 0 ? without : with;
             for (size_t i = 0; i < sweep.levels.size(); ++i) {
                 const int x = to_x(sweep.levels[i]), y = to_y(mean_excess(sweep.results[i].runs.at(c).at(l)));
-                for (int dy = -2; dy <= 2; ++dy)
-                    for (int dx = -2; dx <= 2; ++dx) put(im, x + dx, y + dy, colour);
+                image::draw_marker(im, x, y, 2, colour);
                 if (i > 0) {
                     const int xp = to_x(sweep.levels[i - 1]), yp = to_y(mean_excess(sweep.results[i - 1].runs.at(c).at(l)));
-                    line(im, xp, yp, x, y, colour);
+                    image::draw_line(im, xp, yp, x, y, colour);
                 }
             }
         }
@@ -127,7 +114,7 @@ void write_noise_sweep_plot(const std::string& path, const NoiseSweep& sweep, co
         const uint8_t* colour = which == 0 ? without : with;
         const int lx = left + which * 240;
         for (int y = ly; y < ly + 10; ++y)
-            for (int x = lx; x < lx + 10; ++x) put(im, x, y, colour);
+            for (int x = lx; x < lx + 10; ++x) image::put_pixel(im, x, y, colour);
         char label[64];
         std::snprintf(label, sizeof label, "lambda (%.1f, %.1f)", l.first, l.second);
         image::draw_text(im, lx + 16, ly, label, 1, ink);
