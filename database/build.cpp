@@ -75,7 +75,15 @@ Database build_database(const BuildRequest& request, const std::filesystem::path
     import_clock.record(meta.stage_seconds, "import_and_analysis");
 
     StageClock light_field_clock;
-    meta.representatives = class_representatives(db.models);
+    if (sharded) {
+        // Kept in the shard, so that the merge compares them over the whole collection without
+        // drawing every model's silhouettes again.
+        const std::vector<LightField> fields = light_fields(db.models);
+        meta.representatives = class_representatives(db.models, fields);
+        for (const LightField& f : fields) db.light_fields.push_back(flatten(f));
+    } else {
+        meta.representatives = class_representatives(db.models);
+    }
     light_field_clock.record(meta.stage_seconds, "light_fields");
     if (request.schedule.imported) request.schedule.imported(db.models);
 

@@ -4,6 +4,7 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "engine/render/shaded_cpu.h"
 
@@ -135,15 +136,23 @@ float light_field_distance(const LightField& a, const LightField& b) {
 }
 
 std::map<ObjectClass, size_t> representatives(const std::vector<Model>& models, const std::vector<LightField>& fields) {
+    // Each model's summed distance on its own thread (quadratic in a class's models: 10,000
+    // models is tens of millions of distances), each sum in the same order as before; then the
+    // least in model order, so the choice does not depend on the threads.
+    std::vector<float> sums(models.size());
+#pragma omp parallel for schedule(dynamic, 16)
+    for (long long i = 0; i < (long long)models.size(); ++i) {
+        float sum = 0.0f;
+        for (size_t j = 0; j < models.size(); ++j)
+            if (j != size_t(i) && models[j].object_class == models[size_t(i)].object_class) sum += light_field_distance(fields[size_t(i)], fields[j]);
+        sums[size_t(i)] = sum;
+    }
     std::map<ObjectClass, size_t> best;
     std::map<ObjectClass, float> best_sum;
     for (size_t i = 0; i < models.size(); ++i) {
-        float sum = 0.0f;
-        for (size_t j = 0; j < models.size(); ++j)
-            if (j != i && models[j].object_class == models[i].object_class) sum += light_field_distance(fields[i], fields[j]);
         auto it = best_sum.find(models[i].object_class);
-        if (it == best_sum.end() || sum < it->second) {
-            best_sum[models[i].object_class] = sum;
+        if (it == best_sum.end() || sums[i] < it->second) {
+            best_sum[models[i].object_class] = sums[i];
             best[models[i].object_class] = i;
         }
     }
@@ -154,13 +163,35 @@ std::map<ObjectClass, size_t> representatives(const std::vector<Model>& models, 
 
 namespace s2d::database {
 
-std::map<ObjectClass, std::string> class_representatives(const std::vector<Model>& models) {
+std::vector<LightField> light_fields(const std::vector<Model>& models) {
     std::vector<LightField> fields(models.size());
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < int(models.size()); ++i) fields[size_t(i)] = light_field(models[size_t(i)]);
+    return fields;
+}
+
+std::map<ObjectClass, std::string> class_representatives(const std::vector<Model>& models, const std::vector<LightField>& fields) {
     std::map<ObjectClass, std::string> out;
     for (auto [c, index] : representatives(models, fields)) out[c] = models[index].name;
     return out;
+}
+
+std::map<ObjectClass, std::string> class_representatives(const std::vector<Model>& models) {
+    return class_representatives(models, light_fields(models));
+}
+
+std::vector<float> flatten(const LightField& field) {
+    std::vector<float> values;
+    for (const std::vector<float>& v : field.views) values.insert(values.end(), v.begin(), v.end());
+    return values;
+}
+
+LightField light_field_from(const std::vector<float>& values) {
+    constexpr size_t kPerView = 45;  // 35 Zernike + 10 Fourier
+    if (values.size() % kPerView) throw std::invalid_argument("a light field of " + std::to_string(values.size()) + " values (views of 45)");
+    LightField f;
+    for (size_t at = 0; at < values.size(); at += kPerView) f.views.emplace_back(values.begin() + std::ptrdiff_t(at), values.begin() + std::ptrdiff_t(at + kPerView));
+    return f;
 }
 
 }  // namespace s2d::database

@@ -58,6 +58,7 @@ Database merge_shards(const std::vector<std::filesystem::path>& shards, const st
         const std::string name = path.string();
         if (!db.meta.shard) throw std::runtime_error(name + ": not a shard (a database built without --shard K/N)");
         if (!db.views) throw std::runtime_error(name + ": a shard without views");
+        if (db.light_fields.size() != db.models.size()) throw std::runtime_error(name + ": a shard without its models' light fields");
         const ShardRecord& r = *db.meta.shard;
         if (!parts.empty()) {
             const Database& first = parts.front();
@@ -105,8 +106,11 @@ Database merge_shards(const std::vector<std::filesystem::path>& shards, const st
     views.params = parts.front().views->params;
     views.common_view = parts.front().views->common_view;
     views.vocabularies = parts.front().views->vocabularies;
+    // The shards' light fields, so the representatives need no silhouettes drawn here.
+    std::vector<LightField> fields;
     for (const Entry& e : entries) {
         Database& from = parts[e.shard];
+        fields.push_back(light_field_from(from.light_fields[e.model]));
         out.models.push_back(std::move(from.models[e.model]));
         views.words.push_back(std::move(from.views->words[e.model]));
         out.meta.sources[e.place.first].models += 1;
@@ -118,7 +122,7 @@ Database merge_shards(const std::vector<std::filesystem::path>& shards, const st
             if (!stage.ends_with("_cores")) out.meta.stage_seconds["shards_" + stage] += seconds;
     }
     out.views = std::move(views);
-    out.meta.representatives = class_representatives(out.models);
+    out.meta.representatives = class_representatives(out.models, fields);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.meta.stage_seconds["merge"] = seconds;
     if (report) *report = {seconds, out.models.size()};

@@ -134,6 +134,13 @@ void write_database(const std::filesystem::path& path, const Database& db) {
                                                 " has no words yet; only a finished database is written");
         file.set("views", encode_view_data(*db.views));
     }
+    if (!db.light_fields.empty()) {
+        if (db.light_fields.size() != db.models.size()) throw std::invalid_argument(path.string() + ": light fields do not match the models");
+        io::ByteWriter w;
+        w.u32(uint32_t(db.light_fields.size()));
+        for (const std::vector<float>& f : db.light_fields) w.array(f);
+        file.set("light_fields", w.bytes());
+    }
     file.write(path, kMagic, kDatabaseFormatVersion);
 }
 
@@ -153,6 +160,14 @@ Database read_database(const std::filesystem::path& path) {
     if (db.meta.shard && db.meta.shard->places.size() != db.models.size())
         throw io::FileError(path.string() + ": section meta, shard.places: " + std::to_string(db.meta.shard->places.size()) + " places for " +
                             std::to_string(db.models.size()) + " models");
+    if (file.has("light_fields")) {
+        const std::vector<uint8_t>& bytes = file.get("light_fields");
+        io::ByteReader r(bytes, path.string() + ": section light_fields");
+        const uint32_t count = r.u32("models");
+        if (count != db.models.size()) throw io::FileError(path.string() + ": section light_fields does not match the models");
+        db.light_fields.resize(count);
+        for (std::vector<float>& f : db.light_fields) f = r.array<float>("light field");
+    }
     if (file.has("views")) {
         db.views = decode_view_data(file.get("views"), path.string());
         db.views_checksum = io::checksum(file.get("views"));

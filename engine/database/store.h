@@ -34,6 +34,10 @@ struct Database {
     // parameters give the same value on every run and machine. Set by read_database from the
     // bytes it read (free); describe() computes it when unset.
     std::optional<uint64_t> views_checksum;
+    // In a shard of a sharded build only: each model's Light Field Descriptor, flat
+    // (database/light_field), so the merge finds the representatives without drawing every
+    // model's silhouettes again. Section "light_fields".
+    std::vector<std::vector<float>> light_fields;
 };
 
 void write_database(const std::filesystem::path& path, const Database& db);
