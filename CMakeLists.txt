@@ -10,7 +10,8 @@ option(S2D_WERROR "Treat compiler warnings as errors" OFF)
 set(S2D_SANITIZE OFF CACHE STRING "Sanitizer build: OFF, address (ASan + UBSan) or thread (TSan)")
 set_property(CACHE S2D_SANITIZE PROPERTY STRINGS OFF address thread)
 # S2D_FUZZ: the libFuzzer targets of tests/fuzz (clang only), every library instrumented for
-# coverage and built with AddressSanitizer + UndefinedBehaviorSanitizer. scripts/fuzz.sh runs them.
+# coverage and built with AddressSanitizer + UndefinedBehaviorSanitizer. The test suite builds in
+# the same tree (scripts/sanitize.sh address runs it there); scripts/fuzz.sh runs the targets.
 option(S2D_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(S2D_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(S2D_BUILD_BENCH "Build the Google Benchmark programs" ON)
@@ -52,9 +53,9 @@ if(S2D_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
   # At -O1 and instrumented, clang cannot vectorise the `omp simd` loops, and says so.
   add_compile_options(-Wno-pass-failed)
+  # Gives the fuzz targets their switch to take wrong checksums (io::checksums_refuse); the
+  # tests never turn it, so they refuse damaged files here as everywhere.
   add_compile_definitions(FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
-  # Fuzzing builds take wrong checksums (io::kChecksumsRefuse): no test may run on them.
-  set(S2D_BUILD_TESTS OFF CACHE BOOL "" FORCE)
   set(S2D_BUILD_BENCH OFF CACHE BOOL "" FORCE)
   set(S2D_SANITIZE address CACHE STRING "" FORCE)
 endif()

@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (tests/fuzz; clang, AddressSanitizer + UndefinedBehaviorSanitizer)
-# into build-fuzz/ and runs them:
+# into build-address/, the tree sanitize.sh address runs the suite in, and runs them:
 #   scripts/fuzz.sh                  each target: its regression inputs, then fuzzing for
 #                                    S2D_FUZZ_SECONDS seconds (default 30)
 #   scripts/fuzz.sh --runs N [T...]  each target (or the ones named) until N executions
 # A crash, a sanitizer report, a leak, an input taking over 1 s (S2D_FUZZ_TIMEOUT) or over
 # 1 GiB fails the run;
-# libFuzzer writes the input to build-fuzz/artifacts/TARGET/. The corpus each run grows lives
-# in build-fuzz/corpus/TARGET/ (seeded from tests/fuzz/corpus/TARGET/, which stays as it is).
-# One line per target goes to build-fuzz/fuzz-summary.tsv: executions, seconds, execs/s.
+# libFuzzer writes the input to build-address/artifacts/TARGET/. The corpus each run grows lives
+# in build-address/corpus/TARGET/ (seeded from tests/fuzz/corpus/TARGET/, which stays as it is).
+# One line per target goes to build-address/fuzz-summary.tsv: executions, seconds, execs/s.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${S2D_FUZZ_BUILD_DIR:-$root/build-fuzz}
+build=${S2D_FUZZ_BUILD_DIR:-$root/build-address}
 fuzz="$root/tests/fuzz"
 runs=""
 if [[ "${1:-}" == "--runs" ]]; then runs=${2:?--runs N}; shift 2; fi
@@ -20,9 +20,8 @@ seconds=${S2D_FUZZ_SECONDS:-30}
 # 5 s, so that a machine busy with other work does not fail a run that is not hung.
 timeout=${S2D_FUZZ_TIMEOUT:-1}
 
-flags="-O1 -g1"
-CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags" \
-    -DS2D_FUZZ=ON -DS2D_WERROR=ON >/dev/null
+source "$root/scripts/configure-sanitized.sh"
+configure_sanitized address "$build"
 cmake --build "$build" -j "$(nproc)" --target s2d_fuzzers
 
 targets=("$@")
@@ -34,6 +33,7 @@ dictionary() {
     fuzz_off|fuzz_obj) echo "$fuzz/dict/mesh.dict" ;;
     fuzz_labeled_off) cat "$fuzz/dict/mesh.dict" "$fuzz/dict/parts.dict" > "$build/labeled_off.dict"; echo "$build/labeled_off.dict" ;;
     fuzz_s2db_sections) cat "$fuzz/dict/json.dict" "$fuzz/dict/parts.dict" > "$build/sections.dict"; echo "$build/sections.dict" ;;
+    fuzz_partnet) cat "$fuzz/dict/json.dict" "$fuzz/dict/mesh.dict" "$fuzz/dict/parts.dict" > "$build/partnet.dict"; echo "$build/partnet.dict" ;;
     fuzz_svg) echo "$fuzz/dict/svg.dict" ;;
     fuzz_gltf|fuzz_glb|fuzz_strokes|fuzz_label_mapping|fuzz_orientation|fuzz_session|fuzz_design_script) echo "$fuzz/dict/json.dict" ;;
     *) echo "" ;;
@@ -53,7 +53,7 @@ for t in "${targets[@]}"; do
   common=(-timeout="$timeout" -rss_limit_mb=1024 -artifact_prefix="$artifacts")
   # The importers analyse the geometry they read (symmetry, parts, contacts), work that grows
   # with the mesh: inputs are kept to the seeds' size, where an input over 1 s is a hang.
-  case "$t" in fuzz_obj|fuzz_gltf|fuzz_glb|fuzz_labeled_off) common+=(-max_len=8192) ;; esac
+  case "$t" in fuzz_obj|fuzz_gltf|fuzz_glb|fuzz_labeled_off|fuzz_partnet) common+=(-max_len=8192) ;; esac
   dict=$(dictionary "$t")
   [[ -n "$dict" ]] && common+=(-dict="$dict")
   regressions="$fuzz/regressions/$t"

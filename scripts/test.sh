@@ -12,12 +12,12 @@ fi
 "$root/scripts/build.sh" -DS2D_WERROR=ON
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
 (cd "${S2D_BUILD_DIR:-$root/build}" && ctest --output-on-failure -j "$(nproc)" --timeout 900)
-# Then the fuzz targets' short runs: each on the inputs that once broke it, then 5 s of
-# fuzzing (issue 16). S2D_TEST_SANITIZERS=1 also runs the suite under ASan + UBSan and the
-# threaded tests under TSan (not yet in CI by default: their cost on CI's two cores is not
-# measured; see the README).
-S2D_FUZZ_SECONDS=${S2D_FUZZ_SECONDS:-5} S2D_FUZZ_TIMEOUT=${S2D_FUZZ_TIMEOUT:-5} "$root/scripts/fuzz.sh"
-if [[ "${S2D_TEST_SANITIZERS:-0}" == 1 ]]; then
+# Then the sanitizer jobs (issue 16; README, "Sanitizers and fuzzing" says what runs under which):
+# the suite under ASan + UBSan in the clang tree that also holds the fuzz targets, each fuzz
+# target's short run (the inputs that once broke it, then 5 s of fuzzing), and the threaded tests
+# under TSan. S2D_TEST_SANITIZERS=0 leaves them out of a local run; CI always runs them.
+if [[ "${S2D_TEST_SANITIZERS:-1}" == 1 || "${CI:-}" == true ]]; then
   "$root/scripts/sanitize.sh" address
+  S2D_FUZZ_SECONDS=${S2D_FUZZ_SECONDS:-5} S2D_FUZZ_TIMEOUT=${S2D_FUZZ_TIMEOUT:-5} "$root/scripts/fuzz.sh"
   "$root/scripts/sanitize.sh" thread
 fi

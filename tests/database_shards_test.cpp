@@ -19,13 +19,16 @@ namespace {
 using testing::error_of;
 namespace fs = std::filesystem;
 
-database::BuildRequest request_for(int count, size_t model_samples = 6000) {
+// Fewer analysis samples than the default (6,000 and 1,500): the analysis is not what is tested,
+// and the sanitizer builds run this fixture once per test case.
+database::BuildRequest request_for(int count, size_t model_samples = 2000) {
     database::BuildRequest r;
     database::GeneratorParams g;
     g.count = count;
     r.sources.push_back({.generator = g});
     r.views = testing::small_view_params(6, 96, 24, 4000, 4);
     r.analysis.model_samples = model_samples;
+    r.analysis.part_samples = 500;
     r.created_by = "s2d test";
     return r;
 }
@@ -166,7 +169,7 @@ TEST(Shards, MergeRefusesEveryShardItCannotUseNamingIt) {
     e = merge({s.shards[0], shard_with(request_for(14), 1, 3, &other, "other-vocabularies.s2db"), s.shards[2]});
     EXPECT_NE(e.find("other-vocabularies.s2db: described with other vocabularies"), std::string::npos) << e;
 
-    e = merge({s.shards[0], shard_with(request_for(14, 5000), 1, 3, &s.set, "other-analysis.s2db"), s.shards[2]});
+    e = merge({s.shards[0], shard_with(request_for(14, 1500), 1, 3, &s.set, "other-analysis.s2db"), s.shards[2]});
     EXPECT_NE(e.find("other-analysis.s2db: built with other parameters"), std::string::npos) << e;
 
     e = merge({s.shards[0], shard_with(request_for(15), 1, 3, &s.set, "other-collection.s2db"), s.shards[2]});

@@ -44,7 +44,7 @@ Vocabulary read_vocabulary(const std::filesystem::path& path) {
                             std::to_string(expected) + ")");
     uint64_t stored;
     std::memcpy(&stored, data.data() + expected - 8, 8);
-    if (io::kChecksumsRefuse && io::checksum({reinterpret_cast<const uint8_t*>(data.data()), expected - 8}) != stored)
+    if (io::checksums_refuse() && io::checksum({reinterpret_cast<const uint8_t*>(data.data()), expected - 8}) != stored)
         throw io::FileError(name + ": checksum mismatch, the file is damaged");
     Vocabulary v;
     v.dims = int(dims);

@@ -1,5 +1,6 @@
 #include "engine/io/atomic_file.h"
 
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -13,6 +14,16 @@
 #include "engine/faults/injected_faults.h"
 
 namespace s2d::io {
+
+namespace {
+std::atomic<bool> g_checksums_refuse{true};
+}  // namespace
+
+bool checksums_refuse() { return g_checksums_refuse.load(std::memory_order_relaxed); }
+
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+void accept_wrong_checksums_for_fuzzing() { g_checksums_refuse.store(false, std::memory_order_relaxed); }
+#endif
 
 void write_file_atomically(const std::filesystem::path& path, std::span<const uint8_t> bytes) {
     std::filesystem::path tmp = path;

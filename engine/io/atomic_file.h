@@ -32,13 +32,13 @@ inline std::string read_text_file(const std::filesystem::path& path) { return re
 // 64-bit xxHash of `bytes` (XXH3), the checksum of every s2d file.
 uint64_t checksum(std::span<const uint8_t> bytes);
 
-// Whether a wrong checksum refuses a file. Fuzzing builds (FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION,
-// the convention of libFuzzer and OSS-Fuzz; tests/fuzz) take it, so that mutated input reaches
-// the decoders behind the checksum instead of stopping at it; every other build refuses it.
+// Whether a wrong checksum refuses a file: always, except in a fuzz target (tests/fuzz), which
+// turns it off so that mutated input reaches the decoders behind the checksum instead of stopping
+// at it. The switch exists only in fuzzing builds (FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION, the
+// convention of libFuzzer and OSS-Fuzz); the test suite runs in the same build and never calls it.
+bool checksums_refuse();
 #ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
-inline constexpr bool kChecksumsRefuse = false;
-#else
-inline constexpr bool kChecksumsRefuse = true;
+void accept_wrong_checksums_for_fuzzing();
 #endif
 
 }  // namespace s2d::io

@@ -114,7 +114,7 @@ SectionFile SectionFile::read(const std::filesystem::path& path, const char magi
     }
     size_t header_end = 4 + r.position();
     uint64_t header_sum = r.u64("header checksum");
-    if (kChecksumsRefuse && checksum(bytes.subspan(0, header_end)) != header_sum) throw FileError(name + ": header checksum mismatch, the file is damaged");
+    if (checksums_refuse() && checksum(bytes.subspan(0, header_end)) != header_sum) throw FileError(name + ": header checksum mismatch, the file is damaged");
     SectionFile file;
     file.origin_ = name;
     for (const Entry& e : entries) {
@@ -122,7 +122,7 @@ SectionFile SectionFile::read(const std::filesystem::path& path, const char magi
             throw FileError(name + ": truncated: section " + e.name + " needs bytes up to " + std::to_string(e.offset + e.stored) +
                             ", the file has " + std::to_string(bytes.size()));
         std::span<const uint8_t> stored = bytes.subspan(size_t(e.offset), size_t(e.stored));
-        if (kChecksumsRefuse && checksum(stored) != e.sum) throw FileError(name + ": section " + e.name + " is damaged (checksum mismatch)");
+        if (checksums_refuse() && checksum(stored) != e.sum) throw FileError(name + ": section " + e.name + " is damaged (checksum mismatch)");
         std::vector<uint8_t> raw = inflate(stored, e.raw, name + ": section " + e.name);
         file.sections_[e.name] = std::move(raw);
     }

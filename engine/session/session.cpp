@@ -390,7 +390,7 @@ Session Session::load(const std::filesystem::path& path, const retrieval::Retrie
     std::string stored = file.value("checksum", "");
     json body = file;
     body.erase("checksum");
-    if (io::kChecksumsRefuse && stored != hex64(text_checksum(body.dump()))) throw refuse("damaged (checksum mismatch)");
+    if (io::checksums_refuse() && stored != hex64(text_checksum(body.dump()))) throw refuse("damaged (checksum mismatch)");
     if (!file.contains("database") || file["database"].value("fingerprint", "") != database_fingerprint(index.db()))
         throw refuse("made with another database (fingerprints differ)");
     if (!file.contains("steps") || !file["steps"].is_array()) throw refuse("has no steps");

@@ -7,7 +7,7 @@ target_include_directories(s2d_fuzz_support PUBLIC "${CMAKE_SOURCE_DIR}")
 set(S2D_FUZZ_TARGETS
   fuzz_off fuzz_obj fuzz_gltf fuzz_glb fuzz_labeled_off fuzz_coseg_seg fuzz_strokes fuzz_svg
   fuzz_line_picture fuzz_label_mapping fuzz_orientation fuzz_s2dv fuzz_s2db fuzz_s2db_sections
-  fuzz_session fuzz_design_script)
+  fuzz_session fuzz_design_script fuzz_partnet fuzz_vocabulary_set)
 foreach(target IN LISTS S2D_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE s2d_fuzz_support)

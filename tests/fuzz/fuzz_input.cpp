@@ -7,7 +7,15 @@
 #include <exception>
 #include <fstream>
 
+#include "engine/io/atomic_file.h"
+
 namespace s2d::fuzz {
+
+namespace {
+// Every fuzz target takes wrong checksums (io::checksums_refuse), so that mutated input reaches
+// the decoders behind them. Set before main: this file is linked into every target.
+const bool g_checksums_accepted = (io::accept_wrong_checksums_for_fuzzing(), true);
+}  // namespace
 
 const std::filesystem::path& scratch_folder() {
     static const std::filesystem::path folder = [] {

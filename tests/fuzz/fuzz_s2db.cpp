@@ -1,5 +1,5 @@
 // Databases (.s2db) as raw files: the section container (header, table, zstd frames).
-// Fuzzing builds take a wrong checksum (io::kChecksumsRefuse); fuzz_s2db_sections fuzzes what
+// Fuzz targets take a wrong checksum (io::checksums_refuse); fuzz_s2db_sections fuzzes what
 // the sections hold.
 #include "tests/fuzz/fuzz_input.h"
 #include "engine/database/store.h"

@@ -1,4 +1,4 @@
-// Vocabulary files (.s2dv). Fuzzing builds take a wrong checksum (io::kChecksumsRefuse).
+// Vocabulary files (.s2dv). Fuzz targets take a wrong checksum (io::checksums_refuse).
 #include "tests/fuzz/fuzz_input.h"
 #include "engine/index/vocabulary_file.h"
 

@@ -1,5 +1,5 @@
-// Session files, replayed step by step against a small database (fuzz_database.h). Fuzzing
-// builds take a wrong checksum (io::kChecksumsRefuse), so mutated steps are replayed.
+// Session files, replayed step by step against a small database (fuzz_database.h). Fuzz
+// targets take a wrong checksum (io::checksums_refuse), so mutated steps are replayed.
 #include "engine/session/session.h"
 #include "tests/fuzz/fuzz_database.h"
 #include "tests/fuzz/fuzz_input.h"

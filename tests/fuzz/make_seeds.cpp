@@ -2,9 +2,12 @@
 // every seed is a well-formed file of its kind: `make_seeds CORPUS_DIR`. The hand-written seeds
 // (strokes, SVG, label maps, orientation overrides, .seg files) are kept as they are.
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
+#include <map>
 
+#include "database/vocabulary_set.h"
 #include "engine/database/store.h"
 #include "engine/geometry/gltf_io.h"
 #include "engine/geometry/mesh_io.h"
@@ -55,6 +58,46 @@ geometry::Mesh whole_mesh(const database::Model& m) {
         geometry::append(all, part);
     }
     return all;
+}
+
+// A PartNet shape as fuzz_partnet takes it: meta.json, result.json with one node per group
+// (named as PartNet names the part, one level below the root), then each group's faces as a
+// two-sided OBJ (every triangle once per winding, as PartNet writes them).
+std::string partnet_shape_text(const geometry::Mesh& mesh, database::ObjectClass c, const std::string& sep) {
+    const std::string cls = database::class_name(c);
+    std::string category = cls;
+    category[0] = char(std::toupper(static_cast<unsigned char>(category[0])));
+    nlohmann::json children = nlohmann::json::array();
+    std::string objs;
+    for (uint32_t g = 0; g < mesh.group_names.size(); ++g) {
+        const std::string obj = "original-" + std::to_string(g + 1);
+        const std::string& label = mesh.group_names[g];
+        const std::map<std::string, std::string> chair_names = {{"seat", "chair_seat"}, {"back", "chair_back"}, {"legs", "chair_base"}, {"armrest", "chair_arm"}};
+        const std::string name = c == database::ObjectClass::Chair && chair_names.count(label) ? chair_names.at(label) : label;
+        children.push_back({{"text", name}, {"name", name}, {"id", g + 1}, {"objs", {obj}}});
+        std::string text;
+        std::vector<uint32_t> remap(mesh.positions.size(), UINT32_MAX);
+        uint32_t used = 0;
+        for (size_t f = 0; f < mesh.faces.size(); ++f) {
+            if (mesh.face_groups[f] != g) continue;
+            uint32_t k[3];
+            for (int i = 0; i < 3; ++i) {
+                uint32_t& r = remap[mesh.faces[f][i]];
+                if (r == UINT32_MAX) {
+                    r = ++used;
+                    const glm::vec3 p = mesh.positions[mesh.faces[f][i]];
+                    text += "v " + std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+                }
+                k[i] = r;
+            }
+            text += "f " + std::to_string(k[0]) + " " + std::to_string(k[1]) + " " + std::to_string(k[2]) + "\n";
+            text += "f " + std::to_string(k[0]) + " " + std::to_string(k[2]) + " " + std::to_string(k[1]) + "\n";
+        }
+        objs += sep + text;
+    }
+    nlohmann::json meta = {{"model_id", "seed"}, {"anno_id", "1"}, {"version", "2"}, {"model_cat", category}};
+    nlohmann::json root = {{"text", cls}, {"name", cls}, {"id", 0}, {"children", children}};
+    return meta.dump() + sep + nlohmann::json::array({root}).dump() + objs;
 }
 
 std::string off_text(const geometry::Mesh& mesh) {
@@ -117,6 +160,7 @@ int main(int argc, char** argv) {
     geometry::write_gltf(out / "fuzz_gltf/model.gltf", nodes, {{"s2d_class", database::class_name(smallest->object_class)}});
     geometry::write_gltf(out / "fuzz_glb/model.glb", nodes, {{"s2d_class", database::class_name(smallest->object_class)}});
     write_text(out / "fuzz_labeled_off/model.off+lab", off_text(mesh) + sep + psb_labels_text(mesh));
+    write_text(out / "fuzz_partnet/shape.partnet", partnet_shape_text(mesh, smallest->object_class, sep));
 
     // A database of two models, whole and as its raw sections; a vocabulary.
     database::Database two;
@@ -135,8 +179,23 @@ int main(int argc, char** argv) {
     database::write_database(scratch, two);  // with small views: 2 directions, 64 px, 8 words
     sections = io::SectionFile::read(scratch, "S2DB", database::kDatabaseFormatVersion);
     write_text(out / "fuzz_s2db_sections/with-views", raw("meta") + sep + raw("models") + sep + raw("views"));
+    // A shard's sections: the same, with its models' light fields.
+    database::Database shard = two;
+    shard.meta.shard = database::ShardRecord{.index = 0, .count = 2, .vocabularies = "0", .collection = "0", .listed = {4}, .places = {{0, 0}, {0, 2}}};
+    for (size_t m = 0; m < shard.models.size(); ++m) shard.light_fields.push_back(std::vector<float>(450, 0.5f + float(m)));
+    database::write_database(scratch, shard);
+    sections = io::SectionFile::read(scratch, "S2DB", database::kDatabaseFormatVersion);
+    write_text(out / "fuzz_s2db_sections/shard", raw("meta") + sep + raw("models") + sep + raw("views") + sep + raw("light_fields"));
     fs::create_directories(out / "fuzz_s2dv");
     index::write_vocabulary(out / "fuzz_s2dv/sketch.s2dv", db.views->vocabularies[0]);
+    // A vocabulary set (s2d vocabularies): the small views' parameters, common views and vocabularies.
+    database::VocabularySet set;
+    set.trained = *two.views;
+    set.trained.words.clear();
+    set.created_by = "make_seeds";
+    set.collection = {{"id", "0"}, {"sample", 2}};
+    fs::create_directories(out / "fuzz_vocabulary_set");
+    database::write_vocabulary_set(out / "fuzz_vocabulary_set/small.s2dv", set);
 
     // A line picture: a square and its diagonal, dark on white, as the PNG a scanner gives.
     const int size = 64;
