@@ -43,7 +43,10 @@ VocabularySet read_vocabulary_set(const std::filesystem::path& path) {
     const std::vector<uint8_t>& meta_bytes = file.get("meta");
     const nlohmann::json meta = io::parse_json(std::string_view(reinterpret_cast<const char*>(meta_bytes.data()), meta_bytes.size()),
                                                name + ": section meta");
-    if (!meta.is_object() || meta.value("format", "") != "s2d-vocabulary-set")
+    // Looked at key by key: nlohmann's value() would throw its own error, without the file's
+    // name, for a "format" that is not a string.
+    auto format = meta.is_object() ? meta.find("format") : meta.end();
+    if (!meta.is_object() || format == meta.end() || !format->is_string() || *format != "s2d-vocabulary-set")
         throw io::FileError(name + ": section meta is not a vocabulary set's");
     VocabularySet set;
     set.created_by = meta.contains("created_by") && meta["created_by"].is_string() ? meta["created_by"].get<std::string>() : "";

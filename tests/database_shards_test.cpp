@@ -9,6 +9,7 @@
 #include "engine/database/store.h"
 #include "engine/index/vocabulary_file.h"
 #include "engine/io/atomic_file.h"
+#include "engine/io/section_file.h"
 #include "engine/retrieval/retrieval.h"
 #include "tests/support/small_views.h"
 #include "tests/support/test_meshes.h"
@@ -199,6 +200,13 @@ TEST(Shards, AVocabularySetFileIsCheckedAndASingleVocabularyToldApart) {
     std::string e = error_of([&] { database::read_vocabulary_set(s.dir / "damaged.s2dv"); });
     EXPECT_NE(e.find("damaged.s2dv"), std::string::npos) << e;
     EXPECT_NE(e.find("damaged"), std::string::npos) << e;
+    // A meta section whose "format" is a number: refused naming the file, not nlohmann's error.
+    io::SectionFile odd = io::SectionFile::read(s.dir / "V.s2dv", "S2VS", database::kVocabularySetFormatVersion);
+    const std::string meta = R"({"format": 3})";
+    odd.set("meta", std::vector<uint8_t>(meta.begin(), meta.end()));
+    odd.write(s.dir / "odd-meta.s2dv", "S2VS", database::kVocabularySetFormatVersion);
+    e = error_of([&] { database::read_vocabulary_set(s.dir / "odd-meta.s2dv"); });
+    EXPECT_NE(e.find("odd-meta.s2dv: section meta is not a vocabulary set's"), std::string::npos) << e;
     index::write_vocabulary(s.dir / "single.s2dv", s.set.trained.vocabularies[0]);
     e = error_of([&] { database::read_vocabulary_set(s.dir / "single.s2dv"); });
     EXPECT_NE(e.find("single.s2dv: a single vocabulary"), std::string::npos) << e;
