@@ -6,7 +6,7 @@
 # -O1: sanitized code near full speed at a fraction of the optimiser's compile time; -g1: line
 # numbers in the reports without full debug information; unity builds (16 sources a compile):
 # the headers parsed once a batch, not once a file. On CI's 2 cores the TSan libraries build in
-# 2 min 38 s instead of about 8 and the clang tree with every test and fuzz target in 7 min 26 s.
+# 2 min 38 s (file by file: about 8, estimated, never timed alone) and the clang tree with every test and fuzz target in 7 min 26 s.
 # The plain build (scripts/build.sh) stays file by file, so a missing include still fails there.
 configure_sanitized() {
   local kind=$1 build=$2 root

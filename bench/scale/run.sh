@@ -3,7 +3,7 @@
 # each built as a sharded build (s2d vocabularies on a 300-model sample, 2 shards, s2d merge,
 # the merge timed), then bench/scale_bench on all of them: file size, load time, index memory,
 # retrieval per part. 4 views per part instead of 169: a full build of 10,000 models would take
-# about a day on 2 cores; the per-query cost depends on the parts in one view, not on how many
+# about 2.5 hours on 2 cores (6.9M drawings at 2.6 ms of CPU each, estimated); the per-query cost depends on the parts in one view, not on how many
 # views there are (the sketch is matched in the one view nearest the user's).
 #   bench/scale/run.sh [build|measure|all] [OUT]   (default: all, build/scale)
 #   S2D_SCALE_SIZES="300 1000" to choose the sizes.
