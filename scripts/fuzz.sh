@@ -43,6 +43,11 @@ export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$root/tests/sanitizers/ubsan.supp"
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
+# The session and script targets replay against one small database: the first process builds
+# it here, every later one reads it (tests/fuzz/fuzz_database.h). Removed first, so that it is
+# always built by the code under test.
+export S2D_FUZZ_DATABASE="$build/fuzz-database.s2db"
+rm -f "$S2D_FUZZ_DATABASE"
 summary="$build/fuzz-summary.tsv"
 printf 'target\texecutions\tseconds\texecs_per_s\tcorpus\n' > "$summary"
 for t in "${targets[@]}"; do

@@ -37,6 +37,9 @@ s2d_add_test(contours_view_sphere_test)
 s2d_add_test(contours_render_test)
 s2d_add_test(features_test)
 s2d_add_test_program(index_test)
+# The longest test programs start first: a clean tree has no timings of its own for CTest to
+# order by, and in number order they started late in CI's ASan job and ran on past the rest.
+set_tests_properties(index_test PROPERTIES COST 1000)
 s2d_add_test(index_gpu_test)
 s2d_add_test(database_import_test)
 s2d_add_test(database_store_test)
@@ -273,7 +276,7 @@ target_link_libraries(kill_trials_test PRIVATE s2d_test_support GTest::gtest_mai
 target_compile_definitions(kill_trials_test PRIVATE S2D_FIXTURES_DIR="${fixtures}")
 s2d_set_warnings(kill_trials_test)
 add_test(NAME kill_trials COMMAND ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:kill_trials_test>)
-set_tests_properties(kill_trials PROPERTIES DEPENDS cli.build_generated TIMEOUT 1800 ENVIRONMENT
+set_tests_properties(kill_trials PROPERTIES DEPENDS cli.build_generated TIMEOUT 1800 COST 1000 ENVIRONMENT
                      "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_BINARY=$<TARGET_FILE:s2d>;S2D_TEST_DATABASE=${cli_out}/generated.s2db;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 
 # Device faults (issue 16), injected (engine/faults/injected_faults.h): a failed allocation and a

@@ -14,8 +14,9 @@ conf="$dir/slurm.conf"
 stop() {
   if [[ -f "$conf" ]]; then SLURM_CONF="$conf" scontrol shutdown >/dev/null 2>&1 || true; fi
   for pidfile in "$dir/slurmd.pid" "$dir/slurmctld.pid"; do
-    [[ -f "$pidfile" ]] || continue
-    pid=$(cat "$pidfile")
+    # The daemon removes its own pid file as it shuts down, so the file can go between a test
+    # and the read: a file that is gone is a daemon that has stopped.
+    pid=$(cat "$pidfile" 2>/dev/null) || continue
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
     kill -9 "$pid" 2>/dev/null || true
     rm -f "$pidfile"

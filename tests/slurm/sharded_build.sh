@@ -19,7 +19,8 @@ done
 rm -rf "$out"
 mkdir -p "$out"
 cluster="$out/cluster"
-trap 'bash "$root/scripts/slurm/local-cluster.sh" stop "$cluster"' EXIT
+# Stopping the cluster must not change the test's result: a failed stop is reported, not fatal.
+trap 'bash "$root/scripts/slurm/local-cluster.sh" stop "$cluster" || echo "slurm test: stopping the cluster failed"' EXIT
 bash "$root/scripts/slurm/local-cluster.sh" start "$cluster"
 export SLURM_CONF="$cluster/slurm.conf"
 
