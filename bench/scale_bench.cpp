@@ -2,7 +2,9 @@
 // read, then the retrieval index: TF-IDF histograms and inverted indexes), the memory that takes,
 // and the time of one part retrieval as the studio does it: a simulated human sketch of a chair
 // back encoded by the database's own describe pipeline (normalising, thinning, GALF, word
-// assignment, TF-IDF), then Eq. 1 with a seat and legs placed as context.
+// assignment, TF-IDF), then Eq. 1 with a seat and legs placed as context. Every 10th query is
+// also answered by retrieve_brute_force (each candidate scored one at a time), which must rank
+// the same, and timed: the reference the search's speed is given against.
 //   scale_bench DB.s2db... [--queries N] [--json FILE] [--plot FILE.png]
 // bench/scale/run.sh builds the 300 to 10,000-model collections and runs this on them.
 #include <algorithm>
@@ -54,7 +56,9 @@ struct Row {
     size_t models = 0, parts = 0, drawings = 0, views = 0;
     double file_bytes = 0, read_s = 0, index_s = 0, memory_bytes = 0;
     double median_ms = 0, p95_ms = 0, encode_median_ms = 0;
-    size_t queries = 0;
+    double reference_median_ms = 0;  // retrieve_brute_force on the same queries, encoding excluded
+    double search_median_ms = 0;     // retrieve() alone, encoding excluded
+    size_t queries = 0, reference_queries = 0;
 };
 
 Row measure(const std::string& file, size_t queries) {
@@ -97,7 +101,7 @@ Row measure(const std::string& file, size_t queries) {
         }
     }
     if (sketches.empty()) throw std::runtime_error(file + ": no chair backs to sketch");
-    std::vector<double> total, encode;
+    std::vector<double> total, encode, search, reference;
     for (size_t i = 0; i < queries; ++i) {
         const auto start = Clock::now();
         retrieval::Query q;
@@ -107,15 +111,30 @@ Row measure(const std::string& file, size_t queries) {
         q.sketch = encoder.encode(sketches[i % sketches.size()]);
         const double encoded = seconds_since(start);
         q.placed = placed;
+        const auto searched = Clock::now();
         std::vector<retrieval::Candidate> found = retrieval::retrieve(index, q);
         if (found.empty()) throw std::runtime_error(file + ": a query found nothing");
         total.push_back(1e3 * seconds_since(start));
+        search.push_back(1e3 * seconds_since(searched));
         encode.push_back(1e3 * encoded);
+        // The reference, every 10th query: every candidate scored by Eq. 1 one at a time. It
+        // must give the same ranking, part for part and score for score.
+        if (i % 10 == 0) {
+            const auto t = Clock::now();
+            std::vector<retrieval::Candidate> brute = retrieval::retrieve_brute_force(index, q);
+            reference.push_back(1e3 * seconds_since(t));
+            bool same = brute.size() == found.size();
+            for (size_t k = 0; same && k < brute.size(); ++k) same = brute[k].part == found[k].part && brute[k].score == found[k].score;
+            if (!same) throw std::runtime_error(file + ": query " + std::to_string(i) + " ranks differently from the brute-force reference");
+        }
     }
     r.queries = queries;
     r.median_ms = percentile(total, 0.5);
     r.p95_ms = percentile(total, 0.95);
     r.encode_median_ms = percentile(encode, 0.5);
+    r.search_median_ms = percentile(search, 0.5);
+    r.reference_median_ms = percentile(reference, 0.5);
+    r.reference_queries = reference.size();
     return r;
 }
 
@@ -199,17 +218,21 @@ int main(int argc, char** argv) {
     }
     std::vector<Row> rows;
     nlohmann::json out = nlohmann::json::array();
-    std::printf("| models | parts | views | drawings | file | read | index | memory | retrieval median | p95 | of it, encoding |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| models | parts | views | drawings | file | read | index | memory | retrieval median | p95 | of it, encoding "
+                "| search alone | brute-force reference | speed-up |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     try {
         for (const std::string& f : files) {
             Row r = measure(f, queries);
-            std::printf("| %zu | %zu | %zu | %zu | %.1f MB | %.2f s | %.2f s | %.0f MB | %.2f ms | %.2f ms | %.2f ms |\n", r.models, r.parts, r.views,
-                        r.drawings, r.file_bytes / 1e6, r.read_s, r.index_s, r.memory_bytes / 1e6, r.median_ms, r.p95_ms, r.encode_median_ms);
+            std::printf("| %zu | %zu | %zu | %zu | %.1f MB | %.2f s | %.2f s | %.0f MB | %.2f ms | %.2f ms | %.2f ms | %.2f ms | %.1f ms | %.0fx |\n",
+                        r.models, r.parts, r.views, r.drawings, r.file_bytes / 1e6, r.read_s, r.index_s, r.memory_bytes / 1e6, r.median_ms, r.p95_ms,
+                        r.encode_median_ms, r.search_median_ms, r.reference_median_ms, r.reference_median_ms / r.search_median_ms);
             std::fflush(stdout);
             out.push_back({{"file", r.file}, {"models", r.models}, {"parts", r.parts}, {"views", r.views}, {"drawings", r.drawings},
                            {"file_bytes", r.file_bytes}, {"read_s", r.read_s}, {"index_s", r.index_s}, {"memory_bytes", r.memory_bytes},
-                           {"queries", r.queries}, {"median_ms", r.median_ms}, {"p95_ms", r.p95_ms}, {"encode_median_ms", r.encode_median_ms}});
+                           {"queries", r.queries}, {"median_ms", r.median_ms}, {"p95_ms", r.p95_ms}, {"encode_median_ms", r.encode_median_ms},
+                           {"search_median_ms", r.search_median_ms}, {"reference_median_ms", r.reference_median_ms},
+                           {"reference_queries", r.reference_queries}});
             rows.push_back(r);
         }
     } catch (const std::exception& e) {

@@ -258,6 +258,21 @@ TEST(InvertedIndex, RankingEqualsBruteForceExactly) {
         std::vector<uint32_t> cand = ix.candidates(t.histograms[q]);
         EXPECT_LE(cand.size(), ix.images());
         for (const index::Match& m : a) EXPECT_TRUE(std::binary_search(cand.begin(), cand.end(), m.image));
+        // Every image's similarity at once: each one score()'s, bit for bit, 0 at the ids
+        // never added, and positive exactly at the candidates.
+        std::vector<double> all;
+        ix.similarities(t.histograms[q], all);
+        ASSERT_EQ(all.size(), (t.histograms.size() - 1) * 3 + 2);
+        size_t positive = 0;
+        for (uint32_t id = 0; id < all.size(); ++id) {
+            if (id % 3 != 1) {
+                EXPECT_EQ(all[id], 0.0) << "id " << id << " was never added";
+                continue;
+            }
+            EXPECT_EQ(all[id], ix.score(t.histograms[q], id)) << "query " << q << " image " << id;
+            positive += all[id] > 0.0;
+        }
+        EXPECT_EQ(positive, cand.size());
     }
     EXPECT_THROW(ix.add(1, t.histograms[0]), std::invalid_argument);
 }

@@ -190,6 +190,60 @@ TEST(Retrieval, CandidatesAreOfACompatibleLabelInTheClassGroup) {
     EXPECT_TRUE(saw_top) << "a table top may stand in for a seat";
 }
 
+// The search space on words chosen by hand, so that each back is in exactly the sets named:
+// six chairs of a back and a seat in contact; the seat of chair 0 placed; a sketch of words
+// 1, 2, 3. Back k's sketch words, its detail words against the placed seat's, and its own
+// seat's style words against the placed seat's make
+//   back 1: A1 A2 A3   back 2: A1 A3   back 3: A1 A2   back 5: A1 only   backs 0, 4: not in A1
+// so E = {1}, A1 ∩ (A2 ∪ A3) = {1, 2, 3}, A1 = {1, 2, 3, 5}, and the space retrieve() scores
+// is the first of these with at least `top` parts.
+TEST(Retrieval, SearchSpaceIsTheFirstSetWithAFullPage) {
+    using W = features::Words;
+    database::Database hand;
+    hand.views.emplace();
+    hand.views->params.views = 1;
+    const W back_sketch[6] = {{50}, {1, 60}, {2, 61}, {3, 62}, {63}, {1, 64}};
+    const std::array<W, 2> back_detail[6] = {{W{117}, W{118}}, {W{100, 110}, W{111}}, {W{112}, W{113}},
+                                             {W{114}, W{101}}, {W{100}, W{119}}, {W{115}, W{116}}};
+    const std::array<W, 2> seat_style[6] = {{W{200}, W{201}}, {W{200, 210}, W{211}}, {W{212}, W{201}},
+                                            {W{213}, W{214}}, {W{215}, W{216}}, {W{217}, W{218}}};
+    for (int k = 0; k < 6; ++k) {
+        database::Model m;
+        m.name = "chair-" + std::to_string(k);
+        m.object_class = database::ObjectClass::Chair;
+        m.parts.resize(2);
+        m.parts[0].label = "back";
+        m.parts[1].label = "seat";
+        m.contacts.push_back({0, 1, {}});
+        hand.models.push_back(m);
+        features::PartWords back, seat;
+        back.sketch = {back_sketch[k]};
+        back.detail = back_detail[k];
+        back.style = {W{uint16_t(230 + k)}, W{uint16_t(240 + k)}};
+        seat.sketch = {W{uint16_t(70 + k)}};
+        seat.detail = k == 0 ? std::array<W, 2>{W{100}, W{101}} : std::array<W, 2>{W{uint16_t(120 + k)}, W{uint16_t(130 + k)}};
+        seat.style = seat_style[k];
+        hand.views->words.push_back({back, seat});
+    }
+    const retrieval::RetrievalIndex index(hand);
+    retrieval::Query q;
+    q.label = "back";
+    q.sketch = index.histogram(index::Term::Sketch, {1, 2, 3});
+    q.placed = {{0, 1}};
+    auto space = [&](size_t top) {
+        q.top = top;
+        std::set<uint32_t> models;
+        for (const retrieval::Candidate& c : retrieval::retrieve(index, q)) models.insert(c.part.model);
+        std::vector<retrieval::Candidate> a = retrieval::retrieve(index, q), b = retrieval::retrieve_brute_force(index, q);
+        EXPECT_EQ(a.size(), b.size());
+        for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) EXPECT_EQ(a[i].part, b[i].part) << "top " << top << " rank " << i;
+        return models;
+    };
+    EXPECT_EQ(space(1), (std::set<uint32_t>{1}));
+    EXPECT_EQ(space(3), (std::set<uint32_t>{1, 2, 3}));
+    EXPECT_EQ(space(10), (std::set<uint32_t>{1, 2, 3, 5}));
+}
+
 TEST(Retrieval, BadQueriesAreClearErrors) {
     retrieval::Query q = back_query(find(database::ObjectClass::Chair, "back", 0), 1, {});
     q.label = "cushion";

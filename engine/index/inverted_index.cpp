@@ -63,6 +63,21 @@ std::vector<uint32_t> InvertedIndex::candidates(const SparseHistogram& q) const 
     return out;
 }
 
+void InvertedIndex::similarities(const SparseHistogram& q, std::vector<double>& out) const {
+    out.assign(slot_of_.size(), 0.0);
+    if (q.norm <= 0.0) return;
+    // As in query(): the products reach each image in cosine_similarity()'s order.
+    std::vector<double> dot(histograms_.size(), 0.0);
+    for (size_t i = 0; i < q.words.size(); ++i) {
+        uint32_t w = q.words[i];
+        if (w >= postings_.size()) continue;
+        const double qw = double(q.weights[i]);
+        for (const Posting& p : postings_[w]) dot[p.slot] += qw * double(p.weight);
+    }
+    for (uint32_t slot = 0; slot < dot.size(); ++slot)
+        if (dot[slot] != 0.0) out[ids_[slot]] = dot[slot] / (q.norm * histograms_[slot].norm);
+}
+
 std::vector<Match> InvertedIndex::brute_force(const SparseHistogram& q, size_t top) const {
     std::vector<Match> matches;
     for (size_t slot = 0; slot < histograms_.size(); ++slot) {

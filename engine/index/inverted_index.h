@@ -26,6 +26,10 @@ public:
     std::vector<Match> query(const SparseHistogram& q, size_t top) const;
     // Every image sharing at least one word with `q` (ascending ids): the candidate set A_k.
     std::vector<uint32_t> candidates(const SparseHistogram& q) const;
+    // The cosine similarity of `q` with every image at once, by image id (`out` is resized to one
+    // past the largest id added; ids never added and images sharing no word get 0). Each value
+    // equals score(q, id) bit for bit; the cost is the postings of q's words, not the images.
+    void similarities(const SparseHistogram& q, std::vector<double>& out) const;
     // The same ranking by scoring every image (for tests and benchmarks).
     std::vector<Match> brute_force(const SparseHistogram& q, size_t top) const;
     // Cosine similarity of `q` with one indexed image.

@@ -4,6 +4,7 @@
 #include <array>
 #include <set>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace s2d::retrieval {
 namespace {
@@ -46,10 +47,16 @@ bool is_candidate(const RetrievalIndex& ix, const Query& q, uint32_t id) {
 }
 
 void rank(std::vector<Candidate>& c, const RetrievalIndex& ix, size_t top) {
-    std::sort(c.begin(), c.end(), [&](const Candidate& a, const Candidate& b) {
+    auto better = [&](const Candidate& a, const Candidate& b) {
         return a.score != b.score ? a.score > b.score : ix.id_of(a.part) < ix.id_of(b.part);
-    });
-    if (c.size() > top) c.resize(top);
+    };
+    // A total order (ties by id), so the first `top` are the same whichever sort finds them.
+    if (c.size() > top) {
+        std::partial_sort(c.begin(), c.begin() + std::ptrdiff_t(top), c.end(), better);
+        c.resize(top);
+    } else {
+        std::sort(c.begin(), c.end(), better);
+    }
 }
 
 }  // namespace
@@ -58,13 +65,33 @@ RetrievalIndex::RetrievalIndex(const database::Database& db) : db_(&db) {
     if (!db.views) throw std::invalid_argument("the database has no views (build it with --views)");
     const database::ViewData& v = *db.views;
     views_ = v.params.views;
+    std::unordered_map<std::string, uint16_t> numbers;
+    auto number = [&](const std::string& label) {
+        auto [it, added] = numbers.try_emplace(label, uint16_t(label_names_.size()));
+        if (added) {
+            if (label_names_.size() == UINT16_MAX) throw std::invalid_argument("the database has over 65,535 different part labels");
+            label_names_.push_back(label);
+        }
+        return it->second;
+    };
+    neighbour_begin_.push_back(0);
     for (uint32_t m = 0; m < db.models.size(); ++m) {
+        const database::Model& model = db.models[m];
         first_part_.push_back(uint32_t(parts_.size()));
-        for (uint32_t p = 0; p < db.models[m].parts.size(); ++p) {
+        for (uint32_t p = 0; p < model.parts.size(); ++p) {
             parts_.push_back({m, p});
             described_.push_back(database::has_words(v, m, p));
+            label_.push_back(number(model.parts[p].label));
+            group_.push_back(uint8_t(database::class_group(model.object_class)));
+            std::vector<uint16_t> adjacent;
+            for (int n : model.neighbours(int(p))) adjacent.push_back(number(model.parts[size_t(n)].label));
+            std::sort(adjacent.begin(), adjacent.end());
+            adjacent.erase(std::unique(adjacent.begin(), adjacent.end()), adjacent.end());
+            neighbour_labels_.insert(neighbour_labels_.end(), adjacent.begin(), adjacent.end());
+            neighbour_begin_.push_back(uint32_t(neighbour_labels_.size()));
         }
     }
+    first_part_.push_back(uint32_t(parts_.size()));  // one past the last model's parts
     // Word statistics of each term over its whole training set: every drawing of the database.
     // (A database still building: every drawing of its finished class groups.)
     for (uint32_t id = 0; id < parts_.size(); ++id)
@@ -101,8 +128,8 @@ RetrievalIndex::RetrievalIndex(const database::Database& db) : db_(&db) {
         for (uint32_t id = 0; id < n; ++id) sketch_index_[size_t(view)].add(id, sketch_[size_t(id) * size_t(views_) + size_t(view)]);
     for (uint32_t id = 0; id < n; ++id)
         for (int o = 0; o < 2; ++o) {
-            detail_index_.add(id * 2 + uint32_t(o), detail_[size_t(id) * 2 + size_t(o)]);
-            style_index_.add(id * 2 + uint32_t(o), style_[size_t(id) * 2 + size_t(o)]);
+            detail_index_[size_t(o)].add(id, detail_[size_t(id) * 2 + size_t(o)]);
+            style_index_[size_t(o)].add(id, style_[size_t(id) * 2 + size_t(o)]);
         }
 }
 
@@ -110,19 +137,21 @@ index::SparseHistogram RetrievalIndex::histogram(index::Term term, const std::ve
     return to_histogram(words, stats_[size_t(term)]);
 }
 
-std::vector<uint32_t> RetrievalIndex::sketch_candidates(const index::SparseHistogram& h, int view) const {
-    return sketch_index_[size_t(view)].candidates(h);
+void RetrievalIndex::sketch_similarities(const index::SparseHistogram& h, int view, std::vector<double>& out) const {
+    sketch_index_[size_t(view)].similarities(h, out);
 }
 
-std::vector<uint32_t> RetrievalIndex::common_view_candidates(index::Term term, uint32_t part) const {
-    const index::InvertedIndex& ix = term == index::Term::Detail ? detail_index_ : style_index_;
-    std::set<uint32_t> out;
+void RetrievalIndex::common_view_similarities(index::Term term, uint32_t part, std::array<std::vector<double>, 2>& out) const {
     for (int o = 0; o < 2; ++o) {
-        const index::SparseHistogram& h = term == index::Term::Detail ? detail(part, o) : style(part, o);
-        for (uint32_t image : ix.candidates(h))
-            if (image % 2 == uint32_t(o)) out.insert(image / 2);  // the same orientation only
+        if (term == index::Term::Detail) detail_index_[size_t(o)].similarities(detail(part, o), out[size_t(o)]);
+        else style_index_[size_t(o)].similarities(style(part, o), out[size_t(o)]);
     }
-    return {out.begin(), out.end()};
+}
+
+int RetrievalIndex::first_part_labelled(uint32_t model, uint16_t label) const {
+    for (uint32_t id = first_part_[model]; id < first_part_[model + 1]; ++id)
+        if (label_[id] == label) return int(id - first_part_[model]);
+    return -1;
 }
 
 Candidate score_candidate(const RetrievalIndex& ix, const Query& q, uint32_t id) {
@@ -195,46 +224,88 @@ std::vector<uint32_t> choose_space(const std::vector<uint32_t>& ids, const std::
 
 }  // namespace
 
+namespace {
+
+// One placed part's context similarities with every part (by part id, one array per common-view
+// orientation): its detail drawings against each part's, its style drawings against each
+// part's. The two orientations' mean is common_view_similarity(), computed the same way.
+struct PlacedTerms {
+    uint16_t label = 0;
+    std::array<std::vector<double>, 2> detail, style;
+    double detail_with(uint32_t id) const { return 0.5 * (detail[0][id] + detail[1][id]); }
+    double style_with(uint32_t id) const { return 0.5 * (style[0][id] + style[1][id]); }
+    bool shares_detail(uint32_t id) const { return detail[0][id] > 0.0 || detail[1][id] > 0.0; }
+    bool shares_style(uint32_t id) const { return style[0][id] > 0.0 || style[1][id] > 0.0; }
+};
+
+// score_candidate() from the similarities computed once: the same terms, added in the same
+// order, so the same doubles.
+Candidate score_from_terms(const RetrievalIndex& ix, const Query& q, uint32_t id, const std::vector<double>& sketch,
+                           const std::vector<PlacedTerms>& placed) {
+    const PartRef& r = ix.part(id);
+    const uint32_t first = ix.id_of({r.model, 0});
+    const std::span<const uint16_t> adjacent = ix.neighbour_labels(id);
+    Candidate c;
+    c.part = r;
+    c.sketch_term = sketch[id];
+    double detail = 0.0, style = 0.0;
+    for (const PlacedTerms& t : placed) {
+        if (std::find(adjacent.begin(), adjacent.end(), t.label) == adjacent.end()) continue;
+        ++c.context_size;
+        const int theta = ix.first_part_labelled(r.model, t.label);
+        if (q.scoring.detail == DetailTerm::AsWritten) detail += t.detail_with(id);
+        else if (theta >= 0) detail += t.detail_with(first + uint32_t(theta));
+        if (theta >= 0) style += t.style_with(first + uint32_t(theta));
+    }
+    if (c.context_size > 0) {
+        c.detail_term = detail / c.context_size;
+        c.style_term = style / c.context_size;
+    }
+    c.score = c.sketch_term + q.lambda1 * c.detail_term + q.lambda2 * c.style_term;
+    return c;
+}
+
+}  // namespace
+
 std::vector<Candidate> retrieve(const RetrievalIndex& ix, const Query& q) {
     check(ix, q);
-    // A1: parts sharing a word with the sketch in its view; A2, A3: parts sharing detail words
-    // with a placed part, parts whose counterpart of a placed part shares style words with it.
-    std::vector<uint32_t> a1, a2, a3;
-    bool any_sketch = !q.sketch.empty(), any_placed = !q.placed.empty();
-    if (any_sketch) a1 = ix.sketch_candidates(q.sketch, q.view);
-    if (any_placed) {
-        std::set<uint32_t> s2, s3;
-        for (const PartRef& placed : q.placed) {
-            uint32_t pid = ix.id_of(placed);
-            for (uint32_t p : ix.common_view_candidates(index::Term::Detail, pid)) s2.insert(p);
-            const std::string& label = ix.db().models[placed.model].parts[placed.part].label;
-            for (uint32_t t : ix.common_view_candidates(index::Term::Style, pid)) {
-                const PartRef& tr = ix.part(t);
-                if (ix.db().models[tr.model].parts[tr.part].label != label) continue;
-                if (part_labelled(ix.db().models[tr.model], label) != int(tr.part)) continue;  // theta_M is the first such part
-                for (uint32_t k = 0; k < ix.db().models[tr.model].parts.size(); ++k) s3.insert(ix.id_of({tr.model, k}));
-            }
-        }
-        a2.assign(s2.begin(), s2.end());
-        a3.assign(s3.begin(), s3.end());
+    const uint32_t n = uint32_t(ix.part_count());
+    // Every similarity the query needs, each from one pass over the postings of its words: the
+    // sketch with every part's drawing in the query's view, each placed part's common-view
+    // drawings with every part's.
+    std::vector<double> sketch(n, 0.0);
+    if (!q.sketch.empty()) ix.sketch_similarities(q.sketch, q.view, sketch);
+    std::vector<PlacedTerms> placed(q.placed.size());
+    for (size_t k = 0; k < q.placed.size(); ++k) {
+        const uint32_t pid = ix.id_of(q.placed[k]);
+        placed[k].label = ix.label_of(pid);
+        ix.common_view_similarities(index::Term::Detail, pid, placed[k].detail);
+        ix.common_view_similarities(index::Term::Style, pid, placed[k].style);
     }
-    // Only the candidates of the query's label and group take part; the sets are sorted.
+    // The candidates (a compatible label in the class group) and their membership of A1 (shares
+    // a sketch word), A2 (shares detail words with a placed part) and A3 (its model's part
+    // labelled like a placed part shares style words with it): what retrieve_brute_force()
+    // decides from score_candidate()'s own similarities.
+    std::vector<bool> compatible(ix.label_count());
+    for (uint16_t l = 0; l < compatible.size(); ++l) compatible[l] = database::labels_compatible(q.label, ix.label_name(l));
+    const int group = database::class_group(q.object_class);
     std::vector<uint32_t> ids;
     std::vector<std::array<bool, 3>> in;
-    auto member = [](const std::vector<uint32_t>& set, uint32_t id) { return std::binary_search(set.begin(), set.end(), id); };
-    auto consider = [&](uint32_t id) {
-        if (!is_candidate(ix, q, id)) return;
+    for (uint32_t id = 0; id < n; ++id) {
+        if (!ix.described(id) || ix.group_of(id) != group || !compatible[ix.label_of(id)]) continue;
+        if (!q.sketch.empty() && !(sketch[id] > 0.0)) continue;  // without a sketch every part is in A1
+        const PartRef& r = ix.part(id);
+        bool in_a2 = placed.empty(), in_a3 = placed.empty();
+        for (const PlacedTerms& t : placed) {
+            in_a2 = in_a2 || t.shares_detail(id);
+            const int theta = ix.first_part_labelled(r.model, t.label);
+            in_a3 = in_a3 || (theta >= 0 && t.shares_style(ix.id_of({r.model, uint32_t(theta)})));
+        }
         ids.push_back(id);
-        in.push_back({true, !any_placed || member(a2, id), !any_placed || member(a3, id)});
-    };
-    // Without a sketch every part is in A1.
-    if (any_sketch) {
-        for (uint32_t id : a1) consider(id);
-    } else {
-        for (uint32_t id = 0; id < ix.part_count(); ++id) consider(id);
+        in.push_back({true, in_a2, in_a3});
     }
     std::vector<Candidate> out;
-    for (uint32_t id : choose_space(ids, in, q.top)) out.push_back(score_candidate(ix, q, id));
+    for (uint32_t id : choose_space(ids, in, q.top)) out.push_back(score_from_terms(ix, q, id, sketch, placed));
     neutralise_empty_context(out, q);
     rank(out, ix, q.top);
     return out;

@@ -9,11 +9,15 @@
 // orientations (s_detail on the centre windows). Omega: the placed parts whose label is
 // adjacent to p's in p's source model M; theta_M(p'): the part of M labelled like p'.
 // Candidates: parts of a compatible label in the class group. The search space is the
-// intersection of the three terms' inverted-index candidate sets (E = A1 ∩ A2 ∩ A3), a term
-// without placed parts leaving the others unconstrained; when E holds fewer than `top`
-// parts, A1 ∩ (A2 ∪ A3), and then A1 (retrieval.cpp says why). retrieve() equals a
-// brute-force scoring of the same space (tests/retrieval_test.cpp).
+// intersection of the three terms' candidate sets (E = A1 ∩ A2 ∩ A3: the parts whose drawing
+// shares a word with the sketch, with a placed part, or whose counterpart of a placed part
+// shares one with it), a term without placed parts leaving the others unconstrained; when E
+// holds fewer than `top` parts, A1 ∩ (A2 ∪ A3), and then A1 (retrieval.cpp says why).
+// retrieve() scores every term through the inverted indexes, one pass over the postings of
+// the sketch's and each placed part's words, and equals score_candidate() on every part of the
+// same space bit for bit (retrieve_brute_force; tests/retrieval_test.cpp).
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -48,10 +52,24 @@ public:
     const index::SparseHistogram& detail(uint32_t part, int o) const { return detail_[size_t(part) * 2 + o]; }
     const index::SparseHistogram& style(uint32_t part, int o) const { return style_[size_t(part) * 2 + o]; }
 
-    // Parts whose drawing shares a word with `h`: in view `view` of the sketch term, or in
-    // either common-view orientation of the detail/style terms.
-    std::vector<uint32_t> sketch_candidates(const index::SparseHistogram& h, int view) const;
-    std::vector<uint32_t> common_view_candidates(index::Term term, uint32_t part) const;
+    // Cosine similarities with every part at once, by part id (InvertedIndex::similarities):
+    // of `h` with each part's drawing in view `view`; of `part`'s common-view drawings of a
+    // term (detail or style) with every part's, one array per orientation, each orientation
+    // against the same one.
+    void sketch_similarities(const index::SparseHistogram& h, int view, std::vector<double>& out) const;
+    void common_view_similarities(index::Term term, uint32_t part, std::array<std::vector<double>, 2>& out) const;
+
+    // Labels as small numbers, for the scoring loops: a part's label, the labels of its
+    // neighbours in its own model (each once), the first part of a model with a label
+    // (theta_M; -1 when none), and a number's label.
+    uint16_t label_of(uint32_t part) const { return label_[part]; }
+    std::span<const uint16_t> neighbour_labels(uint32_t part) const {
+        return {neighbour_labels_.data() + neighbour_begin_[part], neighbour_begin_[part + 1] - neighbour_begin_[part]};
+    }
+    int first_part_labelled(uint32_t model, uint16_t label) const;
+    const std::string& label_name(uint16_t label) const { return label_names_[label]; }
+    size_t label_count() const { return label_names_.size(); }
+    int group_of(uint32_t part) const { return group_[part]; }
 
 private:
     const database::Database* db_;
@@ -59,10 +77,15 @@ private:
     std::vector<PartRef> parts_;
     std::vector<uint32_t> first_part_;
     std::vector<bool> described_;
+    std::vector<std::string> label_names_;
+    std::vector<uint16_t> label_;
+    std::vector<uint8_t> group_;
+    std::vector<uint16_t> neighbour_labels_;
+    std::vector<uint32_t> neighbour_begin_;  // part_count() + 1 offsets into neighbour_labels_
     std::array<index::WordStatistics, index::kTermCount> stats_;
     std::vector<index::SparseHistogram> sketch_, detail_, style_;
-    std::vector<index::InvertedIndex> sketch_index_;  // one per view
-    index::InvertedIndex detail_index_, style_index_;  // image id = part * 2 + orientation
+    std::vector<index::InvertedIndex> sketch_index_;  // one per view; image id = part id
+    std::array<index::InvertedIndex, 2> detail_index_, style_index_;  // one per orientation
 };
 
 // Readings of Eq. 1's context terms that the paper leaves open (docs/evaluation.md measures
