@@ -181,15 +181,15 @@ void write_plot(const std::string& path, const std::vector<Row>& rows) {
             image::draw_text(im, px + 20 + int(s) * 150, y1 + 44, names[s], 1, ink);
         }
     };
-    std::vector<double> median, p95, load, memory;
+    std::vector<double> median, p95, reference, load, memory;
     for (const Row& r : rows) {
-        median.push_back(r.median_ms), p95.push_back(r.p95_ms);
+        median.push_back(r.median_ms), p95.push_back(r.p95_ms), reference.push_back(r.reference_median_ms);
         load.push_back(r.read_s + r.index_s), memory.push_back(r.memory_bytes / 1e9);
     }
     double y_ret = 40;
-    for (double v : p95) y_ret = std::max(y_ret, std::ceil(v / 10) * 10);
-    panel(left, "retrieval per part, ms (sketch encoding included; dotted: the 20 ms median target)", y_ret,
-          {{blue, median}, {red, p95}}, {"median", "95th percentile"}, 20.0);
+    for (size_t i = 0; i < rows.size(); ++i) y_ret = std::max({y_ret, std::ceil(p95[i] / 10) * 10, std::ceil(reference[i] / 10) * 10});
+    panel(left, "retrieval per part, ms (dotted: 20 ms median target)", y_ret, {{blue, median}, {red, p95}, {ink, reference}},
+          {"median", "95th percentile", "brute force (search only)"}, 20.0);
     double y_load = 1;
     for (size_t i = 0; i < rows.size(); ++i) y_load = std::max({y_load, std::ceil(load[i]), std::ceil(memory[i])});
     panel(left + panel_w + gap, "load (s) and index memory (GB)", y_load, {{green, load}, {blue, memory}}, {"load, s", "memory, GB"}, 0.0);

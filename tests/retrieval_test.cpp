@@ -149,15 +149,19 @@ TEST(Retrieval, InvertedIndexEqualsBruteForce) {
             if (k % 2) placed.push_back(find(database::ObjectClass::Chair, "seat", k));
             if (k == 3) placed.push_back(find(database::ObjectClass::Chair, "legs", 0));
             retrieval::Query q = back_query(find(database::ObjectClass::Chair, "back", k), view, placed);
-            std::vector<retrieval::Candidate> a = retrieval::retrieve(ix(), q), b = retrieval::retrieve_brute_force(ix(), q);
-            ASSERT_EQ(a.size(), b.size()) << "query " << k << " view " << view;
-            for (size_t i = 0; i < a.size(); ++i) {
-                EXPECT_EQ(a[i].part, b[i].part);
-                EXPECT_EQ(a[i].score, b[i].score);
+            // Both readings of the detail term: within category it compares other labels' parts.
+            for (retrieval::DetailTerm detail : {retrieval::DetailTerm::AsWritten, retrieval::DetailTerm::WithinCategory}) {
+                q.scoring.detail = detail;
+                std::vector<retrieval::Candidate> a = retrieval::retrieve(ix(), q), b = retrieval::retrieve_brute_force(ix(), q);
+                ASSERT_EQ(a.size(), b.size()) << "query " << k << " view " << view;
+                for (size_t i = 0; i < a.size(); ++i) {
+                    EXPECT_EQ(a[i].part, b[i].part);
+                    EXPECT_EQ(a[i].score, b[i].score);
+                }
+                ++queries;
             }
-            ++queries;
         }
-    EXPECT_EQ(queries, 12);
+    EXPECT_EQ(queries, 24);
 }
 
 TEST(Retrieval, APartsOwnDrawingRanksItFirstFromEveryView) {

@@ -20,6 +20,7 @@ void InvertedIndex::add(uint32_t id, const SparseHistogram& histogram) {
     uint32_t slot = uint32_t(histograms_.size());
     if (id >= slot_of_.size()) slot_of_.resize(size_t(id) + 1, UINT32_MAX);
     slot_of_[id] = slot;
+    ids_are_slots_ = ids_are_slots_ && id == slot;
     ids_.push_back(id);
     histograms_.push_back(histogram);
     for (size_t i = 0; i < histogram.words.size(); ++i) {
@@ -66,15 +67,18 @@ std::vector<uint32_t> InvertedIndex::candidates(const SparseHistogram& q) const 
 void InvertedIndex::similarities(const SparseHistogram& q, std::vector<double>& out) const {
     out.assign(slot_of_.size(), 0.0);
     if (q.norm <= 0.0) return;
-    // As in query(): the products reach each image in cosine_similarity()'s order.
-    std::vector<double> dot(histograms_.size(), 0.0);
+    // As in query(): the products reach each image in cosine_similarity()'s order. When ids are
+    // the slots (images added as 0, 1, 2, ...: the retrieval index's), the dot products are
+    // summed in `out` itself, which a caller can keep from query to query: no allocation.
+    std::vector<double> by_slot;
+    std::vector<double>& dot = ids_are_slots_ ? out : (by_slot.assign(histograms_.size(), 0.0), by_slot);
     for (size_t i = 0; i < q.words.size(); ++i) {
         uint32_t w = q.words[i];
         if (w >= postings_.size()) continue;
         const double qw = double(q.weights[i]);
         for (const Posting& p : postings_[w]) dot[p.slot] += qw * double(p.weight);
     }
-    for (uint32_t slot = 0; slot < dot.size(); ++slot)
+    for (uint32_t slot = 0; slot < histograms_.size(); ++slot)
         if (dot[slot] != 0.0) out[ids_[slot]] = dot[slot] / (q.norm * histograms_[slot].norm);
 }
 

@@ -44,6 +44,7 @@ private:
     std::vector<uint32_t> ids_;                   // by slot
     std::vector<SparseHistogram> histograms_;     // by slot
     std::vector<uint32_t> slot_of_;               // by id, UINT32_MAX when absent
+    bool ids_are_slots_ = true;                   // every id added so far equals its slot
 };
 
 // Sorts best first with ties broken by id, and keeps `top`.

@@ -122,30 +122,51 @@ RetrievalIndex::RetrievalIndex(const database::Database& db) : db_(&db) {
             }
         }
     }
-    sketch_index_.resize(size_t(views_));
+    by_label_.resize(label_names_.size());
+    for (uint32_t id = 0; id < n; ++id) by_label_[label_[id]].parts.push_back(id);
 #pragma omp parallel for schedule(dynamic, 1)
-    for (int view = 0; view < views_; ++view)
-        for (uint32_t id = 0; id < n; ++id) sketch_index_[size_t(view)].add(id, sketch_[size_t(id) * size_t(views_) + size_t(view)]);
-    for (uint32_t id = 0; id < n; ++id)
-        for (int o = 0; o < 2; ++o) {
-            detail_index_[size_t(o)].add(id, detail_[size_t(id) * 2 + size_t(o)]);
-            style_index_[size_t(o)].add(id, style_[size_t(id) * 2 + size_t(o)]);
+    for (long long l = 0; l < (long long)by_label_.size(); ++l) {
+        LabelIndex& li = by_label_[size_t(l)];
+        li.sketch.resize(size_t(views_));
+        for (uint32_t at = 0; at < li.parts.size(); ++at) {
+            const size_t id = li.parts[at];
+            for (int view = 0; view < views_; ++view) li.sketch[size_t(view)].add(at, sketch_[id * size_t(views_) + size_t(view)]);
+            for (int o = 0; o < 2; ++o) {
+                li.detail[size_t(o)].add(at, detail_[id * 2 + size_t(o)]);
+                li.style[size_t(o)].add(at, style_[id * 2 + size_t(o)]);
+            }
         }
+    }
 }
 
 index::SparseHistogram RetrievalIndex::histogram(index::Term term, const std::vector<uint16_t>& words) const {
     return to_histogram(words, stats_[size_t(term)]);
 }
 
-void RetrievalIndex::sketch_similarities(const index::SparseHistogram& h, int view, std::vector<double>& out) const {
-    sketch_index_[size_t(view)].similarities(h, out);
+namespace {
+
+// One label's similarities, by its own image ids, then written at its parts' ids.
+void scatter(const index::InvertedIndex& ix, const index::SparseHistogram& h, const std::vector<uint32_t>& parts, std::vector<double>& out) {
+    thread_local std::vector<double> by_place;
+    ix.similarities(h, by_place);
+    for (size_t at = 0; at < by_place.size(); ++at) out[parts[at]] = by_place[at];
 }
 
-void RetrievalIndex::common_view_similarities(index::Term term, uint32_t part, std::array<std::vector<double>, 2>& out) const {
-    for (int o = 0; o < 2; ++o) {
-        if (term == index::Term::Detail) detail_index_[size_t(o)].similarities(detail(part, o), out[size_t(o)]);
-        else style_index_[size_t(o)].similarities(style(part, o), out[size_t(o)]);
-    }
+}  // namespace
+
+void RetrievalIndex::sketch_similarities(const index::SparseHistogram& h, int view, std::span<const uint16_t> labels,
+                                         std::vector<double>& out) const {
+    for (uint16_t l : labels) scatter(by_label_[l].sketch[size_t(view)], h, by_label_[l].parts, out);
+}
+
+void RetrievalIndex::common_view_similarities(index::Term term, uint32_t part, std::span<const uint16_t> labels,
+                                              std::array<std::vector<double>, 2>& out) const {
+    for (uint16_t l : labels)
+        for (int o = 0; o < 2; ++o) {
+            const LabelIndex& li = by_label_[l];
+            if (term == index::Term::Detail) scatter(li.detail[size_t(o)], detail(part, o), li.parts, out[size_t(o)]);
+            else scatter(li.style[size_t(o)], style(part, o), li.parts, out[size_t(o)]);
+        }
 }
 
 int RetrievalIndex::first_part_labelled(uint32_t model, uint16_t label) const {
@@ -272,22 +293,35 @@ std::vector<Candidate> retrieve(const RetrievalIndex& ix, const Query& q) {
     const uint32_t n = uint32_t(ix.part_count());
     // Every similarity the query needs, each from one pass over the postings of its words: the
     // sketch with every part's drawing in the query's view, each placed part's common-view
-    // drawings with every part's.
-    std::vector<double> sketch(n, 0.0);
-    if (!q.sketch.empty()) ix.sketch_similarities(q.sketch, q.view, sketch);
-    std::vector<PlacedTerms> placed(q.placed.size());
+    // drawings with every part's. The arrays are kept from query to query, one set per thread,
+    // so that a query does not allocate (and fault in) them again.
+    // Only the labels read are computed: the candidates' (sketch and detail terms), and each
+    // placed part's own for its counterparts theta_M (style term; detail term too, within
+    // category).
+    std::vector<bool> compatible(ix.label_count());
+    std::vector<uint16_t> wanted;
+    for (uint16_t l = 0; l < compatible.size(); ++l)
+        if ((compatible[l] = database::labels_compatible(q.label, ix.label_name(l)))) wanted.push_back(l);
+    thread_local std::vector<double> sketch;
+    thread_local std::vector<PlacedTerms> placed;
+    sketch.assign(n, 0.0);
+    if (!q.sketch.empty()) ix.sketch_similarities(q.sketch, q.view, wanted, sketch);
+    placed.resize(q.placed.size());
     for (size_t k = 0; k < q.placed.size(); ++k) {
         const uint32_t pid = ix.id_of(q.placed[k]);
-        placed[k].label = ix.label_of(pid);
-        ix.common_view_similarities(index::Term::Detail, pid, placed[k].detail);
-        ix.common_view_similarities(index::Term::Style, pid, placed[k].style);
+        PlacedTerms& t = placed[k];
+        t.label = ix.label_of(pid);
+        for (auto* a : {&t.detail, &t.style})
+            for (std::vector<double>& v : *a) v.assign(n, 0.0);
+        std::vector<uint16_t> detail_labels = wanted;
+        if (q.scoring.detail == DetailTerm::WithinCategory && !compatible[t.label]) detail_labels.push_back(t.label);
+        ix.common_view_similarities(index::Term::Detail, pid, detail_labels, t.detail);
+        ix.common_view_similarities(index::Term::Style, pid, std::span<const uint16_t>(&t.label, 1), t.style);
     }
     // The candidates (a compatible label in the class group) and their membership of A1 (shares
     // a sketch word), A2 (shares detail words with a placed part) and A3 (its model's part
     // labelled like a placed part shares style words with it): what retrieve_brute_force()
     // decides from score_candidate()'s own similarities.
-    std::vector<bool> compatible(ix.label_count());
-    for (uint16_t l = 0; l < compatible.size(); ++l) compatible[l] = database::labels_compatible(q.label, ix.label_name(l));
     const int group = database::class_group(q.object_class);
     std::vector<uint32_t> ids;
     std::vector<std::array<bool, 3>> in;

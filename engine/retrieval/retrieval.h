@@ -52,12 +52,14 @@ public:
     const index::SparseHistogram& detail(uint32_t part, int o) const { return detail_[size_t(part) * 2 + o]; }
     const index::SparseHistogram& style(uint32_t part, int o) const { return style_[size_t(part) * 2 + o]; }
 
-    // Cosine similarities with every part at once, by part id (InvertedIndex::similarities):
-    // of `h` with each part's drawing in view `view`; of `part`'s common-view drawings of a
-    // term (detail or style) with every part's, one array per orientation, each orientation
-    // against the same one.
-    void sketch_similarities(const index::SparseHistogram& h, int view, std::vector<double>& out) const;
-    void common_view_similarities(index::Term term, uint32_t part, std::array<std::vector<double>, 2>& out) const;
+    // Cosine similarities with every part of the given labels at once (InvertedIndex::
+    // similarities), written by part id into `out` (part_count() long; the entries of parts of
+    // other labels are left as they are): of `h` with each part's drawing in view `view`; of
+    // `part`'s common-view drawings of a term (detail or style) with each part's, one array
+    // per orientation, each orientation against the same one.
+    void sketch_similarities(const index::SparseHistogram& h, int view, std::span<const uint16_t> labels, std::vector<double>& out) const;
+    void common_view_similarities(index::Term term, uint32_t part, std::span<const uint16_t> labels,
+                                  std::array<std::vector<double>, 2>& out) const;
 
     // Labels as small numbers, for the scoring loops: a part's label, the labels of its
     // neighbours in its own model (each once), the first part of a model with a label
@@ -84,8 +86,15 @@ private:
     std::vector<uint32_t> neighbour_begin_;  // part_count() + 1 offsets into neighbour_labels_
     std::array<index::WordStatistics, index::kTermCount> stats_;
     std::vector<index::SparseHistogram> sketch_, detail_, style_;
-    std::vector<index::InvertedIndex> sketch_index_;  // one per view; image id = part id
-    std::array<index::InvertedIndex, 2> detail_index_, style_index_;  // one per orientation
+    // The parts of one label and their drawings' inverted indexes (image id: the part's place
+    // in `parts`): a query reads the postings of the labels it scores (the candidates', and the
+    // placed parts' counterparts), not those of every part of the database.
+    struct LabelIndex {
+        std::vector<uint32_t> parts;                        // part ids, ascending
+        std::vector<index::InvertedIndex> sketch;           // one per view
+        std::array<index::InvertedIndex, 2> detail, style;  // one per orientation
+    };
+    std::vector<LabelIndex> by_label_;
 };
 
 // Readings of Eq. 1's context terms that the paper leaves open (docs/evaluation.md measures
