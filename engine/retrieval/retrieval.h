@@ -14,8 +14,9 @@
 // shares one with it), a term without placed parts leaving the others unconstrained; when E
 // holds fewer than `top` parts, A1 ∩ (A2 ∪ A3), and then A1 (retrieval.cpp says why).
 // retrieve() scores every term through the inverted indexes, one pass over the postings of
-// the sketch's and each placed part's words, and equals score_candidate() on every part of the
-// same space bit for bit (retrieve_brute_force; tests/retrieval_test.cpp).
+// the sketch's and each placed part's words in the index of each label it reads, and equals
+// score_candidate() on every part of the same space bit for bit (retrieve_brute_force;
+// tests/retrieval_test.cpp).
 #include <array>
 #include <span>
 #include <string>
