@@ -291,13 +291,12 @@ Candidate score_from_terms(const RetrievalIndex& ix, const Query& q, uint32_t id
 std::vector<Candidate> retrieve(const RetrievalIndex& ix, const Query& q) {
     check(ix, q);
     const uint32_t n = uint32_t(ix.part_count());
-    // Every similarity the query needs, each from one pass over the postings of its words: the
-    // sketch with every part's drawing in the query's view, each placed part's common-view
-    // drawings with every part's. The arrays are kept from query to query, one set per thread,
-    // so that a query does not allocate (and fault in) them again.
-    // Only the labels read are computed: the candidates' (sketch and detail terms), and each
-    // placed part's own for its counterparts theta_M (style term; detail term too, within
-    // category).
+    // Every similarity the query needs, each from one pass over the postings of its words in one
+    // label's index: the sketch with the candidates' drawings in the query's view; each placed
+    // part's detail drawings with the candidates' (within category, with its own label's too);
+    // its style drawings with its own label's, the counterparts theta_M. The arrays are kept
+    // from query to query, one set per thread, so that a query does not allocate (and fault
+    // in) them again.
     std::vector<bool> compatible(ix.label_count());
     std::vector<uint16_t> wanted;
     for (uint16_t l = 0; l < compatible.size(); ++l)
