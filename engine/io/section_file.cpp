@@ -10,6 +10,24 @@
 
 namespace s2d::io {
 
+namespace {
+
+// One compression and one decompression context per thread, kept from section to section.
+// A fresh context allocates and clears its tables and stream buffers (a few hundred KB, past
+// the size the instrumented allocator maps afresh), which measured as most of the time in
+// writing and reading a small file; a kept one holds at most one window (2 MiB at level 3).
+ZSTD_CCtx* compression_context() {
+    thread_local const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> context(ZSTD_createCCtx(), ZSTD_freeCCtx);
+    return context.get();
+}
+
+ZSTD_DCtx* decompression_context() {
+    thread_local const std::unique_ptr<ZSTD_DCtx, size_t (*)(ZSTD_DCtx*)> context(ZSTD_createDCtx(), ZSTD_freeDCtx);
+    return context.get();
+}
+
+}  // namespace
+
 const std::vector<uint8_t>& SectionFile::get(const std::string& name) const {
     auto it = sections_.find(name);
     if (it == sections_.end()) throw FileError((origin_.empty() ? std::string("database") : origin_) + ": has no section '" + name + "'");
@@ -20,7 +38,9 @@ void SectionFile::write(const std::filesystem::path& path, const char magic[4], 
     std::vector<std::vector<uint8_t>> stored;
     for (const auto& [name, raw] : sections_) {
         std::vector<uint8_t> out(ZSTD_compressBound(raw.size()));
-        size_t n = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), 3);
+        ZSTD_CCtx* context = compression_context();
+        if (context == nullptr) throw FileError(path.string() + ": no memory to compress section " + name);
+        size_t n = ZSTD_compressCCtx(context, out.data(), out.size(), raw.data(), raw.size(), 3);
         if (ZSTD_isError(n)) throw FileError(path.string() + ": compressing section " + name + " failed: " + ZSTD_getErrorName(n));
         out.resize(n);
         stored.push_back(std::move(out));
@@ -57,8 +77,10 @@ namespace {
 // MiB), so a header or a frame that claims gigabytes it does not hold costs no more memory
 // than the data there; more or less data than `claimed` is an error.
 std::vector<uint8_t> inflate(std::span<const uint8_t> stored, uint64_t claimed, const std::string& what) {
-    std::unique_ptr<ZSTD_DCtx, size_t (*)(ZSTD_DCtx*)> context(ZSTD_createDCtx(), ZSTD_freeDCtx);
-    if (!context) throw FileError(what + ": no memory to decompress it");
+    ZSTD_DCtx* context = decompression_context();
+    if (context == nullptr) throw FileError(what + ": no memory to decompress it");
+    // A section that failed part-way leaves the context mid-frame; every section starts afresh.
+    ZSTD_DCtx_reset(context, ZSTD_reset_session_only);
     std::vector<uint8_t> out;
     ZSTD_inBuffer in{stored.data(), stored.size(), 0};
     size_t produced = 0;
@@ -70,7 +92,7 @@ std::vector<uint8_t> inflate(std::span<const uint8_t> stored, uint64_t claimed, 
             out.resize(size_t(next));
         }
         ZSTD_outBuffer o{out.data(), out.size(), produced};
-        const size_t left = ZSTD_decompressStream(context.get(), &o, &in);
+        const size_t left = ZSTD_decompressStream(context, &o, &in);
         if (ZSTD_isError(left)) throw FileError(what + " does not decompress (" + ZSTD_getErrorName(left) + ")");
         produced = o.pos;
         if (produced > claimed) throw FileError(what + ": holds more than the " + std::to_string(claimed) + " bytes it claims");
