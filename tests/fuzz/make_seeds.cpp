@@ -32,6 +32,22 @@ void write_text(const fs::path& path, const std::string& text) {
 
 std::string bytes_of(const fs::path& path) { return io::read_file(path); }
 
+// A mesh's first `count` faces and the vertices they use.
+geometry::Mesh first_faces(const geometry::Mesh& mesh, size_t count) {
+    geometry::Mesh out = mesh;
+    out.faces.resize(std::min(out.faces.size(), count));
+    if (!out.face_groups.empty()) out.face_groups.resize(out.faces.size());
+    std::vector<uint32_t> remap(out.positions.size(), UINT32_MAX);
+    std::vector<glm::vec3> used;
+    for (glm::uvec3& f : out.faces)
+        for (int k = 0; k < 3; ++k) {
+            if (remap[f[k]] == UINT32_MAX) remap[f[k]] = uint32_t(used.size()), used.push_back(out.positions[f[k]]);
+            f[k] = remap[f[k]];
+        }
+    out.positions = used;
+    return out;
+}
+
 // A model's two smallest parts as one mesh whose groups are the part labels, each cut to its
 // first 48 faces: a real model's geometry, small enough (a few KB) that the importers' part
 // analysis runs in milliseconds even instrumented, as scripts/fuzz.sh's -max_len keeps it.
@@ -41,23 +57,32 @@ geometry::Mesh whole_mesh(const database::Model& m) {
     std::sort(parts.begin(), parts.end(), [](const database::Part* a, const database::Part* b) { return a->mesh.faces.size() < b->mesh.faces.size(); });
     parts.resize(std::min<size_t>(parts.size(), 2));
     geometry::Mesh all;
-    for (const database::Part* pp : parts) {
-        const database::Part& p = *pp;
-        geometry::Mesh part = p.mesh;
-        part.faces.resize(std::min<size_t>(part.faces.size(), 48));
-        std::vector<uint32_t> remap(part.positions.size(), UINT32_MAX);
-        std::vector<glm::vec3> used;
-        for (glm::uvec3& f : part.faces)
-            for (int k = 0; k < 3; ++k) {
-                if (remap[f[k]] == UINT32_MAX) remap[f[k]] = uint32_t(used.size()), used.push_back(part.positions[f[k]]);
-                f[k] = remap[f[k]];
-            }
-        part.positions = used;
-        part.group_names = {p.label};
+    for (const database::Part* p : parts) {
+        geometry::Mesh part = first_faces(p->mesh, 48);
+        part.group_names = {p->label};
         part.face_groups.assign(part.faces.size(), 0);
         geometry::append(all, part);
     }
     return all;
+}
+
+// A model with every part cut to its first `count` faces (its pieces to those faces): the
+// database seeds' models, a few KB each instead of some 70, so that a mutated database reads in
+// well under a millisecond and its buffers stay below the sizes the instrumented allocator maps
+// afresh for every input.
+database::Model small_model(const database::Model& m, size_t count) {
+    database::Model out = m;
+    for (database::Part& p : out.parts) {
+        p.mesh = first_faces(p.mesh, count);
+        std::vector<database::Piece> pieces;
+        for (database::Piece piece : p.pieces) {
+            std::erase_if(piece.faces, [&](uint32_t f) { return f >= p.mesh.faces.size(); });
+            if (!piece.faces.empty()) pieces.push_back(std::move(piece));
+        }
+        p.pieces = std::move(pieces);
+        if (p.source_faces.size() > p.mesh.faces.size()) p.source_faces.resize(p.mesh.faces.size());
+    }
+    return out;
 }
 
 // A PartNet shape as fuzz_partnet takes it: meta.json, result.json with one node per group
@@ -165,7 +190,7 @@ int main(int argc, char** argv) {
     // A database of two models, whole and as its raw sections; a vocabulary.
     database::Database two;
     two.meta = db.meta;
-    two.models = {db.models[0], db.models[1]};
+    two.models = {small_model(db.models[0], 24), small_model(db.models[1], 24)};
     const fs::path scratch = fuzz::scratch_folder() / "seed.s2db";
     database::write_database(scratch, two);
     write_text(out / "fuzz_s2db/two-models.s2db", bytes_of(scratch));
