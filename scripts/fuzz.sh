@@ -42,6 +42,9 @@ dictionary() {
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$root/tests/sanitizers/ubsan.supp"
+# One input at a time: OpenMP's threads only spin between the small loops of one input (perf:
+# libomp 15% of fuzz_session's time), and two targets can then fuzz side by side on 2 cores.
+export OMP_NUM_THREADS=1
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
 # The session and script targets replay against one small database: the first process builds
 # it here, every later one reads it (tests/fuzz/fuzz_database.h). Removed first, so that it is

@@ -22,13 +22,13 @@ inline database::ViewBuildParams small_view_params(int views, int image_size, in
 
 namespace s2d::testing {
 
-// A generated database of `count` models with small views (6 directions, 128 px, 40 words):
-// what the retrieval and session tests run on.
-inline database::Database small_generated_database(int count) {
+// A generated database of `count` models with small views (by default 6 directions, 128 px,
+// 40 words): what the retrieval and session tests run on.
+inline database::Database small_generated_database(int count, const database::ViewBuildParams& views = small_view_params(6, 128, 40, 20000, 5)) {
     database::GeneratorParams g;
     g.count = count;
     database::Database out = database::build_default_database(g);
-    out.views = database::build_view_data(out.models, small_view_params(6, 128, 40, 20000, 5));
+    out.views = database::build_view_data(out.models, views);
     return out;
 }
 
