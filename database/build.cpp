@@ -20,6 +20,9 @@ nlohmann::json analysis_record(const AnalysisParams& analysis) {
 std::string collection_id(const std::vector<uint64_t>& listings, const std::vector<size_t>& listed, const AnalysisParams& analysis) {
     std::string text = analysis_record(analysis).dump() + " max_contact_points " + std::to_string(analysis.max_contact_points) + " seed " +
                        std::to_string(analysis.seed);
+    // Added with the D2 pair count as a setting; said only when it is not the count every
+    // earlier collection used, so their identities (and shards built under them) stay valid.
+    if (analysis.d2_pairs != AnalysisParams{}.d2_pairs) text += " d2_pairs " + std::to_string(analysis.d2_pairs);
     for (size_t i = 0; i < listings.size(); ++i) text += "\n" + std::to_string(listings[i]) + " " + std::to_string(listed[i]);
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(io::checksum({reinterpret_cast<const uint8_t*>(text.data()), text.size()})));

@@ -136,7 +136,7 @@ Model cut_into_parts(const geometry::Mesh& mesh, const std::vector<std::string>&
         }
         samples.push_back(geometry::sample_surface(part.mesh, params.part_samples, params.seed + 10 + u));
         part.obb = geometry::fit_obb(samples.back());
-        part.d2 = geometry::d2_distribution(part.mesh, {.seed = params.seed + u});
+        part.d2 = geometry::d2_distribution(part.mesh, {.pairs = params.d2_pairs, .seed = params.seed + u});
         if (model.symmetry.found) {
             geometry::PointIndex self(samples.back());
             part.self_symmetric = geometry::mirror_error(samples.back(), self, model.symmetry.plane) / diagonal < params.symmetry_threshold;

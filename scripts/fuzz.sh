@@ -8,7 +8,8 @@
 # 1 GiB fails the run;
 # libFuzzer writes the input to build-address/artifacts/TARGET/. The corpus each run grows lives
 # in build-address/corpus/TARGET/ (seeded from tests/fuzz/corpus/TARGET/, which stays as it is).
-# One line per target goes to build-address/fuzz-summary.tsv: executions, seconds, execs/s.
+# One line per target goes to build-address/fuzz-summary.tsv (or S2D_FUZZ_SUMMARY): executions,
+# seconds, execs/s.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${S2D_FUZZ_BUILD_DIR:-$root/build-address}
@@ -51,7 +52,8 @@ export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
 # always built by the code under test.
 export S2D_FUZZ_DATABASE="$build/fuzz-database.s2db"
 rm -f "$S2D_FUZZ_DATABASE"
-summary="$build/fuzz-summary.tsv"
+# Two fuzz.sh runs side by side (one target each on 2 cores) keep their summaries apart.
+summary=${S2D_FUZZ_SUMMARY:-$build/fuzz-summary.tsv}
 printf 'target\texecutions\tseconds\texecs_per_s\tcorpus\n' > "$summary"
 for t in "${targets[@]}"; do
   exe="$build/tests/fuzz/$t"

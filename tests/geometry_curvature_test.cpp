@@ -1,4 +1,5 @@
-// Curvature estimation (Rusinkiewicz 2004) against surfaces whose curvature is known.
+// Curvature estimation (Rusinkiewicz 2004) against surfaces whose curvature is known; the surface
+// samples and shape distributions built on the same meshes.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -99,10 +100,26 @@ TEST(Curvature, PointAreasSumToSurfaceArea) {
 }  // namespace
 }  // namespace s2d
 
+#include "engine/geometry/sampling.h"
 #include "engine/geometry/shape_distribution.h"
 
 namespace s2d {
 namespace {
+
+// The surface samples (and so every OBB, contact, symmetry plane and D2 of a database) depend
+// on this draw matching the standard library's, bit for bit.
+TEST(Sampling, UnitUniformIsTheStandardLibrarysDraw) {
+    std::mt19937_64 ours(12345), theirs(12345);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    size_t differing = 0;
+    for (int i = 0; i < 1000000; ++i) {
+        const double a = geometry::unit_uniform(ours), b = u(theirs);
+        differing += a != b;
+        ASSERT_GE(a, 0.0);
+        ASSERT_LT(a, 1.0);
+    }
+    EXPECT_EQ(differing, 0u);
+}
 
 TEST(ShapeDistribution, IgnoresScaleAndTellsShapesApart) {
     geometry::Mesh sphere = geometry::make_icosphere(1.0f, 3), big = geometry::make_icosphere(5.0f, 3);
