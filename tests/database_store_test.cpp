@@ -1,5 +1,6 @@
 // The .s2db store: exact round trip, and each kind of damage refused with its own message.
 #include <fstream>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -122,6 +123,29 @@ TEST(Store, AnInterruptedWriteLeavesTheOldFileIntact) {
     EXPECT_THROW(database::write_database(p, db), io::FileError);
     std::filesystem::remove_all(blocker);
     EXPECT_EQ(io::read_file(p), before);
+    EXPECT_EQ(database::read_database(p).meta.created_by, "test");
+}
+
+// What a kill between a write's start and its rename leaves: the next write of the same file
+// removes a dead writer's temporary file and leaves a running writer's alone.
+TEST(Store, TheNextWriteRemovesAKilledWritersTemporaryFile) {
+    std::filesystem::path p = temp("tidy.s2db");
+    const pid_t gone = ::fork();
+    if (gone == 0) ::_exit(0);
+    ASSERT_GT(gone, 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(gone, &status, 0), gone);
+    auto temporary = [&](pid_t pid) {
+        std::filesystem::path t = p;
+        t += ".tmp-" + std::to_string(pid);
+        io::write_file_atomically(t, std::string("half a database"));
+        return t;
+    };
+    const std::filesystem::path dead = temporary(gone), running = temporary(::getppid());
+    database::write_database(p, small_database());
+    EXPECT_FALSE(std::filesystem::exists(dead)) << dead;
+    EXPECT_TRUE(std::filesystem::exists(running)) << running;
+    std::filesystem::remove(running);
     EXPECT_EQ(database::read_database(p).meta.created_by, "test");
 }
 

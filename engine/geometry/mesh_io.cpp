@@ -7,6 +7,8 @@
 #include <sstream>
 #include <string_view>
 
+#include "engine/io/atomic_file.h"
+
 namespace s2d::geometry {
 
 MeshError::MeshError(const std::string& file, size_t line, const std::string& what)
@@ -239,20 +241,33 @@ Mesh read_mesh(const std::filesystem::path& path, const MeshReadOptions& options
 }
 
 void write_obj(const std::filesystem::path& path, const Mesh& mesh) {
-    std::ofstream out(path);
-    if (!out) throw MeshError(path.string(), 0, "cannot write file");
-    out << "# written by s2d\n";
-    for (const glm::vec3& p : mesh.positions) out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    // Coordinates in their shortest form that reads back to the same float, so an exported
+    // design re-imports exactly; the file is written whole or not at all.
+    std::string text = "# written by s2d\n";
+    auto number = [&](float v) {
+        char buf[32];
+        const auto r = std::to_chars(buf, buf + sizeof buf, v);
+        text.append(buf, r.ptr);
+    };
+    for (const glm::vec3& p : mesh.positions) {
+        text += "v ";
+        number(p.x);
+        text += ' ';
+        number(p.y);
+        text += ' ';
+        number(p.z);
+        text += '\n';
+    }
     uint32_t current = UINT32_MAX;
     for (size_t i = 0; i < mesh.faces.size(); ++i) {
         if (!mesh.face_groups.empty() && mesh.face_groups[i] != current) {
             current = mesh.face_groups[i];
-            out << "g " << mesh.group_names[current] << '\n';
+            text += "g " + mesh.group_names[current] + '\n';
         }
         const glm::uvec3& f = mesh.faces[i];
-        out << "f " << f.x + 1 << ' ' << f.y + 1 << ' ' << f.z + 1 << '\n';
+        text += "f " + std::to_string(f.x + 1) + ' ' + std::to_string(f.y + 1) + ' ' + std::to_string(f.z + 1) + '\n';
     }
-    if (!out) throw MeshError(path.string(), 0, "write failed");
+    io::write_file_atomically(path, text);
 }
 
 }  // namespace s2d::geometry

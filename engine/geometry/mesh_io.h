@@ -41,7 +41,8 @@ Mesh read_obj(const std::filesystem::path& path, const MeshReadOptions& options 
 // Chooses the reader by extension (.off, .obj; case-insensitive).
 Mesh read_mesh(const std::filesystem::path& path, const MeshReadOptions& options = {}, MeshReadReport* report = nullptr);
 
-// Writes an OBJ with one "g" per face group.
+// Writes an OBJ with one "g" per face group, atomically (io::write_file_atomically; its
+// io::FileError names the file when it cannot).
 void write_obj(const std::filesystem::path& path, const Mesh& mesh);
 
 }  // namespace s2d::geometry

@@ -17,6 +17,28 @@ namespace s2d::io {
 
 namespace {
 std::atomic<bool> g_checksums_refuse{true};
+
+// A writer killed between creating its temporary file and the rename leaves NAME.tmp-PID
+// beside NAME. The next write of NAME removes those whose process is gone and leaves those of
+// a writer still running (or of a process that took over the number: harmless, kept).
+void remove_abandoned_temporaries(const std::filesystem::path& path) {
+    const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
+    const std::string prefix = path.filename().string() + ".tmp-";
+    std::error_code ec;
+    std::filesystem::directory_iterator it(dir, ec), end;
+    for (; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string digits = name.substr(prefix.size());
+        if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        const pid_t pid = pid_t(std::stol(digits));
+        if (pid <= 0 || pid == ::getpid()) continue;
+        if (::kill(pid, 0) != 0 && errno == ESRCH) {
+            std::error_code ignored;
+            std::filesystem::remove(it->path(), ignored);
+        }
+    }
+}
 }  // namespace
 
 bool checksums_refuse() { return g_checksums_refuse.load(std::memory_order_relaxed); }
@@ -65,6 +87,7 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const ui
         ::fsync(dfd);
         ::close(dfd);
     }
+    remove_abandoned_temporaries(path);
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
