@@ -57,7 +57,8 @@ TEST(MeshIo, ObjRoundTrip) {
     geometry::Mesh back = geometry::read_obj(p);
     ASSERT_EQ(back.positions.size(), torus.positions.size());
     ASSERT_EQ(back.faces, torus.faces);
-    for (size_t i = 0; i < back.positions.size(); ++i) EXPECT_NEAR(glm::distance(back.positions[i], torus.positions[i]), 0.0f, 1e-5f);
+    // Exactly: the writer gives each coordinate in the shortest form that reads back to it.
+    for (size_t i = 0; i < back.positions.size(); ++i) EXPECT_EQ(back.positions[i], torus.positions[i]) << "vertex " << i;
 }
 
 TEST(MeshIo, ReadsRealLabeledPsbModels) {
