@@ -3,6 +3,7 @@
 // (strokes, SVG, label maps, orientation overrides, .seg files) are kept as they are.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -245,7 +246,26 @@ int main(int argc, char** argv) {
     fs::create_directories(options.out_dir);
     options.step_pictures = false;
     session::run_script(session, session::read_script(script_file), fuzz::scratch_folder(), options);
-    write_text(out / "fuzz_session/chair.json", session.to_json_text());
+    // The session seed: that session's steps with the first two strokes of each label, each cut
+    // to at most 8 points at a tenth of a pixel, replayed. Every stroke a session holds is a
+    // retrieval when it loads; the whole session (17 strokes, 34 KB) made fuzz_session's
+    // inputs take 150 ms each late in a run, this one (3 KB) keeps them to a few.
+    std::vector<nlohmann::json> steps;
+    int strokes_of_label = 0;
+    for (nlohmann::json step : session.steps()) {
+        if (step["op"] == "label") strokes_of_label = 0;
+        if (step["op"] == "stroke") {
+            if (++strokes_of_label > 2) continue;
+            const nlohmann::json& points = step["points"];
+            nlohmann::json kept = nlohmann::json::array();
+            const size_t stride = std::max<size_t>(1, (points.size() + 7) / 8);
+            for (size_t i = 0; i < points.size(); i += stride)
+                kept.push_back({std::round(points[i][0].get<double>() * 10) / 10, std::round(points[i][1].get<double>() * 10) / 10});
+            step["points"] = kept;
+        }
+        steps.push_back(step);
+    }
+    write_text(out / "fuzz_session/chair.json", session::Session::replay(index, steps, steps.size()).to_json_text());
     std::printf("make_seeds: seeds written under %s\n", out.c_str());
     return 0;
 }
