@@ -221,6 +221,22 @@ TEST(HostileInput, FoundByFuzzing_GltfIndicesThatAreFloats) {
     refused([&] { geometry::read_gltf(path); }, {"float-indices.gltf", "holds floats where indices belong"});
 }
 
+TEST(HostileInput, FoundByFuzzing_GltfPositionsThatAreNotFinite) {
+    // A NaN coordinate in a glb's buffer reached the part analysis, where the shape
+    // distribution's bin of a NaN distance is undefined (UBSan; fuzz_glb, 13,747 executions in).
+    const auto nan = dir() / "nan-position.gltf";
+    std::string text = gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}])", R"([{"mesh": 0}])");
+    const std::string zeros = "AAAAAAAAAAAAAAAAAACAPw", first_is_nan = "AADAfwAAAAAAAAAAAACAPw";
+    text.replace(text.find(zeros), zeros.size(), first_is_nan);
+    io::write_file_atomically(nan, text);
+    refused([&] { geometry::read_gltf(nan); }, {"nan-position.gltf", "vertex 0 at a position that is not finite"});
+    // Finite coordinates that a node's scale takes past the float range.
+    const auto huge = dir() / "huge-scale.gltf";
+    io::write_file_atomically(huge, gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}])",
+                                              R"([{"mesh": 0, "scale": [1e39, 1e39, 1e39]}])"));
+    refused([&] { geometry::read_gltf(huge); }, {"huge-scale.gltf", "not finite"});
+}
+
 TEST(HostileInput, AGltfNodeTreeWithACycle) {
     // Node 0's child is node 1, whose child is node 0: walking the tree would never end.
     const auto path = dir() / "cycle.gltf";

@@ -1,6 +1,7 @@
 #include "engine/geometry/gltf_io.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <type_traits>
@@ -237,7 +238,15 @@ GltfScene read_gltf(const std::filesystem::path& path) {
             if (it == prim.attributes.end()) throw std::runtime_error(file + ": node '" + out.name + "' has no POSITION");
             std::vector<float> p = read_accessor<float>(model, it->second, 3, file);
             uint32_t base = uint32_t(out.mesh.positions.size());
-            for (size_t i = 0; i + 2 < p.size(); i += 3) out.mesh.positions.push_back(glm::vec3(world * glm::vec4(p[i], p[i + 1], p[i + 2], 1.0f)));
+            for (size_t i = 0; i + 2 < p.size(); i += 3) {
+                // A NaN or infinite coordinate (in the buffer, or made by the node's transform)
+                // would reach the analysis as distances that are not numbers.
+                const glm::vec3 v = glm::vec3(world * glm::vec4(p[i], p[i + 1], p[i + 2], 1.0f));
+                if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+                    throw std::runtime_error(file + ": node '" + out.name + "' has vertex " + std::to_string(i / 3) +
+                                             " at a position that is not finite (in its buffer or after its transform)");
+                out.mesh.positions.push_back(v);
+            }
             size_t count = p.size() / 3;
             std::vector<uint32_t> idx;
             if (prim.indices >= 0) idx = read_accessor<uint32_t>(model, prim.indices, 1, file);

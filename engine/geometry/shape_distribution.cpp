@@ -19,7 +19,9 @@ std::vector<float> d2_distribution(const Mesh& mesh, const D2Params& params) {
         sum += d[i];
     }
     double mean = sum / double(params.pairs);
-    if (mean <= 0.0) return hist;
+    // No distribution of a surface with no extent, or with coordinates that are not finite
+    // (the readers refuse those; this keeps the cast below defined whatever it is given).
+    if (!(mean > 0.0) || !std::isfinite(mean)) return hist;
     for (float x : d) {
         int b = int(double(x) / mean / double(params.max_ratio) * params.bins);
         if (b >= 0 && b < params.bins) hist[size_t(b)] += 1.0f;
