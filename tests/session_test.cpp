@@ -561,3 +561,33 @@ TEST(Session, ReplaceSwapsAPartInOneStepAndOneUndoBringsItBack) {
 
 }  // namespace
 }  // namespace s2d
+
+namespace s2d {
+namespace {
+
+// Found by fuzz_design_script (169,679 executions in): a trace step's "seed" of 2.9e47 was
+// converted to a 64-bit integer, which is undefined (UBSan). Numbers that are not whole or not
+// in range are refused as the step's error; so are a script's version and a session's cursor.
+TEST(Session, ScriptNumbersThatAreNotWholeAreRefused) {
+    session::Session s(ix());
+    session::ScriptOptions options;
+    options.step_pictures = false;
+    options.out_dir = temp_dir() / "bad-numbers";
+    std::filesystem::create_directories(options.out_dir);
+    const json steps = json::parse(R"([{"op": "class", "class": "chair"}, {"op": "label", "label": "seat"},
+                                       {"op": "trace", "label": "seat", "seed": 2.88888888888888888e47}])");
+    try {
+        session::run_script(s, steps, temp_dir(), options);
+        ADD_FAILURE() << "a seed of 2.9e47 was taken";
+    } catch (const session::SessionError& e) {
+        EXPECT_NE(std::string(e.what()).find("'seed' must be a non-negative whole number"), std::string::npos) << e.what();
+    }
+    const std::filesystem::path script = temp_dir() / "version.json", saved = temp_dir() / "cursor.json";
+    io::write_file_atomically(script, std::string(R"({"format": "s2d-design-script", "version": 1e300, "steps": []})"));
+    EXPECT_THROW(session::read_script(script), session::SessionError);
+    io::write_file_atomically(saved, std::string(R"({"format": "s2d-session", "version": 1, "cursor": -1e300, "steps": []})"));
+    EXPECT_THROW(session::read_script(saved), session::SessionError);
+}
+
+}  // namespace
+}  // namespace s2d

@@ -53,7 +53,11 @@ features::Sketch traced(const Session& s, const geometry::Mesh& mesh, const json
     if (!(scale > 0.05f && scale < 20.0f)) throw SessionError("'scale' must be within 0.05..20");
     if (scale != 1.0f) placed = assembly::transformed(mesh, assembly::scaling_about(assembly::box_of(mesh).centre(), glm::vec3(scale)));
     TraceParams tp;
-    tp.seed = step.value("seed", uint64_t(1));
+    if (step.contains("seed")) {
+        // Read as what it is: a number past 2^64 (1e47) converted to an integer is undefined.
+        if (!step["seed"].is_number_unsigned()) throw SessionError("'seed' must be a non-negative whole number");
+        tp.seed = step["seed"].get<uint64_t>();
+    }
     features::Sketch sketch = trace_strokes(canvas_line_drawing(placed, canvas), tp);
     glm::vec2 offset(0.0f);
     if (step.contains("offset")) {
@@ -121,12 +125,19 @@ json read_script(const std::filesystem::path& path) try {
     std::string format = j.is_object() ? j.value("format", "") : "";
     if (format != "s2d-design-script" && format != "s2d-session")
         throw SessionError(path.string() + ": not a design script (\"format\": \"s2d-design-script\") or session file");
-    if (format == "s2d-design-script" && j.value("version", 0) > 1) throw SessionError(path.string() + ": written for a newer s2d (script version " + std::to_string(j.value("version", 0)) + ")");
+    if (format == "s2d-design-script" && j.contains("version")) {
+        if (!j["version"].is_number_integer()) throw SessionError(path.string() + ": its \"version\" is not a whole number");
+        const long long version = j["version"].get<long long>();
+        if (version > 1) throw SessionError(path.string() + ": written for a newer s2d (script version " + std::to_string(version) + ")");
+    }
     if (!j.contains("steps") || !j["steps"].is_array()) throw SessionError(path.string() + ": has no \"steps\" array");
     json steps = j["steps"];
     // A session file left undone steps behind its cursor: replay them, then step back.
-    if (format == "s2d-session")
-        for (size_t i = j.value("cursor", steps.size()); i < j["steps"].size(); ++i) steps.push_back({{"op", "undo"}});
+    if (format == "s2d-session") {
+        if (j.contains("cursor") && !j["cursor"].is_number_unsigned()) throw SessionError(path.string() + ": its cursor is not a step number");
+        for (size_t i = j.contains("cursor") ? size_t(j["cursor"].get<uint64_t>()) : steps.size(); i < j["steps"].size(); ++i)
+            steps.push_back({{"op", "undo"}});
+    }
     return steps;
 } catch (const nlohmann::json::exception& e) {
     // A value of the wrong type where the checks above do not look (nlohmann's value() and

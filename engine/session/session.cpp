@@ -403,7 +403,8 @@ Session Session::load(const std::filesystem::path& path, const retrieval::Retrie
             throw refuse("step " + std::to_string(i + 1) + ": " + e.what());
         }
     }
-    size_t cursor = file.value("cursor", s.steps_.size());
+    if (file.contains("cursor") && !file["cursor"].is_number_unsigned()) throw refuse("its cursor is not a step number");
+    size_t cursor = file.contains("cursor") ? size_t(file["cursor"].get<uint64_t>()) : s.steps_.size();
     if (cursor > s.steps_.size()) throw refuse("its cursor is past its last step");
     s.cursor_ = cursor;
     s.options_.autosave = options.autosave;
