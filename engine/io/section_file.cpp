@@ -15,7 +15,7 @@ namespace {
 // One compression and one decompression context per thread, kept from section to section.
 // A fresh context allocates and clears its tables and stream buffers (a few hundred KB, past
 // the size the instrumented allocator maps afresh), which measured as most of the time in
-// writing and reading a small file; a kept one holds at most one window (2 MiB at level 3).
+// writing and reading a small file; a kept one keeps the buffers of the largest section it handled.
 ZSTD_CCtx* compression_context() {
     thread_local const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> context(ZSTD_createCCtx(), ZSTD_freeCCtx);
     return context.get();
