@@ -9,7 +9,14 @@ if ! "$root/scripts/install-test-tools.sh"; then
   [[ "${CI:-}" == true ]] && exit 1
   echo "test: the glTF validator could not be installed; its tests will be skipped"
 fi
-"$root/scripts/build.sh" -DS2D_WERROR=ON
+# In CI the plain tree is built without debug information: GCC makes the same code with or
+# without -g, and the line tables cost about 30% of each compile (session_test.cpp 21.8 s with
+# -g, 14.4 s without; README, "Time"). A local run keeps RelWithDebInfo's -g for gdb and perf.
+plain_flags=(-DS2D_WERROR=ON)
+if [[ "${CI:-}" == true ]]; then
+  plain_flags+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -DNDEBUG")
+fi
+"$root/scripts/build.sh" "${plain_flags[@]}"
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
 (cd "${S2D_BUILD_DIR:-$root/build}" && ctest --output-on-failure -j "$(nproc)" --timeout 900)
 # Then the sanitizer jobs (issue 16; README, "Sanitizers and fuzzing" says what runs under which):
