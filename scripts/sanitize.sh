@@ -14,6 +14,8 @@ supp="$root/tests/sanitizers"
 source "$root/scripts/configure-sanitized.sh"
 configure_sanitized "$kind" "$build"
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
+# Waiting OpenMP threads sleep instead of spinning on a core the other test needs (scripts/test.sh).
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 # The CLI tests' hang limit (tests/cli/expect.cmake), for code running several times slower.
 export S2D_TEST_TIMEOUT=900
 case "$kind" in

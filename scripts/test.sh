@@ -18,6 +18,11 @@ if [[ "${CI:-}" == true ]]; then
 fi
 "$root/scripts/build.sh" "${plain_flags[@]}"
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
+# CTest runs as many tests at once as there are cores, each with an OpenMP thread a core: an
+# OpenMP thread that waits should sleep, not spin on a core another test needs. Measured on
+# 2 cores, 15 OpenMP-heavy tests: 37.0 s spinning (the default), 25.0 s passive (plain); 13
+# under ASan: 142 s, 117 s. The sanitizer jobs below inherit it.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 (cd "${S2D_BUILD_DIR:-$root/build}" && ctest --output-on-failure -j "$(nproc)" --timeout 900)
 # Then the sanitizer jobs (issue 16; README, "Sanitizers and fuzzing" says what runs under which):
 # the suite under ASan + UBSan in the clang tree that also holds the fuzz targets, each fuzz
