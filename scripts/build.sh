@@ -4,7 +4,9 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${S2D_BUILD_DIR:-$root/build}
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+source "$root/scripts/ninja-tree.sh"
+forget_tree_not_made_by_ninja "$build"
+cmake -G Ninja -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
 if [[ -n "${S2D_BUILD_TARGET:-}" ]]; then
   cmake --build "$build" -j "$(nproc)" --target "$S2D_BUILD_TARGET"
 else

@@ -12,7 +12,7 @@ configure_sanitized() {
   local kind=$1 build=$2 root
   root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
   local flags="-O1 -g1"
-  local common=(-S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags"
+  local common=(-G Ninja -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags"
                 -DS2D_BUILD_BENCH=OFF -DS2D_WERROR=ON -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16)
   # A tree configured before with another compiler (the address build was GCC's until the fuzz
   # targets joined it) cannot be reconfigured; its cache goes, the objects are rebuilt.
@@ -22,6 +22,8 @@ configure_sanitized() {
     grep -q '^CMAKE_CXX_COMPILER:.*clang' "$build/CMakeCache.txt" && has_clang=yes
     if [[ "$wants_clang" != "$has_clang" ]]; then rm -rf "$build/CMakeCache.txt" "$build/CMakeFiles"; fi
   fi
+  source "$root/scripts/ninja-tree.sh"
+  forget_tree_not_made_by_ninja "$build"
   case "$kind" in
     address) CC=clang-14 CXX=clang++-14 cmake "${common[@]}" -DS2D_SANITIZE=address -DS2D_FUZZ=ON >/dev/null ;;
     thread) cmake "${common[@]}" -DS2D_SANITIZE=thread >/dev/null ;;
