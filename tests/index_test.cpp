@@ -120,9 +120,9 @@ TEST(Vocabulary, TrainingIsDeterministicAndAssignmentIsNearest) {
 // sitting on a word, vocabularies smaller than a block or not a whole number of blocks.
 TEST(WordSearch, PrunedSearchGivesTheExhaustiveWordsOnRealDrawings) {
     const Corpus& c = corpus();
-    // The vocabulary from every fifth drawing; the searches compared on every fourth (about
-    // 177,000 features: all 707,101 took 80 s of the ASan job's 197 s for this program, and
-    // a word found wrongly is a per-feature fault that a quarter of them shows as well).
+    // The vocabulary from every fifth drawing; the searches compared on every fourth (176,828
+    // features: all 707,101 took 80 s of the ASan job's 197 s for this program; a quarter of
+    // the drawings still covers every shape and view kind the corpus has).
     std::vector<float> all, sample;
     for (size_t i = 0; i < c.features.size(); ++i) {
         if (i % 4 == 0) all.insert(all.end(), c.features[i].values.begin(), c.features[i].values.end());
