@@ -5,8 +5,10 @@
 #   configure_sanitized thread DIR    GCC, TSan
 # -O1: sanitized code near full speed at a fraction of the optimiser's compile time; -g1: line
 # numbers in the reports without full debug information; unity builds (16 sources a compile):
-# the headers parsed once a batch, not once a file. On CI's 2 cores the TSan libraries build in
-# 2 min 38 s (file by file: about 8, estimated, never timed alone) and the clang tree with every test and fuzz target in 7 min 26 s.
+# the headers parsed once a batch, not once a file. On 2 cores, fresh, with Ninja (2026-12-20):
+# the TSan libraries and tests in 1 min 37 s, the clang tree with every test and fuzz target in
+# 6 min 55 s (with Make: 2 min 38 s and 7 min 26 s; file by file, about 8 minutes for the TSan
+# libraries, estimated, never timed alone).
 # The plain build (scripts/build.sh) stays file by file, so a missing include still fails there.
 configure_sanitized() {
   local kind=$1 build=$2 root
