@@ -10,6 +10,13 @@ add_library(s2d_build STATIC
   import_partnet.cpp
   import_gltf.cpp
   generator.cpp
+  generator/shapes.cpp
+  generator/chairs.cpp
+  generator/tables.cpp
+  generator/airplanes.cpp
+  generator/birds.cpp
+  generator/vases.cpp
+  generator/lamps.cpp
   default_database.cpp
   light_field.cpp
   sources.cpp

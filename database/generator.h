@@ -1,12 +1,15 @@
 #pragma once
 // The embedded default collection: a deterministic procedural generator of labelled part
-// models in the six classes, with real variety of shape and a style that is consistent across
-// a model's parts (a round seat tends to go with a round back, slats with slats), so that the
-// context terms of the paper's Eq. 1 have something real to find.
+// models in the six classes. One shape program per class (database/generator/<class>.cpp)
+// builds each part from the modelling kit (lathes, sweeps, lofts, bevelled slabs) at real-world
+// size, every part closed and wound outward, from design families taken from real typology: a
+// Windsor chair's saddle seat, turned legs and spindle back; a pedestal table's round top; an
+// airliner's swept wings with podded engines (docs/generator.md lists the families and their
+// sources).
 //
-// Every model draws a style family first; each part then follows the family's choice with
-// probability `coherence` and picks any variant otherwise. The style is recorded per model
-// and per part, so evaluation can tell which parts belong together without the retrieval code.
+// Every model draws a family first; each part then follows the family's choice with
+// probability `coherence` and picks any variant otherwise. The family and every part's variant
+// are recorded, so evaluation can tell which parts belong together without the retrieval code.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -22,7 +25,7 @@ struct GeneratedModel {
     ObjectClass object_class = ObjectClass::Chair;
     std::string name;                           // e.g. "generated/chair-0007"
     nlohmann::json style;                       // the family and every part's variant
-    std::vector<geometry::NamedMesh> pieces;    // node names "label" or "label.side.n"; +y up, +z front
+    std::vector<geometry::NamedMesh> pieces;    // node names "label" or "label.side"; +y up, +z front, metres
 };
 
 struct GeneratorParams {

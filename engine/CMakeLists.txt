@@ -15,6 +15,9 @@ add_library(s2d_engine STATIC
   geometry/one_sided.cpp
   geometry/curvature.cpp
   geometry/primitives.cpp
+  geometry/curves.cpp
+  geometry/sections.cpp
+  geometry/lofting.cpp
   geometry/sampling.cpp
   geometry/submesh.cpp
   geometry/point_index.cpp

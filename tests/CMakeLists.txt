@@ -33,6 +33,8 @@ endfunction()
 s2d_add_test(gpu_context_test)
 s2d_add_test(geometry_mesh_io_test)
 s2d_add_test(geometry_curvature_test)
+s2d_add_test(geometry_lofting_test)
+s2d_add_test(evaluation_realism_test)
 s2d_add_test(contours_view_sphere_test)
 s2d_add_test(contours_render_test)
 s2d_add_test(features_test)
@@ -106,6 +108,12 @@ if(EXISTS "${S2D_DATASETS_DIR}/labeled-psb")
 endif()
 # The sources a user has: the real COSEG sample, and a Labeled PSB folder with only Chair/ and
 # Table/ (links made here to the real category folders).
+if(EXISTS "${S2D_DATASETS_DIR}/labeled-psb")
+  # Four real chairs and tables against a 12-model default collection: a row per class.
+  s2d_cli_test(realism_psb 0 "\\| chair \\| 4 \\| 3 \\|.*\\| table \\| 4 \\| 2 \\|.*realism of 8 real models against 12 candidates"
+               realism ${S2D_DATASETS_DIR}/labeled-psb --categories Chair,Table --limit 4 --count 12 --samples 256 --out ${cli_out}/realism)
+endif()
+s2d_cli_test(realism_nothing_to_compare 1 "no-such-folder" realism ${cli_out}/no-such-folder --count 12 --out ${cli_out}/realism-bad)
 if(EXISTS "${S2D_DATASETS_DIR}/coseg-chairs-sample")
   s2d_cli_test(build_coseg 0 "coseg-chairs-sample: 5 models \\(coseg\\).*wrote .*coseg\\.s2db" build ${S2D_DATASETS_DIR}/coseg-chairs-sample --out ${cli_out}/coseg.s2db --views 12 --vocab 64)
   s2d_cli_test(info_coseg 0 "chair \\(chairs\\+tables\\): 5 models; parts:.* back 4 legs 5 seat 5.*vocabularies: sketch 64" info ${cli_out}/coseg.s2db)

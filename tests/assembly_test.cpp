@@ -28,14 +28,20 @@ const database::Database& db() {
     return d;
 }
 
-// A chair with the labels asked for (and, if `armrests`, a mirrored pair of armrests).
+// A chair with the labels asked for (and, if `armrests`, a mirrored pair of armrests) whose
+// back stands on its seat: its box starts above the middle of the seat's. (A back reaching down
+// past the seat, as a club chair's does, nests the seat's height in its own, and R1 then keeps
+// the nesting, not the ratios the test checks.)
 uint32_t find_chair(bool armrests) {
     for (uint32_t m = 0; m < db().models.size(); ++m) {
         const database::Model& model = db().models[m];
         if (model.object_class != database::ObjectClass::Chair) continue;
         bool has_arm = false;
         for (const database::Part& p : model.parts) has_arm |= p.label == "armrest" && p.counterpart >= 0;
-        if (has_arm == armrests && !model.parts_labelled("seat").empty() && !model.parts_labelled("back").empty()) return m;
+        if (has_arm != armrests || model.parts_labelled("seat").empty() || model.parts_labelled("back").empty()) continue;
+        assembly::Box seat = assembly::box_of(model.parts[size_t(model.parts_labelled("seat")[0])].mesh);
+        assembly::Box back = assembly::box_of(model.parts[size_t(model.parts_labelled("back")[0])].mesh);
+        if (back.lo.y > seat.centre().y) return m;
     }
     ADD_FAILURE() << "no such chair";
     return 0;

@@ -1,6 +1,7 @@
 // The procedural default collection: deterministic, varied, styled, and its relations (symmetric
 // pairs, contacts) found by the same analysis that real data goes through, where the truth is
 // known by construction. Also the glTF files it is written as.
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
@@ -9,7 +10,9 @@
 
 #include "database/generator.h"
 #include "database/import_gltf.h"
+#include "database/part_cutting.h"
 #include "engine/geometry/gltf_io.h"
+#include "engine/geometry/point_index.h"
 #include "tests/support/test_meshes.h"
 
 namespace s2d {
@@ -18,7 +21,7 @@ namespace {
 using database::GeneratedModel;
 using database::ObjectClass;
 
-TEST(Generator, IsDeterministicAndCoversEveryClass) {
+TEST(Generator, IsDeterministicAndEveryPartIsWatertight) {
     database::GeneratorParams params;
     params.count = 60;
     std::vector<GeneratedModel> a = database::generate_collection(params), b = database::generate_collection(params);
@@ -29,34 +32,155 @@ TEST(Generator, IsDeterministicAndCoversEveryClass) {
         ASSERT_EQ(a[i].pieces.size(), b[i].pieces.size());
         for (size_t k = 0; k < a[i].pieces.size(); ++k) EXPECT_EQ(a[i].pieces[k].mesh.positions, b[i].pieces[k].mesh.positions);
         EXPECT_EQ(a[i].style, b[i].style);
-        for (const auto& p : a[i].pieces) {
-            EXPECT_TRUE(geometry::is_closed(p.mesh)) << a[i].name << " " << p.name << " is not closed";
-            EXPECT_GT(p.mesh.faces.size(), 40u) << a[i].name << " " << p.name;
-        }
     }
     EXPECT_EQ(classes.size(), 6u);
     params.seed = 2;
     EXPECT_NE(database::generate_collection(params)[0].pieces[0].mesh.positions, a[0].pieces[0].mesh.positions);
 }
 
-TEST(Generator, StylesVaryAndFollowTheFamilyMostly) {
-    database::GeneratorParams params;
-    params.count = 300;
-    std::map<std::string, int> seats, backs;
-    int coherent = 0, chairs = 0;
-    for (const GeneratedModel& g : database::generate_collection(params)) {
-        if (g.object_class != ObjectClass::Chair) continue;
-        ++chairs;
-        seats[g.style["seat"]]++;
-        backs[g.style["back"]]++;
-        std::string family = g.style["family"];
-        bool round_family = family.starts_with("round");
-        coherent += (g.style["seat"] == "round") == round_family;
+// Over the whole default collection: every piece closed, wound outward, finite, within the
+// triangle budget (200 to 12,000 a piece, 40,000 a model); every model mirror-symmetric about
+// x = 0.
+TEST(Generator, EveryPieceIsClosedOutwardAndWithinItsBudget) {
+    for (const GeneratedModel& g : database::generate_collection({})) {
+        size_t model_faces = 0;
+        for (const auto& p : g.pieces) {
+            model_faces += p.mesh.faces.size();
+            bool finite = true;
+            for (glm::vec3 v : p.mesh.positions) finite = finite && std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+            ASSERT_TRUE(finite) << g.name << " " << p.name;
+            EXPECT_TRUE(geometry::is_closed(p.mesh)) << g.name << " " << p.name << " has " << geometry::boundary_edges(p.mesh).size() << " open edges";
+            EXPECT_GT(geometry::signed_volume(p.mesh), 0.0) << g.name << " " << p.name << " is wound inward";
+            EXPECT_GE(p.mesh.faces.size(), 200u) << g.name << " " << p.name;
+            EXPECT_LE(p.mesh.faces.size(), 12000u) << g.name << " " << p.name;
+        }
+        EXPECT_LE(model_faces, 40000u) << g.name;
+        std::vector<glm::vec3> points;
+        for (const auto& p : g.pieces) points.insert(points.end(), p.mesh.positions.begin(), p.mesh.positions.end());
+        std::vector<glm::vec3> mirrored = points;
+        for (glm::vec3& v : mirrored) v.x = -v.x;
+        geometry::PointIndex index(points);
+        float worst = 0.0f;
+        for (glm::vec3 v : mirrored) {
+            float d2 = 0.0f;
+            index.nearest(v, &d2);
+            worst = std::max(worst, std::sqrt(d2));
+        }
+        geometry::Bounds bb = geometry::bounds(geometry::Mesh{points, {}, {}, {}});
+        // Within the tessellation's size: a lathed or swept piece's vertices need not mirror onto
+        // vertices, its surface does.
+        EXPECT_LT(worst, 5e-3f * glm::length(bb.extent())) << g.name << " is not mirror-symmetric about x = 0";
     }
-    EXPECT_EQ(seats.size(), 2u);
-    EXPECT_EQ(backs.size(), 3u);
-    // With coherence 0.85 (plus chance agreement) most seats follow the family.
-    EXPECT_GT(coherent, chairs * 8 / 10);
+}
+
+// Real-world sizes (metres), the facts the shape programs cite.
+TEST(Generator, ModelsHaveRealWorldDimensions) {
+    for (const GeneratedModel& g : database::generate_collection({})) {
+        geometry::Mesh all;
+        std::map<std::string, geometry::Mesh> by_label;
+        for (const auto& p : g.pieces) {
+            geometry::append(all, p.mesh);
+            geometry::append(by_label[database::label_of_node(p.name)], p.mesh);
+        }
+        geometry::Bounds b = geometry::bounds(all);
+        std::string family = g.style["family"];
+        // Sizes follow the part variants (a family's model may take another family's part).
+        switch (g.object_class) {
+        case ObjectClass::Chair: {
+            float seat_top = geometry::bounds(by_label.at("seat")).max.y;
+            bool low = g.style["legs"] == "bun";  // a club chair's seat on short feet
+            EXPECT_GT(seat_top, low ? 0.15f : 0.4f) << g.name;
+            EXPECT_LT(seat_top, family == "stool" ? 0.8f : 0.56f) << g.name;
+            EXPECT_NEAR(b.min.y, 0.0f, 0.005f) << g.name << " does not stand on the floor";
+            if (by_label.count("back") && !low) {
+                EXPECT_GT(b.max.y, 0.7f) << g.name;
+                EXPECT_LT(b.max.y, 1.2f) << g.name;
+            }
+            break;
+        }
+        case ObjectClass::Table: {
+            float top = geometry::bounds(by_label.at("top")).max.y;
+            EXPECT_NEAR(b.min.y, 0.0f, 0.005f) << g.name << " does not stand on the floor";
+            if (family == "coffee") EXPECT_NEAR(top, 0.42f, 0.05f) << g.name;
+            else EXPECT_NEAR(top, 0.74f, 0.03f) << g.name;
+            EXPECT_GT(b.extent().x, 0.6f) << g.name;
+            EXPECT_LT(b.extent().x, 2.3f) << g.name;
+            break;
+        }
+        case ObjectClass::Airplane: {
+            // Span against length: about 1 for airliners and jets, 0.6-0.7 for fighters,
+            // over 2 for gliders.
+            float ratio = b.extent().x / b.extent().z;
+            if (family == "glider" && g.style["wings"] == "glider") EXPECT_GT(ratio, 1.7f) << g.name;
+            else if (family == "fighter" && g.style["wings"] == "delta") EXPECT_LT(ratio, 0.9f) << g.name;
+            else if (g.style["wings"] == "swept" || g.style["wings"] == "straight") EXPECT_NEAR(ratio, 0.95f, 0.3f) << g.name;
+            if (g.style["fuselage"] == "airliner") EXPECT_GT(b.extent().z, 29.0f) << g.name;
+            if (g.style["fuselage"] == "glider") EXPECT_LT(b.extent().z, 9.0f) << g.name;
+            break;
+        }
+        case ObjectClass::Bird: {
+            float length = b.extent().z, span = b.extent().x;
+            EXPECT_GT(span, 1.2f * length) << g.name << " wings are not spread";
+            if (family == "songbird") EXPECT_LT(length, 0.4f) << g.name;
+            break;
+        }
+        case ObjectClass::Vase:
+            EXPECT_NEAR(b.min.y, 0.0f, 0.005f) << g.name;
+            EXPECT_GT(b.extent().y, 0.05f) << g.name;
+            EXPECT_LT(b.extent().y, 0.95f) << g.name;
+            break;
+        case ObjectClass::Lamp:
+            if (g.style["pole"] == "straight" || g.style["pole"] == "arched") EXPECT_GT(b.extent().y, 1.3f) << g.name;
+            if (g.style["pole"] == "stem" || g.style["pole"] == "articulated") EXPECT_LT(b.extent().y, 1.0f) << g.name;
+            break;
+        }
+    }
+}
+
+TEST(Generator, EveryFamilyIsReachedAndModelsMostlyFollowTheirFamily) {
+    const std::map<ObjectClass, std::set<std::string>> families = {
+        {ObjectClass::Chair, {"windsor", "ladder-back", "dining", "office", "cantilever", "club", "stool"}},
+        {ObjectClass::Table, {"dining", "farmhouse", "pedestal", "trestle", "coffee", "desk"}},
+        {ObjectClass::Airplane, {"airliner", "turboprop", "bizjet", "fighter", "glider"}},
+        {ObjectClass::Bird, {"songbird", "raptor", "seabird", "waterfowl"}},
+        {ObjectClass::Vase, {"amphora", "bottle", "jug", "bowl", "cylinder"}},
+        {ObjectClass::Lamp, {"floor", "arc", "desk", "table"}}};
+    std::map<ObjectClass, std::set<std::string>> seen;
+    // family -> key -> variant -> count
+    std::map<std::string, std::map<std::string, std::map<std::string, int>>> variants;
+    std::map<ObjectClass, std::map<std::string, std::set<std::string>>> per_key;
+    for (const GeneratedModel& g : database::generate_collection({})) {
+        std::string family = g.style["family"];
+        seen[g.object_class].insert(family);
+        for (const auto& [key, value] : g.style.items()) {
+            if (key == "family" || !value.is_string()) continue;
+            variants[std::string(database::class_name(g.object_class)) + "/" + family][key][value]++;
+            per_key[g.object_class][key].insert(value);
+        }
+        // Each piece records its label's variant.
+        for (const auto& p : g.pieces) {
+            std::string label = database::label_of_node(p.name), key = label.ends_with("_tail") ? "tail" : label;
+            EXPECT_EQ(p.extras["variant"], g.style[key]) << g.name << " " << p.name;
+        }
+    }
+    for (const auto& [c, names] : families) EXPECT_EQ(seen[c], names) << database::class_name(c);
+    // Parts vary: chairs alone have several seats, backs and legs.
+    EXPECT_GE(per_key[ObjectClass::Chair]["seat"].size(), 6u);
+    EXPECT_GE(per_key[ObjectClass::Chair]["back"].size(), 6u);
+    EXPECT_GE(per_key[ObjectClass::Chair]["legs"].size(), 6u);
+    // Within a family, each part's commonest variant is taken by most models (coherence 0.85,
+    // plus agreement by chance), and never by all of them across the collection.
+    int keys = 0, mixed = 0;
+    for (const auto& [family, by_key] : variants)
+        for (const auto& [key, counts] : by_key) {
+            int total = 0, top = 0;
+            for (const auto& [v, n] : counts) total += n, top = std::max(top, n);
+            if (total < 8) continue;
+            ++keys;
+            mixed += top < total;
+            EXPECT_GE(top, total * 55 / 100) << family << " " << key;
+        }
+    EXPECT_GT(mixed, keys / 2) << "families never mix";
 }
 
 TEST(Generator, AnalysisFindsTheKnownRelations) {
@@ -72,10 +196,11 @@ TEST(Generator, AnalysisFindsTheKnownRelations) {
         // Every generated model is built mirror-symmetric about x = 0.
         EXPECT_TRUE(m.symmetry.found) << m.name << " error " << m.symmetry.error;
         EXPECT_GT(std::abs(m.symmetry.plane.normal.x), 0.99f) << m.name;
-        // Pieces named ".left"/".right" become a symmetric pair of parts.
+        // Pieces named ".left"/".right" of a paired label become a symmetric pair of parts.
         std::map<std::string, int> sided;
         for (const auto& p : g.pieces)
-            if (p.name.find(".left") != std::string::npos) sided[database::label_of_node(p.name)]++;
+            if (p.name.find(".left") != std::string::npos && database::is_paired_label(g.object_class, database::label_of_node(p.name)))
+                sided[database::label_of_node(p.name)]++;
         for (auto [label, n] : sided) {
             std::vector<int> parts = m.parts_labelled(label);
             ASSERT_EQ(parts.size(), 2u) << m.name << " " << label;
@@ -83,7 +208,8 @@ TEST(Generator, AnalysisFindsTheKnownRelations) {
             ++checked_pairs;
         }
         // Parts built to touch have contacts; every part touches some other.
-        for (size_t p = 0; p < m.parts.size(); ++p) EXPECT_FALSE(m.neighbours(int(p)).empty()) << m.name << " " << m.parts[p].label;
+        for (size_t p = 0; p < m.parts.size(); ++p)
+            EXPECT_FALSE(m.neighbours(int(p)).empty()) << m.name << " " << m.parts[p].label << " " << g.style.dump();
     }
     EXPECT_GT(checked_pairs, 20);
 }

@@ -41,15 +41,19 @@ PartRef find(database::ObjectClass c, const std::string& label, int skip = 0) {
     return {};
 }
 
-retrieval::Query back_query(PartRef sketched, int view, std::vector<PartRef> placed) {
+retrieval::Query part_query(database::ObjectClass c, const std::string& label, PartRef sketched, int view, std::vector<PartRef> placed) {
     retrieval::Query q;
-    q.object_class = database::ObjectClass::Chair;
-    q.label = "back";
+    q.object_class = c;
+    q.label = label;
     q.view = view;
     q.sketch = ix().sketch(ix().id_of(sketched), view);
     q.placed = std::move(placed);
     q.top = 1000;
     return q;
+}
+
+retrieval::Query back_query(PartRef sketched, int view, std::vector<PartRef> placed) {
+    return part_query(database::ObjectClass::Chair, "back", sketched, view, std::move(placed));
 }
 
 TEST(Retrieval, ScoreEqualsEquationOneByHand) {
@@ -75,25 +79,36 @@ TEST(Retrieval, ScoreEqualsEquationOneByHand) {
     EXPECT_GT(c.style_term, 0.0);
 }
 
-// The detail term read within one category compares the placed seat with the candidate
-// model's own seat (as the style term does), not with the candidate back.
+// The detail term read within one category compares the placed part with the candidate
+// model's own part of that label (as the style term does), not with the candidate: a placed
+// fuselage against a candidate wing's own fuselage. (Not chairs' seats: a flat seat seen from
+// above, its common view, has nothing inside its outline, so no detail words.)
 TEST(Retrieval, DetailTermWithinOneCategory) {
-    PartRef seat = find(database::ObjectClass::Chair, "seat", 1);
-    PartRef sketched = find(database::ObjectClass::Chair, "back", 2);
-    retrieval::Query q = back_query(sketched, 3, {seat});
+    const database::ObjectClass plane = database::ObjectClass::Airplane;
+    PartRef fuselage = find(plane, "fuselage", 0);
+    PartRef sketched = find(plane, "wings", 2);
+    retrieval::Query q = part_query(plane, "wings", sketched, 3, {fuselage});
     q.scoring.detail = retrieval::DetailTerm::WithinCategory;
-    PartRef candidate = find(database::ObjectClass::Chair, "back", 4);
-    uint32_t id = ix().id_of(candidate), sid = ix().id_of(seat);
-    const database::Model& m = db().models[candidate.model];
-    uint32_t theta = ix().id_of({candidate.model, uint32_t(m.parts_labelled("seat")[0])});
-    double detail = 0.5 * (index::cosine_similarity(ix().detail(sid, 0), ix().detail(theta, 0)) +
-                           index::cosine_similarity(ix().detail(sid, 1), ix().detail(theta, 1)));
-    retrieval::Candidate c = retrieval::score_candidate(ix(), q, id);
-    EXPECT_NEAR(c.detail_term, detail, 1e-12);
-    // A candidate's own seat placed: the within-category detail term is at its maximum.
-    retrieval::Query own = back_query(sketched, 3, {{candidate.model, uint32_t(m.parts_labelled("seat")[0])}});
-    own.scoring.detail = retrieval::DetailTerm::WithinCategory;
-    EXPECT_NEAR(retrieval::score_candidate(ix(), own, id).detail_term, 1.0, 1e-9);
+    int checked = 0;
+    for (uint32_t model = 0; model < db().models.size(); ++model) {
+        const database::Model& m = db().models[model];
+        if (m.object_class != plane || model == sketched.model || model == fuselage.model) continue;
+        PartRef candidate{model, uint32_t(m.parts_labelled("wings")[0])};
+        PartRef own{model, uint32_t(m.parts_labelled("fuselage")[0])};
+        uint32_t id = ix().id_of(candidate), fid = ix().id_of(fuselage), theta = ix().id_of(own);
+        ASSERT_FALSE(ix().detail(theta, 0).empty() || ix().detail(theta, 1).empty()) << m.name << ": a fuselage has detail words";
+        ++checked;
+        double detail = 0.5 * (index::cosine_similarity(ix().detail(fid, 0), ix().detail(theta, 0)) +
+                               index::cosine_similarity(ix().detail(fid, 1), ix().detail(theta, 1)));
+        retrieval::Candidate c = retrieval::score_candidate(ix(), q, id);
+        EXPECT_NEAR(c.detail_term, detail, 1e-12) << m.name;
+        EXPECT_LT(detail, 1.0 - 1e-6) << m.name << ": another airplane's fuselage is another drawing";
+        // The candidate's own fuselage placed: the within-category detail term is at its maximum.
+        retrieval::Query mine = part_query(plane, "wings", sketched, 3, {own});
+        mine.scoring.detail = retrieval::DetailTerm::WithinCategory;
+        EXPECT_NEAR(retrieval::score_candidate(ix(), mine, id).detail_term, 1.0, 1e-9) << m.name;
+    }
+    EXPECT_GE(checked, 1) << "no third airplane";
 }
 
 // With neutral empty context, candidates that no placed part neighbours get the mean context

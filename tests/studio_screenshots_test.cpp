@@ -2,6 +2,9 @@
 // by the CTest test studio_session under Xvfb) took of its real window: the canvas has
 // strokes, the gallery has thumbnails, the design panel shows geometry, and orbiting changed
 // it. The panels' places follow from the 1280x800 window's fixed layout (ui/studio/studio.cpp).
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -39,6 +42,25 @@ int count(const image::Image8& img, Box b, Test test) {
 bool stroke_blue(const uint8_t* p) { return p[0] < 80 && p[1] < 110 && p[2] > 160; }
 bool coloured(const uint8_t* p) { return std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 40; }
 
+// A coloured pixel's hue in 10-degree bins: parts are drawn in their label's colour, so a new
+// part shows as a hue the design did not have.
+int hue_bin(const uint8_t* p) {
+    float r = p[0] / 255.0f, g = p[1] / 255.0f, b = p[2] / 255.0f;
+    float hi = std::max({r, g, b}), lo = std::min({r, g, b}), c = hi - lo;
+    float h = hi == r ? std::fmod((g - b) / c, 6.0f) : hi == g ? (b - r) / c + 2.0f : (r - g) / c + 4.0f;
+    return (int(std::floor(60.0f * h + 360.0f)) % 360) / 10;
+}
+
+// Coloured pixels of `after` in `b` whose hue takes under 2% of `before`'s coloured pixels.
+int new_hue_pixels(const image::Image8& before, const image::Image8& after, Box b) {
+    std::array<int, 36> bins{};
+    int total = 0;
+    for (int y = b.y0; y < b.y1; ++y)
+        for (int x = b.x0; x < b.x1; ++x)
+            if (coloured(before.at(x, y))) ++bins[size_t(hue_bin(before.at(x, y)))], ++total;
+    return count(after, b, [&](const uint8_t* p) { return coloured(p) && bins[size_t(hue_bin(p))] * 50 < total; });
+}
+
 TEST(StudioScreenshots, EveryStageShowsWhatItShould) {
     if (shots().empty()) GTEST_SKIP() << "S2D_STUDIO_OUT is not set (run through CTest)";
     image::Image8 start = shot("00-start"), sketched = shot("01-sketched-seat"), placed = shot("02-placed-seat");
@@ -57,7 +79,10 @@ TEST(StudioScreenshots, EveryStageShowsWhatItShould) {
         for (int x = kDesign.x0; x < kDesign.x1; ++x)
             changed += std::abs(int(back.at(x, y)[0]) - int(rotated.at(x, y)[0])) > 30;
     EXPECT_GT(changed, 1000) << "orbiting turned the design";
-    EXPECT_GT(count(final_shot, kDesign, coloured), count(back, kDesign, coloured)) << "the suggestion was added";
+    // The suggestion adds a part of another label, in a colour the design did not show. (Its
+    // pixel count is no test: the view frames the grown design smaller.)
+    EXPECT_GT(new_hue_pixels(rotated, final_shot, kDesign), 300) << "the suggestion was added";
+    EXPECT_LT(new_hue_pixels(back, rotated, kDesign), 100) << "orbiting adds no colour";
 }
 
 }  // namespace

@@ -21,6 +21,7 @@ add_executable(s2d
   cli/cmd_default_database.cpp
   cli/cmd_query.cpp
   cli/cmd_eval.cpp
+  cli/cmd_realism.cpp
   cli/cmd_design.cpp
   cli/cmd_studio.cpp
   cli/progress.cpp

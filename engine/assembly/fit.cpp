@@ -46,11 +46,14 @@ PartTransform fit_to_sketch(const geometry::Mesh& part, const CanvasView& canvas
     if (!std::isfinite(scale) || scale <= 0.0f) scale = 1.0f;
     // Keep the part within a sane range of its own size: a stray dot must not shrink it to nothing.
     scale = std::clamp(scale, 0.1f, 10.0f);
-    Box b = box_of(part);
-    glm::vec3 centre = b.centre();
-    float depth = glm::dot(centre, canvas.frame.toward_camera) * scale;
-    glm::vec3 target = canvas.unproject(sketch.centre(), depth);
-    return {glm::vec3(scale), target - scale * centre};
+    // The point under the centre of the part's own projected rectangle, at its box centre's
+    // depth, goes under the sketch's centre: for a part whose silhouette is not centred on its
+    // box (a back that leans, a bent arm) the box centre would land beside the sketch.
+    glm::vec3 centre = box_of(part).centre();
+    const float depth = glm::dot(centre, canvas.frame.toward_camera);
+    glm::vec3 anchor = canvas.unproject(own.centre(), depth);
+    glm::vec3 target = canvas.unproject(sketch.centre(), depth * scale);
+    return {glm::vec3(scale), target - scale * anchor};
 }
 
 }  // namespace s2d::assembly

@@ -59,6 +59,20 @@ std::vector<glm::uvec2> boundary_edges(const Mesh& mesh) {
     return edges;
 }
 
+double signed_volume(const Mesh& mesh) {
+    double volume = 0.0;
+    for (const glm::uvec3& f : mesh.faces) {
+        glm::dvec3 a = mesh.positions[f.x], b = mesh.positions[f.y], c = mesh.positions[f.z];
+        volume += glm::dot(a, glm::cross(b, c));
+    }
+    return volume / 6.0;
+}
+
+void orient_outward(Mesh& mesh) {
+    if (signed_volume(mesh) >= 0.0) return;
+    for (glm::uvec3& f : mesh.faces) std::swap(f.y, f.z);
+}
+
 void append(Mesh& mesh, const Mesh& other) {
     uint32_t base = uint32_t(mesh.positions.size());
     uint32_t face_base = uint32_t(mesh.faces.size());

@@ -42,6 +42,13 @@ std::vector<glm::uvec2> boundary_edges(const Mesh& mesh);
 // True when every edge has exactly two faces (a closed 2-manifold surface).
 inline bool is_closed(const Mesh& mesh) { return boundary_edges(mesh).empty() && !mesh.faces.empty(); }
 
+// Volume enclosed by a closed mesh: positive when its faces wind outward.
+double signed_volume(const Mesh& mesh);
+
+// Flips every face when the mesh's signed volume is negative, so that a closed, consistently
+// wound mesh ends wound outward.
+void orient_outward(Mesh& mesh);
+
 // Appends `other` to `mesh` (groups are merged by name).
 void append(Mesh& mesh, const Mesh& other);
 

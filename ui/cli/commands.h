@@ -21,6 +21,7 @@ void add_generate_command(CLI::App& app, Action& action);
 void add_default_database_command(CLI::App& app, Action& action);
 void add_query_command(CLI::App& app, Action& action);
 void add_eval_command(CLI::App& app, Action& action);
+void add_realism_command(CLI::App& app, Action& action);
 void add_design_command(CLI::App& app, const GlobalOptions& global, Action& action);
 void add_studio_command(CLI::App& app, const GlobalOptions& global, Action& action);
 void add_features_command(CLI::App& app, const GlobalOptions& global, Action& action);

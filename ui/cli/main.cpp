@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     s2d::cli::add_default_database_command(app, action);
     s2d::cli::add_query_command(app, action);
     s2d::cli::add_eval_command(app, action);
+    s2d::cli::add_realism_command(app, action);
     s2d::cli::add_design_command(app, global, action);
     s2d::cli::add_studio_command(app, global, action);
     s2d::cli::add_features_command(app, global, action);
