@@ -117,8 +117,8 @@ float chord_at(const Surface& s, float along) { return s.root_chord * (1.0f + (s
 // A turbofan: a nacelle open at both ends round a fan with its spinner and an exhaust cone.
 Mesh turbofan(vec3 front, float length, float r) {
     std::vector<vec2> outer;
-    for (int i = 0; i <= 16; ++i) {
-        float t = float(i) / 16.0f;
+    for (int i = 0; i <= 10; ++i) {
+        float t = float(i) / 10.0f;
         outer.push_back({r * (0.86f + 0.14f * std::sin(kPi * std::min(1.0f, 0.25f + 0.9f * t)) - 0.18f * t * t), length * t});
     }
     Mesh nacelle = stood_between(geometry::make_shell_of_revolution(outer, 0.08f * r, 32), front, front - vec3(0, 0, length));

@@ -31,7 +31,7 @@ Mesh upright_shade(const std::string& v, float r, float h) {
         for (int i = 0; i <= 8; ++i) dense.push_back(glm::mix(outer[0], outer[1], float(i) / 8.0f));
         outer = dense;
     }
-    Mesh shell = make_shell_of_revolution(outer, 0.006f, 64);
+    Mesh shell = make_shell_of_revolution(outer, 0.006f, 44);
     // The spider: a hub on the axis at the top, three arms out to the rim's inside.
     float top_r = outer.back().x - 0.006f, y = 0.9f * h;
     std::vector<Mesh> parts{shell, make_slab(circle_section(0.02f, 16), y - 0.012f, y + 0.012f, 0.004f, 2, 2)};

@@ -32,11 +32,11 @@ float column(float t) { return 0.6f + 0.35f * bump(t, 0.2f, 0.12f) + 0.1f * bump
 Mesh top_mesh(const std::string& v, const TableFrame& f) {
     using namespace geometry;
     const float bevel = 0.45f * f.t;
-    if (v == "round") return make_slab(circle_section(0.5f * f.w, 72), f.h, f.h + f.t, bevel, 4, 6);
-    if (v == "oval") return make_slab(superellipse_section(0.5f * f.w, 0.5f * f.dp, 2.4f, 72), f.h, f.h + f.t, bevel, 4, 6);
-    if (v == "plank") return make_slab(rounded_rect_section(0.5f * f.w, 0.5f * f.dp, 0.02f, 4), f.h, f.h + f.t, 0.25f * f.t, 3, 4);
+    if (v == "round") return make_slab(circle_section(0.5f * f.w, 64), f.h, f.h + f.t, bevel, 3, 2);
+    if (v == "oval") return make_slab(superellipse_section(0.5f * f.w, 0.5f * f.dp, 2.4f, 64), f.h, f.h + f.t, bevel, 3, 2);
+    if (v == "plank") return make_slab(rounded_rect_section(0.5f * f.w, 0.5f * f.dp, 0.02f, 4), f.h, f.h + f.t, 0.25f * f.t, 3, 2);
     // "rectangular": slightly rounded corners and a rounded edge.
-    return make_slab(rounded_rect_section(0.5f * f.w, 0.5f * f.dp, 0.035f, 5), f.h, f.h + f.t, bevel, 3, 4);
+    return make_slab(rounded_rect_section(0.5f * f.w, 0.5f * f.dp, 0.035f, 5), f.h, f.h + f.t, bevel, 3, 2);
 }
 
 Mesh legs_mesh(const std::string& v, const TableFrame& f, Dice& d) {

@@ -30,19 +30,19 @@ struct VaseFrame {
 };
 
 // The body's outside through a few (radius, height) control points, sampled smoothly.
-std::vector<vec2> profile(const std::vector<vec2>& controls, int samples = 40) { return geometry::catmull_rom(controls, samples); }
+std::vector<vec2> profile(const std::vector<vec2>& controls, int samples = 26) { return geometry::catmull_rom(controls, samples); }
 
 Mesh body_mesh(const std::string& v, const VaseFrame& f) {
     using namespace geometry;
     const float y0 = f.foot - 0.004f, H = f.H, R = f.R;
     if (v == "bowl") {
         std::vector<vec2> out = profile({{0.0f, y0}, {0.45f * R, y0 + 0.02f * H}, {0.85f * R, y0 + 0.3f * H}, {R, y0 + 0.75f * H}, {1.02f * R, y0 + H}});
-        return make_shell_of_revolution(out, 0.02f * R + 0.004f, 64);
+        return make_shell_of_revolution(out, 0.02f * R + 0.004f, 44);
     }
     if (v == "cylinder" || v == "waisted") {
         float waist = v == "waisted" ? 0.82f : 1.0f;
         std::vector<vec2> out = profile({{0.0f, y0}, {0.96f * R, y0 + 0.004f}, {R, y0 + 0.1f * H}, {waist * R, y0 + 0.55f * H}, {R, y0 + H}});
-        return make_shell_of_revolution(out, 0.035f * R, 64);
+        return make_shell_of_revolution(out, 0.035f * R, 44);
     }
     std::vector<vec2> c;
     const float top = y0 + H, s = f.shoulder_r;
@@ -50,10 +50,10 @@ Mesh body_mesh(const std::string& v, const VaseFrame& f) {
     else if (v == "globe") c = {{0.0f, y0}, {0.5f * R, y0 + 0.03f * H}, {0.95f * R, y0 + 0.3f * H}, {0.98f * R, y0 + 0.58f * H}, {0.6f * R, y0 + 0.9f * H}, {s, top}, {0.0f, top + 0.004f}};
     else if (v == "pear") c = {{0.0f, y0}, {0.6f * R, y0 + 0.02f * H}, {R, y0 + 0.25f * H}, {0.8f * R, y0 + 0.6f * H}, {0.55f * R, y0 + 0.85f * H}, {s, top}, {0.0f, top + 0.004f}};
     else c = {{0.0f, y0}, {0.65f * R, y0 + 0.02f * H}, {0.95f * R, y0 + 0.35f * H}, {R, y0 + 0.7f * H}, {0.85f * R, y0 + 0.93f * H}, {s, top}, {0.0f, top + 0.004f}};  // "squat"
-    std::vector<vec2> out = profile(c, 48);
+    std::vector<vec2> out = profile(c, 32);
     out.front().x = 0.0f;
     out.back().x = 0.0f;
-    Mesh m = make_revolution(out, 64);
+    Mesh m = make_revolution(out, 48);
     orient_outward(m);
     return m;
 }
@@ -65,14 +65,14 @@ Mesh neck_mesh(const std::string& v, const VaseFrame& f) {
         // A bead round an open body's rim (bowls and cylinders).
         std::vector<vec2> loop;
         for (vec2 p : circle_section(0.05f * f.R + 0.004f, 16)) loop.push_back(p + vec2(1.02f * f.R, f.foot + f.H));
-        return make_revolution_loop(loop, 64);
+        return make_revolution_loop(loop, 44);
     }
     std::vector<vec2> c;
     if (v == "flared") c = {{r, y0}, {0.8f * r, y0 + 0.45f * h}, {0.95f * r, y0 + 0.8f * h}, {1.6f * r, y0 + h}};
     else if (v == "rolled") c = {{r, y0}, {0.82f * r, y0 + 0.6f * h}, {0.9f * r, y0 + 0.9f * h}, {1.15f * r, y0 + h}};
     else if (v == "pouring-lip") c = {{r, y0}, {0.9f * r, y0 + 0.5f * h}, {1.1f * r, y0 + 0.85f * h}, {1.35f * r, y0 + h}};
     else c = {{r, y0}, {0.85f * r, y0 + 0.4f * h}, {0.85f * r, y0 + 0.9f * h}, {0.92f * r, y0 + h}};  // "straight"
-    Mesh m = make_shell_of_revolution(profile(c, 24), 0.12f * r + 0.002f, 48);
+    Mesh m = make_shell_of_revolution(profile(c, 16), 0.12f * r + 0.002f, 36);
     if (v == "pouring-lip") {
         // Pull the rim forward into a lip at the front.
         displace(m, [&](vec3 p) {
