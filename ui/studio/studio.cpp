@@ -515,6 +515,10 @@ private:
         preview_index_ = hovered;
         preview_.reset();
         const session::SessionState& s = session_->state();
+        // The hover was seen when the panel was drawn; a click in the same frame (run first)
+        // may have replaced the list since, with fewer entries.
+        const size_t shown = !s.candidates.empty() ? s.candidates.size() : s.suggestions.size();
+        if (hovered && *hovered >= shown) hovered.reset();
         if (hovered) {
             retrieval::PartRef p = !s.candidates.empty() ? s.candidates[*hovered].part : s.suggestions[*hovered];
             preview_ = s.design;
