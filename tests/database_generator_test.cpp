@@ -101,8 +101,11 @@ TEST(Generator, ModelsHaveRealWorldDimensions) {
         case ObjectClass::Table: {
             float top = geometry::bounds(by_label.at("top")).max.y;
             EXPECT_NEAR(b.min.y, 0.0f, 0.005f) << g.name << " does not stand on the floor";
-            if (family == "coffee") EXPECT_NEAR(top, 0.42f, 0.05f) << g.name;
-            else EXPECT_NEAR(top, 0.74f, 0.03f) << g.name;
+            if (family == "coffee") {
+                EXPECT_NEAR(top, 0.42f, 0.05f) << g.name;
+            } else {
+                EXPECT_NEAR(top, 0.74f, 0.03f) << g.name;
+            }
             EXPECT_GT(b.extent().x, 0.6f) << g.name;
             EXPECT_LT(b.extent().x, 2.3f) << g.name;
             break;
@@ -111,17 +114,30 @@ TEST(Generator, ModelsHaveRealWorldDimensions) {
             // Span against length: about 1 for airliners and jets, 0.6-0.7 for fighters,
             // over 2 for gliders.
             float ratio = b.extent().x / b.extent().z;
-            if (family == "glider" && g.style["wings"] == "glider") EXPECT_GT(ratio, 1.7f) << g.name;
-            else if (family == "fighter" && g.style["wings"] == "delta") EXPECT_LT(ratio, 0.9f) << g.name;
-            else if (g.style["wings"] == "swept" || g.style["wings"] == "straight") EXPECT_NEAR(ratio, 0.95f, 0.3f) << g.name;
-            if (g.style["fuselage"] == "airliner") EXPECT_GT(b.extent().z, 29.0f) << g.name;
-            if (g.style["fuselage"] == "glider") EXPECT_LT(b.extent().z, 9.0f) << g.name;
+            if (family == "glider" && g.style["wings"] == "glider") {
+                EXPECT_GT(ratio, 1.7f) << g.name;
+            } else if (family == "fighter" && g.style["wings"] == "delta") {
+                EXPECT_LT(ratio, 0.9f) << g.name;
+            } else if (g.style["wings"] == "swept" || g.style["wings"] == "straight") {
+                EXPECT_NEAR(ratio, 0.95f, 0.3f) << g.name;
+            }
+            if (g.style["fuselage"] == "airliner") {
+                EXPECT_GT(b.extent().z, 29.0f) << g.name;
+            }
+            if (g.style["fuselage"] == "glider") {
+                EXPECT_LT(b.extent().z, 9.0f) << g.name;
+            }
             break;
         }
         case ObjectClass::Bird: {
-            float length = b.extent().z, span = b.extent().x;
-            EXPECT_GT(span, 1.2f * length) << g.name << " wings are not spread";
-            if (family == "songbird") EXPECT_LT(length, 0.4f) << g.name;
+            // Wingspan as field guides give it, tip to tip along the wings, whatever the point
+            // of the beat: twice the farthest wing point from the body's axis.
+            float length = b.extent().z, reach = 0.0f;
+            for (glm::vec3 p : by_label.at("wings").positions) reach = std::max(reach, std::hypot(p.x, p.y));
+            EXPECT_GT(2.0f * reach, 1.2f * length) << g.name << " wings are not spread";
+            if (family == "songbird") {
+                EXPECT_LT(length, 0.4f) << g.name;
+            }
             break;
         }
         case ObjectClass::Vase:
@@ -130,8 +146,12 @@ TEST(Generator, ModelsHaveRealWorldDimensions) {
             EXPECT_LT(b.extent().y, 0.95f) << g.name;
             break;
         case ObjectClass::Lamp:
-            if (g.style["pole"] == "straight" || g.style["pole"] == "arched") EXPECT_GT(b.extent().y, 1.3f) << g.name;
-            if (g.style["pole"] == "stem" || g.style["pole"] == "articulated") EXPECT_LT(b.extent().y, 1.0f) << g.name;
+            if (g.style["pole"] == "straight" || g.style["pole"] == "arched") {
+                EXPECT_GT(b.extent().y, 1.3f) << g.name;
+            }
+            if (g.style["pole"] == "stem" || g.style["pole"] == "articulated") {
+                EXPECT_LT(b.extent().y, 1.0f) << g.name;
+            }
             break;
         }
     }

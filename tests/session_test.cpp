@@ -500,7 +500,11 @@ TEST(Session, EveryPartOfTheDemosTouchesTheDesignAfterEveryStep) {
         options.out_dir = temp_dir() / demo;
         std::filesystem::create_directories(options.out_dir);
         for (size_t k = 0; k < steps.size(); ++k) {
-            session::run_script(s, json::array({steps[k]}), file.parent_path(), options);
+            try {
+                session::run_script(s, json::array({steps[k]}), file.parent_path(), options);
+            } catch (const std::exception& e) {
+                FAIL() << demo << " step " << k + 1 << ": " << e.what();
+            }
             const assembly::Design& d = s.state().design;
             if (d.parts.size() < 2) continue;
             for (size_t i = 0; i < d.parts.size(); ++i) {

@@ -19,7 +19,6 @@
 namespace s2d::database::shapes {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
 float deg(float d) { return d * kPi / 180.0f; }
 
 struct Fuselage {

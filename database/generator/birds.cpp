@@ -1,4 +1,4 @@
-// Birds, wings spread as in flight. Families and proportions from field-guide measurements
+// Birds in flight, at any point of the wing beat. Families and proportions from field-guide measurements
 // (body length and wingspan; e.g. house sparrow 15 cm / 23 cm, red-tailed hawk 55 cm / 125 cm,
 // herring gull 60 cm / 140 cm, mallard 58 cm / 90 cm, Canada goose 95 cm / 160 cm):
 //   songbird   plump body, short conical beak, short rounded wings, notched tail, perching feet
@@ -17,7 +17,6 @@
 namespace s2d::database::shapes {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
 
 struct BirdFrame {
     float L;           // body length
@@ -25,6 +24,8 @@ struct BirdFrame {
     vec3 head;         // head centre
     float head_r;      // head radius
     float belly;       // the body's underside height at mid-length
+    float wing_raise;  // the wings' stroke, radians about the body's axis: up (a glide's
+                       // dihedral, the top of a beat) or down
 };
 
 Mesh body_mesh(const std::string& v, const BirdFrame& f) {
@@ -87,7 +88,7 @@ Mesh wing_mesh(const std::string& v, const BirdFrame& f, Dice& d) {
     using namespace geometry;
     // Semi-spans in body lengths: wingspan over bill-to-tail length near 1.5 for songbirds and
     // ducks, 2.2-2.4 for hawks and gulls.
-    float semi = v == "rounded" ? 0.95f : v == "broad-fingered" ? 1.4f : v == "long-pointed" ? 1.55f : 0.95f;
+    float semi = v == "rounded" ? 1.1f : v == "broad-fingered" ? 1.4f : v == "long-pointed" ? 1.55f : 1.0f;
     float chord = v == "rounded" ? 0.42f : v == "broad-fingered" ? 0.42f : v == "long-pointed" ? 0.24f : 0.3f;
     semi *= f.L * d.uniform(0.92f, 1.08f);
     chord *= f.L;
@@ -137,7 +138,14 @@ Mesh wing_mesh(const std::string& v, const BirdFrame& f, Dice& d) {
                                   {.scale = [](float t) { return vec2(1.0f - 0.6f * t * t, 1.0f); }}, {0, 1, 0}));
         }
     }
-    return joined(parts);
+    // The wing beat: the whole wing turned about an axis along the body through its root.
+    Mesh wing = joined(parts);
+    const float c = std::cos(f.wing_raise), sn = std::sin(f.wing_raise);
+    for (vec3& p : wing.positions) {
+        float x = p.x - 0.5f * root_x, y = p.y - root_y;
+        p = {0.5f * root_x + c * x - sn * y, root_y + sn * x + c * y, p.z};
+    }
+    return wing;
 }
 
 Mesh tail_mesh(const std::string& v, const BirdFrame& f) {
@@ -232,6 +240,8 @@ void bird(GeneratedModel& g, Dice& d, double coherence) {
     bool long_neck = head == "flat-bill";
     f.head = long_neck ? vec3(0.0f, 0.42f * f.L, 0.62f * f.L) : vec3(0.0f, 0.6f * f.wy * f.L, 0.5f * f.L + 0.35f * f.head_r);
     f.belly = -f.wy * f.L;
+    // Birds are drawn at any point of the wing beat, gliding birds mostly level or raised.
+    f.wing_raise = family == "raptor" ? d.uniform(0.0f, 0.35f) : d.uniform(-0.25f, 0.5f);
     add(g, "body", body_mesh(body, f), body);
     add(g, "head", head_mesh(head, f), head);
     add_mirrored_pair(g, "wings", wing_mesh(wings, f, d), wings);

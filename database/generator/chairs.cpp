@@ -19,7 +19,6 @@
 namespace s2d::database::shapes {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
 
 struct ChairFrame {
     float w, dp;     // seat width (x) and depth (z)

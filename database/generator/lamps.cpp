@@ -17,7 +17,6 @@
 namespace s2d::database::shapes {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
 
 // An upright shade whose bottom rim is at y = 0, `r` across at the bottom, `h` tall.
 Mesh upright_shade(const std::string& v, float r, float h) {

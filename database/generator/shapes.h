@@ -4,6 +4,7 @@
 // (+y up, +z front, mirror plane x = 0, metres).
 #include <cstdint>
 #include <functional>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@
 #include "engine/geometry/primitives.h"
 
 namespace s2d::database::shapes {
+
+inline constexpr float kPi = std::numbers::pi_v<float>;
 
 using geometry::Mesh;
 using glm::vec2;

@@ -16,7 +16,6 @@
 namespace s2d::database::shapes {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
 
 struct TableFrame {
     float w, dp;  // top's extent in x and z

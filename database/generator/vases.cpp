@@ -20,7 +20,6 @@
 namespace s2d::database::shapes {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
 
 struct VaseFrame {
     float H, R;          // body height and greatest radius

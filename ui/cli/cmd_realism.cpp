@@ -43,7 +43,7 @@ std::vector<database::Model> import_all(const std::vector<database::SourceReques
     return models;
 }
 
-image::Image8 picture(const database::Model& m, int turns, int size) {
+image::Image8 model_picture(const database::Model& m, int turns, int size) {
     // Candidates are shown turned as they were matched.
     contours::ViewFrame view = contours::view_frame(contours::direction_from_angles(35.0f - 90.0f * float(turns), 20.0f));
     std::vector<render::ColoredMesh> parts;
@@ -90,7 +90,7 @@ int run_realism(const RealismOptions& o) {
     std::vector<image::Image8> tiles;
     const uint8_t ink[3] = {60, 60, 70};
     for (const evaluation::RealismMatch& m : r.matches) {
-        image::Image8 a = picture(real[m.real], 0, 120), b = picture(candidates[m.nearest_candidate], m.quarter_turns, 120);
+        image::Image8 a = model_picture(real[m.real], 0, 120), b = model_picture(candidates[m.nearest_candidate], m.quarter_turns, 120);
         image::Image8 pair(244, 132, 3, 255);
         for (int y = 0; y < 120; ++y)
             for (int x = 0; x < 120; ++x)
