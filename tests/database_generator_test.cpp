@@ -331,3 +331,38 @@ TEST(LightField, RepresentativeIsTheCentreNotTheOutlier) {
 
 }  // namespace
 }  // namespace s2d
+
+#include "engine/contours/contour_mesh.h"
+
+namespace s2d {
+namespace {
+
+// What the drawing stage reads of every part of the default collection is finite: positions, normals, principal
+// curvatures and directions, their derivatives, and the part's radius and feature size. (A
+// degenerate facet of the modelling kit once gave a NaN normal, and the rasteriser turned the
+// NaN into a pixel index.)
+TEST(Generator, EveryPartsContourMeshIsFinite) {
+    const std::vector<GeneratedModel> all = database::generate_collection({});
+#pragma omp parallel for schedule(dynamic)
+    for (int i = 0; i < int(all.size()); ++i) {
+        const GeneratedModel& g = all[size_t(i)];
+        database::Model m = database::analyse_generated(g, {});
+        for (const database::Part& part : m.parts) {
+            contours::ContourMesh cm = contours::prepare_contour_mesh(part.mesh);
+            size_t bad = 0, first = SIZE_MAX;
+            for (size_t v = 0; v < cm.vertices.size(); ++v) {
+                const gpu_layout::ContourVertex& x = cm.vertices[v];
+                for (glm::vec4 q : {x.position_k1, x.normal_k2, x.dir1, x.dcurv})
+                    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) {
+                        ++bad;
+                        first = std::min(first, v);
+                    }
+            }
+            EXPECT_EQ(bad, 0u) << g.name << " " << part.label << ": " << bad << " non-finite values, first at vertex " << first;
+            EXPECT_TRUE(std::isfinite(cm.radius) && std::isfinite(cm.feature_size)) << g.name << " " << part.label;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace s2d

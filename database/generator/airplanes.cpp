@@ -60,7 +60,8 @@ Mesh fuselage_mesh(const Fuselage& f) {
         for (int k = 0; k < around; ++k) {
             float a = 2.0f * kPi * float(k) / float(around);
             float up = std::max(0.0f, std::sin(a));
-            float canopy = f.canopy > 0.0f ? f.canopy * f.R * std::pow(up, 6.0f) * bump(s, f.canopy_at, 0.07f) : 0.0f;
+            // The canopy grows with the section, so the nose still closes to a point.
+            float canopy = f.canopy > 0.0f ? f.canopy * r * std::pow(up, 6.0f) * bump(s, f.canopy_at, 0.07f) : 0.0f;
             ring.push_back({r * std::cos(a), yc + r * 0.98f * std::sin(a) + canopy, f.z(s)});
         }
         rings.push_back(std::move(ring));

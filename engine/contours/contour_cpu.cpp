@@ -72,7 +72,8 @@ float signed_area2(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
 template <typename Visit>
 void rasterize(glm::vec3 a, glm::vec3 b, glm::vec3 c, int size, Visit&& visit) {
     float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-    if (area == 0.0f) return;
+    // A degenerate facet's NaN normal can make its corners NaN; a NaN has no pixel.
+    if (area == 0.0f || !std::isfinite(area)) return;
     int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x}))));
     int x1 = std::min(size - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
     int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y}))));
