@@ -337,12 +337,16 @@ TEST(LightField, RepresentativeIsTheCentreNotTheOutlier) {
 namespace s2d {
 namespace {
 
-// What the drawing stage reads of every part of the default collection is finite: positions, normals, principal
+// What the drawing stage reads of every part of a 150-model collection is finite: positions, normals, principal
 // curvatures and directions, their derivatives, and the part's radius and feature size. (A
 // degenerate facet of the modelling kit once gave a NaN normal, and the rasteriser turned the
 // NaN into a pixel index.)
 TEST(Generator, EveryPartsContourMeshIsFinite) {
-    const std::vector<GeneratedModel> all = database::generate_collection({});
+    // 150 models reach every family of every class (seed 1) at half the cost: the curvature
+    // pass is the slow part, 4 minutes for all 300 under ASan.
+    database::GeneratorParams params;
+    params.count = 150;
+    const std::vector<GeneratedModel> all = database::generate_collection(params);
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < int(all.size()); ++i) {
         const GeneratedModel& g = all[size_t(i)];
