@@ -57,10 +57,9 @@ Mesh seat_mesh(const std::string& v, const ChairFrame& f) {
         return m;
     }
     if (v == "rush") return make_rounded_box({-0.5f * f.w, f.h, -0.5f * f.dp}, {0.5f * f.w, f.top, 0.5f * f.dp}, 0.4f * f.t, 3);
-    if (v == "cushion" || v == "padded" || v == "upholstered") {
+    if (v == "padded" || v == "upholstered") {
         float e = v == "padded" ? 3.0f : 4.5f;
-        float y0 = v == "upholstered" ? f.h : f.h;
-        Mesh m = make_slab(superellipse_section(0.5f * f.w, 0.5f * f.dp, e, 56), y0, f.top, 0.45f * f.t, 4, 6);
+        Mesh m = make_slab(superellipse_section(0.5f * f.w, 0.5f * f.dp, e, 56), f.h, f.top, 0.45f * f.t, 4, 6);
         // A crowned top, and for a padded office seat a waterfall front edge.
         displace(m, [&](vec3 p) {
             if (p.y < f.top - 0.5f * f.t) return vec3(0.0f);
@@ -207,10 +206,7 @@ Mesh legs_mesh(const std::string& v, const ChairFrame& f, Dice& d) {
             std::vector<vec3> ring;
             for (int k = 0; k < n; ++k) ring.push_back(at(k, 0.3f));
             ring.push_back(ring.front());
-            std::vector<vec3> loop;
-            for (int k = 0; k < n; ++k)
-                for (int s = 0; s < 8; ++s) loop.push_back(glm::mix(ring[size_t(k)], ring[size_t(k + 1)], float(s) / 8.0f));
-            // A ring through the legs at 30% height: a closed tube of n straight rungs.
+            // A ring of n straight rungs through the legs at 30% height.
             for (int k = 0; k < n; ++k) parts.push_back(turned_between(ring[size_t(k)], ring[size_t(k + 1)], 0.012f, rung, 12, 10));
         } else {
             // The H-stretcher: side rungs front to back, a middle rung between them.
@@ -295,7 +291,7 @@ Mesh legs_mesh(const std::string& v, const ChairFrame& f, Dice& d) {
 }
 
 // The right armrest (the left is its mirror image).
-Mesh armrest_mesh(const std::string& v, const ChairFrame& f, const std::string& back) {
+Mesh armrest_mesh(const std::string& v, const ChairFrame& f) {
     using namespace geometry;
     const float zf = 0.5f * f.dp - 0.04f, x = f.half_width(zf - 0.03f, 0.03f), ya = f.top + 0.22f;
     const float zr = -f.b + 0.045f - f.tilt * (ya - f.top) + 0.01f;
@@ -324,7 +320,6 @@ Mesh armrest_mesh(const std::string& v, const ChairFrame& f, const std::string& 
     Mesh rail = sweep(arm, rounded_rect_section(0.026f, 0.01f, 0.006f, 3), {.scale = [](float t) { return vec2(1.0f + 0.3f * bump(t, 1.0f, 0.25f), 1.0f); }}, {1, 0, 0});
     vec3 foot(x + 0.02f, f.top - 0.01f, zf - 0.03f), head(x + 0.03f, ya - 0.005f, zf - 0.01f);
     Mesh support = turned ? turned_between(foot, head, 0.013f, spindle, 14, 10) : square_rod(foot, head, 0.012f, 0.012f, 0.003f, 0.9f);
-    (void)back;
     return joined({rail, support});
 }
 
@@ -357,7 +352,7 @@ void chair(GeneratedModel& g, Dice& d, double coherence) {
     const bool club = family == "club", stool = family == "stool";
     f.w = club ? d.uniform(0.52f, 0.6f) : stool ? d.uniform(0.34f, 0.4f) : d.uniform(0.42f, 0.5f);
     f.dp = club ? d.uniform(0.5f, 0.58f) : stool ? f.w : d.uniform(0.4f, 0.48f);
-    f.t = seat == "upholstered" ? d.uniform(0.12f, 0.16f) : seat == "padded" ? 0.07f : seat == "cushion" ? 0.08f : seat == "rush" ? 0.05f : d.uniform(0.03f, 0.045f);
+    f.t = seat == "upholstered" ? d.uniform(0.12f, 0.16f) : seat == "padded" ? 0.07f : seat == "rush" ? 0.05f : d.uniform(0.03f, 0.045f);
     float seat_top = club ? d.uniform(0.4f, 0.44f) : stool ? d.uniform(0.45f, 0.76f) : family == "office" ? d.uniform(0.44f, 0.52f) : d.uniform(0.43f, 0.48f);
     if (legs == "bun") seat_top = std::min(seat_top, f.t + 0.16f);  // bun feet are short: the seat sits low
     f.h = seat_top - f.t;
@@ -375,7 +370,7 @@ void chair(GeneratedModel& g, Dice& d, double coherence) {
     add(g, "seat", seat_mesh(seat, f), seat);
     if (back != "none") add(g, "back", back_mesh(back, f, d), back);
     add(g, "legs", legs_mesh(legs, f, d), legs);
-    if (arms) add_mirrored_pair(g, "armrest", armrest_mesh(armrest, f, back), armrest);
+    if (arms) add_mirrored_pair(g, "armrest", armrest_mesh(armrest, f), armrest);
 }
 
 }  // namespace s2d::database::shapes

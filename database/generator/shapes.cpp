@@ -50,11 +50,6 @@ Mesh translated(Mesh m, vec3 by) {
     return m;
 }
 
-Mesh rotated(Mesh m, float radians, vec3 axis) {
-    geometry::apply(m, glm::rotate(glm::mat4(1.0f), radians, axis));
-    return m;
-}
-
 Mesh joined(const std::vector<Mesh>& meshes) {
     Mesh out;
     for (const Mesh& m : meshes) geometry::append(out, m);

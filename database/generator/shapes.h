@@ -53,7 +53,6 @@ Mesh mirrored_x(Mesh m);
 // a: a lathed or swept part built upright, stood along any segment.
 Mesh stood_between(Mesh m, vec3 a, vec3 b);
 Mesh translated(Mesh m, vec3 by);
-Mesh rotated(Mesh m, float radians, vec3 axis);
 // Several meshes as one (the pieces of one part: a set of legs, a frame).
 Mesh joined(const std::vector<Mesh>& meshes);
 
