@@ -16,16 +16,6 @@
 #include "engine/retrieval/sketch_encoder.h"
 
 namespace s2d::evaluation {
-namespace {
-
-int style_agreement(const nlohmann::json& a, const nlohmann::json& b) {
-    int n = 0;
-    for (auto& [k, v] : a.items())
-        if (b.contains(k) && b[k] == v) ++n;
-    return n;
-}
-
-}  // namespace
 
 AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const AccuracyParams& p) {
     const database::Database& db = ix.db();

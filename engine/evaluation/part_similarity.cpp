@@ -28,4 +28,11 @@ float model_shape_distance(const database::Model& a, const database::Model& b, c
     return sum / float(labels.size());
 }
 
+int style_agreement(const nlohmann::json& a, const nlohmann::json& b) {
+    int n = 0;
+    for (auto& [key, value] : a.items())
+        if (b.contains(key) && b[key] == value) ++n;
+    return n;
+}
+
 }  // namespace s2d::evaluation

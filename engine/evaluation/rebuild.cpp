@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 
+#include "engine/evaluation/bootstrap.h"
 #include "engine/evaluation/part_similarity.h"
 #include "engine/geometry/shape_distribution.h"
 #include "engine/session/session.h"
@@ -13,12 +14,6 @@ namespace s2d::evaluation {
 namespace {
 
 using nlohmann::json;
-
-double percentile(std::vector<double> v, double q) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[size_t(q * double(v.size() - 1) + 0.5)];
-}
 
 // The key of a part's variant in its model's recorded style (database/generator.cpp names
 // them after the labels; both tails follow one "tail" choice).
@@ -225,22 +220,14 @@ PairedDifference paired_difference(const std::vector<DesignRun>& without, const 
     double base = 0.0;
     for (size_t i = 0; i < n; ++i) {
         diff[i] = double(with[i].excess() - without[i].excess());
-        d.mean += diff[i];
         base += double(without[i].excess());
     }
-    d.mean /= double(n);
     base /= double(n);
+    const MeanInterval m = bootstrap_mean(diff, resamples, seed);
+    d.mean = m.mean;
+    d.low = m.low;
+    d.high = m.high;
     d.relative = base > 0.0 ? d.mean / base : 0.0;
-    std::mt19937_64 rng(seed);
-    std::uniform_int_distribution<size_t> pick(0, n - 1);
-    std::vector<double> means;
-    for (int r = 0; r < std::max(1, resamples); ++r) {
-        double sum = 0.0;
-        for (size_t i = 0; i < n; ++i) sum += diff[pick(rng)];
-        means.push_back(sum / double(n));
-    }
-    d.low = percentile(means, 0.025);
-    d.high = percentile(means, 0.975);
     return d;
 }
 

@@ -1,7 +1,9 @@
 // s2d eval DB --out DIR: the paper's experiments (docs/evaluation.md): retrieval accuracy (on a
 // generated collection, whose styles give the consistent lists), average clicks per design and
-// response times (on any database), written as report.md and accuracy.png.
+// response times (on any database), written as report.md and accuracy.png; with --recall, part
+// recall against sketch noise (recall.png), alone with --recall-only.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -11,6 +13,7 @@
 #include "engine/evaluation/accuracy.h"
 #include "engine/evaluation/early_database.h"
 #include "engine/evaluation/noise_sweep.h"
+#include "engine/evaluation/part_recall.h"
 #include "engine/evaluation/real_sketches.h"
 #include "engine/evaluation/rebuild.h"
 #include "engine/evaluation/sketch_gallery.h"
@@ -31,7 +34,37 @@ struct EvalOptions {
     std::string sketches;            // a folder of real sketches, by class
     std::string sketch_view;         // AZIMUTH,ELEVATION, or empty: searched
     bool early = false;              // also the accuracy on each class group's early database
+    bool recall = false;             // also part recall against noise
+    bool recall_only = false;        // part recall and nothing else
+    evaluation::RecallParams recall_params;
 };
+
+// Part recall against sketch noise: its section of the report, and recall.png.
+std::string recall_section(const retrieval::RetrievalIndex& ix, const evaluation::RecallParams& p, const std::filesystem::path& dir) {
+    const auto t0 = std::chrono::steady_clock::now();
+    evaluation::RecallResult r = evaluation::evaluate_recall(ix, p);
+    const std::string table = evaluation::recall_markdown(r, p);
+    evaluation::write_recall_plot((dir / "recall.png").string(), r, p);
+    // What the matcher compared, at the level nearest a quick sketch (noise 1).
+    size_t level = 0;
+    for (size_t l = 0; l < r.levels.size(); ++l)
+        if (std::abs(r.levels[l].level - 1.0f) < std::abs(r.levels[level].level - 1.0f)) level = l;
+    if (!r.levels.empty()) image::write_png(dir / "recall-sketches.png", evaluation::recall_gallery(ix, r, p, level, 2));
+    std::printf("part recall:\n%s\n", table.c_str());
+    int no_line = 0;
+    for (const evaluation::RecallLevel& l : r.levels) no_line += l.no_line;
+    char took[200];
+    std::snprintf(took, sizeof took, "(%d sketches showed no line and were left out; %d parts had no other model of their class; %.0f s.)\n\n",
+                  no_line, r.without_context_model, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    char setup[320];
+    std::snprintf(setup, sizeof setup,
+                  "Up to %d parts per class, each sketched from %d views between %.0f and %.0f degrees of elevation at every noise "
+                  "level; the rank of the sketched part itself among the candidates of its label, without context and with the "
+                  "other parts of the most alike model placed (lambda %.1f, %.1f; that model held out):\n\n",
+                  p.parts_per_class, p.views_per_part, double(p.min_elevation_deg), double(p.max_elevation_deg), p.lambda1, p.lambda2);
+    return "## Part recall\n\n" + std::string(setup) + table + "\n(95% bootstrap intervals; * where the gain's excludes zero.)\n\n" +
+           "![recall against noise](recall.png)\n\n![what the sketch term compares](recall-sketches.png)\n\n(Two sketches of each class near noise 1: the sketch, its part's drawing from the query view, the first candidate's.)\n\n" + took;
+}
 
 int run(const EvalOptions& o) {
     // Options checked before any experiment runs.
@@ -56,6 +89,12 @@ int run(const EvalOptions& o) {
     std::string report = "# s2d evaluation\n\nDatabase: `" + o.database + "` (" + std::to_string(db.models.size()) + " models, " +
                          std::to_string(db.views->params.views) + " views, " + std::to_string(db.views->vocabularies[0].size()) +
                          " words).\n\n" + scoring;
+    if (o.recall_only) {
+        report += recall_section(ix, o.recall_params, dir);
+        io::write_file_atomically(dir / "report.md", report);
+        std::printf("wrote %s\n", (dir / "report.md").string().c_str());
+        return 0;
+    }
     auto t0 = std::chrono::steady_clock::now();
     {
         evaluation::AccuracyResult r = evaluation::evaluate_accuracy(ix, o.accuracy);
@@ -122,6 +161,7 @@ int run(const EvalOptions& o) {
                   ":\n\n" + table + "\n" + took;
         std::printf("%s", table.c_str());
     }
+    if (o.recall) report += recall_section(ix, o.recall_params, dir);
     char tail[160];
     std::snprintf(tail, sizeof tail, "Computed in %.0f s (accuracy) and %.0f s (rebuilds), on %d threads.\n", accuracy_s, rebuild_s,
                   omp_get_max_threads());
@@ -140,7 +180,8 @@ void add_eval_command(CLI::App& app, Action& action) {
     cmd->add_option("database", o->database, ".s2db built with --views")->required();
     cmd->add_option("--out", o->out, "report folder")->required();
     cmd->add_option("--scenarios", o->accuracy.scenarios_per_group, "scenarios per class group")->capture_default_str();
-    cmd->add_option("--seed", o->accuracy.seed, "random seed")->capture_default_str();
+    cmd->add_option_function<uint64_t>(
+           "--seed", [o](uint64_t seed) { o->accuracy.seed = o->recall_params.seed = seed; }, "random seed (default 1)");
     cmd->add_option("--designs", o->rebuild.designs_per_class, "held-out models rebuilt per class (clicks, response times); 0: all")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
@@ -169,6 +210,17 @@ void add_eval_command(CLI::App& app, Action& action) {
     cmd->add_flag("!--no-suggestions", o->rebuild.take_suggestions, "the simulated user never takes a suggestion, it sketches every part");
     cmd->add_flag("--early", o->early, "also the accuracy on each class group's database while a first run builds it (its words alone)");
     cmd->add_option("--noise-sweep", o->noise_sweep, "repeat the clicks experiment at these noise levels (e.g. 0,0.5,1,2) and plot it")
+        ->delimiter(',')
+        ->check(CLI::Range(0.0f, 4.0f));
+    cmd->add_flag("--recall", o->recall, "also part recall: each sampled part sketched at several noise levels, its own rank without and with context");
+    cmd->add_flag("--recall-only", o->recall_only, "part recall and no other experiment");
+    cmd->add_option("--recall-parts", o->recall_params.parts_per_class, "parts sketched per class for part recall (0: every part)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--recall-views", o->recall_params.views_per_part, "views each part is sketched from for part recall")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--recall-noise", o->recall_params.levels, "noise levels for part recall")
         ->delimiter(',')
         ->check(CLI::Range(0.0f, 4.0f));
     cmd->callback([o, &action] { action = [o] { return run(*o); }; });
