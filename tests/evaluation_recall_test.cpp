@@ -82,7 +82,8 @@ TEST(PartRecall, RanksAreOfThePartItselfWithTheContextModelHeldOut) {
 }
 
 TEST(PartRecall, ExactTracesFindTheirPartAndRoughSketchesLessOften) {
-    const evaluation::RecallParams p = small_params();
+    evaluation::RecallParams p = small_params();
+    p.canvas_at_views = true;  // the small database's 6 views are 60 degrees apart
     const evaluation::RecallResult r = evaluation::evaluate_recall(ix(), p);
     double rr[2] = {0.0, 0.0};
     size_t n[2] = {0, 0};
@@ -93,8 +94,14 @@ TEST(PartRecall, ExactTracesFindTheirPartAndRoughSketchesLessOften) {
         }
     const double exact = rr[0] / double(n[0]), rough = rr[1] / double(n[1]);
     // A trace of a part's own drawing from its own view comes first most of the time (what is
-    // left: near twins in the generated families, and the trace's own pixels).
+    // left: near twins in the generated families, and the trace's own pixels). From canvases
+    // between the views it is not a trace of any drawing the database holds.
     EXPECT_GT(exact, 0.8);
+    p.canvas_at_views = false;
+    const evaluation::RecallResult between = evaluation::evaluate_recall(ix(), p);
+    double rr_between = 0.0;
+    for (const evaluation::RecallQuery& q : between.levels[0].queries) rr_between += q.rank_alone > 0 ? 1.0 / q.rank_alone : 0.0;
+    EXPECT_LT(rr_between / double(between.levels[0].queries.size()), exact);
     EXPECT_LT(rough, exact) << "noise 2 sketches are further from their drawings";
     const auto summary = evaluation::summarise_recall(r, p);
     EXPECT_EQ(summary.size(), 6u) << "every class";

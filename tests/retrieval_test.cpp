@@ -7,6 +7,7 @@
 #include "database/default_database.h"
 #include "database/view_build.h"
 #include "engine/contours/contour_cpu.h"
+#include "engine/contours/view_sphere.h"
 #include "engine/features/normalize.h"
 #include "engine/retrieval/retrieval.h"
 #include "engine/retrieval/whole_object.h"
@@ -164,19 +165,54 @@ TEST(Retrieval, InvertedIndexEqualsBruteForce) {
             if (k % 2) placed.push_back(find(database::ObjectClass::Chair, "seat", k));
             if (k == 3) placed.push_back(find(database::ObjectClass::Chair, "legs", 0));
             retrieval::Query q = back_query(find(database::ObjectClass::Chair, "back", k), view, placed);
-            // Both readings of the detail term: within category it compares other labels' parts.
-            for (retrieval::DetailTerm detail : {retrieval::DetailTerm::AsWritten, retrieval::DetailTerm::WithinCategory}) {
-                q.scoring.detail = detail;
-                std::vector<retrieval::Candidate> a = retrieval::retrieve(ix(), q), b = retrieval::retrieve_brute_force(ix(), q);
-                ASSERT_EQ(a.size(), b.size()) << "query " << k << " view " << view;
-                for (size_t i = 0; i < a.size(); ++i) {
-                    EXPECT_EQ(a[i].part, b[i].part);
-                    EXPECT_EQ(a[i].score, b[i].score);
+            // Both readings of the detail term: within category it compares other labels' parts;
+            // the sketch term from the nearest view alone and as the best of the nearest few.
+            for (retrieval::DetailTerm detail : {retrieval::DetailTerm::AsWritten, retrieval::DetailTerm::WithinCategory})
+                for (int nearby : {1, 3, 6}) {
+                    q.scoring.detail = detail;
+                    q.nearby_views = nearby;
+                    std::vector<retrieval::Candidate> a = retrieval::retrieve(ix(), q), b = retrieval::retrieve_brute_force(ix(), q);
+                    ASSERT_EQ(a.size(), b.size()) << "query " << k << " view " << view;
+                    for (size_t i = 0; i < a.size(); ++i) {
+                        EXPECT_EQ(a[i].part, b[i].part);
+                        EXPECT_EQ(a[i].score, b[i].score);
+                    }
+                    ++queries;
                 }
-                ++queries;
-            }
         }
-    EXPECT_EQ(queries, 24);
+    EXPECT_EQ(queries, 72);
+}
+
+// The nearby views are the view itself, then the others by angle; the sketch term is the best
+// cosine over the first nearby_views of them.
+TEST(Retrieval, NearbyViewsAreByAngleAndTheSketchTermIsTheirBest) {
+    const contours::ViewSphere sphere(ix().views());
+    for (int view = 0; view < ix().views(); ++view) {
+        const std::span<const int> near = ix().nearby_views(view);
+        ASSERT_EQ(int(near.size()), ix().views()) << "the small database has fewer views than kMaxNearbyViews";
+        EXPECT_EQ(near[0], view);
+        for (size_t i = 2; i < near.size(); ++i)
+            EXPECT_GE(glm::dot(sphere[view].toward_camera, sphere[near[i - 1]].toward_camera),
+                      glm::dot(sphere[view].toward_camera, sphere[near[i]].toward_camera) - 1e-6f);
+    }
+    const PartRef back = find(database::ObjectClass::Chair, "back", 1);
+    retrieval::Query q = back_query(find(database::ObjectClass::Chair, "back", 0), 2, {});
+    q.lambda1 = q.lambda2 = 0.0;
+    for (int nearby : {1, 2, 4}) {
+        q.nearby_views = nearby;
+        double best = 0.0;
+        for (int i = 0; i < nearby; ++i) best = std::max(best, index::cosine_similarity(q.sketch, ix().sketch(ix().id_of(back), ix().nearby_views(2)[size_t(i)])));
+        EXPECT_EQ(retrieval::score_candidate(ix(), q, ix().id_of(back)).sketch_term, best);
+    }
+    q.nearby_views = 0;
+    EXPECT_THROW(retrieval::retrieve(ix(), q), std::invalid_argument);
+    q.nearby_views = retrieval::RetrievalIndex::kMaxNearbyViews + 1;
+    EXPECT_THROW(retrieval::retrieve(ix(), q), std::invalid_argument);
+    // More than the database has: all of them.
+    q.nearby_views = retrieval::RetrievalIndex::kMaxNearbyViews;
+    double best = 0.0;
+    for (int view = 0; view < ix().views(); ++view) best = std::max(best, index::cosine_similarity(q.sketch, ix().sketch(ix().id_of(back), view)));
+    EXPECT_EQ(retrieval::score_candidate(ix(), q, ix().id_of(back)).sketch_term, best);
 }
 
 TEST(Retrieval, APartsOwnDrawingRanksItFirstFromEveryView) {
@@ -407,6 +443,7 @@ namespace {
 
 TEST(WholeObject, AModelsOwnDrawingFindsItFirstWithinItsGroup) {
     retrieval::WholeObjectIndex whole(ix());
+    whole.hub_weight = 0.0;  // the plain cosine: 1 for the model's own drawing
     for (uint32_t m = 0; m < db().models.size(); m += 3) {
         const auto& h = whole.view_histograms(2)[m];
         ASSERT_FALSE(h.empty()) << db().models[m].name;
@@ -420,6 +457,35 @@ TEST(WholeObject, AModelsOwnDrawingFindsItFirstWithinItsGroup) {
     EXPECT_THROW(whole.rank(database::ObjectClass::Chair, whole.view_histograms(0)[0], 99, 5), std::invalid_argument);
 }
 
+// Hubness: a model's mean of its kHubNeighbours best cosines with its group's other models,
+// taken off its score by hub_weight; the scores are ranked as before.
+TEST(WholeObject, HubnessIsTheMeanOfTheBestCosinesAndComesOffTheScore) {
+    retrieval::WholeObjectIndex whole(ix());
+    const int view = 3;
+    const auto& h = whole.view_histograms(view);
+    const std::vector<double>& hubs = whole.hubness(view);
+    ASSERT_EQ(hubs.size(), db().models.size());
+    for (uint32_t m = 0; m < db().models.size(); ++m) {
+        std::vector<double> cosines;
+        for (uint32_t o = 0; o < db().models.size(); ++o)
+            if (o != m && database::class_group(db().models[o].object_class) == database::class_group(db().models[m].object_class))
+                cosines.push_back(index::cosine_similarity(h[m], h[o]));
+        std::sort(cosines.rbegin(), cosines.rend());
+        cosines.resize(std::min(cosines.size(), size_t(retrieval::WholeObjectIndex::kHubNeighbours)));
+        double mean = 0.0;
+        for (double c : cosines) mean += c / double(cosines.size());
+        EXPECT_NEAR(hubs[m], cosines.empty() ? 0.0 : mean, 1e-12) << m;
+        EXPECT_GE(hubs[m], 0.0);
+        EXPECT_LE(hubs[m], 1.0);
+    }
+    const uint32_t m = 0;
+    ASSERT_GT(whole.hub_weight, 0.0) << "the default corrects for hubs";
+    const std::vector<retrieval::ModelMatch> r = whole.rank(db().models[m].object_class, h[m], view, 100);
+    for (size_t i = 0; i < r.size(); ++i) {
+        EXPECT_NEAR(r[i].score, index::cosine_similarity(h[m], h[r[i].model]) - whole.hub_weight * hubs[r[i].model], 1e-12);
+        if (i) EXPECT_GE(r[i - 1].score, r[i].score);
+    }
+}
 
 // The whole-model words of a view are kept on disk: a second index (as in the next process)
 // reads them instead of drawing, with the same histograms; a damaged file is refused with its

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -10,6 +11,7 @@
 
 #include "engine/contours/view_sphere.h"
 #include "engine/evaluation/part_similarity.h"
+#include "engine/evaluation/rebuild.h"
 #include "engine/image/draw.h"
 #include "engine/image/png.h"
 #include "engine/image/text.h"
@@ -45,7 +47,7 @@ int most_alike_model(const retrieval::RetrievalIndex& ix, uint32_t target) {
 // A seed for one sketch that does not depend on the context: the queries are paired.
 uint64_t sketch_seed(uint64_t seed, const RecallQuery& q, size_t level) {
     uint64_t h = seed * 0x9E3779B97F4A7C15ull;
-    for (uint64_t v : {uint64_t(q.model), uint64_t(q.part), uint64_t(q.view), uint64_t(level)}) {
+    for (uint64_t v : {uint64_t(q.model), uint64_t(q.part), uint64_t(std::bit_cast<uint32_t>(q.canvas_direction.x)), uint64_t(std::bit_cast<uint32_t>(q.canvas_direction.z)), uint64_t(level)}) {
         h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
         h *= 0xBF58476D1CE4E5B9ull;
     }
@@ -65,10 +67,10 @@ int rank_of(const std::vector<retrieval::Candidate>& ranked, const RecallQuery& 
 }
 
 // The sketch of a query at one level, as evaluate_recall() draws it.
-features::Sketch query_sketch(const retrieval::RetrievalIndex& ix, const contours::ViewSphere& sphere, const RecallQuery& q,
+features::Sketch query_sketch(const retrieval::RetrievalIndex& ix, const RecallQuery& q,
                               HumanSketchParams params, uint64_t seed) {
     assembly::CanvasView canvas;
-    canvas.frame = sphere[q.view];
+    canvas.frame = contours::view_frame(q.canvas_direction);
     canvas.size = session::kCanvasSize;
     return human_sketch(ix.db().models[q.model].parts[q.part].mesh, canvas, params, seed);
 }
@@ -78,17 +80,29 @@ features::Sketch query_sketch(const retrieval::RetrievalIndex& ix, const contour
 std::vector<RecallQuery> draw_queries(const retrieval::RetrievalIndex& ix, const RecallParams& p, int& without_context_model) {
     const database::Database& db = ix.db();
     contours::ViewSphere sphere(ix.views());
-    std::vector<int> eye_views;
-    for (int v = 0; v < sphere.size(); ++v) {
-        const float elevation = glm::degrees(std::asin(std::clamp(sphere[v].toward_camera.y, -1.0f, 1.0f)));
-        if (elevation >= p.min_elevation_deg && elevation <= p.max_elevation_deg) eye_views.push_back(v);
-    }
-    if (eye_views.empty()) throw std::invalid_argument("no view of the database lies within the elevations people sketch from");
+    if (p.min_elevation_deg > p.max_elevation_deg || p.min_elevation_deg < -90.0f || p.max_elevation_deg > 90.0f)
+        throw std::invalid_argument("recall: the elevation band must lie within -90..90 degrees, lowest first");
+    const float y_lo = std::sin(glm::radians(p.min_elevation_deg)), y_hi = std::sin(glm::radians(p.max_elevation_deg));
+    std::vector<int> band_views;
+    for (int v = 0; v < sphere.size(); ++v)
+        if (sphere[v].toward_camera.y >= y_lo && sphere[v].toward_camera.y <= y_hi) band_views.push_back(v);
+    if (p.canvas_at_views && band_views.empty()) throw std::invalid_argument("recall: no precomputed view lies within the elevation band");
     std::map<database::ObjectClass, std::vector<retrieval::PartRef>> by_class;
     for (uint32_t id = 0; id < ix.part_count(); ++id)
         if (ix.described(id)) by_class[db.models[ix.part(id).model].object_class].push_back(ix.part(id));
     std::mt19937_64 rng(p.seed);
     std::map<uint32_t, int> context_of;
+    const RebuildParams acceptance;
+    auto stand_ins = [&](const retrieval::PartRef& part) {
+        const database::Model& m = db.models[part.model];
+        int n = 0;
+        for (uint32_t o = 0; o < db.models.size(); ++o) {
+            if (o == part.model || db.models[o].object_class != m.object_class) continue;
+            for (const database::Part& other : db.models[o].parts)
+                n += close_enough(other, m.parts[part.part], acceptance, db.meta.style(db.models[o].name), db.meta.style(m.name));
+        }
+        return n;
+    };
     std::vector<RecallQuery> queries;
     for (auto& [object_class, parts] : by_class) {
         std::shuffle(parts.begin(), parts.end(), rng);
@@ -100,12 +114,23 @@ std::vector<RecallQuery> draw_queries(const retrieval::RetrievalIndex& ix, const
                 ++without_context_model;
                 continue;
             }
+            const int twins = stand_ins(part);
             for (int v = 0; v < std::max(1, p.views_per_part); ++v) {
                 RecallQuery q;
+                q.stand_ins = twins;
                 q.object_class = object_class;
                 q.model = part.model;
                 q.part = part.part;
-                q.view = eye_views[rng() % eye_views.size()];
+                if (p.canvas_at_views) {
+                    q.view = band_views[rng() % band_views.size()];
+                    q.canvas_direction = sphere[q.view].toward_camera;
+                } else {
+                    // Uniform on the band of the sphere: height uniform, azimuth uniform.
+                    const float y = y_lo + (y_hi - y_lo) * float(rng() >> 11) * 0x1.0p-53f;
+                    const float azimuth = 6.2831853f * float(rng() >> 11) * 0x1.0p-53f, ring = std::sqrt(std::max(0.0f, 1.0f - y * y));
+                    q.canvas_direction = glm::vec3(ring * std::sin(azimuth), y, ring * std::cos(azimuth));
+                    q.view = sphere.nearest(q.canvas_direction);
+                }
                 q.context_model = uint32_t(it->second);
                 queries.push_back(q);
             }
@@ -131,12 +156,13 @@ RecallResult evaluate_recall(const retrieval::RetrievalIndex& ix, const RecallPa
         for (long long i = 0; i < (long long)drawn.size(); ++i) {
             RecallQuery q = drawn[size_t(i)];
             const database::Model& m = db.models[q.model];
-            const features::Sketch sketch = query_sketch(ix, sphere, q, sketch_params, sketch_seed(p.seed, q, level));
+            const features::Sketch sketch = query_sketch(ix, q, sketch_params, sketch_seed(p.seed, q, level));
             if (sketch.strokes.empty()) continue;
             retrieval::Query query;
             query.object_class = m.object_class;
             query.label = m.parts[q.part].label;
             query.view = q.view;
+            query.nearby_views = p.nearby_views;
             query.sketch = encoder.encode(sketch);
             query.top = ix.part_count();
             query.scoring = p.scoring;
@@ -182,6 +208,10 @@ std::map<database::ObjectClass, std::vector<RecallSummary>> summarise_recall(con
             }
             RecallSummary s;
             s.queries = int(v[0].size());
+            std::vector<double> twins;
+            for (const RecallQuery& q : r.levels[l].queries)
+                if (q.object_class == c) twins.push_back(q.stand_ins);
+            s.median_stand_ins = int(percentile(twins, 0.5));
             MeanInterval* fields[9] = {&s.at1, &s.at10, &s.mrr, &s.at1_context, &s.at10_context, &s.mrr_context, &s.at1_gain, &s.at10_gain, &s.mrr_gain};
             for (int k = 0; k < 9; ++k) *fields[k] = bootstrap_mean(v[size_t(k)], p.bootstrap_resamples, p.seed + uint64_t(l) * 16 + uint64_t(k));
             out[c].push_back(s);
@@ -201,14 +231,14 @@ std::string with_interval(const MeanInterval& m, bool sign = false) {
 
 std::string recall_markdown(const RecallResult& r, const RecallParams& p) {
     std::ostringstream out;
-    out << "| class | noise | sketches | recall@1 | recall@10 | MRR | recall@1, context | recall@10, context | MRR, context | recall@1 gain |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|\n";
+    out << "| class | noise | sketches | stand-ins (median) | recall@1 | recall@10 | MRR | recall@1, context | recall@10, context | MRR, context | recall@1 gain |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& [c, levels] : summarise_recall(r, p))
         for (size_t l = 0; l < levels.size(); ++l) {
             const RecallSummary& s = levels[l];
             char noise[16];
             std::snprintf(noise, sizeof noise, "%.1f", double(r.levels[l].level));
-            out << "| " << database::class_name(c) << " | " << noise << " | " << s.queries << " | " << with_interval(s.at1) << " | "
+            out << "| " << database::class_name(c) << " | " << noise << " | " << s.queries << " | " << s.median_stand_ins << " | " << with_interval(s.at1) << " | "
                 << with_interval(s.at10) << " | " << with_interval(s.mrr) << " | " << with_interval(s.at1_context) << " | "
                 << with_interval(s.at10_context) << " | " << with_interval(s.mrr_context) << " | " << with_interval(s.at1_gain, true)
                 << (s.at1_gain.excludes_zero() ? " *" : "") << " |\n";
@@ -290,7 +320,7 @@ image::Image8 recall_gallery(const retrieval::RetrievalIndex& ix, const RecallRe
     for (const RecallQuery& q : r.levels[level].queries) {
         if (shown[q.object_class]++ >= per_class) continue;
         // The level's index among params.levels is its seed's (evaluate_recall keeps the order).
-        const features::Sketch sketch = query_sketch(ix, sphere, q, params, sketch_seed(p.seed, q, level));
+        const features::Sketch sketch = query_sketch(ix, q, params, sketch_seed(p.seed, q, level));
         tiles.push_back(describer.normalize_sketch(sketch));
         tiles.push_back(describer.draw(db.models[q.model].parts[q.part].mesh, {sphere[q.view]}).front());
         tiles.push_back(describer.draw(db.models[q.first_alone.model].parts[q.first_alone.part].mesh, {sphere[q.view]}).front());

@@ -31,11 +31,17 @@ namespace s2d::evaluation {
 struct RecallParams {
     std::vector<float> levels = {0.0f, 0.5f, 1.0f, 2.0f};  // noise levels of the sketch model
     int parts_per_class = 60;  // sketched parts per class, drawn at random (0: every part)
-    int views_per_part = 2;    // views each part is sketched from, drawn at random
-    // The views drawn are those people sketch from: near eye level or above, not from below.
+    int views_per_part = 2;    // canvas views each part is sketched on, drawn at random
+    // The canvas views drawn are those people sketch from: near eye level or above, not from
+    // below; any direction in that band (uniform on the sphere), so the precomputed view a
+    // query is matched in is up to half the lattice's spacing off the canvas, as in the studio.
     float min_elevation_deg = -15.0f, max_elevation_deg = 60.0f;
+    // Canvases at the precomputed views of the band instead (what is left is the sketch's own
+    // error: the lattice's spacing taken out).
+    bool canvas_at_views = false;
     HumanSketchParams sketch;  // its level is set to each of `levels`
     double lambda1 = 0.5, lambda2 = 0.5;  // the weights of the context terms, with context
+    int nearby_views = retrieval::Query{}.nearby_views;  // views the sketch term takes the best of
     retrieval::ContextScoring scoring;
     uint64_t seed = 1;
     int bootstrap_resamples = 2000;
@@ -46,10 +52,14 @@ struct RecallParams {
 struct RecallQuery {
     database::ObjectClass object_class = database::ObjectClass::Chair;
     uint32_t model = 0, part = 0;
-    int view = 0;
+    glm::vec3 canvas_direction{0.0f, 0.0f, 1.0f};  // toward the camera of the canvas sketched on
+    int view = 0;                                  // the precomputed view nearest it
     uint32_t context_model = 0;  // the model whose other parts are placed, held out
     int rank_alone = 0, rank_in_context = 0;
     retrieval::PartRef first_alone;  // the first candidate without context (held-out model skipped)
+    // Parts of other models the clicks experiment's user would accept in its place
+    // (rebuild.h close_enough, its default tolerances): how many near twins it has.
+    int stand_ins = 0;
 };
 
 struct RecallLevel {
@@ -73,11 +83,12 @@ struct RecallSummary {
     MeanInterval at1, at10, mrr;
     MeanInterval at1_context, at10_context, mrr_context;
     MeanInterval at1_gain, at10_gain, mrr_gain;
+    int median_stand_ins = 0;
 };
 // class -> one summary per level, in the order of params.levels
 std::map<database::ObjectClass, std::vector<RecallSummary>> summarise_recall(const RecallResult& r, const RecallParams& params);
 
-// | class | noise | sketches | recall@1 | recall@10 | MRR | ... with context | recall@1 gain |
+// | class | noise | sketches | stand-ins | recall@1 | recall@10 | MRR | ... with context | recall@1 gain |
 std::string recall_markdown(const RecallResult& r, const RecallParams& params);
 // Recall@10 against noise, a line per class, in two panels: the sketch alone, with context.
 void write_recall_plot(const std::string& path, const RecallResult& r, const RecallParams& params);

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "engine/contours/view_sphere.h"
+
 namespace s2d::retrieval {
 namespace {
 
@@ -31,12 +33,30 @@ void check(const RetrievalIndex& ix, const Query& q) {
     if (!known) throw std::invalid_argument("'" + q.label + "' is no " + std::string(database::class_name(q.object_class)) + " label");
     if (q.view < 0 || q.view >= ix.views())
         throw std::invalid_argument("view " + std::to_string(q.view) + " is outside the database's " + std::to_string(ix.views()) + " views");
+    if (q.nearby_views < 1 || q.nearby_views > RetrievalIndex::kMaxNearbyViews)
+        throw std::invalid_argument("nearby views " + std::to_string(q.nearby_views) + ": between 1 and " +
+                                    std::to_string(RetrievalIndex::kMaxNearbyViews));
     for (const PartRef& p : q.placed) {
         const std::string name = "placed part " + std::to_string(p.model) + ":" + std::to_string(p.part);
         if (p.model >= ix.db().models.size() || p.part >= ix.db().models[p.model].parts.size())
             throw std::invalid_argument(name + " does not exist");
         if (!ix.described(ix.id_of(p))) throw std::invalid_argument(name + " has no words yet (its class is still building)");
     }
+}
+
+// The views the sketch term searches: the query's nearby views, as many as asked for and the
+// database has.
+std::span<const int> searched_views(const RetrievalIndex& ix, const Query& q) {
+    const std::span<const int> near = ix.nearby_views(q.view);
+    return near.first(std::min(near.size(), size_t(q.nearby_views)));
+}
+
+// The sketch term: the best cosine of the sketch with the part's drawings in the query's
+// nearby views.
+double sketch_term(const RetrievalIndex& ix, const Query& q, uint32_t id) {
+    double best = 0.0;
+    for (int view : searched_views(ix, q)) best = std::max(best, index::cosine_similarity(q.sketch, ix.sketch(id, view)));
+    return best;
 }
 
 bool is_candidate(const RetrievalIndex& ix, const Query& q, uint32_t id) {
@@ -65,6 +85,19 @@ RetrievalIndex::RetrievalIndex(const database::Database& db) : db_(&db) {
     if (!db.views) throw std::invalid_argument("the database has no views (build it with --views)");
     const database::ViewData& v = *db.views;
     views_ = v.params.views;
+    {
+        const contours::ViewSphere sphere(views_);
+        const int k = std::min(kMaxNearbyViews, views_);
+        for (int view = 0; view < views_; ++view) {
+            std::vector<std::pair<float, int>> by_angle;
+            for (int other = 0; other < views_; ++other)
+                by_angle.push_back({-glm::dot(sphere[view].toward_camera, sphere[other].toward_camera), other});
+            // Itself first whatever the rounding; ties by index.
+            by_angle[size_t(view)].first = -2.0f;
+            std::sort(by_angle.begin(), by_angle.end());
+            for (int i = 0; i < k; ++i) nearby_.push_back(by_angle[size_t(i)].second);
+        }
+    }
     std::unordered_map<std::string, uint16_t> numbers;
     auto number = [&](const std::string& label) {
         auto [it, added] = numbers.try_emplace(label, uint16_t(label_names_.size()));
@@ -180,7 +213,7 @@ Candidate score_candidate(const RetrievalIndex& ix, const Query& q, uint32_t id)
     const database::Model& m = ix.db().models[r.model];
     Candidate c;
     c.part = r;
-    c.sketch_term = index::cosine_similarity(q.sketch, ix.sketch(id, q.view));
+    c.sketch_term = sketch_term(ix, q, id);
     // Omega: the placed parts whose label neighbours the candidate's in its own model.
     std::set<std::string> adjacent;
     for (int n : m.neighbours(int(r.part))) adjacent.insert(m.parts[size_t(n)].label);
@@ -301,10 +334,20 @@ std::vector<Candidate> retrieve(const RetrievalIndex& ix, const Query& q) {
     std::vector<uint16_t> wanted;
     for (uint16_t l = 0; l < compatible.size(); ++l)
         if ((compatible[l] = database::labels_compatible(q.label, ix.label_name(l)))) wanted.push_back(l);
-    thread_local std::vector<double> sketch;
+    thread_local std::vector<double> sketch, in_view;
     thread_local std::vector<PlacedTerms> placed;
     sketch.assign(n, 0.0);
-    if (!q.sketch.empty()) ix.sketch_similarities(q.sketch, q.view, wanted, sketch);
+    if (!q.sketch.empty()) {
+        // The best over the nearby views, in the order sketch_term() takes them (max is exact,
+        // so the order cannot change a value).
+        const std::span<const int> views = searched_views(ix, q);
+        ix.sketch_similarities(q.sketch, views[0], wanted, sketch);
+        for (size_t k = 1; k < views.size(); ++k) {
+            in_view.assign(n, 0.0);
+            ix.sketch_similarities(q.sketch, views[k], wanted, in_view);
+            for (uint32_t id = 0; id < n; ++id) sketch[id] = std::max(sketch[id], in_view[id]);
+        }
+    }
     placed.resize(q.placed.size());
     for (size_t k = 0; k < q.placed.size(); ++k) {
         const uint32_t pid = ix.id_of(q.placed[k]);
@@ -351,7 +394,7 @@ std::vector<Candidate> retrieve_brute_force(const RetrievalIndex& ix, const Quer
     for (uint32_t id = 0; id < ix.part_count(); ++id) {
         if (!is_candidate(ix, q, id)) continue;
         // The same search space, decided from the similarities themselves.
-        bool in_a1 = q.sketch.empty() || index::cosine_similarity(q.sketch, ix.sketch(id, q.view)) > 0.0;
+        bool in_a1 = q.sketch.empty() || sketch_term(ix, q, id) > 0.0;
         bool in_a2 = q.placed.empty(), in_a3 = q.placed.empty();
         const PartRef& r = ix.part(id);
         const database::Model& m = ix.db().models[r.model];

@@ -4,7 +4,9 @@
 //   score(p) = s(c_user, c(p)) + 1/|Omega| sum_{p' in Omega} [ l1 s_detail(c(p'), c(p))
 //                                                             + l2 s(c(p'), c(theta_M(p'))) ]
 //
-// c(p) for the sketch term: p's drawing from the precomputed view nearest the user's; the
+// c(p) for the sketch term: p's drawing from the precomputed view nearest the user's, or the
+// best match among the few nearest (Query::nearby_views: a canvas lies between precomputed
+// views, and a person's view is a few degrees off the canvas's); the
 // part-to-part terms compare drawings from the common view, averaged over its two
 // orientations (s_detail on the centre windows). Omega: the placed parts whose label is
 // adjacent to p's in p's source model M; theta_M(p'): the part of M labelled like p'.
@@ -43,6 +45,12 @@ public:
     const PartRef& part(uint32_t id) const { return parts_[id]; }
     uint32_t id_of(PartRef p) const { return first_part_[p.model] + p.part; }
     int views() const { return views_; }
+    // The views in order of their angle from `view` (itself first), the nearest kMaxNearbyViews.
+    static constexpr int kMaxNearbyViews = 16;
+    std::span<const int> nearby_views(int view) const {
+        const int k = std::min(kMaxNearbyViews, views_);
+        return {nearby_.data() + size_t(view) * size_t(k), size_t(k)};
+    }
     // Whether the part has words (database::has_words): a database still building has them
     // for its finished class groups only, and the others are never candidates.
     bool described(uint32_t id) const { return described_[id]; }
@@ -77,6 +85,7 @@ public:
 private:
     const database::Database* db_;
     int views_ = 0;
+    std::vector<int> nearby_;  // per view, nearby_views()
     std::vector<PartRef> parts_;
     std::vector<uint32_t> first_part_;
     std::vector<bool> described_;
@@ -117,6 +126,11 @@ struct Query {
     std::string label;                   // the part being sketched
     index::SparseHistogram sketch;       // the user's sketch in the sketch vocabulary
     int view = 0;                        // the precomputed view nearest the user's
+    // The sketch term is the sketch's best match over this many precomputed views nearest
+    // `view` (1 to kMaxNearbyViews, at most the database's views; 1: that view alone, the paper as
+    // written). Three was chosen
+    // by part recall on a training draw of sketches (docs/evaluation-results.md).
+    int nearby_views = 3;
     std::vector<PartRef> placed;         // parts already in the design
     double lambda1 = 0.5, lambda2 = 0.5;
     size_t top = 10;

@@ -1,6 +1,7 @@
 #include "engine/retrieval/whole_object.h"
 
 #include <algorithm>
+#include <functional>
 
 #include "engine/contours/view_sphere.h"
 #include "engine/retrieval/whole_object_cache.h"
@@ -63,15 +64,38 @@ const std::vector<index::SparseHistogram>& WholeObjectIndex::view_histograms(int
     return by_view_.emplace(view, std::move(out)).first->second;
 }
 
+const std::vector<double>& WholeObjectIndex::hubness(int view) const {
+    auto it = hubness_.find(view);
+    if (it != hubness_.end()) return it->second;
+    const std::vector<index::SparseHistogram>& h = view_histograms(view);
+    const database::Database& db = index_->db();
+    std::vector<double> out(db.models.size(), 0.0);
+#pragma omp parallel for schedule(dynamic, 4)
+    for (long long i = 0; i < (long long)db.models.size(); ++i) {
+        const uint32_t m = uint32_t(i);
+        std::vector<double> cosines;
+        for (uint32_t o = 0; o < db.models.size(); ++o)
+            if (o != m && database::class_group(db.models[o].object_class) == database::class_group(db.models[m].object_class))
+                cosines.push_back(index::cosine_similarity(h[m], h[o]));
+        const size_t k = std::min(cosines.size(), size_t(kHubNeighbours));
+        std::partial_sort(cosines.begin(), cosines.begin() + std::ptrdiff_t(k), cosines.end(), std::greater<>());
+        double sum = 0.0;
+        for (size_t j = 0; j < k; ++j) sum += cosines[j];
+        out[m] = k ? sum / double(k) : 0.0;
+    }
+    return hubness_.emplace(view, std::move(out)).first->second;
+}
+
 std::vector<ModelMatch> WholeObjectIndex::rank(database::ObjectClass c, const index::SparseHistogram& sketch, int view, size_t top) const {
     if (view < 0 || view >= index_->views())
         throw std::invalid_argument("view " + std::to_string(view) + " is outside the database's " + std::to_string(index_->views()) + " views");
     const std::vector<index::SparseHistogram>& h = view_histograms(view);
+    const std::vector<double>* hubs = hub_weight != 0.0 ? &hubness(view) : nullptr;
     const database::Database& db = index_->db();
     std::vector<ModelMatch> out;
     for (uint32_t m = 0; m < db.models.size(); ++m)
         if (database::class_group(db.models[m].object_class) == database::class_group(c))
-            out.push_back({m, index::cosine_similarity(sketch, h[m])});
+            out.push_back({m, index::cosine_similarity(sketch, h[m]) - (hubs ? hub_weight * (*hubs)[m] : 0.0)});
     std::sort(out.begin(), out.end(), [](const ModelMatch& a, const ModelMatch& b) { return a.score != b.score ? a.score > b.score : a.model < b.model; });
     if (out.size() > top) out.resize(top);
     return out;

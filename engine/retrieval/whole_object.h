@@ -19,7 +19,7 @@ namespace s2d::retrieval {
 
 struct ModelMatch {
     uint32_t model = 0;
-    double score = 0.0;  // s(c_user, c(M)), the sketch term's cosine
+    double score = 0.0;  // s(c_user, c(M)), the sketch term's cosine, less hub_weight * hubness
 };
 
 class WholeObjectIndex {
@@ -30,6 +30,16 @@ public:
     std::vector<ModelMatch> rank(database::ObjectClass c, const index::SparseHistogram& sketch, int view, size_t top) const;
     // The whole-model histograms of one view (built on first use).
     const std::vector<index::SparseHistogram>& view_histograms(int view) const;
+    // How much of a hub each model's drawing is in one view: the mean of its kHubNeighbours best
+    // cosines with the other models of its class group (built on first use). A drawing whose
+    // words are common in everything (a table's few long lines) is near to any sketch and
+    // would top every list; rank() takes hub_weight times this off its cosine (the
+    // cross-domain similarity local scaling of Conneau et al. 2018, on the database side
+    // only, as the sketch's own term does not change its ranking). The weight was chosen on
+    // the shared Quick, Draw! sample (docs/evaluation-results.md); 0 is the plain cosine.
+    static constexpr int kHubNeighbours = 10;
+    const std::vector<double>& hubness(int view) const;
+    double hub_weight = 0.5;
     // Views whose words came from the cache folder, and the problems met with it (a damaged
     // file drawn again, a folder that cannot be written), for the caller to report.
     int views_from_cache() const { return views_from_cache_; }
@@ -45,6 +55,7 @@ private:
     mutable std::vector<std::string> cache_problems_;
     SketchEncoder encoder_;
     mutable std::map<int, std::vector<index::SparseHistogram>> by_view_;
+    mutable std::map<int, std::vector<double>> hubness_;
 };
 
 }  // namespace s2d::retrieval

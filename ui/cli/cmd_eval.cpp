@@ -56,12 +56,14 @@ std::string recall_section(const retrieval::RetrievalIndex& ix, const evaluation
     char took[200];
     std::snprintf(took, sizeof took, "(%d sketches showed no line and were left out; %d parts had no other model of their class; %.0f s.)\n\n",
                   no_line, r.without_context_model, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    char setup[320];
+    char setup[480];
     std::snprintf(setup, sizeof setup,
-                  "Up to %d parts per class, each sketched from %d views between %.0f and %.0f degrees of elevation at every noise "
-                  "level; the rank of the sketched part itself among the candidates of its label, without context and with the "
-                  "other parts of the most alike model placed (lambda %.1f, %.1f; that model held out):\n\n",
-                  p.parts_per_class, p.views_per_part, double(p.min_elevation_deg), double(p.max_elevation_deg), p.lambda1, p.lambda2);
+                  "Up to %d parts per class, each sketched on %d canvases %s between %.0f and %.0f degrees of elevation at every "
+                  "noise level; the sketch term the best of the %d nearest views; the rank of the sketched part itself among the "
+                  "candidates of its label, without context and with the other parts of the most alike model placed (lambda %.1f, "
+                  "%.1f; that model held out):\n\n",
+                  p.parts_per_class, p.views_per_part, p.canvas_at_views ? "at the precomputed views" : "looking from anywhere",
+                  double(p.min_elevation_deg), double(p.max_elevation_deg), p.nearby_views, p.lambda1, p.lambda2);
     return "## Part recall\n\n" + std::string(setup) + table + "\n(95% bootstrap intervals; * where the gain's excludes zero.)\n\n" +
            "![recall against noise](recall.png)\n\n![what the sketch term compares](recall-sketches.png)\n\n(Two sketches of each class near noise 1: the sketch, its part's drawing from the query view, the first candidate's.)\n\n" + took;
 }
@@ -220,6 +222,10 @@ void add_eval_command(CLI::App& app, Action& action) {
     cmd->add_option("--recall-views", o->recall_params.views_per_part, "views each part is sketched from for part recall")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    cmd->add_option("--recall-nearby-views", o->recall_params.nearby_views, "part recall: the sketch term's best over this many nearest views")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 16));
+    cmd->add_flag("--recall-at-views", o->recall_params.canvas_at_views, "part recall: canvases at the precomputed views (the lattice's spacing taken out)");
     cmd->add_option("--recall-noise", o->recall_params.levels, "noise levels for part recall")
         ->delimiter(',')
         ->check(CLI::Range(0.0f, 4.0f));
