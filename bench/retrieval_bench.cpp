@@ -2,7 +2,8 @@
 // a sketch's thinning, GALF, word assignment and TF-IDF, then Eq. 1 over the reduced search
 // space, on a generated database the benchmark builds (seeded; --benchmark_filter as usual).
 // Settings: 150 models, 32 views, 600 words: the reduced evaluation database of
-// docs/evaluation-results.md.
+// docs/evaluation-results.md. Each case once with the sketch matched in the nearest view
+// alone and once as the best of the 3 nearest.
 #include <benchmark/benchmark.h>
 
 #include "database/default_database.h"
@@ -69,6 +70,7 @@ void BM_retrieve_part(benchmark::State& state, bool with_context) {
         q.label = "back";
         q.view = 5;
         q.sketch = f.index->histogram(index::Term::Sketch, std::vector<uint16_t>(words.begin(), words.end()));
+        q.nearby_views = int(state.range(0));
         if (with_context) q.placed = f.placed;
         benchmark::DoNotOptimize(retrieval::retrieve(*f.index, q).data());
     }
@@ -77,6 +79,8 @@ void BM_retrieve_part(benchmark::State& state, bool with_context) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_retrieve_part, sketch_only, false)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_retrieve_part, with_seat_and_legs, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+// The argument: how many views nearest the query's the sketch term takes the best of (1: the
+// nearest alone; 3: the default).
+BENCHMARK_CAPTURE(BM_retrieve_part, sketch_only, false)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_retrieve_part, with_seat_and_legs, true)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -77,6 +77,7 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
             q.object_class = t.object_class;
             q.label = label;
             q.view = view;
+            q.nearby_views = p.nearby_views;
             q.sketch = encoder.encode(sketch);
             q.placed = placed;
             q.scoring = p.scoring;

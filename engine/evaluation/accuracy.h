@@ -27,6 +27,7 @@ struct AccuracyParams {
     int needed = 3;
     HumanSketchParams sketch;  // the clicks experiment's sketch model (rebuild.h)
     retrieval::ContextScoring scoring;
+    int nearby_views = retrieval::Query{}.nearby_views;
     uint64_t seed = 1;
 };
 

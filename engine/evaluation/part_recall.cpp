@@ -92,7 +92,9 @@ std::vector<RecallQuery> draw_queries(const retrieval::RetrievalIndex& ix, const
         if (ix.described(id)) by_class[db.models[ix.part(id).model].object_class].push_back(ix.part(id));
     std::mt19937_64 rng(p.seed);
     std::map<uint32_t, int> context_of;
-    const RebuildParams acceptance;
+    // The clicks experiment's acceptance, its D2 tolerance calibrated as there on real data.
+    RebuildParams acceptance;
+    acceptance.d2_tolerance = calibrate_acceptance(db, acceptance).d2_tolerance;
     auto stand_ins = [&](const retrieval::PartRef& part) {
         const database::Model& m = db.models[part.model];
         int n = 0;

@@ -58,7 +58,7 @@ struct RecallQuery {
     int rank_alone = 0, rank_in_context = 0;
     retrieval::PartRef first_alone;  // the first candidate without context (held-out model skipped)
     // Parts of other models the clicks experiment's user would accept in its place
-    // (rebuild.h close_enough, its default tolerances): how many near twins it has.
+    // (rebuild.h close_enough, its tolerances calibrated as there): how many near twins it has.
     int stand_ins = 0;
 };
 

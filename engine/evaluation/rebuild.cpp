@@ -62,6 +62,7 @@ DesignRun rebuild_once(const retrieval::RetrievalIndex& ix, const RebuildParams&
     DesignRun run{target, trial, 0, 0, 0, 0};
     session::SessionOptions options;
     options.scoring = p.scoring;
+    options.nearby_views = p.nearby_views;
     session::Session s(ix, options);
     s.apply({{"op", "class"}, {"class", database::class_name(t.object_class)}});
     s.apply({{"op", "view"}, {"azimuth", p.azimuth}, {"elevation", p.elevation}});

@@ -44,6 +44,7 @@ struct RebuildParams {
     float calibrated_pass_fraction = 0.2f;
     bool take_suggestions = true;
     retrieval::ContextScoring scoring;  // the reading of Eq. 1's context terms the sessions use
+    int nearby_views = retrieval::Query{}.nearby_views;  // the sessions' sketch term: best of this many views
     float azimuth = 30.0f, elevation = 20.0f;
     uint64_t seed = 1;
     int bootstrap_resamples = 2000;

@@ -126,6 +126,7 @@ std::vector<retrieval::Candidate> Session::compute_candidates(const SessionState
     q.sketch = encoder_->encode(s.sketch);
     contours::ViewSphere sphere(index_->views());
     q.view = sphere.nearest(canvas_of(s).frame.toward_camera);
+    q.nearby_views = options_.nearby_views;
     q.placed = placed_parts(s);
     q.lambda1 = s.lambda1;
     q.lambda2 = s.lambda2;

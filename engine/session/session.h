@@ -40,6 +40,7 @@ struct SessionOptions {
     assembly::AssemblyParams assembly;
     int suggestions = 5;
     retrieval::ContextScoring scoring;  // how Eq. 1's context terms are read (retrieval.h)
+    int nearby_views = retrieval::Query{}.nearby_views;  // views the sketch term takes the best of
     std::filesystem::path autosave;  // written after every change when not empty
     // Leave the candidates to the caller (the studio retrieves off its UI thread): steps mark
     // the state retrieval_pending instead, and offer_candidates() fills it in.

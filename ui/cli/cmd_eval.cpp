@@ -87,7 +87,8 @@ int run(const EvalOptions& o) {
     retrieval::RetrievalIndex ix(db);
     const bool within = o.rebuild.scoring.detail == retrieval::DetailTerm::WithinCategory;
     const std::string scoring = std::string("Context terms: detail ") + (within ? "within one category" : "as written") +
-                                (o.rebuild.scoring.neutral_empty_context ? ", empty Omega neutral" : ", empty Omega 0") + ".\n\n";
+                                (o.rebuild.scoring.neutral_empty_context ? ", empty Omega neutral" : ", empty Omega 0") +
+                                "; sketch term: the best of the " + std::to_string(o.rebuild.nearby_views) + " nearest views.\n\n";
     std::string report = "# s2d evaluation\n\nDatabase: `" + o.database + "` (" + std::to_string(db.models.size()) + " models, " +
                          std::to_string(db.views->params.views) + " views, " + std::to_string(db.views->vocabularies[0].size()) +
                          " words).\n\n" + scoring;
@@ -222,8 +223,10 @@ void add_eval_command(CLI::App& app, Action& action) {
     cmd->add_option("--recall-views", o->recall_params.views_per_part, "views each part is sketched from for part recall")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--recall-nearby-views", o->recall_params.nearby_views, "part recall: the sketch term's best over this many nearest views")
-        ->capture_default_str()
+    cmd->add_option_function<int>(
+           "--nearby-views",
+           [o](int k) { o->accuracy.nearby_views = o->rebuild.nearby_views = o->recall_params.nearby_views = k; },
+           "the sketch term is the best match over this many precomputed views nearest the canvas (default 3; 1: the nearest alone)")
         ->check(CLI::Range(1, 16));
     cmd->add_flag("--recall-at-views", o->recall_params.canvas_at_views, "part recall: canvases at the precomputed views (the lattice's spacing taken out)");
     cmd->add_option("--recall-noise", o->recall_params.levels, "noise levels for part recall")
