@@ -1,4 +1,4 @@
-// Retrieval at scale (issue 17): for each database given, its file size, its load time (the file
+// Retrieval at scale: for each database given, its file size, its load time (the file
 // read, then the retrieval index: TF-IDF histograms and inverted indexes), the memory that takes,
 // and the time of one part retrieval as the studio does it: a simulated human sketch of a chair
 // back encoded by the database's own describe pipeline (normalising, thinning, GALF, word
@@ -145,7 +145,7 @@ void write_plot(const std::string& path, const std::vector<Row>& rows) {
     image::Image8 im(left + 2 * (panel_w + gap), top + panel_h + 80, 3, 255);
     const uint8_t ink[3] = {40, 40, 40}, grid[3] = {215, 215, 215}, blue[3] = {40, 90, 200}, red[3] = {200, 60, 40},
                   green[3] = {40, 150, 80}, target[3] = {200, 110, 110};
-    image::draw_text(im, left, 10, "retrieval at scale (2 cores; see README)", 2, ink);
+    image::draw_text(im, left, 10, "retrieval at scale (2 cores; docs/distributed-builds.md)", 2, ink);
     double x_lo = 1e9, x_hi = 0;
     for (const Row& r : rows) x_lo = std::min(x_lo, double(r.models)), x_hi = std::max(x_hi, double(r.models));
     x_lo = std::max(1.0, x_lo / 1.3), x_hi = std::max(x_lo * 2, x_hi * 1.3);

@@ -24,7 +24,7 @@ case "$kind" in
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=23:strict_string_checks=1:detect_stack_use_after_return=1"
     export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
-    # What is left out, to keep CI's run within its time (README, "What runs under which
+    # What is left out, to keep CI's run within its time (docs/testing.md, "What runs under which
     # sanitizer"): the speed benchmark (cli.bench_quick: kernels the unit tests run here too),
     # the determinism check (cli.reproducible_build: the same build as cli.build_generated,
     # twice) and the studio's 2,000-frame soak (studio.soak: the frames studio.session and the

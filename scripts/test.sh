@@ -11,7 +11,7 @@ if ! "$root/scripts/install-test-tools.sh"; then
 fi
 # In CI the plain tree is built without debug information: GCC makes the same code with or
 # without -g, and the line tables cost about 30% of each compile (session_test.cpp 21.8 s with
-# -g, 14.4 s without; README, "Time"). A local run keeps RelWithDebInfo's -g for gdb and perf.
+# -g, 14.4 s without; docs/testing.md, "Time"). A local run keeps RelWithDebInfo's -g for gdb and perf.
 plain_flags=(-DS2D_WERROR=ON)
 if [[ "${CI:-}" == true ]]; then
   plain_flags+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -DNDEBUG")
@@ -24,7 +24,7 @@ export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d /tmp/s2d-xdg.XXXXXX)}
 # under ASan: 142 s, 117 s. The sanitizer jobs below inherit it.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 (cd "${S2D_BUILD_DIR:-$root/build}" && ctest --output-on-failure -j "$(nproc)" --timeout 900)
-# Then the sanitizer jobs (issue 16; README, "Sanitizers and fuzzing" says what runs under which):
+# Then the sanitizer jobs (docs/testing.md says what runs under which):
 # the suite under ASan + UBSan in the clang tree that also holds the fuzz targets, each fuzz
 # target's short run (the inputs that once broke it, then 5 s of fuzzing), and the threaded tests
 # under TSan. S2D_TEST_SANITIZERS=0 leaves them out of a local run; CI always runs them.

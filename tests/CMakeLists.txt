@@ -120,7 +120,7 @@ if(EXISTS "${S2D_DATASETS_DIR}/coseg-chairs-sample")
   s2d_cli_test(info_coseg 0 "chair \\(chairs\\+tables\\): 5 models; parts:.* back 4 legs 5 seat 5.*vocabularies: sketch 64" info ${cli_out}/coseg.s2db)
   set_tests_properties(cli.info_coseg PROPERTIES DEPENDS cli.build_coseg)
 endif()
-# The sharded build through a single-node Slurm cluster the test starts (issue 17).
+# The sharded build through a single-node Slurm cluster the test starts.
 add_test(NAME slurm.sharded_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sharded_build.sh $<TARGET_FILE:s2d> ${CMAKE_SOURCE_DIR} ${cli_out}/slurm)
 set_tests_properties(slurm.sharded_build PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1200 ENVIRONMENT
                      "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
@@ -225,7 +225,7 @@ add_test(NAME studio.session COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_
 set_tests_properties(studio.session PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
                      "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 # Strokes from events, not from frames: 20 strokes sent in real time 30 ms apart while every
-# frame takes 50 ms are recorded whole (issue 15).
+# frame takes 50 ms are recorded whole.
 # A scripted studio run under Xvfb on the test database, validation layer on: the fixture's
 # input, the output folder, the exit line to expect, then any other studio options.
 function(s2d_studio_test name input out regex)
@@ -240,7 +240,7 @@ add_test(NAME studio.timed_strokes_whole COMMAND ${CMAKE_COMMAND} -DSESSION=${cl
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_timed_strokes.cmake)
 set_tests_properties(studio.timed_strokes_whole PROPERTIES DEPENDS studio.timed_strokes)
 # Replace in one action: the studio's replace button, then a candidate: one replace step,
-# replayed headlessly to the same session (issue 15).
+# replayed headlessly to the same session.
 s2d_studio_test(replace studio_replace.json studio-replace "studio: [0-9]+ frames")
 add_test(NAME studio.replace_step COMMAND ${CMAKE_COMMAND} -DSESSION=${cli_out}/studio-replace/studio-session.json -DOP=replace -DCOUNT=1
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_session_ops.cmake)
@@ -249,7 +249,7 @@ s2d_cli_test(studio_replace_replay 0 "design: 2 parts; wrote" design ${cli_out}/
 set_tests_properties(cli.studio_replace_replay PROPERTIES DEPENDS studio.replace)
 add_test(NAME studio.replace_replay_identical COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_out}/studio-replace/studio-session.json ${cli_out}/studio-replace-replay/session.json)
 set_tests_properties(studio.replace_replay_identical PROPERTIES DEPENDS cli.studio_replace_replay)
-# The soak (issue 15): ~2,000 frames of resizing, minimising, sketching, hovering, placing and
+# The soak: ~2,000 frames of resizing, minimising, sketching, hovering, placing and
 # undoing under the validation layer; every device memory block freed at exit, none piling up.
 s2d_studio_test(soak studio_soak.json studio-soak "studio: device memory back to its [0-9]+ blocks at exit" --frame-stats ${cli_out}/studio-soak/frames.json)
 # 32 s on a quiet 2-core machine; 120 s was not enough beside a build of the same size.
@@ -279,7 +279,7 @@ add_test(NAME cli.no_vulkan_driver COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DE
 set_tests_properties(cli.no_vulkan_driver PROPERTIES ENVIRONMENT
   "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;VK_DRIVER_FILES=/nonexistent/icd.json;VK_ICD_FILENAMES=/nonexistent/icd.json")
 
-# Kill trials (issue 16): s2d design and the studio killed at random steps (their autosave at
+# Kill trials: s2d design and the studio killed at random steps (their autosave at
 # most one step behind, kept and offered by the next run), and kills in the middle of the final
 # write of a session and of a database (the previous file intact). Under Xvfb for the studio.
 add_executable(kill_trials_test kill_trials_test.cpp)
@@ -290,7 +290,7 @@ add_test(NAME kill_trials COMMAND ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TA
 set_tests_properties(kill_trials PROPERTIES DEPENDS cli.build_generated TIMEOUT 1800 COST 1000 ENVIRONMENT
                      "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_BINARY=$<TARGET_FILE:s2d>;S2D_TEST_DATABASE=${cli_out}/generated.s2db;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 
-# Device faults (issue 16), injected (engine/faults/injected_faults.h): a failed allocation and a
+# Device faults, injected (engine/faults/injected_faults.h): a failed allocation and a
 # lost device end a command with the reason and what to do, never a hang; the studio retries a
 # failed swapchain rebuild, and when rebuilds keep failing or the device is lost it ends with
 # the session saved.

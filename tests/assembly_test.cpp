@@ -203,7 +203,7 @@ TEST(Assembly, SnappingDragsContactsOntoNeighboursOfAnotherModel) {
 }
 
 TEST(Assembly, ABackIsPlacedAndSnappedOnATableTopServingAsTheSeat) {
-    // Issue 15: the studio's round back floated above a table top chosen as the seat, since
+    // The studio's round back floated above a table top chosen as the seat, since
     // the back's seat neighbour was looked for by its exact label only.
     uint32_t chair = find_chair(false), table = 0;
     for (uint32_t m = 0; m < db().models.size(); ++m)

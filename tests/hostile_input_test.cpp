@@ -1,4 +1,4 @@
-// Input made to hurt (issue 16): files that announce sizes they do not have, or that are far
+// Input made to hurt: files that announce sizes they do not have, or that are far
 // larger or deeper than any real one. Each is refused with a message naming the file and what
 // is wrong, and the reader's peak memory stays bounded: the process's high-water mark grows by
 // less than 64 MiB over each case (a reader that believed the file would take gigabytes).

@@ -1,4 +1,4 @@
-// Kill trials (issue 16): `s2d design` and the studio killed (SIGKILL) at random steps, and
+// Kill trials: `s2d design` and the studio killed (SIGKILL) at random steps, and
 // killed in the middle of their final writes. After every kill:
 //   - the autosave loads, and holds the steps the run had reported as done, less one at most
 //     (a step's autosave may be the write the kill cut short);

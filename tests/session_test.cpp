@@ -486,7 +486,7 @@ TEST(Accuracy, GeometricConsistentListsWithoutGeneratorStyles) {
 namespace s2d {
 namespace {
 
-// Issue 15: after every step of the six demos, every placed part touches another one (its
+// After every step of the six demos, every placed part touches another one (its
 // nearest is within 1% of the design's diagonal); the worst case is printed.
 TEST(Session, EveryPartOfTheDemosTouchesTheDesignAfterEveryStep) {
     float worst = 0.0f;
@@ -525,7 +525,7 @@ TEST(Session, EveryPartOfTheDemosTouchesTheDesignAfterEveryStep) {
 namespace s2d {
 namespace {
 
-// Issue 15: replace in one action. The back is sketched again and another candidate replaces
+// Replace in one action. The back is sketched again and another candidate replaces
 // it where it was; one undo brings the old back (and the whole earlier state) back exactly.
 TEST(Session, ReplaceSwapsAPartInOneStepAndOneUndoBringsItBack) {
     session::Session s = chair_session();

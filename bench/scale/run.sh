@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Retrieval at scale (issue 17): generated collections of 300, 1,000, 3,000 and 10,000 models,
+# Retrieval at scale: generated collections of 300, 1,000, 3,000 and 10,000 models,
 # each built as a sharded build (s2d vocabularies on a 300-model sample, 2 shards, s2d merge,
 # the merge timed), then bench/scale_bench on all of them: file size, load time, index memory,
 # retrieval per part. 4 views per part instead of 169: a full build of 10,000 models would take

@@ -1,5 +1,5 @@
 #pragma once
-// Real people's sketches of whole objects against the database (issue 13; docs/evaluation.md):
+// Real people's sketches of whole objects against the database (docs/evaluation.md):
 // a folder with one sub-folder per class (chair, table, ..., or the names of the common sketch
 // sets: floor_lamp, "flying bird", armchair, ...), each holding s2d stroke files (.json) or
 // line drawings (.png) — a stroke file wins over a picture of the same name. Each sketch ranks

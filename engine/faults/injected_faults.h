@@ -1,6 +1,6 @@
 #pragma once
 // Faults injected on purpose, so tests can prove what happens when the disk, the process or
-// the device fails at a chosen moment (issue 16). One point is armed at a time, as "POINT" or
+// the device fails at a chosen moment. One point is armed at a time, as "POINT" or
 // "POINT:ARG" (the s2d tool arms what the environment variable S2D_INJECT_FAULT says, in
 // ui/cli/config); unarmed, every check below is a load and a compare.
 //

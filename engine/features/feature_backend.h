@@ -1,7 +1,7 @@
 #pragma once
 // Which device runs each feature stage. The engine measures both paths of each stage on the
 // device at hand (a short calibration on real line images) and picks the faster, unless told.
-// On lavapipe the CPU wins every stage (README, "Speed"); on a real GPU the measurement
+// On lavapipe the CPU wins every stage (docs/performance.md); on a real GPU the measurement
 // decides.
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
 # Reads the soak run's frame statistics (-DSTATS=...): the engine's device memory blocks at the
 # last frame are those after the warm-up (nothing piles up over ~2,000 frames of resizing,
 # sketching, hovering and placing), and the run was that long. The resident memory figures
-# are printed, not judged (README: they grow with the undo history).
+# are printed, not judged (docs/performance.md, "The studio": they grow with the undo history).
 file(READ "${STATS}" text)
 string(JSON frames GET "${text}" frames)
 string(JSON warm GET "${text}" memory device_blocks_after_warm_up)

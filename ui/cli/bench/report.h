@@ -1,5 +1,5 @@
 #pragma once
-// What `s2d bench` prints: a Markdown table (the README's speed tables are pasted from it), a
+// What `s2d bench` prints: a Markdown table (docs/performance.md's speed tables are pasted from it), a
 // summary line per stage, or JSON for scripts.
 #include <string>
 
