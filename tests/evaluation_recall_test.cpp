@@ -56,9 +56,15 @@ evaluation::RecallParams small_params() {
     return p;
 }
 
+// The experiment with small_params(), run once for the tests that read it (a run is seconds,
+// and minutes under the sanitizers).
+const evaluation::RecallResult& small_result() {
+    static const evaluation::RecallResult r = evaluation::evaluate_recall(ix(), small_params());
+    return r;
+}
+
 TEST(PartRecall, RanksAreOfThePartItselfWithTheContextModelHeldOut) {
-    const evaluation::RecallParams p = small_params();
-    const evaluation::RecallResult r = evaluation::evaluate_recall(ix(), p);
+    const evaluation::RecallResult& r = small_result();
     ASSERT_EQ(r.levels.size(), 2u);
     size_t found = 0, queries = 0;
     for (const evaluation::RecallLevel& level : r.levels)
@@ -97,8 +103,7 @@ TEST(PartRecall, ExactTracesFindTheirPartAndRoughSketchesLessOften) {
     // left: near twins in the generated families, and the trace's own pixels). From canvases
     // between the views it is not a trace of any drawing the database holds.
     EXPECT_GT(exact, 0.8);
-    p.canvas_at_views = false;
-    const evaluation::RecallResult between = evaluation::evaluate_recall(ix(), p);
+    const evaluation::RecallResult& between = small_result();  // canvases between the views
     double rr_between = 0.0;
     for (const evaluation::RecallQuery& q : between.levels[0].queries) rr_between += q.rank_alone > 0 ? 1.0 / q.rank_alone : 0.0;
     EXPECT_LT(rr_between / double(between.levels[0].queries.size()), exact);
@@ -118,7 +123,8 @@ TEST(PartRecall, ExactTracesFindTheirPartAndRoughSketchesLessOften) {
 }
 
 TEST(PartRecall, TheSameOnOneThreadAsOnSeveral) {
-    const evaluation::RecallParams p = small_params();
+    evaluation::RecallParams p = small_params();
+    p.parts_per_class = 3;
     const int threads = omp_get_max_threads();
     omp_set_num_threads(1);
     const evaluation::RecallResult one = evaluation::evaluate_recall(ix(), p);
@@ -136,10 +142,9 @@ TEST(PartRecall, TheSameOnOneThreadAsOnSeveral) {
 }
 
 TEST(PartRecall, GalleryShowsThreeDrawingsPerSketch) {
-    evaluation::RecallParams p = small_params();
-    p.levels = {1.0f};
-    const evaluation::RecallResult r = evaluation::evaluate_recall(ix(), p);
-    const image::Image8 g = evaluation::recall_gallery(ix(), r, p, 0, 1);
+    const evaluation::RecallParams p = small_params();
+    const evaluation::RecallResult& r = small_result();
+    const image::Image8 g = evaluation::recall_gallery(ix(), r, p, 1, 1);
     EXPECT_EQ(g.width, 3 * 160);
     EXPECT_EQ(g.height, 28 + 6 * 160) << "a header and a row for each of the six classes";
     EXPECT_THROW(evaluation::recall_gallery(ix(), r, p, 3, 1), std::invalid_argument);
