@@ -105,7 +105,8 @@ s2d_cli_test(devices 0 "llvmpipe|[0-9]: " devices)
 if(EXISTS "${S2D_DATASETS_DIR}/labeled-psb")
   s2d_cli_test(build_psb 0 "wrote .*psb\\.s2db" build ${S2D_DATASETS_DIR}/labeled-psb --limit 2 --views 0 --out ${cli_out}/psb.s2db)
   s2d_cli_test(info_psb 0 "chair \\(chairs\\+tables\\): 2 models" info ${cli_out}/psb.s2db)
-  set_tests_properties(cli.info_psb PROPERTIES DEPENDS cli.build_psb)
+  set_tests_properties(cli.build_psb PROPERTIES FIXTURES_SETUP cli.build_psb)
+  set_tests_properties(cli.info_psb PROPERTIES FIXTURES_REQUIRED cli.build_psb)
 endif()
 # The sources a user has: the real COSEG sample, and a Labeled PSB folder with only Chair/ and
 # Table/ (links made here to the real category folders).
@@ -118,7 +119,8 @@ s2d_cli_test(realism_nothing_to_compare 1 "no-such-folder" realism ${cli_out}/no
 if(EXISTS "${S2D_DATASETS_DIR}/coseg-chairs-sample")
   s2d_cli_test(build_coseg 0 "coseg-chairs-sample: 5 models \\(coseg\\).*wrote .*coseg\\.s2db" build ${S2D_DATASETS_DIR}/coseg-chairs-sample --out ${cli_out}/coseg.s2db --views 12 --vocab 64)
   s2d_cli_test(info_coseg 0 "chair \\(chairs\\+tables\\): 5 models; parts:.* back 4 legs 5 seat 5.*vocabularies: sketch 64" info ${cli_out}/coseg.s2db)
-  set_tests_properties(cli.info_coseg PROPERTIES DEPENDS cli.build_coseg)
+  set_tests_properties(cli.build_coseg PROPERTIES FIXTURES_SETUP cli.build_coseg)
+  set_tests_properties(cli.info_coseg PROPERTIES FIXTURES_REQUIRED cli.build_coseg)
 endif()
 # The sharded build through a single-node Slurm cluster the test starts.
 add_test(NAME slurm.sharded_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sharded_build.sh $<TARGET_FILE:s2d> ${CMAKE_SOURCE_DIR} ${cli_out}/slurm)
@@ -139,7 +141,8 @@ if(EXISTS "${S2D_DATASETS_DIR}/labeled-psb")
   endforeach()
   s2d_cli_test(build_psb_subset 0 "psb-chair-table: 4 models \\(labeled-psb\\)" build ${psb_subset} --limit 2 --views 0 --out ${cli_out}/psb-subset.s2db)
   s2d_cli_test(info_psb_subset 0 "chair \\(chairs\\+tables\\): 2 models.*table \\(chairs\\+tables\\): 2 models" info ${cli_out}/psb-subset.s2db)
-  set_tests_properties(cli.info_psb_subset PROPERTIES DEPENDS cli.build_psb_subset)
+  set_tests_properties(cli.build_psb_subset PROPERTIES FIXTURES_SETUP cli.build_psb_subset)
+  set_tests_properties(cli.info_psb_subset PROPERTIES FIXTURES_REQUIRED cli.build_psb_subset)
   s2d_cli_test(build_psb_missing_category 1 "Airplane: no such category folder \\(present: Chair, Table\\)" build ${psb_subset} --categories Airplane --views 0 --out ${cli_out}/x.s2db)
 endif()
 s2d_cli_test(build_backend_unknown 1 "unknown feature backend 'metal' \\(auto, vulkan, cpu\\)" build ${fixtures} --backend metal --out ${cli_out}/x.s2db)
@@ -154,7 +157,8 @@ add_test(NAME layering.catches_violations COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT
 s2d_cli_test(generate 0 "generated 12 models" generate --count 12 --out ${cli_out}/generated)
 s2d_cli_test(build_generated 0 "views, features and vocabularies" build ${cli_out}/generated --views 4 --size 128 --vocab 24 --out ${cli_out}/generated.s2db)
 s2d_cli_test(info_generated 0 "vocabularies: sketch 24, detail 24, style 24 words.*matching data: XXH3 [0-9a-f]+.*build: import and analysis [0-9.]+ s \\([0-9.]+ cores\\);.*drawings for the vocabularies [0-9.]+ s.*k-means [0-9.]+ s \\([0-9.]+ cores\\); every part.s words [0-9.]+ s" info ${cli_out}/generated.s2db --sheet ${cli_out}/generated-sheet.png)
-set_tests_properties(cli.info_generated PROPERTIES DEPENDS cli.build_generated)
+set_tests_properties(cli.build_generated PROPERTIES FIXTURES_SETUP cli.build_generated)
+set_tests_properties(cli.info_generated PROPERTIES FIXTURES_REQUIRED cli.build_generated)
 s2d_cli_test(query_generated 0 " 1  chair-[0-9]+ +back +score" query ${cli_out}/generated.s2db --class chair --label back --sketch ${fixtures}/chair_back_strokes.json --view 0,10 --placed chair-0001:seat --gallery ${cli_out}/gallery.png --suggest 2)
 s2d_cli_test(query_bad_label 1 "'cushion' is no chair label" query ${cli_out}/generated.s2db --class chair --label cushion --sketch ${fixtures}/chair_back_strokes.json)
 s2d_cli_test(query_bad_view 1 "--view '10,200': expected AZIMUTH,ELEVATION" query ${cli_out}/generated.s2db --class chair --label back --sketch ${fixtures}/chair_back_strokes.json --view 10,200)
@@ -164,21 +168,23 @@ s2d_cli_test(eval_generated 0 "chairs\\+tables \\| [0-9]+ \\|.*95% CI.*\\| chair
 s2d_cli_test(query_whole 0 " 1  (chair|table)-[0-9]+ +(chair|table) +score" query ${cli_out}/generated.s2db --class chair --whole --sketch ${fixtures}/chair_back_strokes.json --view 0,10 --gallery ${cli_out}/whole.png)
 # The second run reads the first's whole-model drawings from the cache.
 s2d_cli_test(query_whole_cached 0 "whole-model drawings of view [0-9]+ read from the cache" query ${cli_out}/generated.s2db --class chair --whole --sketch ${fixtures}/chair_back_strokes.json --view 0,10)
-set_tests_properties(cli.query_whole_cached PROPERTIES DEPENDS cli.query_whole)
+set_tests_properties(cli.query_whole PROPERTIES FIXTURES_SETUP cli.query_whole)
+set_tests_properties(cli.query_whole_cached PROPERTIES FIXTURES_REQUIRED cli.query_whole)
 s2d_cli_test(query_no_label 1 "--label is needed" query ${cli_out}/generated.s2db --class chair --sketch ${fixtures}/chair_back_strokes.json)
-set_tests_properties(cli.query_whole cli.query_no_label PROPERTIES DEPENDS cli.build_generated)
+set_tests_properties(cli.query_whole cli.query_no_label PROPERTIES FIXTURES_REQUIRED cli.build_generated)
 s2d_cli_test(eval_noise_sweep 0 "\\| chair \\| 0.00 \\| 1 \\| [0-9.]+ \\| [0-9.]+ \\| [-+][0-9.]+ .*\\| chair \\| 1.50 \\| 1 \\|" eval ${cli_out}/generated.s2db --scenarios 2 --designs 1 --noise-sweep 0,1.5 --out ${cli_out}/eval-sweep)
 s2d_cli_test(eval_bad_noise 105 "--noise: Value 9 not in range" eval ${cli_out}/generated.s2db --noise 9 --out ${cli_out}/eval-bad)
 s2d_cli_test(eval_real_sketches 0 "\\| chair \\| 1 \\| [0-9.]+ \\|.*\\| table \\| 1 \\| [0-9.]+ \\|.*\\| airplane \\| 1 \\| [0-9.]+ \\|.*chairs\\+tables \\| 2 \\| [0-9.]+ \\|.*skipped: cup" eval ${cli_out}/generated.s2db --scenarios 2 --designs 1 --sketches ${fixtures}/sketch-folders --out ${cli_out}/eval-real)
 s2d_cli_test(eval_real_sketches_bad_view 1 "--sketch-view 'up': expected AZIMUTH,ELEVATION" eval ${cli_out}/generated.s2db --scenarios 2 --designs 1 --sketches ${fixtures}/sketch-folders --sketch-view up --out ${cli_out}/eval-real-bad)
 s2d_cli_test(eval_recall 0 "part recall:.*\\| chair \\| 0.0 \\| [0-9]+ \\| [0-9]+ \\| [0-9.]+ \\([0-9.]+-[0-9.]+\\) \\|.*\\| lamp \\| 1.0 \\|.*wrote" eval ${cli_out}/generated.s2db --recall-only --recall-parts 3 --recall-noise 0,1 --out ${cli_out}/eval-recall)
 s2d_cli_test(eval_recall_bad_noise 105 "--recall-noise: Value 7 not in range" eval ${cli_out}/generated.s2db --recall-only --recall-noise 0,7 --out ${cli_out}/eval-recall-bad)
-set_tests_properties(cli.eval_generated cli.eval_noise_sweep cli.eval_bad_noise cli.eval_recall cli.eval_recall_bad_noise cli.eval_real_sketches cli.eval_real_sketches_bad_view PROPERTIES DEPENDS cli.build_generated)
-set_tests_properties(cli.query_generated cli.query_bad_label cli.query_bad_view cli.query_bad_placed cli.query_empty_sketch PROPERTIES DEPENDS cli.build_generated)
-set_tests_properties(cli.build_generated PROPERTIES DEPENDS cli.generate)
+set_tests_properties(cli.eval_generated cli.eval_noise_sweep cli.eval_bad_noise cli.eval_recall cli.eval_recall_bad_noise cli.eval_real_sketches cli.eval_real_sketches_bad_view PROPERTIES FIXTURES_REQUIRED cli.build_generated)
+set_tests_properties(cli.query_generated cli.query_bad_label cli.query_bad_view cli.query_bad_placed cli.query_empty_sketch PROPERTIES FIXTURES_REQUIRED cli.build_generated)
+set_tests_properties(cli.generate PROPERTIES FIXTURES_SETUP cli.generate)
+set_tests_properties(cli.build_generated PROPERTIES FIXTURES_REQUIRED cli.generate)
 add_test(NAME cli.reproducible_build COMMAND ${CMAKE_COMMAND} "-DS2D=$<TARGET_FILE:s2d>" "-DSOURCE=${cli_out}/generated"
          "-DOUT=${cli_out}/reproducible" -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/reproducible_build.cmake")
-set_tests_properties(cli.reproducible_build PROPERTIES DEPENDS cli.generate ENVIRONMENT
+set_tests_properties(cli.reproducible_build PROPERTIES FIXTURES_REQUIRED cli.generate ENVIRONMENT
                      "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 s2d_cli_test(generate_unwritable 1 "cannot create output folder" generate --count 6 --out /proc/s2d-not-here)
 s2d_cli_test(features_unwritable 1 "cannot create output folder" features ${fixtures}/chair_back_strokes.json --out /proc/s2d-not-here)
@@ -206,14 +212,16 @@ s2d_cli_test(design_unwritable 1 "cannot create output folder" design ${cli_out}
 s2d_cli_test(design_two_scripts 0 "wrote .*/designs/design_script/design\\.\\{glb.*wrote .*/designs/demo-vase/design\\.\\{glb" design ${cli_out}/generated.s2db
              --script ${fixtures}/design_script.json --script ${CMAKE_SOURCE_DIR}/ui/demos/demo-vase.json --out ${cli_out}/designs --no-pictures)
 set_tests_properties(cli.design_script cli.design_not_a_script cli.design_bad_step cli.design_two_scripts cli.design_vulkan_pictures cli.design_bad_renderer
-                     PROPERTIES DEPENDS cli.build_generated)
-set_tests_properties(cli.design_replay PROPERTIES DEPENDS cli.design_script)
-set_tests_properties(cli.design_replay_identical PROPERTIES DEPENDS cli.design_replay)
+                     PROPERTIES FIXTURES_REQUIRED cli.build_generated)
+set_tests_properties(cli.design_script PROPERTIES FIXTURES_SETUP cli.design_script)
+set_tests_properties(cli.design_replay PROPERTIES FIXTURES_REQUIRED cli.design_script)
+set_tests_properties(cli.design_replay PROPERTIES FIXTURES_SETUP cli.design_replay)
+set_tests_properties(cli.design_replay_identical PROPERTIES FIXTURES_REQUIRED cli.design_replay)
 # The exported glTF files against the Khronos glTF Validator (installed by scripts/install-test-tools.sh).
 set(S2D_GLTF_VALIDATOR_DIR "${CMAKE_SOURCE_DIR}/.cache/gltf-validator" CACHE PATH "where npm installed gltf-validator")
 add_test(NAME gltf_validator COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_gltf.sh" ${cli_out}/design/chair.glb ${cli_out}/design/chair.gltf
                                      ${cli_out}/design/design.glb)
-set_tests_properties(gltf_validator PROPERTIES DEPENDS cli.design_script SKIP_RETURN_CODE 77
+set_tests_properties(gltf_validator PROPERTIES FIXTURES_REQUIRED cli.design_script SKIP_RETURN_CODE 77
                      ENVIRONMENT "S2D_GLTF_VALIDATOR_DIR=${S2D_GLTF_VALIDATOR_DIR}")
 # The studio in a real window under Xvfb, validation layer on: a scripted session
 # (tests/fixtures/studio_input.json) with screenshots, exports and the session file; then its
@@ -222,7 +230,7 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME studio.session COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_REGEX=studio: [0-9]+ frames, median [0-9.]+ ms, [1-9][0-9]* swapchain rebuilds"
          "-DCOMMAND=${XVFB_RUN};-a;-s;-screen 0 1400x900x24;$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db;--input;${fixtures}/studio_input.json;--out;${cli_out}/studio;--frame-stats;${cli_out}/studio/frames.json"
          -P "${expect}")
-set_tests_properties(studio.session PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
+set_tests_properties(studio.session PROPERTIES FIXTURES_REQUIRED cli.build_generated ENVIRONMENT
                      "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 # Strokes from events, not from frames: 20 strokes sent in real time 30 ms apart while every
 # frame takes 50 ms are recorded whole.
@@ -232,41 +240,47 @@ function(s2d_studio_test name input out regex)
   add_test(NAME studio.${name} COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_REGEX=${regex}"
            "-DCOMMAND=${XVFB_RUN};-a;-s;-screen 0 1400x900x24;$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db;--input;${fixtures}/${input};--out;${cli_out}/${out};${ARGN}"
            -P "${expect}")
-  set_tests_properties(studio.${name} PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
+  set_tests_properties(studio.${name} PROPERTIES FIXTURES_REQUIRED cli.build_generated ENVIRONMENT
                        "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 endfunction()
 s2d_studio_test(timed_strokes studio_timed_strokes.json studio-timed "studio: [0-9]+ frames" --slow-frames 50)
 add_test(NAME studio.timed_strokes_whole COMMAND ${CMAKE_COMMAND} -DSESSION=${cli_out}/studio-timed/studio-session.json -DSTROKES=20 -DPOINTS=15
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_timed_strokes.cmake)
-set_tests_properties(studio.timed_strokes_whole PROPERTIES DEPENDS studio.timed_strokes)
+set_tests_properties(studio.timed_strokes PROPERTIES FIXTURES_SETUP studio.timed_strokes)
+set_tests_properties(studio.timed_strokes_whole PROPERTIES FIXTURES_REQUIRED studio.timed_strokes)
 # Replace in one action: the studio's replace button, then a candidate: one replace step,
 # replayed headlessly to the same session.
 s2d_studio_test(replace studio_replace.json studio-replace "studio: [0-9]+ frames")
 add_test(NAME studio.replace_step COMMAND ${CMAKE_COMMAND} -DSESSION=${cli_out}/studio-replace/studio-session.json -DOP=replace -DCOUNT=1
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_session_ops.cmake)
-set_tests_properties(studio.replace_step PROPERTIES DEPENDS studio.replace)
+set_tests_properties(studio.replace PROPERTIES FIXTURES_SETUP studio.replace)
+set_tests_properties(studio.replace_step PROPERTIES FIXTURES_REQUIRED studio.replace)
 s2d_cli_test(studio_replace_replay 0 "design: 2 parts; wrote" design ${cli_out}/generated.s2db --script ${cli_out}/studio-replace/studio-session.json --out ${cli_out}/studio-replace-replay --no-pictures)
-set_tests_properties(cli.studio_replace_replay PROPERTIES DEPENDS studio.replace)
+set_tests_properties(cli.studio_replace_replay PROPERTIES FIXTURES_REQUIRED studio.replace)
 add_test(NAME studio.replace_replay_identical COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_out}/studio-replace/studio-session.json ${cli_out}/studio-replace-replay/session.json)
-set_tests_properties(studio.replace_replay_identical PROPERTIES DEPENDS cli.studio_replace_replay)
+set_tests_properties(cli.studio_replace_replay PROPERTIES FIXTURES_SETUP cli.studio_replace_replay)
+set_tests_properties(studio.replace_replay_identical PROPERTIES FIXTURES_REQUIRED cli.studio_replace_replay)
 # The soak: ~2,000 frames of resizing, minimising, sketching, hovering, placing and
 # undoing under the validation layer; every device memory block freed at exit, none piling up.
 s2d_studio_test(soak studio_soak.json studio-soak "studio: device memory back to its [0-9]+ blocks at exit" --frame-stats ${cli_out}/studio-soak/frames.json)
 # 32 s on a quiet 2-core machine; 120 s was not enough beside a build of the same size.
 set_property(TEST studio.soak APPEND PROPERTY ENVIRONMENT "S2D_TEST_HANG_LIMIT=480")
 add_test(NAME studio.soak_memory COMMAND ${CMAKE_COMMAND} -DSTATS=${cli_out}/studio-soak/frames.json -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_soak.cmake)
-set_tests_properties(studio.soak_memory PROPERTIES DEPENDS studio.soak)
+set_tests_properties(studio.soak PROPERTIES FIXTURES_SETUP studio.soak)
+set_tests_properties(studio.soak_memory PROPERTIES FIXTURES_REQUIRED studio.soak)
 add_executable(studio_screenshots_test studio_screenshots_test.cpp)
 target_link_libraries(studio_screenshots_test PRIVATE s2d_test_support GTest::gtest_main)
 s2d_set_warnings(studio_screenshots_test)
 add_test(NAME studio.screenshots COMMAND studio_screenshots_test)
-set_tests_properties(studio.screenshots PROPERTIES DEPENDS studio.session ENVIRONMENT "S2D_STUDIO_OUT=${cli_out}/studio")
+set_tests_properties(studio.session PROPERTIES FIXTURES_SETUP studio.session)
+set_tests_properties(studio.screenshots PROPERTIES FIXTURES_REQUIRED studio.session ENVIRONMENT "S2D_STUDIO_OUT=${cli_out}/studio")
 s2d_cli_test(studio_replay 0 "design: [0-9]+ parts; wrote" design ${cli_out}/generated.s2db --script ${cli_out}/studio/studio-session.json --out ${cli_out}/studio-replay --no-pictures)
-set_tests_properties(cli.studio_replay PROPERTIES DEPENDS studio.session)
+set_tests_properties(cli.studio_replay PROPERTIES FIXTURES_REQUIRED studio.session)
 add_test(NAME studio.replay_identical COMMAND ${CMAKE_COMMAND} -E compare_files ${cli_out}/studio/studio-session.json ${cli_out}/studio-replay/session.json)
-set_tests_properties(studio.replay_identical PROPERTIES DEPENDS cli.studio_replay)
+set_tests_properties(cli.studio_replay PROPERTIES FIXTURES_SETUP cli.studio_replay)
+set_tests_properties(studio.replay_identical PROPERTIES FIXTURES_REQUIRED cli.studio_replay)
 add_test(NAME studio.gltf_validator COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_gltf.sh" ${cli_out}/studio/studio-design.glb ${cli_out}/studio/studio-design.gltf)
-set_tests_properties(studio.gltf_validator PROPERTIES DEPENDS studio.session SKIP_RETURN_CODE 77 ENVIRONMENT "S2D_GLTF_VALIDATOR_DIR=${S2D_GLTF_VALIDATOR_DIR}")
+set_tests_properties(studio.gltf_validator PROPERTIES FIXTURES_REQUIRED studio.session SKIP_RETURN_CODE 77 ENVIRONMENT "S2D_GLTF_VALIDATOR_DIR=${S2D_GLTF_VALIDATOR_DIR}")
 add_test(NAME cli.studio_no_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
          ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=no display.*s2d design default --script" "-DCOMMAND=$<TARGET_FILE:s2d>;studio;${cli_out}/generated.s2db" -P "${expect}")
 # s2d bench: every stage ran on both paths (a rate in both columns) and the JSON was written.
@@ -288,7 +302,7 @@ target_link_libraries(kill_trials_test PRIVATE s2d_test_support GTest::gtest_mai
 target_compile_definitions(kill_trials_test PRIVATE S2D_FIXTURES_DIR="${fixtures}")
 s2d_set_warnings(kill_trials_test)
 add_test(NAME kill_trials COMMAND ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:kill_trials_test>)
-set_tests_properties(kill_trials PROPERTIES DEPENDS cli.build_generated TIMEOUT 1800 COST 1000 ENVIRONMENT
+set_tests_properties(kill_trials PROPERTIES FIXTURES_REQUIRED cli.build_generated TIMEOUT 1800 COST 1000 ENVIRONMENT
                      "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_BINARY=$<TARGET_FILE:s2d>;S2D_TEST_DATABASE=${cli_out}/generated.s2db;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache")
 
 # Device faults, injected (engine/faults/injected_faults.h): a failed allocation and a
@@ -298,7 +312,7 @@ set_tests_properties(kill_trials PROPERTIES DEPENDS cli.build_generated TIMEOUT 
 function(s2d_fault_test name fault expected_exit regex)
   add_test(NAME fault.${name} COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=${expected_exit} "-DEXPECT_REGEX=${regex}"
            "-DCOMMAND=${ARGN}" -P "${expect}")
-  set_tests_properties(fault.${name} PROPERTIES DEPENDS cli.build_generated ENVIRONMENT
+  set_tests_properties(fault.${name} PROPERTIES FIXTURES_REQUIRED cli.build_generated ENVIRONMENT
                        "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;S2D_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/cli-cache;S2D_INJECT_FAULT=${fault}")
 endfunction()
 set(studio_run ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:s2d> studio ${cli_out}/generated.s2db --input ${fixtures}/studio_input.json)

@@ -109,7 +109,9 @@ TEST(ImportPsb, ArmrestsAndWingsAreSymmetricPairsAboutTheGlobalPlane) {
 TEST(ImportPsb, AirplanesShareOneFrame) {
     REQUIRE_DATASETS();
     database::ImportOptions options;
-    for (const Model& m : database::import_source({.path = psb(), .categories = {"Airplane"}, .limit = 6}, {}, options.analysis).models) {
+    const std::vector<Model> planes = database::import_source({.path = psb(), .categories = {"Airplane"}, .limit = 6}, {}, options.analysis).models;
+    ASSERT_EQ(planes.size(), 6u) << "the loop below checks something";
+    for (const Model& m : planes) {
         glm::vec3 body = label_centroid(m, "fuselage");
         // The fuselage runs along z, the tail behind (toward -z) and the fin above.
         const database::Part& fuselage = m.parts[size_t(m.parts_labelled("fuselage")[0])];
@@ -125,7 +127,9 @@ TEST(ImportPsb, AirplanesShareOneFrame) {
 TEST(ImportPsb, TablesAreUpright) {
     REQUIRE_DATASETS();
     database::ImportOptions options;
-    for (const Model& m : database::import_source({.path = psb(), .categories = {"Table"}}, {}, options.analysis).models) {
+    const std::vector<Model> tables = database::import_source({.path = psb(), .categories = {"Table"}}, {}, options.analysis).models;
+    ASSERT_GE(tables.size(), 10u) << "the loop below checks something";
+    for (const Model& m : tables) {
         EXPECT_LT(label_centroid(m, "legs").y, label_centroid(m, "top").y) << m.name;
     }
 }

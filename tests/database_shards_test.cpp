@@ -199,7 +199,8 @@ TEST(Shards, AVocabularySetFileIsCheckedAndASingleVocabularyToldApart) {
     io::write_file_atomically(s.dir / "damaged.s2dv", bytes);
     std::string e = error_of([&] { database::read_vocabulary_set(s.dir / "damaged.s2dv"); });
     EXPECT_NE(e.find("damaged.s2dv"), std::string::npos) << e;
-    EXPECT_NE(e.find("damaged"), std::string::npos) << e;
+    // The reason, not the file's name again: a section's checksum (the flipped byte is near the end).
+    EXPECT_NE(e.find("is damaged (checksum mismatch)"), std::string::npos) << e;
     // A meta section whose "format" is a number: refused naming the file, not nlohmann's error.
     io::SectionFile odd = io::SectionFile::read(s.dir / "V.s2dv", "S2VS", database::kVocabularySetFormatVersion);
     const std::string meta = R"({"format": 3})";

@@ -9,7 +9,10 @@
 #include "engine/contours/contour_cpu.h"
 #include "engine/contours/view_sphere.h"
 #include "engine/features/normalize.h"
+#include "engine/evaluation/human_sketch.h"
 #include "engine/retrieval/retrieval.h"
+#include "engine/retrieval/sketch_encoder.h"
+#include "engine/session/session_state.h"
 #include "engine/retrieval/whole_object.h"
 #include "engine/retrieval/whole_object_cache.h"
 #include "engine/io/atomic_file.h"
@@ -215,20 +218,39 @@ TEST(Retrieval, NearbyViewsAreByAngleAndTheSketchTermIsTheirBest) {
     EXPECT_EQ(retrieval::score_candidate(ix(), q, ix().id_of(back)).sketch_term, best);
 }
 
-TEST(Retrieval, APartsOwnDrawingRanksItFirstFromEveryView) {
-    for (int k = 0; k < 3; ++k) {
-        PartRef back = find(database::ObjectClass::Chair, "back", k);
+// A trace of a part's drawing, as strokes on a canvas at a precomputed view, goes through the
+// whole online path (strokes, normalisation, thinning, GALF, words, TF-IDF) and finds its part:
+// not a self-query, whose cosine is 1 by construction.
+TEST(Retrieval, ATraceOfAPartsDrawingFindsItFromEveryView) {
+    const retrieval::SketchEncoder encoder(ix());
+    const contours::ViewSphere sphere(ix().views());
+    int queries = 0, first = 0, top3 = 0;
+    for (int k = 0; k < 4; ++k) {
+        const PartRef back = find(database::ObjectClass::Chair, "back", k);
         for (int view = 0; view < ix().views(); ++view) {
+            assembly::CanvasView canvas;
+            canvas.frame = sphere[view];
+            canvas.size = session::kCanvasSize;
+            evaluation::HumanSketchParams trace;
+            trace.level = 0.0f;
+            const features::Sketch sketch = evaluation::human_sketch(db().models[back.model].parts[back.part].mesh, canvas, trace, 7);
+            if (sketch.strokes.empty()) continue;
             retrieval::Query q = back_query(back, view, {});
-            std::vector<retrieval::Candidate> r = retrieval::retrieve(ix(), q);
-            ASSERT_FALSE(r.empty());
-            // Identical drawings tie at 1; the part is among the best, and it scores 1.
-            EXPECT_NEAR(r[0].score, 1.0, 1e-9);
-            bool found = false;
-            for (const auto& c : r) found |= c.part == back && std::abs(c.score - 1.0) < 1e-9;
-            EXPECT_TRUE(found) << "back " << k << " view " << view;
+            q.sketch = encoder.encode(sketch);
+            q.nearby_views = 1;
+            const std::vector<retrieval::Candidate> r = retrieval::retrieve(ix(), q);
+            int rank = 0;
+            for (size_t i = 0; i < r.size() && !rank; ++i)
+                if (r[i].part == back) rank = int(i) + 1;
+            ++queries;
+            first += rank == 1;
+            top3 += rank >= 1 && rank <= 3;
+            EXPECT_LT(r.empty() ? 0.0 : r[0].score, 1.0) << "a trace is not the stored drawing";
         }
     }
+    ASSERT_GT(queries, 16);
+    EXPECT_GE(top3, queries * 9 / 10) << first << " first, " << top3 << " in the top 3 of " << queries;
+    EXPECT_GE(first, queries / 2) << first << " first of " << queries;
 }
 
 TEST(Retrieval, CandidatesAreOfACompatibleLabelInTheClassGroup) {

@@ -390,7 +390,13 @@ TEST(Rebuild, HumanSketchesAreRougherThanTracesAndKeepTheOutline) {
     features::Sketch c = evaluation::human_sketch(back.mesh, canvas, rough, 5);
     ASSERT_FALSE(a.strokes.empty());
     ASSERT_FALSE(b.strokes.empty());
-    EXPECT_EQ(b.strokes.size(), c.strokes.size()) << "the same seed, the same sketch";
+    ASSERT_EQ(b.strokes.size(), c.strokes.size()) << "the same seed, the same sketch";
+    for (size_t i = 0; i < b.strokes.size(); ++i) EXPECT_EQ(b.strokes[i].points, c.strokes[i].points) << "stroke " << i;
+    // Another seed, another sketch.
+    const features::Sketch d = evaluation::human_sketch(back.mesh, canvas, rough, 6);
+    bool differs = d.strokes.size() != b.strokes.size();
+    for (size_t i = 0; !differs && i < b.strokes.size(); ++i) differs = d.strokes[i].points != b.strokes[i].points;
+    EXPECT_TRUE(differs) << "seed 6 drew seed 5's sketch";
     EXPECT_LE(b.strokes.size(), a.strokes.size()) << "fewer, longer strokes";
     // The rough sketch still spans the part: its box within 15% of the drawing's.
     auto box = [](const features::Sketch& s) {
