@@ -510,15 +510,16 @@ TEST_F(FeaturesGpu, DescriberOnVulkanGivesTheCpuWords) {
         on_gpu.choice.thin.on_gpu = on_gpu.choice.gabor.on_gpu = on_gpu.choice.assign.on_gpu = true;
         features::Describer gpu(params, &vocabularies, on_gpu);
         std::vector<features::Words> b = gpu.words(index::Term::Sketch, drawings);
+        // Which path ran: the Describer fuses only where the device has shaderFloat64.
+        const char* path = !fuse ? "staged" : context().has_float64() ? "fused" : "staged (fused asked; no shaderFloat64)";
         ASSERT_EQ(a.size(), b.size());
         size_t words = 0, differ = 0;
         for (size_t i = 0; i < a.size(); ++i) {
-            ASSERT_EQ(a[i].size(), b[i].size()) << "drawing " << i << (fuse ? " (fused)" : " (staged)");  // the same keypoints kept
+            ASSERT_EQ(a[i].size(), b[i].size()) << "drawing " << i << " (" << path << ")";  // the same keypoints kept
             for (size_t k = 0; k < a[i].size(); ++k) differ += a[i][k] != b[i][k];
             words += a[i].size();
         }
-        std::printf("%zu drawings, %zu words: %zu differ between the Vulkan (%s) and CPU paths\n", a.size(), words, differ,
-                    fuse ? "fused" : "staged");
+        std::printf("%zu drawings, %zu words: %zu differ between the Vulkan (%s) and CPU paths\n", a.size(), words, differ, path);
         EXPECT_GT(words, 2000u);
         EXPECT_LE(differ, words / 1000);  // at least 99.9% identical
     }
