@@ -3,7 +3,7 @@
 // same lines (tests/contours_render_test.cpp holds them to 95% of line pixels within 1 px).
 //
 // Automatic picks Vulkan on a GPU and the CPU path on a CPU Vulkan device such as lavapipe,
-// where bench/contours_bench measures the CPU path about 6x faster: lavapipe runs vertex
+// where the CPU path is the faster (docs/performance.md has the figures): lavapipe runs vertex
 // processing and primitive setup on one thread, and the view sphere is 169 x #F triangles.
 #include <string>
 

@@ -1,8 +1,8 @@
 #pragma once
 // Which device runs each feature stage. The engine measures both paths of each stage on the
 // device at hand (a short calibration on real line images) and picks the faster, unless told.
-// On lavapipe the CPU wins every stage (docs/performance.md); on a real GPU the measurement
-// decides.
+// The measurement, not the device type, decides; docs/performance.md has what it finds on
+// lavapipe.
 #include <string>
 #include <vector>
 

@@ -82,9 +82,8 @@ GalfExtractor::GalfExtractor(int image_size, const GalfParams& params) : size_(i
     // (or two machines of a cluster) could pick different algorithms, whose different rounding
     // moved a few features across word boundaries and, through k-means, every vocabulary: the
     // same collection built twice gave different databases (tests/cli/reproducible_build
-    // failed 2 runs of 3 with measured plans). Estimated plans are the same on every run; they
-    // cost 0.1-0.3 ms more a drawing here (0.30 ms measured, 0.40-0.60 ms estimated for the
-    // forward 320^2 and four inverse 160^2 transforms).
+    // failed 2 runs of 3 with measured plans). Estimated plans are the same on every run, at
+    // the price of a somewhat slower transform (s2d bench's gabor row measures it).
     float* r = fftwf_alloc_real(size_t(n) * n);
     fftwf_complex* a = fftwf_alloc_complex(size_t(n) * (n / 2 + 1));
     fftwf_complex* b = fftwf_alloc_complex(size_t(m) * m);

@@ -15,8 +15,7 @@ namespace s2d::geometry {
 // gives on this engine with libstdc++ (one draw, as a double, over 2^64, kept below 1), so the
 // samples are what they always were. libstdc++ works out log2 of the engine's range on every
 // draw, a long double logarithm that an optimising compiler folds and the -O1 sanitizer and
-// fuzz builds do not: there it was a third of an import's time (perf, fuzz_obj: logl 22%,
-// generate_canonical 9%).
+// fuzz builds do not, where it dominated an import's time.
 double unit_uniform(std::mt19937_64& rng);
 
 // `count` points on the surface of the faces listed in `faces` (all faces when empty).
