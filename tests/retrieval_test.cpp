@@ -505,7 +505,9 @@ TEST(WholeObject, HubnessIsTheMeanOfTheBestCosinesAndComesOffTheScore) {
     const std::vector<retrieval::ModelMatch> r = whole.rank(db().models[m].object_class, h[m], view, 100);
     for (size_t i = 0; i < r.size(); ++i) {
         EXPECT_NEAR(r[i].score, index::cosine_similarity(h[m], h[r[i].model]) - whole.hub_weight * hubs[r[i].model], 1e-12);
-        if (i) EXPECT_GE(r[i - 1].score, r[i].score);
+        if (i) {
+            EXPECT_GE(r[i - 1].score, r[i].score);
+        }
     }
 }
 
