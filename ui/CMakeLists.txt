@@ -2,7 +2,7 @@
 # the engine's Vulkan device.
 pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-add_library(s2d_studio STATIC studio/vulkan_window.cpp studio/texture.cpp studio/shaded_panel.cpp studio/image_pipeline.cpp studio/input_script.cpp studio/retrieval_worker.cpp studio/database_updates.cpp studio/stroke_input.cpp studio/background_task.cpp studio/studio.cpp)
+add_library(s2d_studio STATIC studio/vulkan_window.cpp studio/texture.cpp studio/shaded_panel.cpp studio/image_pipeline.cpp studio/input_script.cpp studio/retrieval_worker.cpp studio/database_updates.cpp studio/stroke_input.cpp studio/background_task.cpp studio/imgui_layer.cpp studio/frame_stats.cpp studio/shortcuts.cpp studio/canvas_layer.cpp studio/design_view.cpp studio/gallery_view.cpp studio/input_player.cpp studio/bench_scene.cpp studio/panels.cpp studio/studio_session.cpp studio/studio.cpp)
 target_link_libraries(s2d_studio PUBLIC s2d_session PkgConfig::GLFW3 PkgConfig::IMGUI)
 s2d_set_warnings(s2d_studio)
 

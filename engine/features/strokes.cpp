@@ -118,32 +118,38 @@ void check_not_empty(const Sketch& sketch, const std::string& origin) {
     throw SketchError(origin + ": the sketch is empty (no strokes with points)");
 }
 
+void stamp_segment(uint8_t* pixels, int width, int height, int channels, glm::vec2 a, glm::vec2 b, float radius,
+                   const uint8_t* colour) {
+    const int x0 = std::max(0, int(std::floor(std::min(a.x, b.x) - radius)));
+    const int x1 = std::min(width - 1, int(std::ceil(std::max(a.x, b.x) + radius)));
+    const int y0 = std::max(0, int(std::floor(std::min(a.y, b.y) - radius)));
+    const int y1 = std::min(height - 1, int(std::ceil(std::max(a.y, b.y) + radius)));
+    const int set = std::min(channels, 3);
+    const glm::vec2 d = b - a;
+    const float len2 = glm::dot(d, d);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            const glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
+            const float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, d) / len2, 0.0f, 1.0f) : 0.0f;
+            const glm::vec2 q = a + t * d - p;
+            if (glm::dot(q, q) > radius * radius) continue;
+            uint8_t* px = pixels + (size_t(y) * size_t(width) + size_t(x)) * size_t(channels);
+            for (int c = 0; c < set; ++c) px[c] = colour[c];
+        }
+}
+
 LineImage rasterize_mapped(const Sketch& sketch, int width, int height, float scale, glm::vec2 offset,
                            const RasterParams& params) {
     LineImage image(width, height);
     const float r = 0.5f * params.line_width_px;
-    auto stamp_segment = [&](glm::vec2 a, glm::vec2 b) {
-        int x0 = std::max(0, int(std::floor(std::min(a.x, b.x) - r)));
-        int x1 = std::min(width - 1, int(std::ceil(std::max(a.x, b.x) + r)));
-        int y0 = std::max(0, int(std::floor(std::min(a.y, b.y) - r)));
-        int y1 = std::min(height - 1, int(std::ceil(std::max(a.y, b.y) + r)));
-        glm::vec2 d = b - a;
-        float len2 = glm::dot(d, d);
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) {
-                glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
-                float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, d) / len2, 0.0f, 1.0f) : 0.0f;
-                glm::vec2 q = a + t * d - p;
-                if (glm::dot(q, q) <= r * r) image.at(x, y) = 255;
-            }
-    };
+    const uint8_t on = 255;
     for (const Stroke& s : sketch.strokes) {
         if (s.points.empty()) continue;
         glm::vec2 prev = s.points[0] * scale + offset;
-        if (s.points.size() == 1) stamp_segment(prev, prev);
+        if (s.points.size() == 1) stamp_segment(image.pixels.data(), width, height, 1, prev, prev, r, &on);
         for (size_t i = 1; i < s.points.size(); ++i) {
             glm::vec2 p = s.points[i] * scale + offset;
-            stamp_segment(prev, p);
+            stamp_segment(image.pixels.data(), width, height, 1, prev, p, r, &on);
             prev = p;
         }
     }

@@ -6,6 +6,7 @@
 //   {"format": "s2d-strokes", "version": 1, "canvas": [width, height],
 //    "strokes": [{"points": [[x, y], ...], "pressure": [p, ...]}, ...]}
 // Coordinates are canvas pixels, origin top left, y down; "pressure" is optional (0..1).
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -49,6 +50,13 @@ void check_not_empty(const Sketch& sketch, const std::string& origin);
 struct RasterParams {
     float line_width_px = 2.0f;
 };
+
+// Sets the pixels within `radius` of the segment a-b (a round-capped thick line) to `colour`,
+// in a width x height picture of `channels` bytes a pixel; only the first min(channels, 3)
+// bytes of each pixel are set. The one segment rasteriser: line images and the studio's
+// canvas both draw with it.
+void stamp_segment(uint8_t* pixels, int width, int height, int channels, glm::vec2 a, glm::vec2 b, float radius,
+                   const uint8_t* colour);
 
 // Draws every stroke as a chain of round-capped segments onto a canvas-sized line image.
 LineImage rasterize(const Sketch& sketch, const RasterParams& params = {});
