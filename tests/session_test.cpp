@@ -15,7 +15,11 @@
 #include "engine/geometry/mesh_io.h"
 #include "engine/geometry/primitives.h"
 #include "engine/io/atomic_file.h"
+#include "engine/assembly/fit.h"
+#include "engine/session/canvas_hits.h"
+#include "engine/session/canvas_picture.h"
 #include "engine/session/export.h"
+#include "engine/session/gallery.h"
 #include "engine/session/line_drawing.h"
 #include "engine/session/script.h"
 #include "tests/support/small_views.h"
@@ -295,6 +299,83 @@ TEST(Session, CreasedPartsAreOutlinedWhereTheyEnd) {
     assembly::CanvasView canvas = assembly::canvas_view(30.0f, 20.0f, session::kCanvasSize);
     expect_outline_is_projection(geometry::make_box({-0.2f, -0.05f, -0.15f}, {0.2f, 0.05f, 0.15f}, 4), canvas);
     expect_outline_is_projection(geometry::make_cylinder(0.2f, 0.04f, 48, 2, true), canvas);
+}
+
+TEST(Canvas, AStrokeOverAPartGuessesThatPartsLabel) {
+    session::Session s(ix());
+    s.apply({{"op", "class"}, {"class", "chair"}});
+    const session::SessionState& st = s.state();
+    const assembly::CanvasView canvas = session::canvas_of(st);
+    int guessed = 0;
+    for (const database::Part& p : db().models[st.reference_model].parts) {
+        // A stroke along the inner third of the part's projected box, well inside it.
+        const assembly::Rect r = assembly::projected_rect(p.mesh, canvas);
+        const glm::vec2 a = canvas.to_pixel(glm::mix(r.lo, r.hi, glm::vec2(0.45f))), b = canvas.to_pixel(glm::mix(r.lo, r.hi, glm::vec2(0.55f)));
+        const std::string label = session::guess_label(db(), st, {a, b});
+        // Parts overlap (a back over its legs); most strokes must land on their own part.
+        guessed += label == p.label;
+    }
+    EXPECT_GE(guessed * 3, int(db().models[st.reference_model].parts.size()) * 2);
+}
+
+TEST(Canvas, TheEraserTakesTheNearestStrokeWithinReach) {
+    features::Sketch sketch;
+    sketch.strokes.push_back({{{10, 10}, {50, 10}}, {}});
+    sketch.strokes.push_back({{{10, 40}, {50, 40}}, {}});
+    EXPECT_EQ(session::nearest_stroke(sketch, {30, 14}, 12.0f), std::optional<size_t>(0));
+    EXPECT_EQ(session::nearest_stroke(sketch, {48, 37}, 12.0f), std::optional<size_t>(1));
+    EXPECT_EQ(session::nearest_stroke(sketch, {30, 25}, 12.0f), std::nullopt);  // 15 pixels from either
+}
+
+TEST(Canvas, StrokesAreInkedByTheLineImageRasteriser) {
+    // The canvas's ink and a line image of the same radius set the same pixels.
+    features::Sketch sketch;
+    sketch.canvas_width = sketch.canvas_height = session::kCanvasSize;
+    sketch.strokes.push_back({{{40.3f, 60.7f}, {200.1f, 90.2f}, {210.0f, 300.5f}}, {}});
+    const features::LineImage lines = features::rasterize(sketch, {2.0f * session::kStrokeInkRadius});
+    std::vector<uint8_t> rgba(size_t(session::kCanvasSize) * session::kCanvasSize * 4, 255);
+    session::paint_stroke(rgba.data(), 4, sketch.strokes[0]);
+    size_t inked = 0, differ = 0;
+    for (int y = 0; y < session::kCanvasSize; ++y)
+        for (int x = 0; x < session::kCanvasSize; ++x) {
+            const bool ink = rgba[(size_t(y) * session::kCanvasSize + size_t(x)) * 4] == session::kStrokeInk[0];
+            inked += ink;
+            differ += ink != (lines.at(x, y) != 0);
+        }
+    EXPECT_GT(inked, 500u);
+    EXPECT_EQ(differ, 0u);
+}
+
+TEST(Canvas, TheGalleryOffersCandidatesWhileThereAreAnyThenSuggestions) {
+    session::Session s(ix());
+    s.apply({{"op", "class"}, {"class", "chair"}});
+    s.apply({{"op", "label"}, {"label", "seat"}});
+    const features::Sketch traced = session::trace_strokes(session::canvas_line_drawing(
+        db().models[s.state().reference_model].parts[0].mesh, session::canvas_of(s.state())));
+    for (const features::Stroke& st : traced.strokes) {
+        json pts = json::array();
+        for (glm::vec2 p : st.points) pts.push_back({p.x, p.y});
+        s.apply({{"op", "stroke"}, {"points", pts}});
+    }
+    session::Gallery g = session::gallery_of(db(), s.state(), 5);
+    ASSERT_TRUE(g.candidates);
+    ASSERT_EQ(g.entries.size(), std::min<size_t>(5, s.state().candidates.size()));
+    for (size_t i = 0; i < g.entries.size(); ++i) {
+        EXPECT_EQ(g.entries[i].ref, s.state().candidates[i].part);
+        EXPECT_EQ(g.entries[i].score, s.state().candidates[i].score);
+        EXPECT_EQ(g.entries[i].part, &db().models[g.entries[i].ref.model].parts[g.entries[i].ref.part]);
+    }
+    EXPECT_EQ(session::gallery_caption(g, 0).rfind("1  ", 0), 0u);
+    const retrieval::PartRef first = g.entries[0].ref;
+    s.apply({{"op", "choose"}, {"rank", 0}, {"part", {{"model", db().models[first.model].name}, {"part", first.part}}}});
+    g = session::gallery_of(db(), s.state(), 100);
+    ASSERT_FALSE(g.candidates);
+    ASSERT_EQ(g.entries.size(), s.state().suggestions.size());
+    for (size_t i = 0; i < g.entries.size(); ++i) {
+        EXPECT_EQ(g.entries[i].ref, s.state().suggestions[i]);
+        EXPECT_FALSE(g.entries[i].score.has_value());
+        EXPECT_NE(session::gallery_caption(g, i).find(g.entries[i].part->label), std::string::npos);
+    }
 }
 
 TEST(Session, TracedStrokesFollowTheDrawing) {

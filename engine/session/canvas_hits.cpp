@@ -1,5 +1,7 @@
 #include "engine/session/canvas_hits.h"
 
+#include <algorithm>
+
 #include "engine/assembly/fit.h"
 #include "engine/session/session.h"
 
@@ -26,11 +28,19 @@ std::string guess_label(const database::Database& db, const SessionState& state,
 }
 
 std::optional<size_t> nearest_stroke(const features::Sketch& sketch, glm::vec2 p, float within) {
+    auto distance_to_segment = [p](glm::vec2 a, glm::vec2 b) {
+        const glm::vec2 d = b - a;
+        const float len2 = glm::dot(d, d);
+        const float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, d) / len2, 0.0f, 1.0f) : 0.0f;
+        return glm::distance(p, a + t * d);
+    };
     std::optional<size_t> best;
     float best_d = within;
-    for (size_t i = 0; i < sketch.strokes.size(); ++i)
-        for (glm::vec2 q : sketch.strokes[i].points)
-            if (const float d = glm::distance(p, q); d < best_d) best_d = d, best = i;
+    for (size_t i = 0; i < sketch.strokes.size(); ++i) {
+        const std::vector<glm::vec2>& pts = sketch.strokes[i].points;
+        for (size_t k = 0; k < pts.size(); ++k)
+            if (const float d = distance_to_segment(pts[k], pts[k + 1 < pts.size() ? k + 1 : k]); d < best_d) best_d = d, best = i;
+    }
     return best;
 }
 

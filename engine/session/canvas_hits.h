@@ -16,7 +16,7 @@ namespace s2d::session {
 // a stroke inside no part's box goes to the part whose box centre is nearest.
 std::string guess_label(const database::Database& db, const SessionState& state, const std::vector<glm::vec2>& stroke);
 
-// The stroke with a point nearest `p`, if one lies within `within` pixels.
+// The stroke whose line passes nearest `p`, if one passes within `within` pixels.
 std::optional<size_t> nearest_stroke(const features::Sketch& sketch, glm::vec2 p, float within);
 
 }  // namespace s2d::session
