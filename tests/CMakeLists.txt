@@ -195,7 +195,7 @@ s2d_cli_test(features_strokes 0 "features \\([0-9]+ empty patches dropped\\)" fe
 s2d_cli_test(features_vulkan 0 "backends: thin vulkan, gabor vulkan, assign vulkan" features ${fixtures}/chair_back_strokes.json --backend vulkan --out ${cli_out}/features_vulkan)
 s2d_cli_test(features_auto 0 "backends: thin (cpu|vulkan) \\(cpu [0-9.]+, vulkan [0-9.]+ ms/image\\)" features ${fixtures}/chair_back_strokes.json --backend auto --out ${cli_out}/features_auto)
 s2d_cli_test(features_empty_strokes 1 "empty_strokes\\.json: the sketch is empty" features ${fixtures}/empty_strokes.json --out ${cli_out}/x)
-s2d_cli_test(features_nan_strokes 1 "nan_strokes\\.json: stroke 1, point 2: coordinates must be numbers" features ${fixtures}/nan_strokes.json --out ${cli_out}/x)
+s2d_cli_test(features_nan_strokes 1 "nan_strokes\\.json: stroke 1: point 2: must be \\[x, y\\], two numbers \\(NaN is not one\\)" features ${fixtures}/nan_strokes.json --out ${cli_out}/x)
 s2d_cli_test(features_nan_literal 1 "nan_literal_strokes\\.json: not valid JSON.*line 1, column" features ${fixtures}/nan_literal_strokes.json --out ${cli_out}/x)
 s2d_cli_test(design_script 0 "design: [0-9]+ parts; wrote" design ${cli_out}/generated.s2db --script ${fixtures}/design_script.json --out ${cli_out}/design)
 s2d_cli_test(design_replay 0 "design: [0-9]+ parts; wrote" design ${cli_out}/generated.s2db --script ${cli_out}/design/session.json --out ${cli_out}/design-replay --no-pictures)

@@ -344,7 +344,7 @@ TEST(Strokes, RoundTripAndBadInput) {
         return std::string();
     };
     EXPECT_NE(error("{").find("bad.json: not valid JSON"), std::string::npos);
-    EXPECT_NE(error(R"({"format":"s2d-strokes","version":1,"strokes":[{"points":[[1,2],[null,3]]}]})").find("stroke 0, point 1"),
+    EXPECT_NE(error(R"({"format":"s2d-strokes","version":1,"strokes":[{"points":[[1,2],[null,3]]}]})").find("stroke 0: point 1: must be [x, y]"),
               std::string::npos);
     EXPECT_NE(error(R"({"format":"s2d-strokes","version":1,"strokes":[{"points":[]}]})").find("stroke 0: has no points"),
               std::string::npos);

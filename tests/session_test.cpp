@@ -240,8 +240,10 @@ TEST(Session, BadStepsAreRefusedAndChangeNothing) {
     refused({{"op", "class"}, {"class", "sofa"}}, "unknown class 'sofa'");
     refused({{"op", "label"}, {"label", "wings"}}, "'wings' is no chair label");
     refused({{"op", "view"}, {"azimuth", 0}, {"elevation", 120}}, "within -90..90");
-    refused({{"op", "stroke"}, {"points", json::array()}}, "non-empty array");
-    refused({{"op", "stroke"}, {"points", {{1, 2}, {"a", 3}}}}, "point 1 must be [x, y]");
+    refused({{"op", "stroke"}, {"points", json::array()}}, "stroke: has no points");
+    refused({{"op", "stroke"}, {"points", {{1, 2}, {"a", 3}}}}, "stroke: point 1: must be [x, y]");
+    refused({{"op", "stroke"}, {"points", {{1, 2}, {1e7, 3}}}}, "stroke: point 1: coordinate (10000000.000000, 3.000000) is absurdly far");
+    refused({{"op", "stroke"}, {"points", {{1, 2}, {4, 3}}}, {"pressure", {0.5}}}, "one value per point");
     refused({{"op", "choose"}, {"rank", 0}}, "there is no candidate 0");
     refused({{"op", "suggestion"}, {"index", 2}}, "there is no suggestion 2");
     refused({{"op", "remove"}, {"index", 0}}, "the design has no part 0");

@@ -13,12 +13,37 @@
 namespace s2d::features {
 namespace {
 
-// Coordinates this far outside the canvas (in canvas sizes) are no drawing but a broken file.
-constexpr float kAbsurdFactor = 10.0f;
-
 [[noreturn]] void fail(const std::string& origin, const std::string& what) { throw SketchError(origin + ": " + what); }
 
 }  // namespace
+
+Stroke parse_stroke(const nlohmann::json& js, float limit) {
+    if (!js.is_object() || !js.contains("points") || !js["points"].is_array()) throw SketchError("missing \"points\"");
+    Stroke stroke;
+    size_t pi = 0;
+    for (const auto& jp : js["points"]) {
+        const std::string at = "point " + std::to_string(pi);
+        // JSON has no NaN; files written by other tools spell it as null or a string.
+        if (!jp.is_array() || jp.size() != 2 || !jp[0].is_number() || !jp[1].is_number())
+            throw SketchError(at + ": must be [x, y], two numbers (NaN is not one)");
+        const glm::vec2 p(jp[0].get<double>(), jp[1].get<double>());
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw SketchError(at + ": coordinate is not finite");
+        if (std::abs(p.x) > limit || std::abs(p.y) > limit)
+            throw SketchError(at + ": coordinate (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") is absurdly far outside the canvas");
+        stroke.points.push_back(p);
+        ++pi;
+    }
+    if (stroke.points.empty()) throw SketchError("has no points");
+    if (js.contains("pressure")) {
+        const auto& jpr = js["pressure"];
+        if (!jpr.is_array() || jpr.size() != stroke.points.size()) throw SketchError("\"pressure\" must have one value per point");
+        for (const auto& v : jpr) {
+            if (!v.is_number()) throw SketchError("pressure values must be numbers");
+            stroke.pressure.push_back(std::clamp(v.get<float>(), 0.0f, 1.0f));
+        }
+    }
+    return stroke;
+}
 
 Sketch parse_sketch(const std::string& text, const std::string& origin) try {
     nlohmann::json j;
@@ -45,37 +70,14 @@ Sketch parse_sketch(const std::string& text, const std::string& origin) try {
             fail(origin, "canvas size must be within 1..16384");
     }
     if (!j.contains("strokes") || !j["strokes"].is_array()) fail(origin, "missing array \"strokes\"");
-    const float limit = kAbsurdFactor * float(std::max(sketch.canvas_width, sketch.canvas_height));
+    const float limit = kStrokeReachFactor * float(std::max(sketch.canvas_width, sketch.canvas_height));
     size_t si = 0;
     for (const auto& js : j["strokes"]) {
-        std::string where = "stroke " + std::to_string(si);
-        if (!js.is_object() || !js.contains("points") || !js["points"].is_array()) fail(origin, where + ": missing \"points\"");
-        Stroke stroke;
-        size_t pi = 0;
-        for (const auto& jp : js["points"]) {
-            std::string at = where + ", point " + std::to_string(pi);
-            if (!jp.is_array() || jp.size() != 2) fail(origin, at + ": a point must be [x, y]");
-            // JSON has no NaN; files written by other tools spell it as null or a string.
-            if (!jp[0].is_number() || !jp[1].is_number()) fail(origin, at + ": coordinates must be numbers (NaN is not)");
-            glm::vec2 p(jp[0].get<double>(), jp[1].get<double>());
-            if (!std::isfinite(p.x) || !std::isfinite(p.y)) fail(origin, at + ": coordinate is not finite");
-            if (std::abs(p.x) > limit || std::abs(p.y) > limit)
-                fail(origin, at + ": coordinate (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                                 ") is absurdly far outside the canvas");
-            stroke.points.push_back(p);
-            ++pi;
+        try {
+            sketch.strokes.push_back(parse_stroke(js, limit));
+        } catch (const SketchError& e) {
+            fail(origin, "stroke " + std::to_string(si) + ": " + e.what());
         }
-        if (stroke.points.empty()) fail(origin, where + ": has no points");
-        if (js.contains("pressure")) {
-            const auto& jpr = js["pressure"];
-            if (!jpr.is_array() || jpr.size() != stroke.points.size())
-                fail(origin, where + ": \"pressure\" must have one value per point");
-            for (const auto& v : jpr) {
-                if (!v.is_number()) fail(origin, where + ": pressure values must be numbers");
-                stroke.pressure.push_back(std::clamp(v.get<float>(), 0.0f, 1.0f));
-            }
-        }
-        sketch.strokes.push_back(std::move(stroke));
         ++si;
     }
     return sketch;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "engine/features/line_image.h"
 
@@ -43,6 +44,15 @@ Sketch read_sketch(const std::filesystem::path& path);
 // Parses the same format from text; `origin` names the source in errors.
 Sketch parse_sketch(const std::string& text, const std::string& origin);
 std::string sketch_to_json(const Sketch& sketch);
+
+// Coordinates farther than this many canvas sizes outside the canvas are no drawing but a
+// broken file or step.
+inline constexpr float kStrokeReachFactor = 10.0f;
+
+// One stroke, {"points": [[x, y], ...], "pressure": [p, ...]}, as stroke files and session
+// steps both hold it; `limit`: the largest |coordinate| taken. The error names the point at
+// fault (not finite, not [x, y], absurdly far) relative to the stroke.
+Stroke parse_stroke(const nlohmann::json& stroke, float limit);
 
 // Throws SketchError when the sketch has no points at all.
 void check_not_empty(const Sketch& sketch, const std::string& origin);

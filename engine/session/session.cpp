@@ -189,30 +189,16 @@ SessionState Session::execute(const SessionState& before, json& step) const {
         refresh_candidates(s);
     } else if (op == "stroke") {
         need_class();
-        if (!step.contains("points") || !step["points"].is_array() || step["points"].empty())
-            throw SessionError("needs 'points', a non-empty array of [x, y]");
         features::Stroke stroke;
+        try {
+            stroke = features::parse_stroke(step, features::kStrokeReachFactor * float(kCanvasSize));
+        } catch (const features::SketchError& e) {
+            throw SessionError(std::string("stroke: ") + e.what());
+        }
         json pts = json::array();
-        for (size_t i = 0; i < step["points"].size(); ++i) {
-            const json& p = step["points"][i];
-            if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-                throw SessionError("point " + std::to_string(i) + " must be [x, y]");
-            glm::vec2 v(p[0].get<float>(), p[1].get<float>());
-            if (!std::isfinite(v.x) || !std::isfinite(v.y) || std::abs(v.x) > 4.0f * kCanvasSize || std::abs(v.y) > 4.0f * kCanvasSize)
-                throw SessionError("point " + std::to_string(i) + " is not a canvas position");
-            stroke.points.push_back(v);
-            pts.push_back({v.x, v.y});
-        }
+        for (glm::vec2 v : stroke.points) pts.push_back({v.x, v.y});
         canonical["points"] = pts;
-        if (step.contains("pressure")) {
-            const json& pr = step["pressure"];
-            if (!pr.is_array() || pr.size() != stroke.points.size()) throw SessionError("'pressure' needs one value per point");
-            for (const json& v : pr) {
-                if (!v.is_number()) throw SessionError("'pressure' values must be numbers");
-                stroke.pressure.push_back(std::clamp(v.get<float>(), 0.0f, 1.0f));
-            }
-            canonical["pressure"] = stroke.pressure;
-        }
+        if (!stroke.pressure.empty()) canonical["pressure"] = stroke.pressure;
         s.sketch.strokes.push_back(std::move(stroke));
         refresh_candidates(s);
     } else if (op == "erase_stroke") {
