@@ -162,15 +162,33 @@ TEST(Session, AutosavesAfterEveryChange) {
     EXPECT_EQ(a["cursor"], 1);
 }
 
-void expect_refused(const std::filesystem::path& path, const std::string& why) {
-    try {
-        session::Session::load(path, ix());
-        ADD_FAILURE() << path << " was not refused";
-    } catch (const session::SessionError& e) {
-        std::string msg = e.what();
-        EXPECT_NE(msg.find(path.string()), std::string::npos) << msg;
-        EXPECT_NE(msg.find(why), std::string::npos) << msg;
+// Refused when opened, and refused when run as a design script (one reader of session files),
+// saying `script_why` then (default: `why`; none: a script is not checked, as for the database,
+// which only opening knows).
+void expect_refused(const std::filesystem::path& path, const std::string& why, std::optional<std::string> script_why = std::string()) {
+    if (script_why && script_why->empty()) script_why = why;
+    for (int script = 0; script <= int(script_why.has_value()); ++script) {
+        try {
+            if (script) session::read_script(path);
+            else session::Session::load(path, ix());
+            ADD_FAILURE() << path << " was not refused" << (script ? " as a script" : "");
+        } catch (const session::SessionError& e) {
+            std::string msg = e.what();
+            EXPECT_NE(msg.find(path.string()), std::string::npos) << msg;
+            EXPECT_NE(msg.find(script ? *script_why : why), std::string::npos) << msg;
+        }
     }
+}
+
+// The session file's text with its checksum made right again after an edit.
+std::string resigned(json j) {
+    j.erase("checksum");
+    const std::string body = j.dump();
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(io::checksum(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(body.data()), body.size()))));
+    j["checksum"] = hex;
+    return j.dump();
 }
 
 TEST(Session, DamagedFilesAreRefusedAndTheAutosaveOffered) {
@@ -187,7 +205,7 @@ TEST(Session, DamagedFilesAreRefusedAndTheAutosaveOffered) {
     ASSERT_NE(at, std::string::npos);
     flipped[at + 11] = '4';
     expect_refused(write("flipped.json", flipped), "checksum mismatch");
-    expect_refused(write("truncated.json", text.substr(0, text.size() / 2)), "damaged or truncated");
+    expect_refused(write("truncated.json", text.substr(0, text.size() / 2)), "damaged or truncated", "not valid JSON");
     json newer = json::parse(text);
     newer["version"] = session::kSessionFormatVersion + 1;
     expect_refused(write("newer.json", newer.dump()), "newer s2d");
@@ -196,10 +214,22 @@ TEST(Session, DamagedFilesAreRefusedAndTheAutosaveOffered) {
     foreign.erase("checksum");
     foreign["checksum"] = "x";
     expect_refused(write("foreign.json", foreign.dump()), "checksum");
-    expect_refused(write("notes.json", "{\"format\": \"something\"}"), "not an s2d session file");
+    expect_refused(write("notes.json", "{\"format\": \"something\"}"), "not an s2d session file", "not a design script");
+    json past = json::parse(text);
+    past["cursor"] = past["steps"].size() + 1;
+    expect_refused(write("past.json", resigned(past)), "its cursor is past its last step");
+    json behind = json::parse(text);
+    behind["cursor"] = 1;
+    // A cursor within the steps: opened at it, and a script replays the rest and steps back.
+    const std::filesystem::path behind_path = write("behind.json", resigned(behind));
+    EXPECT_EQ(session::Session::load(behind_path, ix()).cursor(), 1u);
+    const json script = session::read_script(behind_path);
+    EXPECT_EQ(script.size(), 2 * s.steps().size() - 1);
+    EXPECT_EQ(script.back(), json({{"op", "undo"}}));
     // With an autosave beside it, the refusal offers it.
     write("truncated.json.autosave", text);
-    expect_refused(dir / "truncated.json", "truncated.json.autosave (" + std::to_string(s.steps().size()) + " steps) can be opened instead");
+    expect_refused(dir / "truncated.json", "truncated.json.autosave (" + std::to_string(s.steps().size()) + " steps) can be opened instead",
+                   "not valid JSON");
     EXPECT_NO_THROW(session::Session::load(dir / "truncated.json.autosave", ix()));
 }
 
@@ -209,15 +239,8 @@ TEST(Session, SessionOfAnotherDatabaseIsRefused) {
     s.apply({{"op", "class"}, {"class", "chair"}});
     json j = json::parse(s.to_json_text());
     j["database"]["fingerprint"] = "0123456789abcdef";
-    j.erase("checksum");
-    // Re-sign it, so only the fingerprint is wrong.
-    std::string body = j.dump();
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx",
-                  static_cast<unsigned long long>(io::checksum(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(body.data()), body.size()))));
-    j["checksum"] = hex;
-    std::ofstream(dir / "other.json") << j.dump();
-    expect_refused(dir / "other.json", "made with another database");
+    std::ofstream(dir / "other.json") << resigned(j);  // so only the fingerprint is wrong
+    expect_refused(dir / "other.json", "made with another database", std::nullopt);
 }
 
 TEST(Session, BadStepsAreRefusedAndChangeNothing) {

@@ -122,23 +122,24 @@ json read_script(const std::filesystem::path& path) try {
     } catch (const std::exception& e) {
         throw SessionError(e.what());
     }
-    std::string format = j.is_object() ? j.value("format", "") : "";
-    if (format != "s2d-design-script" && format != "s2d-session")
+    const std::string format = j.is_object() ? j.value("format", "") : "";
+    // A session file is checked as Session::load checks it; the steps it left undone behind
+    // its cursor are replayed, then stepped back.
+    if (format == "s2d-session") {
+        const SessionFile file = read_session_file(path);
+        json steps = file.steps;
+        for (size_t i = file.cursor; i < file.steps.size(); ++i) steps.push_back({{"op", "undo"}});
+        return steps;
+    }
+    if (format != "s2d-design-script")
         throw SessionError(path.string() + ": not a design script (\"format\": \"s2d-design-script\") or session file");
-    if (format == "s2d-design-script" && j.contains("version")) {
+    if (j.contains("version")) {
         if (!j["version"].is_number_integer()) throw SessionError(path.string() + ": its \"version\" is not a whole number");
         const long long version = j["version"].get<long long>();
         if (version > 1) throw SessionError(path.string() + ": written for a newer s2d (script version " + std::to_string(version) + ")");
     }
     if (!j.contains("steps") || !j["steps"].is_array()) throw SessionError(path.string() + ": has no \"steps\" array");
-    json steps = j["steps"];
-    // A session file left undone steps behind its cursor: replay them, then step back.
-    if (format == "s2d-session") {
-        if (j.contains("cursor") && !j["cursor"].is_number_unsigned()) throw SessionError(path.string() + ": its cursor is not a step number");
-        for (size_t i = j.contains("cursor") ? size_t(j["cursor"].get<uint64_t>()) : steps.size(); i < j["steps"].size(); ++i)
-            steps.push_back({{"op", "undo"}});
-    }
-    return steps;
+    return j["steps"];
 } catch (const nlohmann::json::exception& e) {
     // A value of the wrong type where the checks above do not look (nlohmann's value() and
     // get() throw their own errors): refused like any other damage, naming the file.

@@ -10,12 +10,7 @@
 // database and the steps: a saved session is its steps, and loading replays them.
 // Undo and redo move through the history without recomputing: the state after every step is
 // kept. A new step after an undo drops the steps that could have been redone.
-//
-// File (JSON, written atomically): {"format": "s2d-session", "version": 1, "database":
-// {"models": N, "fingerprint": HEX}, "steps": [...], "cursor": K, "checksum": HEX} where the
-// checksum is XXH3-64 of the file's canonical JSON without it. A damaged, truncated, newer or
-// foreign-database file is refused with a message saying which; if an autosave of the same
-// session exists (FILE.autosave) the message offers it.
+// The steps themselves are in steps.h, the file a session is saved in in session_file.h.
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -25,16 +20,12 @@
 
 #include "engine/assembly/assemble.h"
 #include "engine/retrieval/sketch_encoder.h"
+#include "engine/session/session_error.h"
+#include "engine/session/session_file.h"
 #include "engine/session/session_state.h"
 
 namespace s2d::session {
 
-inline constexpr int kSessionFormatVersion = 1;
-
-class SessionError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 struct SessionOptions {
     assembly::AssemblyParams assembly;
@@ -100,10 +91,6 @@ private:
     size_t cursor_ = 0;
     mutable uint64_t serial_ = 0;
 };
-
-// A stamp of the database's models (names and part labels), so a session is replayed only
-// against the database it was made with.
-std::string database_fingerprint(const database::Database& db);
 
 // The canvas view of a state.
 assembly::CanvasView canvas_of(const SessionState& s);
