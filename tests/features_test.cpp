@@ -486,11 +486,13 @@ TEST(Galf, DescriptorsAreNormalisedAndOrientationSelective) {
 }
 
 // The describe pipeline with every stage on Vulkan against the same pipeline on the CPU, on
-// the contour drawings of a real part (Labeled PSB chair 101 when present, else a torus):
+// the contour drawings of a real chair (testing::real_chair):
 // thinning is bit-identical and the Gabor responses agree within 1e-4, so the words agree but
 // where a feature sits on a tie between two words within that tolerance.
 TEST_F(FeaturesGpu, DescriberOnVulkanGivesTheCpuWords) {
-    geometry::Mesh mesh = testing::labeled_psb("Chair", 101).value_or(geometry::make_torus(1.0f, 0.4f, 96, 48));
+    const testing::NamedTestMesh chair = testing::real_chair();
+    std::printf("drawn: %s\n", chair.name.c_str());
+    const geometry::Mesh& mesh = chair.mesh;
     contours::ViewSphere sphere(24);
     features::DescribeParams params;
     features::Vocabularies vocabularies;
@@ -526,8 +528,7 @@ TEST_F(FeaturesGpu, DescriberOnVulkanGivesTheCpuWords) {
 }
 
 // The fused pass (thinning, GALF and assignment without the host between them) against the
-// CPU stages one by one, on a real part's drawings (Labeled PSB chair 101 when present, else a
-// torus), two sketches and an empty drawing, in GALF batches of 4 (several transforms per
+// CPU stages one by one, on a real chair's drawings (testing::real_chair), two sketches and an empty drawing, in GALF batches of 4 (several transforms per
 // submission, the last one partly empty): the same keypoints, descriptors within 1e-6 of the
 // staged Vulkan path's (the CPU's describe() on the same response maps: the same double
 // arithmetic, but for a multiply-add the CPU compiler may fuse) and 1e-5 of the CPU's
@@ -535,7 +536,9 @@ TEST_F(FeaturesGpu, DescriberOnVulkanGivesTheCpuWords) {
 // features.
 TEST_F(FeaturesGpu, FusedPassMatchesTheCpuStages) {
     if (!context().has_float64()) GTEST_SKIP() << "the fused pass needs shaderFloat64";
-    geometry::Mesh mesh = testing::labeled_psb("Chair", 101).value_or(geometry::make_torus(1.0f, 0.4f, 96, 48));
+    const testing::NamedTestMesh chair = testing::real_chair();
+    std::printf("drawn: %s\n", chair.name.c_str());
+    const geometry::Mesh& mesh = chair.mesh;
     features::DescribeParams params;
     features::Describer cpu(params);
     std::vector<LineImage> drawings = cpu.draw(mesh, contours::ViewSphere(24).frames());

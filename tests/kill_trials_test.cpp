@@ -220,8 +220,10 @@ TEST_F(KillTrials, DesignKilledAtRandomSteps) {
     int reopened = 0;
     for (int trial = 0; trial < n; ++trial) {
         const fs::path out = scratch() / ("design-" + std::to_string(trial));
-        // Kill after the K-th step line: K from 0 (before the first) to the script's last step.
-        const size_t kill_after = std::uniform_int_distribution<size_t>(0, 14)(rng);
+        // Kill after the K-th step line: K from 0 (before the first) to the script's last step;
+        // the first trial is killed after its first step, so at least one run leaves work unsaved.
+        const size_t drawn = std::uniform_int_distribution<size_t>(0, 14)(rng);
+        const size_t kill_after = trial == 0 ? 1 : drawn;
         size_t lines = 0;
         {
             Child c(design_command(out), out.string() + ".err");
@@ -254,6 +256,7 @@ TEST_F(KillTrials, DesignKilledAtRandomSteps) {
     }
     RecordProperty("reopened", reopened);
     std::printf("kill trials: %d runs of s2d design killed, %d of them reopened with their unsaved session kept\n", n, reopened);
+    EXPECT_GT(reopened, 0) << "no trial left an unsaved session to reopen: the trials tested nothing";
 }
 
 // The studio under Xvfb, playing the studio test's input; killed after a random number of
@@ -263,6 +266,7 @@ TEST_F(KillTrials, StudioKilledAtRandomSteps) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (CTest runs this under xvfb-run)";
     const int n = trials("S2D_STUDIO_KILL_TRIALS", 10);
     std::mt19937 rng(17);
+    int restored = 0;
     for (int trial = 0; trial < n; ++trial) {
         const fs::path out = scratch() / ("studio-" + std::to_string(trial));
         fs::create_directories(out);
@@ -305,7 +309,10 @@ TEST_F(KillTrials, StudioKilledAtRandomSteps) {
         // Restored: the session's last position is the kept session's length.
         EXPECT_NE(said.find("of " + std::to_string(kept.size()) + " (autosave"), std::string::npos)
             << "trial " << trial << ": the restore did not bring back the " << kept.size() << " steps:\n" << said;
+        ++restored;
     }
+    std::printf("kill trials: %d studio runs killed, %d of them restored with the restore button\n", n, restored);
+    EXPECT_GT(restored, 0) << "no killed studio left an unsaved session to restore: the trials tested nothing";
 }
 
 // A kill in the middle of the final write leaves the file that was there, whole.

@@ -438,6 +438,7 @@ TEST(Retrieval, ContextPrefersTheCandidateOfThePlacedPartsStyle) {
 }  // namespace s2d
 
 #include "engine/evaluation/accuracy.h"
+#include "tests/support/accuracy_checks.h"
 
 namespace s2d {
 namespace {
@@ -449,11 +450,7 @@ TEST(Evaluation, AccuracyExperimentRunsAndGivesRates) {
     evaluation::AccuracyResult r = evaluation::evaluate_accuracy(ix(), p);
     ASSERT_TRUE(r.rate.count(0)) << "chairs have scenarios";
     EXPECT_GT(r.scenarios.at(0), 0);
-    for (const auto& [group, rates] : r.rate)
-        for (const auto& [l, rate] : rates) {
-            EXPECT_GE(rate, 0.0);
-            EXPECT_LE(rate, 1.0);
-        }
+    testing::expect_accuracy_counts_scenarios(ix(), p);
     EXPECT_NE(evaluation::accuracy_markdown(r, p).find("chairs+tables"), std::string::npos);
 }
 

@@ -22,6 +22,7 @@
 #include "engine/session/gallery.h"
 #include "engine/session/line_drawing.h"
 #include "engine/session/script.h"
+#include "tests/support/accuracy_checks.h"
 #include "tests/support/small_views.h"
 
 namespace s2d {
@@ -583,13 +584,7 @@ TEST(Accuracy, GeometricConsistentListsWithoutGeneratorStyles) {
     evaluation::AccuracyParams p;
     p.scenarios_per_group = 3;
     p.lambdas = {{0.0, 0.0}, {0.5, 0.5}};
-    evaluation::AccuracyResult r = evaluation::evaluate_accuracy(index, p);
-    ASSERT_FALSE(r.rate.empty());
-    for (const auto& [group, rates] : r.rate)
-        for (const auto& [l, rate] : rates) {
-            EXPECT_GE(rate, 0.0);
-            EXPECT_LE(rate, 1.0);
-        }
+    testing::expect_accuracy_counts_scenarios(index, p);
 }
 
 }  // namespace

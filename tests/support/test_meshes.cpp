@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include "database/generator.h"
 #include "engine/geometry/mesh_io.h"
 
 namespace s2d::testing {
@@ -16,6 +17,14 @@ std::optional<geometry::Mesh> labeled_psb(const std::string& category, int id) {
     auto dir = datasets_dir();
     if (!dir) return std::nullopt;
     return geometry::read_off(*dir / "labeled-psb" / category / (std::to_string(id) + ".off"));
+}
+
+NamedTestMesh real_chair() {
+    if (std::optional<geometry::Mesh> psb = labeled_psb("Chair", 101)) return {std::move(*psb), "Labeled PSB chair 101"};
+    const database::GeneratedModel g = database::generate_model(database::ObjectClass::Chair, 0, {});
+    NamedTestMesh out{{}, g.name + " (the Labeled PSB is not present)"};
+    for (const geometry::NamedMesh& piece : g.pieces) geometry::append(out.mesh, piece.mesh);
+    return out;
 }
 
 std::filesystem::path scratch_dir() {
