@@ -165,7 +165,7 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
     // Where the feature stages run: measured on a dozen of the build's own drawings when asked
     // to choose (the assignment stage once the vocabularies exist).
     std::vector<features::LineImage> calibration;
-    if (backends.context && backends.requested != features::FeatureBackend::Cpu && !parts.empty()) {
+    if (backends.context && backends.requested != gpu::Backend::Cpu && !parts.empty()) {
         const Part& first = models[parts[0].first].parts[parts[0].second];
         features::PartDrawings d = trained.empty() ? describer.draw_part(first.mesh, sphere.frames(), data.common_view.at(first.label)) : trained[0];
         calibration.assign(d.sphere.begin(), d.sphere.begin() + std::ptrdiff_t(std::min<size_t>(12, d.sphere.size())));

@@ -30,7 +30,7 @@ struct ViewBuildReport {
 // Where the build's feature stages run (engine/features/feature_backend.h): Automatic
 // measures each stage both ways on the build's own drawings and keeps the faster.
 struct ViewBuildBackends {
-    features::FeatureBackend requested = features::FeatureBackend::Cpu;
+    gpu::Backend requested = gpu::Backend::Automatic;  // as on the command line
     gpu::Context* context = nullptr;  // without one, everything runs on the CPU
 };
 

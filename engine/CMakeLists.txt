@@ -3,6 +3,7 @@ add_library(s2d_engine STATIC
   gpu/check.cpp
   gpu/validation.cpp
   gpu/context.cpp
+  gpu/backend.cpp
   gpu/buffer.cpp
   gpu/device_memory.cpp
   gpu/offscreen.cpp
@@ -29,7 +30,6 @@ add_library(s2d_engine STATIC
   contours/contour_mesh.cpp
   contours/contour_cpu.cpp
   contours/contour_renderer.cpp
-  contours/contour_backend.cpp
   image/png.cpp
   image/text.cpp
   image/draw.cpp

@@ -95,7 +95,7 @@ s2d_cli_test(contours_builtin 0 "8 views of 64x64" contours builtin:torus --view
 s2d_cli_test(contours_one_view 0 "1 views of 96x96" contours builtin:vase --view 3 --size 96 --out ${cli_out}/vase)
 s2d_cli_test(contours_cpu 0 "on the CPU" contours builtin:sphere --views 4 --size 64 --backend cpu --out ${cli_out}/cpu)
 s2d_cli_test(contours_auto 0 "4 views of 64x64 on " contours builtin:sphere --views 4 --size 64 --backend auto --out ${cli_out}/auto)
-s2d_cli_test(contours_bad_backend 1 "unknown contour backend 'metal'" contours builtin:sphere --backend metal --out ${cli_out}/x)
+s2d_cli_test(contours_bad_backend 1 "--backend: unknown backend 'metal' \\(auto, vulkan, cpu\\)" contours builtin:sphere --backend metal --out ${cli_out}/x)
 s2d_cli_test(contours_missing_file 1 "missing\\.off: cannot open file" contours ${fixtures}/missing.off --out ${cli_out}/x)
 s2d_cli_test(contours_bad_index 1 "out_of_range\\.off:8: vertex index 9 out of range" contours ${fixtures}/out_of_range.off --out ${cli_out}/x)
 s2d_cli_test(contours_unknown_builtin 1 "unknown builtin mesh" contours builtin:teapot --out ${cli_out}/x)
@@ -145,7 +145,7 @@ if(EXISTS "${S2D_DATASETS_DIR}/labeled-psb")
   set_tests_properties(cli.info_psb_subset PROPERTIES FIXTURES_REQUIRED cli.build_psb_subset)
   s2d_cli_test(build_psb_missing_category 1 "Airplane: no such category folder \\(present: Chair, Table\\)" build ${psb_subset} --categories Airplane --views 0 --out ${cli_out}/x.s2db)
 endif()
-s2d_cli_test(build_backend_unknown 1 "unknown feature backend 'metal' \\(auto, vulkan, cpu\\)" build ${fixtures} --backend metal --out ${cli_out}/x.s2db)
+s2d_cli_test(build_backend_unknown 1 "--backend: unknown backend 'metal' \\(auto, vulkan, cpu\\)" build ${fixtures} --backend metal --out ${cli_out}/x.s2db)
 s2d_cli_test(build_class_unknown 1 "--class 'sofa': no such class" build ${fixtures} --class sofa --out ${cli_out}/x.s2db)
 
 # The tiers (docs/architecture.md): the real tree is clean, and the check catches a tree that is not.
@@ -205,7 +205,7 @@ s2d_cli_test(design_bad_step 1 "bad_design_script\\.json: script step 2 \\(label
 # The step pictures and exports painted by the Vulkan renderer (validation layer on), and a renderer that does not exist.
 s2d_cli_test(design_vulkan_pictures 0 "pictures painted by vulkan.*, with outlines.*design: [0-9]+ parts; wrote" design ${cli_out}/generated.s2db
              --script ${fixtures}/design_script.json --out ${cli_out}/design-vulkan --renderer vulkan --outlines)
-s2d_cli_test(design_bad_renderer 1 "--renderer: unknown renderer 'opengl' \\(auto, vulkan, cpu\\)" design ${cli_out}/generated.s2db
+s2d_cli_test(design_bad_renderer 1 "--renderer: unknown backend 'opengl' \\(auto, vulkan, cpu\\)" design ${cli_out}/generated.s2db
              --script ${fixtures}/design_script.json --out ${cli_out}/x --renderer opengl)
 s2d_cli_test(design_unwritable 1 "cannot create output folder" design ${cli_out}/generated.s2db --script ${fixtures}/design_script.json --out /proc/s2d-not-here)
 # Several scripts in one run: each design in its own folder, named after its script.

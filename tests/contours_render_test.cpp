@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/contours/contour_backend.h"
+#include "engine/gpu/backend.h"
 #include "engine/contours/contour_cpu.h"
 #include "engine/contours/contour_renderer.h"
 #include "engine/geometry/primitives.h"
@@ -223,11 +223,12 @@ namespace {
 
 TEST_F(ContourGpu, AutomaticBackendPicksTheCpuPathOnCpuDevices) {
     bool cpu_device = context().device_info().type == "cpu";
-    EXPECT_EQ(contours::resolve_backend(contours::ContourBackend::Automatic, &context()),
-              cpu_device ? contours::ContourBackend::Cpu : contours::ContourBackend::Vulkan);
-    EXPECT_EQ(contours::resolve_backend(contours::ContourBackend::Vulkan, &context()), contours::ContourBackend::Vulkan);
-    EXPECT_EQ(contours::resolve_backend(contours::ContourBackend::Automatic, nullptr), contours::ContourBackend::Cpu);
-    EXPECT_THROW(contours::parse_backend("metal"), std::invalid_argument);
+    EXPECT_EQ(gpu::resolve_unmeasured(gpu::Backend::Automatic, &context()), cpu_device ? gpu::Backend::Cpu : gpu::Backend::Vulkan);
+    EXPECT_EQ(gpu::resolve_unmeasured(gpu::Backend::Vulkan, &context()), gpu::Backend::Vulkan);
+    EXPECT_EQ(gpu::resolve_unmeasured(gpu::Backend::Cpu, &context()), gpu::Backend::Cpu);
+    EXPECT_EQ(gpu::resolve_unmeasured(gpu::Backend::Automatic, nullptr), gpu::Backend::Cpu);
+    EXPECT_EQ(gpu::parse_backend("vulkan"), gpu::Backend::Vulkan);
+    EXPECT_EQ(testing::error_of([] { gpu::parse_backend("metal", "--renderer"); }), "--renderer: unknown backend 'metal' (auto, vulkan, cpu)");
 }
 
 }  // namespace

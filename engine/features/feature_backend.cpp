@@ -26,13 +26,6 @@ void decide(StageChoice& s) { s.on_gpu = s.gpu_ms_per_image < s.cpu_ms_per_image
 
 }  // namespace
 
-FeatureBackend parse_feature_backend(const std::string& name) {
-    if (name == "auto") return FeatureBackend::Automatic;
-    if (name == "vulkan") return FeatureBackend::Vulkan;
-    if (name == "cpu") return FeatureBackend::Cpu;
-    throw std::invalid_argument("unknown feature backend '" + name + "' (auto, vulkan, cpu)");
-}
-
 std::string FeatureBackendChoice::summary() const {
     auto one = [](const char* name, const StageChoice& s) {
         char buf[128];
@@ -46,11 +39,11 @@ std::string FeatureBackendChoice::summary() const {
     return one("thin", thin) + ", " + one("gabor", gabor) + ", " + one("assign", assign);
 }
 
-FeatureBackendChoice choose_feature_backends(FeatureBackend requested, gpu::Context* context,
+FeatureBackendChoice choose_feature_backends(gpu::Backend requested, gpu::Context* context,
                                              const std::vector<LineImage>& sample, const index::Vocabulary& vocabulary) {
     FeatureBackendChoice c;
-    if (!context || requested == FeatureBackend::Cpu) return c;
-    if (requested == FeatureBackend::Vulkan) {
+    if (!context || requested == gpu::Backend::Cpu) return c;
+    if (requested == gpu::Backend::Vulkan) {
         c.thin.on_gpu = c.gabor.on_gpu = c.assign.on_gpu = true;
         return c;
     }
@@ -83,11 +76,11 @@ FeatureBackendChoice choose_feature_backends(FeatureBackend requested, gpu::Cont
     return c;
 }
 
-StageChoice choose_assign_backend(FeatureBackend requested, gpu::Context* context, const std::vector<float>& features, size_t images,
+StageChoice choose_assign_backend(gpu::Backend requested, gpu::Context* context, const std::vector<float>& features, size_t images,
                                   const index::Vocabulary& vocabulary) {
     StageChoice s;
-    if (!context || requested == FeatureBackend::Cpu) return s;
-    if (requested == FeatureBackend::Vulkan) {
+    if (!context || requested == gpu::Backend::Cpu) return s;
+    if (requested == gpu::Backend::Vulkan) {
         s.on_gpu = true;
         return s;
     }

@@ -68,15 +68,8 @@ database::BuildRequest build_request(const SourceOptions& o, const ViewOptions& 
     return request;
 }
 
-std::unique_ptr<gpu::Context> build_device(features::FeatureBackend backend, const GlobalOptions& global) {
-    if (backend == features::FeatureBackend::Cpu) return nullptr;
-    try {
-        return std::make_unique<gpu::Context>(context_options_from_environment(global.device));
-    } catch (const std::exception& e) {
-        if (backend == features::FeatureBackend::Vulkan) throw;
-        std::fprintf(stderr, "s2d: note: no usable Vulkan device (%s); the feature stages run on the CPU\n", e.what());
-        return nullptr;
-    }
+std::unique_ptr<gpu::Context> build_device(gpu::Backend backend, const GlobalOptions& global) {
+    return gpu::open_device_for(backend, context_options_from_environment(global.device), "the feature stages");
 }
 
 database::ModelSelection parse_shard(const std::string& text) {

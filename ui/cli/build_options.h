@@ -36,7 +36,7 @@ database::BuildRequest build_request(const SourceOptions& sources, const ViewOpt
 
 // The device the feature stages may use: none for --backend cpu; with auto, a machine without
 // a usable Vulkan device builds on the CPU (said so); with vulkan, it is an error.
-std::unique_ptr<gpu::Context> build_device(features::FeatureBackend backend, const GlobalOptions& global);
+std::unique_ptr<gpu::Context> build_device(gpu::Backend backend, const GlobalOptions& global);
 
 // "K/N" (0 <= K < N) as a selection of every N-th model from the K-th; throws naming the text.
 database::ModelSelection parse_shard(const std::string& text);

@@ -29,7 +29,7 @@ struct BuildOptions {
 };
 
 int run_build(const BuildOptions& o, const GlobalOptions& global) {
-    const features::FeatureBackend backend = features::parse_feature_backend(o.views.backend);
+    const gpu::Backend backend = gpu::parse_backend(o.views.backend);
     database::BuildRequest request = build_request(o.sources, o.views);
     if (!o.shard.empty()) request.selection = parse_shard(o.shard);
     std::optional<database::VocabularySet> vocabularies;

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "engine/contours/contour_backend.h"
+#include "engine/gpu/backend.h"
 #include "engine/contours/contour_cpu.h"
 #include "engine/contours/contour_renderer.h"
 #include "engine/geometry/mesh_io.h"
@@ -54,14 +54,11 @@ int run(const ContoursOptions& o, const GlobalOptions& global) {
 
     contours::LineImages images;
     std::string device = "the CPU (OpenMP)";
-    contours::ContourBackend backend = contours::parse_backend(o.backend);
-    std::unique_ptr<gpu::Context> context;
-    if (backend != contours::ContourBackend::Cpu) {
-        context = std::make_unique<gpu::Context>(context_options_from_environment(global.device));
-        backend = contours::resolve_backend(backend, context.get());
-    }
+    const gpu::Backend requested = gpu::parse_backend(o.backend);
+    std::unique_ptr<gpu::Context> context = gpu::open_device_for(requested, context_options_from_environment(global.device), "the contours");
+    const gpu::Backend backend = gpu::resolve_unmeasured(requested, context.get());
     auto t_start = std::chrono::steady_clock::now();
-    if (backend == contours::ContourBackend::Cpu) {
+    if (backend == gpu::Backend::Cpu) {
         images = contours::render_contours_cpu(prepared, frames, o.params);
     } else {
         device = context->device_info().name + " (Vulkan)";

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "engine/database/store.h"
+#include "engine/gpu/backend.h"
 #include "engine/gpu/context.h"
 #include "engine/render/shaded_gpu.h"
 #include "engine/session/recovery.h"
@@ -46,16 +47,9 @@ struct Painter {
 
 Painter choose_painter(const std::string& renderer, const GlobalOptions& global) {
     Painter p;
-    if (renderer != "auto" && renderer != "vulkan" && renderer != "cpu")
-        throw std::invalid_argument("--renderer: unknown renderer '" + renderer + "' (auto, vulkan, cpu)");
-    if (renderer == "cpu") return p;
-    try {
-        p.context = std::make_unique<gpu::Context>(context_options_from_environment(global.device));
-    } catch (const std::exception&) {
-        if (renderer == "vulkan") throw;
-        return p;  // no device: the CPU paints, as it would on lavapipe
-    }
-    if (renderer == "auto" && p.context->device_info().type == "cpu") {
+    const gpu::Backend requested = gpu::parse_backend(renderer, "--renderer");
+    p.context = gpu::open_device_for(requested, context_options_from_environment(global.device), "the shaded pictures");
+    if (gpu::resolve_unmeasured(requested, p.context.get()) == gpu::Backend::Cpu) {
         p.context.reset();
         return p;
     }

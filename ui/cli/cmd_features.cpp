@@ -102,9 +102,8 @@ int run(const FeaturesOptions& o, const GlobalOptions& global) {
     // longer measuring than working; it is there to show what a long job would pick). The
     // pictures of the stages come from the CPU path, which the GPU path matches (thinning
     // bit-identical, responses within 1e-4: tests/features_test).
-    features::FeatureBackend requested = features::parse_feature_backend(o.backend);
-    std::unique_ptr<gpu::Context> context;
-    if (requested != features::FeatureBackend::Cpu) context = std::make_unique<gpu::Context>(context_options_from_environment(global.device));
+    const gpu::Backend requested = gpu::parse_backend(o.backend);
+    std::unique_ptr<gpu::Context> context = gpu::open_device_for(requested, context_options_from_environment(global.device), "the feature stages");
     features::FeatureBackendChoice choice = features::choose_feature_backends(requested, context.get(), {normalized}, vocabulary);
     std::printf("backends: %s\n", choice.summary().c_str());
     features::Describer describer(params, &vocabularies, {context.get(), choice});

@@ -23,7 +23,7 @@ struct VocabularyOptions {
 };
 
 int run_vocabularies(const VocabularyOptions& o, const GlobalOptions& global) {
-    const features::FeatureBackend backend = features::parse_feature_backend(o.views.backend);
+    const gpu::Backend backend = gpu::parse_backend(o.views.backend);
     database::BuildRequest request = build_request(o.sources, o.views);
     request.selection.seed = o.seed;
     std::unique_ptr<gpu::Context> device = build_device(backend, global);

@@ -353,7 +353,7 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
             return std::chrono::duration<double>(Clock::now() - t0).count();
         };
         s.cpu_per_s = double(parts) / time_once({});
-        s.vulkan_per_s = double(parts) / time_once({features::FeatureBackend::Vulkan, &context});
+        s.vulkan_per_s = double(parts) / time_once({gpu::Backend::Vulkan, &context});
         report.stages.push_back(s);
     }
     return report;
