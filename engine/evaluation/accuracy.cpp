@@ -73,15 +73,11 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
             canvas.size = session::kCanvasSize;
             features::Sketch sketch = human_sketch(t.parts[queried].mesh, canvas, p.sketch, rng());
             if (sketch.strokes.empty() || !described) continue;  // the part shows no line from this view
-            retrieval::Query q;
-            q.object_class = t.object_class;
-            q.label = label;
-            q.view = view;
-            q.nearby_views = p.nearby_views;
-            q.sketch = encoder.encode(sketch);
-            q.placed = placed;
-            q.scoring = p.scoring;
-            q.top = size_t(p.top) + t.parts.size();
+            retrieval::QuerySettings settings;
+            settings.nearby_views = p.nearby_views;
+            settings.scoring = p.scoring;
+            settings.top = size_t(p.top) + t.parts.size();  // room for the held-out model's own parts
+            retrieval::Query q = retrieval::canvas_query(ix, t.object_class, label, encoder.encode(sketch), canvas.frame.toward_camera, placed, settings);
             ++count;
             for (auto [l1, l2] : p.lambdas) {
                 q.lambda1 = l1;

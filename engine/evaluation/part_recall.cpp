@@ -160,15 +160,12 @@ RecallResult evaluate_recall(const retrieval::RetrievalIndex& ix, const RecallPa
             const database::Model& m = db.models[q.model];
             const features::Sketch sketch = query_sketch(ix, q, sketch_params, sketch_seed(p.seed, q, level));
             if (sketch.strokes.empty()) continue;
-            retrieval::Query query;
-            query.object_class = m.object_class;
-            query.label = m.parts[q.part].label;
-            query.view = q.view;
-            query.nearby_views = p.nearby_views;
-            query.sketch = encoder.encode(sketch);
-            query.top = ix.part_count();
-            query.scoring = p.scoring;
-            query.lambda1 = query.lambda2 = 0.0;
+            retrieval::QuerySettings alone;
+            alone.nearby_views = p.nearby_views;
+            alone.scoring = p.scoring;
+            alone.top = ix.part_count();  // every candidate: the rank of the part itself, wherever it is
+            alone.lambda1 = alone.lambda2 = 0.0;
+            retrieval::Query query = retrieval::canvas_query(ix, m.object_class, m.parts[q.part].label, encoder.encode(sketch), q.canvas_direction, {}, alone);
             q.rank_alone = rank_of(retrieval::retrieve(ix, query), q, m.parts[q.part].counterpart, &q.first_alone);
             const database::Model& context = db.models[q.context_model];
             for (uint32_t k = 0; k < context.parts.size(); ++k)

@@ -417,4 +417,16 @@ std::vector<Candidate> retrieve_brute_force(const RetrievalIndex& ix, const Quer
     return out;
 }
 
+Query canvas_query(const RetrievalIndex& index, database::ObjectClass object_class, std::string label, index::SparseHistogram sketch,
+                   glm::vec3 toward_camera, std::vector<PartRef> placed, const QuerySettings& settings) {
+    Query q;
+    static_cast<QuerySettings&>(q) = settings;
+    q.object_class = object_class;
+    q.label = std::move(label);
+    q.sketch = std::move(sketch);
+    q.view = contours::ViewSphere(index.views()).nearest(toward_camera);
+    q.placed = std::move(placed);
+    return q;
+}
+
 }  // namespace s2d::retrieval

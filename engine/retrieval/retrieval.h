@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "engine/database/store.h"
 #include "engine/index/inverted_index.h"
 #include "engine/index/tfidf.h"
@@ -121,21 +123,31 @@ struct ContextScoring {
     bool operator==(const ContextScoring&) const = default;
 };
 
-struct Query {
+// How a query is scored, whatever is sketched: Eq. 1's weights, the length of the list, the
+// views the sketch term looks in and how the context terms are read.
+struct QuerySettings {
+    double lambda1 = 0.5, lambda2 = 0.5;
+    size_t top = 10;
+    // The sketch term is the sketch's best match over this many precomputed views nearest
+    // `view` (1 to kMaxNearbyViews, at most the database's views; 1: that view alone, the paper as
+    // written). Three was chosen by part recall on a training draw of sketches
+    // (docs/evaluation-results.md).
+    int nearby_views = 3;
+    ContextScoring scoring;
+};
+
+struct Query : QuerySettings {
     database::ObjectClass object_class = database::ObjectClass::Chair;
     std::string label;                   // the part being sketched
     index::SparseHistogram sketch;       // the user's sketch in the sketch vocabulary
     int view = 0;                        // the precomputed view nearest the user's
-    // The sketch term is the sketch's best match over this many precomputed views nearest
-    // `view` (1 to kMaxNearbyViews, at most the database's views; 1: that view alone, the paper as
-    // written). Three was chosen
-    // by part recall on a training draw of sketches (docs/evaluation-results.md).
-    int nearby_views = 3;
     std::vector<PartRef> placed;         // parts already in the design
-    double lambda1 = 0.5, lambda2 = 0.5;
-    size_t top = 10;
-    ContextScoring scoring;
 };
+
+// The query for a sketch of a `label` part on a canvas that looks along `toward_camera` (the
+// direction from the object to the viewer): matched from the precomputed view nearest it.
+Query canvas_query(const RetrievalIndex& index, database::ObjectClass object_class, std::string label, index::SparseHistogram sketch,
+                   glm::vec3 toward_camera, std::vector<PartRef> placed, const QuerySettings& settings);
 
 struct Candidate {
     PartRef part;

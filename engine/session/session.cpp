@@ -47,18 +47,12 @@ void Session::refresh_candidates(SessionState& s) const {
 std::vector<retrieval::Candidate> Session::compute_candidates(const SessionState& s, double* ms) const {
     if (!s.has_class || s.label.empty() || s.sketch.strokes.empty()) return {};
     auto t0 = std::chrono::steady_clock::now();
-    retrieval::Query q;
-    q.object_class = s.object_class;
-    q.label = s.label;
-    q.sketch = encoder_->encode(s.sketch);
-    contours::ViewSphere sphere(index_->views());
-    q.view = sphere.nearest(canvas_of(s).frame.toward_camera);
-    q.nearby_views = options_.nearby_views;
-    q.placed = placed_parts(s);
-    q.lambda1 = s.lambda1;
-    q.lambda2 = s.lambda2;
-    q.top = s.top;
-    q.scoring = options_.scoring;
+    retrieval::QuerySettings settings;
+    settings.lambda1 = s.lambda1, settings.lambda2 = s.lambda2, settings.top = s.top;
+    settings.nearby_views = options_.nearby_views;
+    settings.scoring = options_.scoring;
+    const retrieval::Query q = retrieval::canvas_query(*index_, s.object_class, s.label, encoder_->encode(s.sketch),
+                                                       canvas_of(s).frame.toward_camera, placed_parts(s), settings);
     std::vector<retrieval::Candidate> out;
     if (!q.sketch.empty()) out = retrieval::retrieve(*index_, q);
     if (ms) *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

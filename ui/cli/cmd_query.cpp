@@ -96,15 +96,12 @@ int run(const QueryOptions& o) {
     retrieval::SketchEncoder encoder(ix);
     if (o.whole) return run_whole(o, ix, encoder, *c, frame, sphere.nearest(frame.toward_camera));
     if (o.label.empty()) throw std::invalid_argument("--label is needed (or --whole for a sketch of the whole object)");
-    retrieval::Query q;
-    q.object_class = *c;
-    q.label = o.label;
-    q.sketch = encoder.encode_normalized(encoder.describer().normalize_file(o.sketch));
-    q.view = sphere.nearest(frame.toward_camera);
-    for (const std::string& p : o.placed) q.placed.push_back(parse_placed(db, p));
-    q.lambda1 = o.lambda1;
-    q.lambda2 = o.lambda2;
-    q.top = o.top;
+    std::vector<retrieval::PartRef> placed;
+    for (const std::string& p : o.placed) placed.push_back(parse_placed(db, p));
+    retrieval::QuerySettings settings;
+    settings.lambda1 = o.lambda1, settings.lambda2 = o.lambda2, settings.top = o.top;
+    const retrieval::Query q = retrieval::canvas_query(ix, *c, o.label, encoder.encode_normalized(encoder.describer().normalize_file(o.sketch)),
+                                                       frame.toward_camera, std::move(placed), settings);
     if (q.sketch.empty()) throw std::runtime_error(o.sketch + ": the sketch gives no visual words");
     std::vector<retrieval::Candidate> result = retrieval::retrieve(ix, q);
 
