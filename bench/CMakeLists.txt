@@ -10,6 +10,7 @@ endfunction()
 
 s2d_add_bench(contours_bench)
 s2d_add_bench(features_bench)
+target_link_libraries(features_bench PRIVATE s2d_stage_input)
 s2d_add_bench(retrieval_bench)
 target_link_libraries(retrieval_bench PRIVATE s2d_evaluation s2d_build)
 s2d_add_bench(build_bench)

@@ -1,5 +1,6 @@
-// Throughput of the feature stages on real contour images (a Labeled PSB chair when the data
-// sets are present, else a torus), each GPU stage beside its CPU path, device named:
+// Throughput of the feature stages on the input `s2d bench` uses (ui/cli/bench/stage_input: the
+// default collection's first chair, every part from 169 views), each GPU stage beside its CPU
+// path, device named:
 //   thinning, Gabor responses, descriptors, word assignment (2500 words), the three together;
 //   one sketch query against 200,000 indexed images; vocabulary training.
 //
@@ -25,6 +26,7 @@
 #include "engine/index/tfidf.h"
 #include "engine/index/vocabulary.h"
 #include "engine/index/word_search.h"
+#include "ui/cli/bench/stage_input.h"
 
 namespace {
 
@@ -36,44 +38,19 @@ gpu::Context& context() {
     return c;
 }
 
-// 169 normalised (not yet thinned) contour views.
-const std::vector<features::LineImage>& images() {
-    static std::vector<features::LineImage> list = [] {
-        std::filesystem::path chair = std::filesystem::path(S2D_DATASETS_DIR) / "labeled-psb" / "Chair" / "101.off";
-        geometry::Mesh mesh = std::filesystem::exists(chair) ? geometry::read_off(chair) : geometry::make_torus(1.0f, 0.4f, 96, 48);
-        contours::ViewSphere sphere(169);
-        contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(mesh), sphere.frames(), {});
-        std::vector<features::LineImage> out;
-        for (int v = 0; v < li.views; ++v) out.push_back(features::normalize_image(features::LineImage(li.size, li.size, li.view(v))));
-        return out;
-    }();
-    return list;
+const cli::bench::StageInput& input() {
+    static const cli::bench::StageInput in = cli::bench::make_stage_input(0, 169);
+    return in;
 }
 
-const std::vector<features::LineImage>& skeletons() {
-    static std::vector<features::LineImage> list = [] {
-        std::vector<features::LineImage> out;
-        for (const auto& im : images()) out.push_back(features::skeletonize(im));
-        return out;
-    }();
-    return list;
-}
+// The normalised (not yet thinned) contour views.
+const std::vector<features::LineImage>& images() { return input().normalized; }
+const std::vector<features::LineImage>& skeletons() { return input().thinned; }
+const std::vector<float>& all_features() { return input().features; }
 
 const features::GalfExtractor& galf() {
     static features::GalfExtractor g(320);
     return g;
-}
-
-const std::vector<float>& all_features() {
-    static std::vector<float> values = [] {
-        std::vector<float> v;
-        for (const auto& s : skeletons()) {
-            features::GalfFeatures f = galf().extract(s);
-            v.insert(v.end(), f.values.begin(), f.values.end());
-        }
-        return v;
-    }();
-    return values;
 }
 
 // 2500 words trained on the corpus by k-means (a few iterations): the pruned search's cost

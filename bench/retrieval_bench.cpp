@@ -1,6 +1,7 @@
 // Response time of one part retrieval (the paper's Table "Response time", retrieval column):
-// a sketch's thinning, GALF, word assignment and TF-IDF, then Eq. 1 over the reduced search
-// space, on a generated database the benchmark builds (seeded; --benchmark_filter as usual).
+// a sketch described as the session describes it (retrieval::SketchEncoder: normalisation,
+// thinning, GALF and word assignment with the database's own drawing parameters, TF-IDF), then
+// Eq. 1 over the reduced search space, on a generated database the benchmark builds (seeded; --benchmark_filter as usual).
 // Settings: 150 models, 32 views, 600 words: the reduced evaluation database of
 // docs/evaluation-results.md. Each case once with the sketch matched in the nearest view
 // alone and once as the best of the 3 nearest.
@@ -8,12 +9,10 @@
 
 #include "database/default_database.h"
 #include "database/view_build.h"
-#include "engine/contours/contour_cpu.h"
+#include "engine/contours/view_sphere.h"
 #include "engine/evaluation/human_sketch.h"
-#include "engine/features/galf.h"
-#include "engine/features/normalize.h"
-#include "engine/features/skeleton.h"
 #include "engine/retrieval/retrieval.h"
+#include "engine/retrieval/sketch_encoder.h"
 
 namespace {
 
@@ -22,7 +21,8 @@ using namespace s2d;
 struct Fixture {
     database::Database db;
     std::unique_ptr<retrieval::RetrievalIndex> index;
-    std::vector<features::LineImage> sketches;  // simulated sketches of chair backs
+    std::unique_ptr<retrieval::SketchEncoder> encoder;
+    std::vector<features::Sketch> sketches;     // simulated sketches of chair backs
     std::vector<retrieval::PartRef> placed;     // a seat and legs to stand as context
 };
 
@@ -38,6 +38,7 @@ Fixture& fixture() {
         p.vocabulary_samples = 300000;
         x.db.views = database::build_view_data(x.db.models, p);
         x.index = std::make_unique<retrieval::RetrievalIndex>(x.db);
+        x.encoder = std::make_unique<retrieval::SketchEncoder>(*x.index);
         contours::ViewSphere sphere(32);
         for (uint32_t m = 0; m < x.db.models.size() && x.sketches.size() < 16; ++m) {
             const database::Model& model = x.db.models[m];
@@ -46,7 +47,7 @@ Fixture& fixture() {
                 if (model.parts[k].label != "back") continue;
                 assembly::CanvasView canvas;
                 canvas.frame = sphere[5];
-                x.sketches.push_back(features::rasterize(evaluation::human_sketch(model.parts[k].mesh, canvas, {}, m)));
+                x.sketches.push_back(evaluation::human_sketch(model.parts[k].mesh, canvas, {}, m));
             }
             if (x.placed.empty())
                 for (uint32_t k = 0; k < model.parts.size(); ++k)
@@ -59,19 +60,14 @@ Fixture& fixture() {
 
 void BM_retrieve_part(benchmark::State& state, bool with_context) {
     Fixture& f = fixture();
-    features::GalfExtractor galf(320);
+    const contours::ViewSphere sphere(32);
+    retrieval::QuerySettings settings;
+    settings.nearby_views = int(state.range(0));
     size_t i = 0;
     for (auto _ : state) {
-        const features::LineImage& sketch = f.sketches[i++ % f.sketches.size()];
-        features::LineImage skeleton = features::skeletonize(features::normalize_image(sketch));
-        std::vector<uint32_t> words = index::assign_words(f.db.views->vocabularies[0], galf.extract(skeleton).values);
-        retrieval::Query q;
-        q.object_class = database::ObjectClass::Chair;
-        q.label = "back";
-        q.view = 5;
-        q.sketch = f.index->histogram(index::Term::Sketch, std::vector<uint16_t>(words.begin(), words.end()));
-        q.nearby_views = int(state.range(0));
-        if (with_context) q.placed = f.placed;
+        const features::Sketch& sketch = f.sketches[i++ % f.sketches.size()];
+        const retrieval::Query q = retrieval::canvas_query(*f.index, database::ObjectClass::Chair, "back", f.encoder->encode(sketch),
+                                                           sphere[5].toward_camera, with_context ? f.placed : std::vector<retrieval::PartRef>{}, settings);
         benchmark::DoNotOptimize(retrieval::retrieve(*f.index, q).data());
     }
     state.counters["parts"] = double(f.index->part_count());

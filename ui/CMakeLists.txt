@@ -6,6 +6,11 @@ add_library(s2d_studio STATIC studio/vulkan_window.cpp studio/texture.cpp studio
 target_link_libraries(s2d_studio PUBLIC s2d_session PkgConfig::GLFW3 PkgConfig::IMGUI)
 s2d_set_warnings(s2d_studio)
 
+# The input of the stage benchmarks, shared by `s2d bench` and bench/features_bench.
+add_library(s2d_stage_input STATIC cli/bench/stage_input.cpp)
+target_link_libraries(s2d_stage_input PUBLIC s2d_engine s2d_build)
+s2d_set_warnings(s2d_stage_input)
+
 # The s2d command-line tool.
 add_executable(s2d
   cli/main.cpp
@@ -31,6 +36,6 @@ add_executable(s2d
   cli/bench/report.cpp
   cli/bench/plot.cpp
 )
-target_link_libraries(s2d PRIVATE s2d_engine s2d_build s2d_retrieval s2d_evaluation s2d_session s2d_studio)
+target_link_libraries(s2d PRIVATE s2d_engine s2d_build s2d_retrieval s2d_evaluation s2d_session s2d_studio s2d_stage_input)
 target_compile_definitions(s2d PRIVATE S2D_VERSION="${PROJECT_VERSION}")
 s2d_set_warnings(s2d)

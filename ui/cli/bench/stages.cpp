@@ -1,5 +1,7 @@
 #include "ui/cli/bench/stages.h"
 
+#include "ui/cli/bench/stage_input.h"
+
 #include <algorithm>
 #include <chrono>
 #include <random>
@@ -66,46 +68,16 @@ index::Vocabulary jittered_vocabulary(const std::vector<float>& features, int di
     return v;
 }
 
-struct Input {
-    std::vector<geometry::Mesh> parts;
-    std::vector<std::string> labels;  // of the parts
-    std::vector<contours::ContourMesh> meshes;
-    std::vector<contours::ViewFrame> views;
-    std::vector<features::LineImage> normalized;  // every view of every mesh
-    std::vector<features::LineImage> thinned;
-    std::vector<float> features;          // every drawing's descriptors, in order
-    std::vector<size_t> feature_counts;   // how many each drawing has
+// The stage input with the words to assign it to.
+struct Input : StageInput {
     index::Vocabulary vocabulary;
 };
 
 Input make_input(const BenchOptions& options, BenchReport& report) {
     Input in;
-    database::GeneratedModel chair = database::generate_model(database::ObjectClass::Chair, 0, {});
-    const size_t pieces = options.quick ? std::min<size_t>(2, chair.pieces.size()) : chair.pieces.size();
-    for (size_t p = 0; p < pieces; ++p) {
-        in.parts.push_back(chair.pieces[p].mesh);
-        in.labels.push_back(database::label_of_node(chair.pieces[p].name));
-        in.meshes.push_back(contours::prepare_contour_mesh(chair.pieces[p].mesh));
-    }
-    in.views = contours::ViewSphere(options.quick ? 42 : 169).frames();
-    size_t triangles = 0;
-    for (const contours::ContourMesh& m : in.meshes) triangles += m.indices.size() / 3;
-    report.input = std::to_string(pieces) + " parts of a generated chair (" + std::to_string(triangles) + " triangles), " +
-                   std::to_string(in.views.size()) + " views each, 320 x 320";
-    features::NormalizeParams normalize;
-    for (const contours::ContourMesh& m : in.meshes) {
-        contours::LineImages li = contours::render_contours_cpu(m, in.views, {});
-        for (int v = 0; v < li.views; ++v)
-            in.normalized.push_back(features::normalize_image(features::LineImage(li.size, li.size, li.view(v)), normalize));
-    }
-    for (const features::LineImage& im : in.normalized) in.thinned.push_back(features::skeletonize(im));
-    features::GalfExtractor galf(normalize.size);
-    for (const features::LineImage& s : in.thinned) {
-        features::GalfFeatures f = galf.extract(s);
-        in.features.insert(in.features.end(), f.values.begin(), f.values.end());
-        in.feature_counts.push_back(f.count());
-    }
-    in.vocabulary = jittered_vocabulary(in.features, galf.params().dims());
+    static_cast<StageInput&>(in) = make_stage_input(options.quick ? 2 : 0, options.quick ? 42 : 169);
+    report.input = in.description;
+    in.vocabulary = jittered_vocabulary(in.features, in.feature_dims);
     return in;
 }
 
