@@ -20,6 +20,8 @@ add_library(s2d_build STATIC
   default_database.cpp
   light_field.cpp
   sources.cpp
+  source_kinds.cpp
+  source_folders.cpp
   shards.cpp
   vocabulary_set.cpp
   part_queue.cpp
