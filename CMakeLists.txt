@@ -43,6 +43,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 
 include(cmake/S2DWarnings.cmake)
+include(cmake/S2DFolders.cmake)
 include(cmake/S2DShaders.cmake)
 
 if(S2D_FUZZ)

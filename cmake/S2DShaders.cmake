@@ -69,6 +69,6 @@ const Module* find(std::string_view name) {
 " @ONLY)
 
   add_library(${ARG_TARGET} STATIC ${cpp_files} "${registry}")
-  target_include_directories(${ARG_TARGET} PUBLIC "${CMAKE_SOURCE_DIR}")
+  s2d_expose_folder(${ARG_TARGET} PUBLIC shaders)
   set_property(GLOBAL PROPERTY S2D_SPIRV_FILES "${spv_files}")
 endfunction()

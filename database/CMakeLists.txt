@@ -30,4 +30,5 @@ add_library(s2d_build STATIC
   progressive_build.cpp
 )
 target_link_libraries(s2d_build PUBLIC s2d_part_database)
+s2d_expose_folder(s2d_build PUBLIC database)
 s2d_set_warnings(s2d_build)

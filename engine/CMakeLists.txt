@@ -64,7 +64,8 @@ add_library(s2d_engine STATIC
   io/json_file.cpp
   faults/injected_faults.cpp
 )
-target_include_directories(s2d_engine PUBLIC "${CMAKE_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/shaders")
+s2d_expose_folder(s2d_engine PUBLIC engine)
+target_include_directories(s2d_engine PUBLIC "${CMAKE_SOURCE_DIR}/shaders")
 target_link_libraries(s2d_engine PUBLIC Vulkan::Vulkan s2d_shaders OpenMP::OpenMP_CXX PkgConfig::STB PkgConfig::FFTW3F PkgConfig::XXHASH PkgConfig::ZSTD PkgConfig::TINYXML2 TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
                                         glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 target_compile_definitions(s2d_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_library(s2d_test_support STATIC support/gpu_test.cpp support/test_meshes.cpp support/image_compare.cpp)
 target_link_libraries(s2d_test_support PUBLIC s2d_engine s2d_build s2d_retrieval s2d_assembly s2d_session s2d_evaluation GTest::gtest)
+s2d_expose_folder(s2d_test_support PUBLIC tests)
 target_compile_definitions(s2d_test_support PUBLIC S2D_DATASETS_DIR="${S2D_DATASETS_DIR}" S2D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # One test program per stage; every test runs under the validation layer (support/gpu_test.h).
@@ -151,7 +152,7 @@ s2d_cli_test(build_class_unknown 1 "--class 'sofa': no such class" build ${fixtu
 # The tiers (docs/architecture.md): the real tree is clean, and the check catches a tree that is not.
 add_test(NAME layering.tree COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
 add_test(NAME layering.catches_violations COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1
-         "-DEXPECT_REGEX=engine/retrieval/bad.cpp:2: engine/ includes a header of database/.*database/bad.cpp:1: reads the environment.*the studio links s2d_build.*4 layering violation"
+         "-DEXPECT_REGEX=engine/retrieval/bad.cpp:2: engine/ includes a header of database/.*engine/geometry/bad.cpp:2: engine/geometry includes a room above it.*database/bad.cpp:1: reads the environment.*the studio links s2d_build.*5 layering violation"
          "-DCOMMAND=${CMAKE_COMMAND};-DROOT=${fixtures}/layering_violation;-P;${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake" -P "${expect}")
 
 s2d_cli_test(generate 0 "generated 12 models" generate --count 12 --out ${cli_out}/generated)

@@ -4,11 +4,13 @@ pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(s2d_studio STATIC studio/vulkan_window.cpp studio/texture.cpp studio/shaded_panel.cpp studio/image_pipeline.cpp studio/input_script.cpp studio/retrieval_worker.cpp studio/database_updates.cpp studio/stroke_input.cpp studio/background_task.cpp studio/imgui_layer.cpp studio/frame_stats.cpp studio/shortcuts.cpp studio/canvas_layer.cpp studio/design_view.cpp studio/gallery_view.cpp studio/input_player.cpp studio/bench_scene.cpp studio/panels.cpp studio/studio_session.cpp studio/studio.cpp)
 target_link_libraries(s2d_studio PUBLIC s2d_session PkgConfig::GLFW3 PkgConfig::IMGUI)
+s2d_expose_folder(s2d_studio PUBLIC ui)
 s2d_set_warnings(s2d_studio)
 
 # The input of the stage benchmarks, shared by `s2d bench` and bench/features_bench.
 add_library(s2d_stage_input STATIC cli/bench/stage_input.cpp)
 target_link_libraries(s2d_stage_input PUBLIC s2d_engine s2d_build)
+s2d_expose_folder(s2d_stage_input PUBLIC ui)
 s2d_set_warnings(s2d_stage_input)
 
 # The s2d command-line tool.

@@ -2,7 +2,7 @@
 # them). Seeds: corpus/TARGET/; inputs that once broke a reader: regressions/TARGET/.
 add_library(s2d_fuzz_support STATIC fuzz_input.cpp fuzz_database.cpp)
 target_link_libraries(s2d_fuzz_support PUBLIC s2d_session s2d_build s2d_retrieval s2d_part_database s2d_engine)
-target_include_directories(s2d_fuzz_support PUBLIC "${CMAKE_SOURCE_DIR}")
+s2d_expose_folder(s2d_fuzz_support PUBLIC tests)
 
 set(S2D_FUZZ_TARGETS
   fuzz_off fuzz_obj fuzz_gltf fuzz_glb fuzz_labeled_off fuzz_coseg_seg fuzz_strokes fuzz_svg

@@ -4,7 +4,11 @@
 #  2. no file under engine/ or database/ reads the environment or the command line (only ui/
 #     does: ui/cli/config is the one place);
 #  3. no target under engine/ links s2d_build, and the studio does not (the online side links
-#     the part database, not the importers or the generator).
+#     the part database, not the importers or the generator);
+#  4. the engine's rooms keep their order: the core rooms (gpu, geometry, contours, features,
+#     index, image, io, render, faults) include none of the rooms above them; the part database
+#     (engine/database) none of retrieval, assembly, session, evaluation; retrieval and assembly
+#     not each other, nor session or evaluation; session not evaluation.
 # Prints every violation with file and line; fails when there is one.
 if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=SOURCE_DIR -P check_layers.cmake")
@@ -31,6 +35,26 @@ endfunction()
 file(GLOB_RECURSE engine_sources "${ROOT}/engine/*.h" "${ROOT}/engine/*.cpp")
 foreach(f IN LISTS engine_sources)
   scan_lines("${f}" "^[ \t]*#[ \t]*include[ \t]*[\"<]database/" "engine/ includes a header of database/ (the offline build)")
+endforeach()
+
+# Rule 4: room -> the rooms above it, which it must not include.
+set(above_core database retrieval assembly session evaluation)
+set(above_database retrieval assembly session evaluation)
+set(above_retrieval assembly session evaluation)
+set(above_assembly retrieval session evaluation)
+set(above_session evaluation)
+foreach(room gpu geometry contours features index image io render faults database retrieval assembly session)
+  if(room STREQUAL "database" OR room STREQUAL "retrieval" OR room STREQUAL "assembly" OR room STREQUAL "session")
+    set(above ${above_${room}})
+  else()
+    set(above ${above_core})
+  endif()
+  list(JOIN above "|" alternatives)
+  file(GLOB_RECURSE room_sources "${ROOT}/engine/${room}/*.h" "${ROOT}/engine/${room}/*.cpp")
+  foreach(f IN LISTS room_sources)
+    scan_lines("${f}" "^[ \t]*#[ \t]*include[ \t]*[\"<]engine/(${alternatives})/"
+               "engine/${room} includes a room above it (engine order: core < database < retrieval, assembly < session < evaluation)")
+  endforeach()
 endforeach()
 
 file(GLOB_RECURSE library_sources "${ROOT}/engine/*.h" "${ROOT}/engine/*.cpp" "${ROOT}/database/*.h" "${ROOT}/database/*.cpp")
