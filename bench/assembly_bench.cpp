@@ -25,7 +25,9 @@ std::vector<database::Model>& models() {
         std::filesystem::path psb = std::filesystem::path(S2D_DATASETS_DIR) / "labeled-psb";
         if (std::filesystem::exists(psb)) {
             std::printf("parts from %s\n", psb.c_str());
-            return database::import_source({.path = psb, .categories = {"Chair", "Airplane", "Vase"}, .limit = 4}, {}, {}).models;
+            return database::import_source({.path = psb, .categories = {"Chair", "Airplane", "Vase"}, .limit = 4}, {},
+                                           {})
+                .models;
         }
         std::printf("no Labeled PSB copy: parts from the generator\n");
         database::GeneratorParams g;
@@ -66,7 +68,8 @@ void assemble(benchmark::State& state, Case c) {
         assembly::Design d = base;
         size_t added = assembly::add_part(d, models(), {c.model, c.part}, canvas, std::nullopt).at(0);
         const assembly::AssemblyReport& r = d.parts[added].report;
-        sum.fit_ms += r.fit_ms, sum.placement_ms += r.placement_ms, sum.snapping_ms += r.snapping_ms, sum.stitching_ms += r.stitching_ms;
+        sum.fit_ms += r.fit_ms, sum.placement_ms += r.placement_ms, sum.snapping_ms += r.snapping_ms,
+            sum.stitching_ms += r.stitching_ms;
         sum.contacts_snapped = r.contacts_snapped, sum.seam_vertices = r.seam_vertices;
         sum.rigidity_error = r.rigidity_error, sum.max_contact_distance = r.max_contact_distance;
     }
@@ -87,7 +90,8 @@ void assemble(benchmark::State& state, Case c) {
 int main(int argc, char** argv) {
     for (const Case& c : cases()) {
         const auto& ms = models();
-        std::string name = "assemble/" + ms[c.model].name + "/" + ms[c.model].parts[c.part].label + "_onto/" + ms[c.base_model].name;
+        std::string name =
+            "assemble/" + ms[c.model].name + "/" + ms[c.model].parts[c.part].label + "_onto/" + ms[c.base_model].name;
         benchmark::RegisterBenchmark(name.c_str(), assemble, c)->Unit(benchmark::kMillisecond);
     }
     benchmark::Initialize(&argc, argv);

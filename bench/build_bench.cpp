@@ -32,11 +32,13 @@ void BM_build(benchmark::State& state) {
     for (const auto& model : db.views->words)
         for (const auto& part : model) drawings += part.sketch.size() + 4;
     const auto& stages = db.meta.stage_seconds;
-    for (const char* stage : {"import_and_analysis", "light_fields", "vocabulary_drawings", "vocabulary_training", "words", "views"}) {
+    for (const char* stage :
+         {"import_and_analysis", "light_fields", "vocabulary_drawings", "vocabulary_training", "words", "views"}) {
         auto wall = stages.find(stage), cpu = stages.find(std::string(stage) + "_cpu");
         if (wall == stages.end()) continue;
         state.counters[std::string(stage) + " s"] = wall->second;
-        if (cpu != stages.end() && wall->second > 0.0) state.counters[std::string(stage) + " cores"] = cpu->second / wall->second;
+        if (cpu != stages.end() && wall->second > 0.0)
+            state.counters[std::string(stage) + " cores"] = cpu->second / wall->second;
     }
     state.counters["drawings"] = double(drawings);
     state.counters["drawings/s"] = double(drawings) / stages.at("views");

@@ -66,7 +66,8 @@ void gpu_views(benchmark::State& state, size_t mesh_index, contours::ViewBatchin
         gpu_ms += renderer.last_timings().gpu_ms;
     }
     const auto& t = renderer.last_timings();
-    state.counters["views/s"] = benchmark::Counter(double(views().size()), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["views/s"] =
+        benchmark::Counter(double(views().size()), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["faces"] = double(m.mesh.face_count());
     state.counters["gpu_ms"] = gpu_ms / double(state.iterations());
     state.counters["compute_ms"] = t.compute_ms;
@@ -83,7 +84,8 @@ void cpu_views(benchmark::State& state, size_t mesh_index) {
         benchmark::DoNotOptimize(images.pixels.data());
         state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
-    state.counters["views/s"] = benchmark::Counter(double(views().size()), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["views/s"] =
+        benchmark::Counter(double(views().size()), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["faces"] = double(m.mesh.face_count());
 }
 
@@ -95,15 +97,23 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < meshes().size(); ++i) {
         benchmark::RegisterBenchmark(("contours_169_views/vulkan_layers/" + meshes()[i].name).c_str(), gpu_views, i,
                                      contours::ViewBatching::Layers)
-            ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond)
+            ->MinTime(1.0);
         benchmark::RegisterBenchmark(("contours_169_views/vulkan_atlas/" + meshes()[i].name).c_str(), gpu_views, i,
                                      contours::ViewBatching::Atlas)
-            ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond)
+            ->MinTime(1.0);
         benchmark::RegisterBenchmark(("contours_169_views/vulkan_compute/" + meshes()[i].name).c_str(), gpu_views, i,
                                      contours::ViewBatching::Compute)
-            ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond)
+            ->MinTime(1.0);
         benchmark::RegisterBenchmark(("contours_169_views/cpu_reference/" + meshes()[i].name).c_str(), cpu_views, i)
-            ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond)
+            ->MinTime(1.0);
     }
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

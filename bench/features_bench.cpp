@@ -56,7 +56,8 @@ const features::GalfExtractor& galf() {
 // 2500 words trained on the corpus by k-means (a few iterations): the pruned search's cost
 // depends on how features sit among the words, so jittered features would not do.
 const index::Vocabulary& vocabulary() {
-    static index::Vocabulary v = index::train_vocabulary(all_features(), 64, {.words = 2500, .max_iterations = 5, .seed = 1});
+    static index::Vocabulary v =
+        index::train_vocabulary(all_features(), 64, {.words = 2500, .max_iterations = 5, .seed = 1});
     return v;
 }
 
@@ -66,7 +67,8 @@ const index::WordSearch& word_search() {
 }
 
 void per_image(benchmark::State& state, size_t images_per_iteration) {
-    state.counters["images/s"] = benchmark::Counter(double(images_per_iteration), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["images/s"] =
+        benchmark::Counter(double(images_per_iteration), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_thin_cpu(benchmark::State& state) {
@@ -114,7 +116,8 @@ void BM_describe_cpu(benchmark::State& state) {
     for (auto _ : state) {
         std::vector<features::GalfFeatures> out(skeletons().size());
 #pragma omp parallel for schedule(dynamic)
-        for (int i = 0; i < int(skeletons().size()); ++i) out[size_t(i)] = galf().describe(skeletons()[size_t(i)], maps[size_t(i)]);
+        for (int i = 0; i < int(skeletons().size()); ++i)
+            out[size_t(i)] = galf().describe(skeletons()[size_t(i)], maps[size_t(i)]);
         benchmark::DoNotOptimize(out.data());
     }
     per_image(state, skeletons().size());
@@ -171,7 +174,8 @@ struct QueryFixture {
 QueryFixture& query_fixture() {
     static QueryFixture q = [] {
         QueryFixture out;
-        for (const auto& s : skeletons()) out.base.push_back(index::assign_words(vocabulary(), galf().extract(s).values));
+        for (const auto& s : skeletons())
+            out.base.push_back(index::assign_words(vocabulary(), galf().extract(s).values));
         std::mt19937 rng(3);
         std::vector<std::vector<uint32_t>> drawn;
         for (int i = 0; i < 200000; ++i) {
@@ -182,7 +186,8 @@ QueryFixture& query_fixture() {
             out.stats.add_image(w);
             drawn.push_back(std::move(w));
         }
-        for (size_t i = 0; i < drawn.size(); ++i) out.index.add(uint32_t(i), index::tfidf_histogram(drawn[i], out.stats));
+        for (size_t i = 0; i < drawn.size(); ++i)
+            out.index.add(uint32_t(i), index::tfidf_histogram(drawn[i], out.stats));
         return out;
     }();
     return q;
@@ -221,7 +226,8 @@ void train(benchmark::State& state, size_t count) {
     }
     for (auto _ : state) {
         index::KMeansReport report;
-        index::Vocabulary v = index::train_vocabulary(sample, 64, {.words = 2500, .max_iterations = 10, .seed = 1}, &report);
+        index::Vocabulary v =
+            index::train_vocabulary(sample, 64, {.words = 2500, .max_iterations = 10, .seed = 1}, &report);
         benchmark::DoNotOptimize(v.centroids.data());
         state.counters["iterations"] = double(report.inertia.size());
     }
@@ -262,10 +268,18 @@ int main(int argc, char** argv) {
     ms(benchmark::RegisterBenchmark("query_200k/full_sketch_query", BM_query_200k_inverted));
     ms(benchmark::RegisterBenchmark("query_200k/inverted_lookup", BM_query_200k_lookup_only, false));
     ms(benchmark::RegisterBenchmark("query_200k/brute_force_lookup", BM_query_200k_lookup_only, true));
-    benchmark::RegisterBenchmark("train_100k/cpu", train, size_t(100000))->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
-    benchmark::RegisterBenchmark("train_1M/cpu", train, size_t(1000000))->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+    benchmark::RegisterBenchmark("train_100k/cpu", train, size_t(100000))
+        ->Unit(benchmark::kSecond)
+        ->Iterations(1)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark("train_1M/cpu", train, size_t(1000000))
+        ->Unit(benchmark::kSecond)
+        ->Iterations(1)
+        ->UseRealTime();
     // A filter of the user's own is theirs to keep; without one, all but train_1M.
-    if (!asked && !filtered) benchmark::RunSpecifiedBenchmarks(new benchmark::ConsoleReporter, "-train_1M");
-    else benchmark::RunSpecifiedBenchmarks();
+    if (!asked && !filtered)
+        benchmark::RunSpecifiedBenchmarks(new benchmark::ConsoleReporter, "-train_1M");
+    else
+        benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
 }

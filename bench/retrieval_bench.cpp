@@ -1,10 +1,9 @@
 // Response time of one part retrieval (the paper's Table "Response time", retrieval column):
 // a sketch described as the session describes it (retrieval::SketchEncoder: normalisation,
 // thinning, GALF and word assignment with the database's own drawing parameters, TF-IDF), then
-// Eq. 1 over the reduced search space, on a generated database the benchmark builds (seeded; --benchmark_filter as usual).
-// Settings: 150 models, 32 views, 600 words: the reduced evaluation database of
-// docs/evaluation-results.md. Each case once with the sketch matched in the nearest view
-// alone and once as the best of the 3 nearest.
+// Eq. 1 over the reduced search space, on a generated database the benchmark builds (seeded; --benchmark_filter as
+// usual). Settings: 150 models, 32 views, 600 words: the reduced evaluation database of docs/evaluation-results.md.
+// Each case once with the sketch matched in the nearest view alone and once as the best of the 3 nearest.
 #include <benchmark/benchmark.h>
 
 #include "database/default_database.h"
@@ -22,8 +21,8 @@ struct Fixture {
     database::Database db;
     std::unique_ptr<retrieval::RetrievalIndex> index;
     std::unique_ptr<retrieval::SketchEncoder> encoder;
-    std::vector<features::Sketch> sketches;     // simulated sketches of chair backs
-    std::vector<retrieval::PartRef> placed;     // a seat and legs to stand as context
+    std::vector<features::Sketch> sketches;  // simulated sketches of chair backs
+    std::vector<retrieval::PartRef> placed;  // a seat and legs to stand as context
 };
 
 Fixture& fixture() {
@@ -66,8 +65,9 @@ void BM_retrieve_part(benchmark::State& state, bool with_context) {
     size_t i = 0;
     for (auto _ : state) {
         const features::Sketch& sketch = f.sketches[i++ % f.sketches.size()];
-        const retrieval::Query q = retrieval::canvas_query(*f.index, database::ObjectClass::Chair, "back", f.encoder->encode(sketch),
-                                                           sphere[5].toward_camera, with_context ? f.placed : std::vector<retrieval::PartRef>{}, settings);
+        const retrieval::Query q = retrieval::canvas_query(
+            *f.index, database::ObjectClass::Chair, "back", f.encoder->encode(sketch), sphere[5].toward_camera,
+            with_context ? f.placed : std::vector<retrieval::PartRef>{}, settings);
         benchmark::DoNotOptimize(retrieval::retrieve(*f.index, q).data());
     }
     state.counters["parts"] = double(f.index->part_count());
@@ -78,5 +78,9 @@ void BM_retrieve_part(benchmark::State& state, bool with_context) {
 // The argument: how many views nearest the query's the sketch term takes the best of (1: the
 // nearest alone; 3: the default).
 BENCHMARK_CAPTURE(BM_retrieve_part, sketch_only, false)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_retrieve_part, with_seat_and_legs, true)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_retrieve_part, with_seat_and_legs, true)
+    ->Arg(1)
+    ->Arg(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_MAIN();

@@ -124,8 +124,11 @@ Row measure(const std::string& file, size_t queries) {
             std::vector<retrieval::Candidate> brute = retrieval::retrieve_brute_force(index, q);
             reference.push_back(1e3 * seconds_since(t));
             bool same = brute.size() == found.size();
-            for (size_t k = 0; same && k < brute.size(); ++k) same = brute[k].part == found[k].part && brute[k].score == found[k].score;
-            if (!same) throw std::runtime_error(file + ": query " + std::to_string(i) + " ranks differently from the brute-force reference");
+            for (size_t k = 0; same && k < brute.size(); ++k)
+                same = brute[k].part == found[k].part && brute[k].score == found[k].score;
+            if (!same)
+                throw std::runtime_error(file + ": query " + std::to_string(i) +
+                                         " ranks differently from the brute-force reference");
         }
     }
     r.queries = queries;
@@ -149,11 +152,14 @@ void write_plot(const std::string& path, const std::vector<Row>& rows) {
     double x_lo = 1e9, x_hi = 0;
     for (const Row& r : rows) x_lo = std::min(x_lo, double(r.models)), x_hi = std::max(x_hi, double(r.models));
     x_lo = std::max(1.0, x_lo / 1.3), x_hi = std::max(x_lo * 2, x_hi * 1.3);
-    auto panel = [&](int px, const std::string& title, double y_max, const std::vector<std::pair<const uint8_t*, std::vector<double>>>& series,
+    auto panel = [&](int px, const std::string& title, double y_max,
+                     const std::vector<std::pair<const uint8_t*, std::vector<double>>>& series,
                      const std::vector<std::string>& names, double target_value) {
         image::draw_text(im, px, top - 16, title, 1, ink);
         const int y1 = top + panel_h;
-        auto to_x = [&](double models) { return px + int(double(panel_w) * std::log(models / x_lo) / std::log(x_hi / x_lo)); };
+        auto to_x = [&](double models) {
+            return px + int(double(panel_w) * std::log(models / x_lo) / std::log(x_hi / x_lo));
+        };
         auto to_y = [&](double v) { return y1 - int(double(panel_h) * std::min(v, y_max) / y_max); };
         for (int g = 0; g <= 4; ++g) {
             const int y = y1 - g * panel_h / 4;
@@ -187,12 +193,15 @@ void write_plot(const std::string& path, const std::vector<Row>& rows) {
         load.push_back(r.read_s + r.index_s), memory.push_back(r.memory_bytes / 1e9);
     }
     double y_ret = 40;
-    for (size_t i = 0; i < rows.size(); ++i) y_ret = std::max({y_ret, std::ceil(p95[i] / 10) * 10, std::ceil(reference[i] / 10) * 10});
-    panel(left, "retrieval per part, ms (dotted: 20 ms median target)", y_ret, {{blue, median}, {red, p95}, {ink, reference}},
-          {"median", "95th percentile", "brute force (search only)"}, 20.0);
+    for (size_t i = 0; i < rows.size(); ++i)
+        y_ret = std::max({y_ret, std::ceil(p95[i] / 10) * 10, std::ceil(reference[i] / 10) * 10});
+    panel(left, "retrieval per part, ms (dotted: 20 ms median target)", y_ret,
+          {{blue, median}, {red, p95}, {ink, reference}}, {"median", "95th percentile", "brute force (search only)"},
+          20.0);
     double y_load = 1;
     for (size_t i = 0; i < rows.size(); ++i) y_load = std::max({y_load, std::ceil(load[i]), std::ceil(memory[i])});
-    panel(left + panel_w + gap, "load (s) and index memory (GB)", y_load, {{green, load}, {blue, memory}}, {"load, s", "memory, GB"}, 0.0);
+    panel(left + panel_w + gap, "load (s) and index memory (GB)", y_load, {{green, load}, {blue, memory}},
+          {"load, s", "memory, GB"}, 0.0);
     image::write_png(path, im);
 }
 
@@ -204,13 +213,18 @@ int main(int argc, char** argv) {
     std::string json_path, plot_path;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--queries" && i + 1 < argc) queries = std::stoul(argv[++i]);
-        else if (a == "--json" && i + 1 < argc) json_path = argv[++i];
-        else if (a == "--plot" && i + 1 < argc) plot_path = argv[++i];
+        if (a == "--queries" && i + 1 < argc)
+            queries = std::stoul(argv[++i]);
+        else if (a == "--json" && i + 1 < argc)
+            json_path = argv[++i];
+        else if (a == "--plot" && i + 1 < argc)
+            plot_path = argv[++i];
         else if (a.rfind("--", 0) == 0) {
-            std::fprintf(stderr, "scale_bench: unknown option %s (--queries N, --json FILE, --plot FILE.png)\n", a.c_str());
+            std::fprintf(stderr, "scale_bench: unknown option %s (--queries N, --json FILE, --plot FILE.png)\n",
+                         a.c_str());
             return 2;
-        } else files.push_back(a);
+        } else
+            files.push_back(a);
     }
     if (files.empty() || queries == 0) {
         std::fprintf(stderr, "usage: scale_bench DB.s2db... [--queries N] [--json FILE] [--plot FILE.png]\n");
@@ -218,20 +232,35 @@ int main(int argc, char** argv) {
     }
     std::vector<Row> rows;
     nlohmann::json out = nlohmann::json::array();
-    std::printf("| models | parts | views | drawings | file | read | index | memory | retrieval median | p95 | of it, encoding "
-                "| search alone | brute-force reference | speed-up |\n");
+    std::printf(
+        "| models | parts | views | drawings | file | read | index | memory | retrieval median | p95 | of it, encoding "
+        "| search alone | brute-force reference | speed-up |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     try {
         for (const std::string& f : files) {
             Row r = measure(f, queries);
-            std::printf("| %zu | %zu | %zu | %zu | %.1f MB | %.2f s | %.2f s | %.0f MB | %.2f ms | %.2f ms | %.2f ms | %.2f ms | %.1f ms | %.0fx |\n",
-                        r.models, r.parts, r.views, r.drawings, r.file_bytes / 1e6, r.read_s, r.index_s, r.memory_bytes / 1e6, r.median_ms, r.p95_ms,
-                        r.encode_median_ms, r.search_median_ms, r.reference_median_ms, r.reference_median_ms / r.search_median_ms);
+            std::printf(
+                "| %zu | %zu | %zu | %zu | %.1f MB | %.2f s | %.2f s | %.0f MB | %.2f ms | %.2f ms | %.2f ms | %.2f ms "
+                "| %.1f ms | %.0fx |\n",
+                r.models, r.parts, r.views, r.drawings, r.file_bytes / 1e6, r.read_s, r.index_s, r.memory_bytes / 1e6,
+                r.median_ms, r.p95_ms, r.encode_median_ms, r.search_median_ms, r.reference_median_ms,
+                r.reference_median_ms / r.search_median_ms);
             std::fflush(stdout);
-            out.push_back({{"file", r.file}, {"models", r.models}, {"parts", r.parts}, {"views", r.views}, {"drawings", r.drawings},
-                           {"file_bytes", r.file_bytes}, {"read_s", r.read_s}, {"index_s", r.index_s}, {"memory_bytes", r.memory_bytes},
-                           {"queries", r.queries}, {"median_ms", r.median_ms}, {"p95_ms", r.p95_ms}, {"encode_median_ms", r.encode_median_ms},
-                           {"search_median_ms", r.search_median_ms}, {"reference_median_ms", r.reference_median_ms},
+            out.push_back({{"file", r.file},
+                           {"models", r.models},
+                           {"parts", r.parts},
+                           {"views", r.views},
+                           {"drawings", r.drawings},
+                           {"file_bytes", r.file_bytes},
+                           {"read_s", r.read_s},
+                           {"index_s", r.index_s},
+                           {"memory_bytes", r.memory_bytes},
+                           {"queries", r.queries},
+                           {"median_ms", r.median_ms},
+                           {"p95_ms", r.p95_ms},
+                           {"encode_median_ms", r.encode_median_ms},
+                           {"search_median_ms", r.search_median_ms},
+                           {"reference_median_ms", r.reference_median_ms},
                            {"reference_queries", r.reference_queries}});
             rows.push_back(r);
         }

@@ -18,8 +18,8 @@ Model analyse_generated(const GeneratedModel& g, const AnalysisParams& analysis)
     return m;
 }
 
-GeneratedCollection analyse_generated_collection(const GeneratorParams& generator, const AnalysisParams& analysis, const Progress& progress,
-                                                 const std::vector<size_t>* places) {
+GeneratedCollection analyse_generated_collection(const GeneratorParams& generator, const AnalysisParams& analysis,
+                                                 const Progress& progress, const std::vector<size_t>* places) {
     std::vector<GeneratedModel> all = generate_collection(generator);
     std::vector<GeneratedModel> models;
     if (places)
@@ -42,7 +42,8 @@ GeneratedCollection analyse_generated_collection(const GeneratorParams& generato
     return out;
 }
 
-Database build_default_database(const GeneratorParams& generator, const AnalysisParams& analysis, const Progress& progress) {
+Database build_default_database(const GeneratorParams& generator, const AnalysisParams& analysis,
+                                const Progress& progress) {
     BuildRequest request;
     request.sources.push_back({.generator = generator});
     request.analysis = analysis;

@@ -22,10 +22,12 @@ struct GeneratedCollection {
 // Generates and analyses the collection, in parallel (no files written).
 // `places`: only the models at these indices, in this order (nullptr: every one).
 GeneratedCollection analyse_generated_collection(const GeneratorParams& generator, const AnalysisParams& analysis = {},
-                                                 const Progress& progress = {}, const std::vector<size_t>* places = nullptr);
+                                                 const Progress& progress = {},
+                                                 const std::vector<size_t>* places = nullptr);
 
 // The collection as a database without views, through the build driver (database/build.h).
-Database build_default_database(const GeneratorParams& generator, const AnalysisParams& analysis = {}, const Progress& progress = {});
+Database build_default_database(const GeneratorParams& generator, const AnalysisParams& analysis = {},
+                                const Progress& progress = {});
 
 // One generated model as a database model (its pieces merged, labels from node names).
 Model analyse_generated(const GeneratedModel& g, const AnalysisParams& analysis);

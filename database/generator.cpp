@@ -12,8 +12,9 @@ std::string label_of_node(const std::string& node_name) { return node_name.subst
 
 std::vector<std::pair<ObjectClass, int>> class_shares(int count) {
     // Chairs 30%, tables 20%, airplanes, vases and lamps 13% each, birds 11%.
-    const std::pair<ObjectClass, double> shares[] = {{ObjectClass::Chair, 0.30}, {ObjectClass::Table, 0.20}, {ObjectClass::Airplane, 0.13},
-                                                     {ObjectClass::Bird, 0.11},  {ObjectClass::Vase, 0.13},  {ObjectClass::Lamp, 0.13}};
+    const std::pair<ObjectClass, double> shares[] = {{ObjectClass::Chair, 0.30},    {ObjectClass::Table, 0.20},
+                                                     {ObjectClass::Airplane, 0.13}, {ObjectClass::Bird, 0.11},
+                                                     {ObjectClass::Vase, 0.13},     {ObjectClass::Lamp, 0.13}};
     std::vector<std::pair<ObjectClass, int>> out;
     int given = 0;
     for (auto [c, s] : shares) {
@@ -34,12 +35,12 @@ GeneratedModel generate_model(ObjectClass c, int index, const GeneratorParams& p
     std::snprintf(name, sizeof name, "generated/%s-%04d", class_name(c), index);
     g.name = name;
     switch (c) {
-    case ObjectClass::Chair: shapes::chair(g, d, params.coherence); break;
-    case ObjectClass::Table: shapes::table(g, d, params.coherence); break;
-    case ObjectClass::Airplane: shapes::airplane(g, d, params.coherence); break;
-    case ObjectClass::Bird: shapes::bird(g, d, params.coherence); break;
-    case ObjectClass::Vase: shapes::vase(g, d, params.coherence); break;
-    case ObjectClass::Lamp: shapes::lamp(g, d, params.coherence); break;
+        case ObjectClass::Chair: shapes::chair(g, d, params.coherence); break;
+        case ObjectClass::Table: shapes::table(g, d, params.coherence); break;
+        case ObjectClass::Airplane: shapes::airplane(g, d, params.coherence); break;
+        case ObjectClass::Bird: shapes::bird(g, d, params.coherence); break;
+        case ObjectClass::Vase: shapes::vase(g, d, params.coherence); break;
+        case ObjectClass::Lamp: shapes::lamp(g, d, params.coherence); break;
     }
     return g;
 }

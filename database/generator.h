@@ -23,9 +23,9 @@ namespace s2d::database {
 
 struct GeneratedModel {
     ObjectClass object_class = ObjectClass::Chair;
-    std::string name;                           // e.g. "generated/chair-0007"
-    nlohmann::json style;                       // the family and every part's variant
-    std::vector<geometry::NamedMesh> pieces;    // node names "label" or "label.side"; +y up, +z front, metres
+    std::string name;                         // e.g. "generated/chair-0007"
+    nlohmann::json style;                     // the family and every part's variant
+    std::vector<geometry::NamedMesh> pieces;  // node names "label" or "label.side"; +y up, +z front, metres
 };
 
 struct GeneratorParams {

@@ -18,7 +18,7 @@ namespace s2d::database {
 Model import_gltf_model(const std::filesystem::path& path, std::optional<ObjectClass> c, const ImportOptions& options,
                         ImportReport* report = nullptr, std::optional<ObjectClass> fallback = std::nullopt);
 // `key` names the model (and its orientation override); empty: the file's stem.
-Model import_obj_model(const std::filesystem::path& path, ObjectClass c, const ImportOptions& options, ImportReport* report = nullptr,
-                       const std::string& key = "");
+Model import_obj_model(const std::filesystem::path& path, ObjectClass c, const ImportOptions& options,
+                       ImportReport* report = nullptr, const std::string& key = "");
 
 }  // namespace s2d::database

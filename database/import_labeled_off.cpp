@@ -25,7 +25,8 @@ std::vector<std::string> read_psb_labels(const std::filesystem::path& path, size
         ++line;
         if (label_line.find_first_not_of(" \t\r") == std::string::npos) continue;
         std::string label = label_line.substr(0, label_line.find_last_not_of(" \t\r") + 1);
-        if (!std::getline(in, faces_line)) throw geometry::MeshError(name, line, "label '" + label + "' has no line of face indices");
+        if (!std::getline(in, faces_line))
+            throw geometry::MeshError(name, line, "label '" + label + "' has no line of face indices");
         ++line;
         std::istringstream faces(faces_line);
         std::string token;
@@ -35,12 +36,15 @@ std::vector<std::string> read_psb_labels(const std::filesystem::path& path, size
             if (ec != std::errc() || ptr != token.data() + token.size())
                 throw geometry::MeshError(name, line, "expected a face index, found '" + token + "'");
             if (f < 1 || size_t(f) > face_count)
-                throw geometry::MeshError(name, line, "face " + std::to_string(f) + " does not exist (the mesh has " +
-                                                          std::to_string(face_count) + " faces): is this the labels file of another mesh?");
+                throw geometry::MeshError(name, line,
+                                          "face " + std::to_string(f) + " does not exist (the mesh has " +
+                                              std::to_string(face_count) +
+                                              " faces): is this the labels file of another mesh?");
             size_t i = size_t(f - 1);
             if (!labels[i].empty())
-                throw geometry::MeshError(name, line, "face " + std::to_string(f) + " is labelled '" + labels[i] + "' on line " +
-                                                          std::to_string(labelled_at[i]) + " and '" + label + "' here");
+                throw geometry::MeshError(name, line,
+                                          "face " + std::to_string(f) + " is labelled '" + labels[i] + "' on line " +
+                                              std::to_string(labelled_at[i]) + " and '" + label + "' here");
             labels[i] = label;
             labelled_at[i] = line;
         }
@@ -48,13 +52,15 @@ std::vector<std::string> read_psb_labels(const std::filesystem::path& path, size
     size_t missing = size_t(std::count(labels.begin(), labels.end(), std::string()));
     if (missing) {
         size_t first = size_t(std::find(labels.begin(), labels.end(), std::string()) - labels.begin());
-        throw geometry::MeshError(name, 0, std::to_string(missing) + " of " + std::to_string(face_count) +
-                                               " faces have no label (the first is face " + std::to_string(first + 1) + ")");
+        throw geometry::MeshError(name, 0,
+                                  std::to_string(missing) + " of " + std::to_string(face_count) +
+                                      " faces have no label (the first is face " + std::to_string(first + 1) + ")");
     }
     return labels;
 }
 
-std::vector<std::string> read_coseg_labels(const std::filesystem::path& path, size_t face_count, const std::map<int, std::string>& names) {
+std::vector<std::string> read_coseg_labels(const std::filesystem::path& path, size_t face_count,
+                                           const std::map<int, std::string>& names) {
     const std::string name = path.string();
     std::istringstream in(io::read_text_file(path));
     std::vector<std::string> labels;
@@ -74,25 +80,29 @@ std::vector<std::string> read_coseg_labels(const std::filesystem::path& path, si
                 continue;
             }
             auto it = names.find(v);
-            if (it == names.end()) throw geometry::MeshError(name, line, "label " + std::to_string(v) + " has no name in the label map");
+            if (it == names.end())
+                throw geometry::MeshError(name, line, "label " + std::to_string(v) + " has no name in the label map");
             labels.push_back(it->second);
         }
     }
     if (labels.size() != face_count)
-        throw geometry::MeshError(name, 0, "has " + std::to_string(labels.size()) + " labels for a mesh of " +
-                                               std::to_string(face_count) + " faces: is it the .seg file of another mesh?");
+        throw geometry::MeshError(name, 0,
+                                  "has " + std::to_string(labels.size()) + " labels for a mesh of " +
+                                      std::to_string(face_count) + " faces: is it the .seg file of another mesh?");
     return labels;
 }
 
-Model import_labeled_mesh(const std::filesystem::path& mesh_path, const std::vector<std::string>& source_labels, ObjectClass c,
-                          const std::string& key, const ImportOptions& options, ImportReport* report) {
+Model import_labeled_mesh(const std::filesystem::path& mesh_path, const std::vector<std::string>& source_labels,
+                          ObjectClass c, const std::string& key, const ImportOptions& options, ImportReport* report) {
     geometry::MeshReadOptions read;
     read.allow_degenerate = false;
-    return import_labeled_mesh(geometry::read_mesh(mesh_path, read), source_labels, c, key, mesh_path.string(), options, report);
+    return import_labeled_mesh(geometry::read_mesh(mesh_path, read), source_labels, c, key, mesh_path.string(), options,
+                               report);
 }
 
-Model import_labeled_mesh(geometry::Mesh mesh, const std::vector<std::string>& source_labels, ObjectClass c, const std::string& key,
-                          const std::string& source, const ImportOptions& options, ImportReport* report) {
+Model import_labeled_mesh(geometry::Mesh mesh, const std::vector<std::string>& source_labels, ObjectClass c,
+                          const std::string& key, const std::string& source, const ImportOptions& options,
+                          ImportReport* report) {
     if (source_labels.size() != mesh.faces.size())
         throw std::runtime_error(source + ": " + std::to_string(source_labels.size()) + " face labels for " +
                                  std::to_string(mesh.faces.size()) + " faces");
@@ -111,8 +121,10 @@ Model import_labeled_mesh(geometry::Mesh mesh, const std::vector<std::string>& s
     }
     AxisFrame frame;
     auto ov = options.overrides.find(key);
-    if (ov != options.overrides.end()) frame = ov->second;
-    else frame = infer_frame(mesh, labels, c);
+    if (ov != options.overrides.end())
+        frame = ov->second;
+    else
+        frame = infer_frame(mesh, labels, c);
     glm::mat3 rotation = rotation_from_frame(frame);
     geometry::Mesh original = mesh;
     float scale = normalize_into_frame(mesh, rotation);
@@ -120,7 +132,8 @@ Model import_labeled_mesh(geometry::Mesh mesh, const std::vector<std::string>& s
         // Upright from the labels; the yaw from the model's own mirror plane, when it stands
         // upright but is turned about the vertical (some collection models are): turn it so
         // the plane is x = const and the front stays the nearer of +-z.
-        std::vector<glm::vec3> pts = geometry::sample_surface(mesh, options.analysis.model_samples, options.analysis.seed);
+        std::vector<glm::vec3> pts =
+            geometry::sample_surface(mesh, options.analysis.model_samples, options.analysis.seed);
         geometry::SymmetryResult sym = geometry::detect_global_symmetry(pts, options.analysis.symmetry_threshold);
         glm::vec3 n = sym.plane.normal;
         if (sym.found && std::abs(n.y) < 0.2f && std::abs(n.x) < std::cos(glm::radians(3.0f))) {

@@ -39,11 +39,13 @@ std::vector<std::string> read_coseg_labels(const std::filesystem::path& path, si
                                            const std::map<int, std::string>& names);
 
 // One labelled mesh as a model; `key` names it for overrides and in the model name.
-Model import_labeled_mesh(const std::filesystem::path& mesh_path, const std::vector<std::string>& source_labels, ObjectClass c,
-                          const std::string& key, const ImportOptions& options, ImportReport* report = nullptr);
+Model import_labeled_mesh(const std::filesystem::path& mesh_path, const std::vector<std::string>& source_labels,
+                          ObjectClass c, const std::string& key, const ImportOptions& options,
+                          ImportReport* report = nullptr);
 // The same for a mesh already read (or put together from several files); `source` names it in
 // messages and in the model's record.
-Model import_labeled_mesh(geometry::Mesh mesh, const std::vector<std::string>& source_labels, ObjectClass c, const std::string& key,
-                          const std::string& source, const ImportOptions& options, ImportReport* report = nullptr);
+Model import_labeled_mesh(geometry::Mesh mesh, const std::vector<std::string>& source_labels, ObjectClass c,
+                          const std::string& key, const std::string& source, const ImportOptions& options,
+                          ImportReport* report = nullptr);
 
 }  // namespace s2d::database

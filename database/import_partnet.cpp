@@ -20,7 +20,8 @@ using Node = PartNetShape::Node;
 // An obj name must stay inside objs/: PartNet's are "original-12" and "new-3".
 bool safe_obj_name(const std::string& name) {
     if (name.empty() || name.size() > 128 || name == "." || name == "..") return false;
-    return std::all_of(name.begin(), name.end(), [](unsigned char ch) { return std::isalnum(ch) || ch == '-' || ch == '_' || ch == '.'; });
+    return std::all_of(name.begin(), name.end(),
+                       [](unsigned char ch) { return std::isalnum(ch) || ch == '-' || ch == '_' || ch == '.'; });
 }
 
 Node read_node(const nlohmann::json& j, const std::string& file, const std::string& parent_path) {
@@ -31,13 +32,15 @@ Node read_node(const nlohmann::json& j, const std::string& file, const std::stri
         throw std::runtime_error(file + ": " + where + " has no \"name\" string");
     Node node;
     node.name = name->get<std::string>();
-    if (node.name.find('/') != std::string::npos) throw std::runtime_error(file + ": node name '" + node.name + "' holds a '/'");
+    if (node.name.find('/') != std::string::npos)
+        throw std::runtime_error(file + ": node name '" + node.name + "' holds a '/'");
     const std::string path = parent_path.empty() ? node.name : parent_path + "/" + node.name;
     if (auto objs = j.find("objs"); objs != j.end()) {
         if (!objs->is_array()) throw std::runtime_error(file + ": " + path + ": \"objs\" is not an array");
         for (const auto& o : *objs) {
             if (!o.is_string() || !safe_obj_name(o.get<std::string>()))
-                throw std::runtime_error(file + ": " + path + ": " + o.dump() + " is no obj name (letters, digits, '-', '_', '.')");
+                throw std::runtime_error(file + ": " + path + ": " + o.dump() +
+                                         " is no obj name (letters, digits, '-', '_', '.')");
             node.objs.push_back(o.get<std::string>());
         }
     }
@@ -59,13 +62,15 @@ std::string meta_string(const nlohmann::json& meta, const char* key, const std::
 // path at a name boundary ("chair/chair_seat" is the seat, not the footrest's
 // "chair/footrest/chair_seat"); a key without one matches the node's name at any depth. The
 // longest key that matches wins, so a precise entry beats a general one.
-std::optional<std::string> entry_for(const std::map<std::string, std::string>& entries, const std::string& path, const std::string& name) {
+std::optional<std::string> entry_for(const std::map<std::string, std::string>& entries, const std::string& path,
+                                     const std::string& name) {
     const std::string* best = nullptr;
     size_t best_length = 0;
     for (const auto& [key, label] : entries) {
         bool matches = key.find('/') == std::string::npos
                            ? key == name
-                           : path == key || (path.size() > key.size() && path.compare(path.size() - key.size(), key.size(), key) == 0 &&
+                           : path == key || (path.size() > key.size() &&
+                                             path.compare(path.size() - key.size(), key.size(), key) == 0 &&
                                              path[path.size() - key.size() - 1] == '/');
         if (matches && key.size() > best_length) {
             best = &label;
@@ -138,9 +143,9 @@ LabelMapping partnet_mapping() {
                                       {"chair/chair_arm", "armrest"}};
     // Tables come in is-a kinds (regular_table, desk, picnic_table/regular_table, ...): by name.
     m.by_class[ObjectClass::Table] = {{"tabletop", "top"}, {"table_base", "legs"}, {"drawer_base", "legs"}};
-    m.by_class[ObjectClass::Lamp] = {{"lamp_base", "base"},    {"street_lamp_base", "base"}, {"lava_lamp_bottom", "base"},
-                                     {"lamp_body", "pole"},    {"lamp_post", "pole"},        {"lamp_arm", "pole"},
-                                     {"lamp_head", "shade"},   {"lava_lamp_glass", "shade"}};
+    m.by_class[ObjectClass::Lamp] = {{"lamp_base", "base"},  {"street_lamp_base", "base"}, {"lava_lamp_bottom", "base"},
+                                     {"lamp_body", "pole"},  {"lamp_post", "pole"},        {"lamp_arm", "pole"},
+                                     {"lamp_head", "shade"}, {"lava_lamp_glass", "shade"}};
     // PartNet's vases ("pot") have a body and a base; a mug imported as a vase, its handle.
     m.by_class[ObjectClass::Vase] = {{"body", "body"}, {"base", "base"}, {"neck", "neck"}, {"handle", "handle"}};
     return m;
@@ -156,13 +161,15 @@ LabelMapping partnet_mapping_with(const LabelMapping& user) {
 PartNetMeta read_partnet_meta(const fs::path& dir) {
     const fs::path meta_path = dir / "meta.json";
     const nlohmann::json meta = io::read_json_file(meta_path);
-    if (!meta.is_object()) throw std::runtime_error(meta_path.string() + ": expected an object (model_cat, anno_id, ...)");
+    if (!meta.is_object())
+        throw std::runtime_error(meta_path.string() + ": expected an object (model_cat, anno_id, ...)");
     PartNetMeta m;
     m.category = meta_string(meta, "model_cat", meta_path.string());
     if (m.category.empty()) throw std::runtime_error(meta_path.string() + ": no \"model_cat\" (the shape's category)");
     m.anno_id = meta_string(meta, "anno_id", meta_path.string());
     if (m.anno_id.empty()) m.anno_id = dir.filename().string();
-    if (!safe_obj_name(m.anno_id)) throw std::runtime_error(meta_path.string() + ": anno_id '" + m.anno_id + "' is no folder name");
+    if (!safe_obj_name(m.anno_id))
+        throw std::runtime_error(meta_path.string() + ": anno_id '" + m.anno_id + "' is no folder name");
     return m;
 }
 
@@ -173,7 +180,8 @@ PartNetShape read_partnet_shape(const fs::path& dir) {
     const fs::path result_path = dir / "result.json";
     const std::string file = result_path.string();
     const nlohmann::json result = io::read_json_file(result_path);
-    if (!result.is_array() || result.size() != 1) throw std::runtime_error(file + ": expected an array holding the one root node");
+    if (!result.is_array() || result.size() != 1)
+        throw std::runtime_error(file + ": expected an array holding the one root node");
     shape.root = read_node(result[0], file, "");
     return shape;
 }
@@ -186,12 +194,14 @@ PartNetLabelling label_partnet_parts(const PartNetShape& shape, ObjectClass c, c
     std::map<std::string, std::string> label_of;
     for (const auto& [obj, label] : labeller.out.objs) {
         auto [at, fresh] = label_of.emplace(obj, label);
-        if (!fresh) throw std::runtime_error((shape.dir / "result.json").string() + ": obj '" + obj + "' is listed twice");
+        if (!fresh)
+            throw std::runtime_error((shape.dir / "result.json").string() + ": obj '" + obj + "' is listed twice");
     }
     return labeller.out;
 }
 
-Model import_partnet_shape(const PartNetShape& shape, ObjectClass c, const ImportOptions& options, ImportReport* report) {
+Model import_partnet_shape(const PartNetShape& shape, ObjectClass c, const ImportOptions& options,
+                           ImportReport* report) {
     const std::string source = shape.dir.string();
     PartNetLabelling labelling = label_partnet_parts(shape, c, options.mapping);
     if (report)
@@ -199,8 +209,9 @@ Model import_partnet_shape(const PartNetShape& shape, ObjectClass c, const Impor
     if (labelling.objs.empty()) {
         std::string unmapped;
         for (const std::string& p : labelling.unmapped) unmapped += (unmapped.empty() ? "" : ", ") + p;
-        throw std::runtime_error(source + ": no part maps to a " + std::string(class_name(c)) + " label (parts: " +
-                                 (unmapped.empty() ? std::string("none with meshes") : unmapped) + "); add them to the label mapping file");
+        throw std::runtime_error(source + ": no part maps to a " + std::string(class_name(c)) +
+                                 " label (parts: " + (unmapped.empty() ? std::string("none with meshes") : unmapped) +
+                                 "); add them to the label mapping file");
     }
     geometry::Mesh mesh;
     std::vector<std::string> labels;
@@ -211,7 +222,8 @@ Model import_partnet_shape(const PartNetShape& shape, ObjectClass c, const Impor
         geometry::MeshReadReport read_report;
         geometry::Mesh part = geometry::read_obj(path, read, &read_report);
         if (report && !read_report.warnings.empty())
-            report->warnings.push_back(path.string() + ": " + std::to_string(read_report.warnings.size()) + " degenerate faces dropped");
+            report->warnings.push_back(path.string() + ": " + std::to_string(read_report.warnings.size()) +
+                                       " degenerate faces dropped");
         part.face_groups.clear();
         part.group_names.clear();
         geometry::append(mesh, part);
@@ -236,7 +248,8 @@ Model import_partnet_shape(const PartNetShape& shape, ObjectClass c, const Impor
     ImportOptions own = options;
     own.mapping.by_class[c].clear();
     for (const std::string& l : class_labels(c)) own.mapping.by_class[c][l] = l;
-    return import_labeled_mesh(std::move(one_sided), face_labels, c, "partnet/" + shape.meta.anno_id, source, own, report);
+    return import_labeled_mesh(std::move(one_sided), face_labels, c, "partnet/" + shape.meta.anno_id, source, own,
+                               report);
 }
 
 }  // namespace s2d::database

@@ -56,7 +56,7 @@ PartNetShape read_partnet_shape(const std::filesystem::path& dir);
 
 struct PartNetLabelling {
     std::vector<std::pair<std::string, std::string>> objs;  // (obj name, s2d label), in tree order
-    std::vector<std::string> unmapped;                       // paths of the subtrees no entry reaches
+    std::vector<std::string> unmapped;                      // paths of the subtrees no entry reaches
 };
 
 // Labels every obj of the shape; throws naming result.json when an obj is listed twice.
@@ -65,6 +65,7 @@ PartNetLabelling label_partnet_parts(const PartNetShape& shape, ObjectClass c, c
 // The shape as a model: its labelled objs read, made one-sided (geometry/one_sided.h) and cut
 // into parts. Unmapped subtrees become warnings in `report` ("...: left out chair/footrest (3
 // objs): no label maps it; add it to the label mapping file"). Throws when nothing maps.
-Model import_partnet_shape(const PartNetShape& shape, ObjectClass c, const ImportOptions& options, ImportReport* report = nullptr);
+Model import_partnet_shape(const PartNetShape& shape, ObjectClass c, const ImportOptions& options,
+                           ImportReport* report = nullptr);
 
 }  // namespace s2d::database

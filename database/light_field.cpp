@@ -67,8 +67,9 @@ std::vector<float> describe_silhouette(const std::vector<uint8_t>& mask, int siz
             for (int m = n % 2; m <= n; m += 2) {
                 Term term{n, m, {}};
                 for (int s = 0; s <= (n - m) / 2; ++s)
-                    term.coefficient.push_back(((s % 2) ? -1.0 : 1.0) * factorial(n - s) /
-                                               (factorial(s) * factorial((n + m) / 2 - s) * factorial((n - m) / 2 - s)));
+                    term.coefficient.push_back(
+                        ((s % 2) ? -1.0 : 1.0) * factorial(n - s) /
+                        (factorial(s) * factorial((n + m) / 2 - s) * factorial((n - m) / 2 - s)));
                 t.push_back(std::move(term));
             }
         return t;
@@ -82,17 +83,20 @@ std::vector<float> describe_silhouette(const std::vector<uint8_t>& mask, int siz
             double pw[11];
             pw[0] = 1.0;
             for (int k = 1; k <= 10; ++k) pw[k] = pw[k - 1] * rho;
-            std::complex<double> unit = rho > 0.0 ? std::complex<double>(dx / rho, -dy / rho) : std::complex<double>(1.0, 0.0);
+            std::complex<double> unit =
+                rho > 0.0 ? std::complex<double>(dx / rho, -dy / rho) : std::complex<double>(1.0, 0.0);
             std::complex<double> turn[11];
             turn[0] = 1.0;
             for (int k = 1; k <= 10; ++k) turn[k] = turn[k - 1] * unit;
             for (size_t t = 0; t < terms.size(); ++t) {
                 double r = 0.0;
-                for (size_t s2 = 0; s2 < terms[t].coefficient.size(); ++s2) r += terms[t].coefficient[s2] * pw[terms[t].n - 2 * int(s2)];
+                for (size_t s2 = 0; s2 < terms[t].coefficient.size(); ++s2)
+                    r += terms[t].coefficient[s2] * pw[terms[t].n - 2 * int(s2)];
                 z[t] += r * turn[terms[t].m];
             }
         }
-    for (size_t t = 0; t < terms.size(); ++t) d.push_back(float(std::abs(z[t]) * (terms[t].n + 1) / (std::numbers::pi * count)));
+    for (size_t t = 0; t < terms.size(); ++t)
+        d.push_back(float(std::abs(z[t]) * (terms[t].n + 1) / (std::numbers::pi * count)));
     // Fourier descriptor of the silhouette's extent per direction from the centroid.
     const int rays = 64;
     std::vector<double> radius(rays, 0.0);
@@ -144,7 +148,8 @@ std::map<ObjectClass, size_t> representatives(const std::vector<Model>& models, 
     for (long long i = 0; i < (long long)models.size(); ++i) {
         float sum = 0.0f;
         for (size_t j = 0; j < models.size(); ++j)
-            if (j != size_t(i) && models[j].object_class == models[size_t(i)].object_class) sum += light_field_distance(fields[size_t(i)], fields[j]);
+            if (j != size_t(i) && models[j].object_class == models[size_t(i)].object_class)
+                sum += light_field_distance(fields[size_t(i)], fields[j]);
         sums[size_t(i)] = sum;
     }
     std::map<ObjectClass, size_t> best;
@@ -170,7 +175,8 @@ std::vector<LightField> light_fields(const std::vector<Model>& models) {
     return fields;
 }
 
-std::map<ObjectClass, std::string> class_representatives(const std::vector<Model>& models, const std::vector<LightField>& fields) {
+std::map<ObjectClass, std::string> class_representatives(const std::vector<Model>& models,
+                                                         const std::vector<LightField>& fields) {
     std::map<ObjectClass, std::string> out;
     for (auto [c, index] : representatives(models, fields)) out[c] = models[index].name;
     return out;
@@ -188,9 +194,11 @@ std::vector<float> flatten(const LightField& field) {
 
 LightField light_field_from(const std::vector<float>& values) {
     constexpr size_t kPerView = 45;  // 35 Zernike + 10 Fourier
-    if (values.size() % kPerView) throw std::invalid_argument("a light field of " + std::to_string(values.size()) + " values (views of 45)");
+    if (values.size() % kPerView)
+        throw std::invalid_argument("a light field of " + std::to_string(values.size()) + " values (views of 45)");
     LightField f;
-    for (size_t at = 0; at < values.size(); at += kPerView) f.views.emplace_back(values.begin() + std::ptrdiff_t(at), values.begin() + std::ptrdiff_t(at + kPerView));
+    for (size_t at = 0; at < values.size(); at += kPerView)
+        f.views.emplace_back(values.begin() + std::ptrdiff_t(at), values.begin() + std::ptrdiff_t(at + kPerView));
     return f;
 }
 

@@ -38,7 +38,8 @@ std::vector<LightField> light_fields(const std::vector<Model>& models);
 // Each class's representative model by name, as the database's meta records them: from the
 // models' light fields, computed here or given (a shard's, database::Database::light_fields).
 std::map<ObjectClass, std::string> class_representatives(const std::vector<Model>& models);
-std::map<ObjectClass, std::string> class_representatives(const std::vector<Model>& models, const std::vector<LightField>& fields);
+std::map<ObjectClass, std::string> class_representatives(const std::vector<Model>& models,
+                                                         const std::vector<LightField>& fields);
 
 // A light field as the flat values a shard stores (views one after another), and back.
 std::vector<float> flatten(const LightField& field);

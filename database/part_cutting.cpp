@@ -34,19 +34,19 @@ std::vector<glm::vec3> spread(const std::vector<glm::vec3>& points, int count) {
 
 struct Unit {
     std::string label;
-    std::vector<uint32_t> faces;                 // of the model mesh
-    std::vector<std::vector<uint32_t>> pieces;   // of the model mesh
+    std::vector<uint32_t> faces;                // of the model mesh
+    std::vector<std::vector<uint32_t>> pieces;  // of the model mesh
 };
 
 }  // namespace
 
 bool is_paired_label(ObjectClass c, const std::string& label) {
     switch (c) {
-    case ObjectClass::Chair: return label == "armrest";
-    case ObjectClass::Airplane: return label == "wings" || label == "horizontal_tail" || label == "engines";
-    case ObjectClass::Bird: return label == "wings";
-    case ObjectClass::Vase: return label == "handle";
-    default: return false;
+        case ObjectClass::Chair: return label == "armrest";
+        case ObjectClass::Airplane: return label == "wings" || label == "horizontal_tail" || label == "engines";
+        case ObjectClass::Bird: return label == "wings";
+        case ObjectClass::Vase: return label == "handle";
+        default: return false;
     }
 }
 
@@ -139,7 +139,8 @@ Model cut_into_parts(const geometry::Mesh& mesh, const std::vector<std::string>&
         part.d2 = geometry::d2_distribution(part.mesh, {.pairs = params.d2_pairs, .seed = params.seed + u});
         if (model.symmetry.found) {
             geometry::PointIndex self(samples.back());
-            part.self_symmetric = geometry::mirror_error(samples.back(), self, model.symmetry.plane) / diagonal < params.symmetry_threshold;
+            part.self_symmetric = geometry::mirror_error(samples.back(), self, model.symmetry.plane) / diagonal <
+                                  params.symmetry_threshold;
         }
         model.parts.push_back(std::move(part));
     }

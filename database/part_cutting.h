@@ -11,12 +11,12 @@
 namespace s2d::database {
 
 struct AnalysisParams {
-    size_t model_samples = 6000;      // surface samples of the whole model
-    size_t part_samples = 1500;       // per part
-    size_t d2_pairs = 20000;          // point pairs of each part's shape distribution (D2)
-    float symmetry_threshold = 0.02f; // mirror error / model diagonal that still counts as symmetric
-    float contact_distance = 0.01f;   // parts closer than this (x diagonal) touch
-    int max_contact_points = 12;      // representative points kept per contact
+    size_t model_samples = 6000;       // surface samples of the whole model
+    size_t part_samples = 1500;        // per part
+    size_t d2_pairs = 20000;           // point pairs of each part's shape distribution (D2)
+    float symmetry_threshold = 0.02f;  // mirror error / model diagonal that still counts as symmetric
+    float contact_distance = 0.01f;    // parts closer than this (x diagonal) touch
+    int max_contact_points = 12;       // representative points kept per contact
     uint64_t seed = 1;
 };
 

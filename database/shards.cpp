@@ -10,7 +10,8 @@
 
 namespace s2d::database {
 
-VocabularySet build_vocabulary_set(const BuildRequest& request, size_t sample, const BuildProgress& progress, BuildReport* report) {
+VocabularySet build_vocabulary_set(const BuildRequest& request, size_t sample, const BuildProgress& progress,
+                                   BuildReport* report) {
     if (request.views.views <= 0) throw std::invalid_argument("vocabularies need views (--views N, N > 0)");
     if (sample == 0) throw std::invalid_argument("a vocabulary set needs a sample of at least one model per source");
     OrientationOverrides overrides;
@@ -24,31 +25,48 @@ VocabularySet build_vocabulary_set(const BuildRequest& request, size_t sample, c
     const ModelSelection selection{.sample = sample, .seed = request.selection.seed};
     for (const SourceRequest& source : request.sources) {
         ImportReport imported_report;
-        const std::string stage = "importing a sample of " + (source.generator ? std::string("the generated collection") : source.path.string());
-        ImportedSource imported = import_source(source, overrides, request.analysis, &imported_report, [&](size_t done, size_t total) {
-            if (progress) progress(stage, done, total);
-        }, selection);
-        if (report) report->warnings.insert(report->warnings.end(), imported_report.warnings.begin(), imported_report.warnings.end());
-        if (imported.models.empty()) throw std::runtime_error((source.generator ? std::string("the generator") : source.path.string()) + ": no models found");
-        sources.push_back({{"path", imported.record.path}, {"kind", imported.record.kind}, {"listed", imported.listed}, {"sampled", imported.models.size()}});
+        const std::string stage = "importing a sample of " +
+                                  (source.generator ? std::string("the generated collection") : source.path.string());
+        ImportedSource imported = import_source(
+            source, overrides, request.analysis, &imported_report,
+            [&](size_t done, size_t total) {
+                if (progress) progress(stage, done, total);
+            },
+            selection);
+        if (report)
+            report->warnings.insert(report->warnings.end(), imported_report.warnings.begin(),
+                                    imported_report.warnings.end());
+        if (imported.models.empty())
+            throw std::runtime_error((source.generator ? std::string("the generator") : source.path.string()) +
+                                     ": no models found");
+        sources.push_back({{"path", imported.record.path},
+                           {"kind", imported.record.kind},
+                           {"listed", imported.listed},
+                           {"sampled", imported.models.size()}});
         listings.push_back(imported.listing);
         listed.push_back(imported.listed);
         for (Model& m : imported.models) models.push_back(std::move(m));
     }
     ViewBuildReport views_report;
     set.trained = train_vocabularies(models, request.views, progress, &views_report, request.backends);
-    set.collection = {{"id", collection_id(listings, listed, request.analysis)}, {"sources", sources}, {"sample", sample}, {"seed", request.selection.seed}};
+    set.collection = {{"id", collection_id(listings, listed, request.analysis)},
+                      {"sources", sources},
+                      {"sample", sample},
+                      {"seed", request.selection.seed}};
     if (report) report->views = views_report;
     return set;
 }
 
 namespace {
 
-std::string shard_name(const ShardRecord& r) { return "shard " + std::to_string(r.index) + " of " + std::to_string(r.count); }
+std::string shard_name(const ShardRecord& r) {
+    return "shard " + std::to_string(r.index) + " of " + std::to_string(r.count);
+}
 
 }  // namespace
 
-Database merge_shards(const std::vector<std::filesystem::path>& shards, const std::string& created_by, MergeReport* report) {
+Database merge_shards(const std::vector<std::filesystem::path>& shards, const std::string& created_by,
+                      MergeReport* report) {
     const auto start = std::chrono::steady_clock::now();
     if (shards.empty()) throw std::invalid_argument("no shards to merge");
     std::vector<Database> parts;
@@ -58,29 +76,35 @@ Database merge_shards(const std::vector<std::filesystem::path>& shards, const st
         const std::string name = path.string();
         if (!db.meta.shard) throw std::runtime_error(name + ": not a shard (a database built without --shard K/N)");
         if (!db.views) throw std::runtime_error(name + ": a shard without views");
-        if (db.light_fields.size() != db.models.size()) throw std::runtime_error(name + ": a shard without its models' light fields");
+        if (db.light_fields.size() != db.models.size())
+            throw std::runtime_error(name + ": a shard without its models' light fields");
         const ShardRecord& r = *db.meta.shard;
         if (!parts.empty()) {
             const Database& first = parts.front();
             const ShardRecord& f = *first.meta.shard;
             const std::string against = " than " + shards.front().string();
             if (r.count != f.count)
-                throw std::runtime_error(name + ": " + shard_name(r) + ", but " + shards.front().string() + " is " + shard_name(f));
+                throw std::runtime_error(name + ": " + shard_name(r) + ", but " + shards.front().string() + " is " +
+                                         shard_name(f));
             if (!(db.views->params == first.views->params) || db.meta.analysis != first.meta.analysis)
                 throw std::runtime_error(name + ": built with other parameters (drawing or analysis)" + against);
             if (r.vocabularies != f.vocabularies)
-                throw std::runtime_error(name + ": described with other vocabularies (" + r.vocabularies + ")" + against + " (" + f.vocabularies + ")");
+                throw std::runtime_error(name + ": described with other vocabularies (" + r.vocabularies + ")" +
+                                         against + " (" + f.vocabularies + ")");
             if (r.collection != f.collection || db.meta.sources.size() != first.meta.sources.size())
-                throw std::runtime_error(name + ": a shard of another collection (" + r.collection + ")" + against + " (" + f.collection + ")");
+                throw std::runtime_error(name + ": a shard of another collection (" + r.collection + ")" + against +
+                                         " (" + f.collection + ")");
         }
         if (auto [at, fresh] = seen.emplace(r.index, path); !fresh)
-            throw std::runtime_error(name + ": " + shard_name(r) + " again (" + at->second.string() + " is the same shard)");
+            throw std::runtime_error(name + ": " + shard_name(r) + " again (" + at->second.string() +
+                                     " is the same shard)");
         parts.push_back(std::move(db));
     }
     const ShardRecord& first = *parts.front().meta.shard;
     for (uint32_t k = 0; k < first.count; ++k)
-        if (!seen.count(k)) throw std::runtime_error("shard " + std::to_string(k) + " of " + std::to_string(first.count) + " is missing (given: " +
-                                                     std::to_string(shards.size()) + " shards)");
+        if (!seen.count(k))
+            throw std::runtime_error("shard " + std::to_string(k) + " of " + std::to_string(first.count) +
+                                     " is missing (given: " + std::to_string(shards.size()) + " shards)");
 
     // Every model with its words, in the collection's order: by source, then place.
     struct Entry {
@@ -93,8 +117,10 @@ Database merge_shards(const std::vector<std::filesystem::path>& shards, const st
     std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.place < b.place; });
     for (size_t i = 1; i < entries.size(); ++i)
         if (entries[i].place == entries[i - 1].place)
-            throw std::runtime_error(shards[entries[i].shard].string() + ": model " + std::to_string(entries[i].place.second) + " of source " +
-                                     std::to_string(entries[i].place.first) + " is also in " + shards[entries[i - 1].shard].string());
+            throw std::runtime_error(shards[entries[i].shard].string() + ": model " +
+                                     std::to_string(entries[i].place.second) + " of source " +
+                                     std::to_string(entries[i].place.first) + " is also in " +
+                                     shards[entries[i - 1].shard].string());
 
     Database out;
     out.meta.created_by = created_by;

@@ -27,6 +27,7 @@ struct MergeReport {
 // The shards as one database, in the collection's order, with representatives over every model.
 // Throws naming the file when a shard is not one, is given twice, is missing, or was built with
 // other vocabularies, other parameters or from another collection than the first.
-Database merge_shards(const std::vector<std::filesystem::path>& shards, const std::string& created_by, MergeReport* report = nullptr);
+Database merge_shards(const std::vector<std::filesystem::path>& shards, const std::string& created_by,
+                      MergeReport* report = nullptr);
 
 }  // namespace s2d::database

@@ -83,8 +83,10 @@ std::string contents_of(const fs::path& dir) {
     std::vector<std::string> folders;
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(dir, ec)) {
-        if (e.is_directory()) folders.push_back(e.path().filename().string() + "/");
-        else ++by_extension[e.path().extension().empty() ? "(no extension)" : e.path().extension().string()];
+        if (e.is_directory())
+            folders.push_back(e.path().filename().string() + "/");
+        else
+            ++by_extension[e.path().extension().empty() ? "(no extension)" : e.path().extension().string()];
     }
     std::sort(folders.begin(), folders.end());
     std::ostringstream out;

@@ -15,17 +15,20 @@ namespace s2d::database {
 
 // The folder's regular files with one of `extensions` (lower case, with the dot; matched in any
 // case), sorted.
-std::vector<std::filesystem::path> files_with(const std::filesystem::path& dir, std::initializer_list<const char*> extensions);
+std::vector<std::filesystem::path> files_with(const std::filesystem::path& dir,
+                                              std::initializer_list<const char*> extensions);
 std::vector<std::filesystem::path> subfolders(const std::filesystem::path& dir);
 
 // The class a folder's name speaks of: any word of it, singular or plural ("Large-Chairs",
 // "coseg-chairs-sample", "tables", "Airplane").
 std::optional<ObjectClass> class_in_name(const std::string& name);
 // The class of a unit folder: asked for, else its own name or an ancestor's up to the source.
-std::optional<ObjectClass> class_of(const std::filesystem::path& dir, const std::filesystem::path& root, std::optional<ObjectClass> asked);
+std::optional<ObjectClass> class_of(const std::filesystem::path& dir, const std::filesystem::path& root,
+                                    std::optional<ObjectClass> asked);
 
 // The folder and up to two levels below it, breadth first, for units a predicate accepts.
-std::vector<std::filesystem::path> find_units(const std::filesystem::path& root, const std::function<bool(const std::filesystem::path&)>& accept);
+std::vector<std::filesystem::path> find_units(const std::filesystem::path& root,
+                                              const std::function<bool(const std::filesystem::path&)>& accept);
 
 // A short account of a folder's contents, for the error that says it is no source.
 std::string contents_of(const std::filesystem::path& dir);

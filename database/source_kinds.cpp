@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 void require_classes(const DetectedSource& d, const fs::path& root) {
     for (const SourceUnit& u : d.units)
         if (!u.object_class)
-            throw std::runtime_error(u.dir.string() + ": " + source_kind_name(d.kind) + " models, but no class in the folder's name; "
+            throw std::runtime_error(u.dir.string() + ": " + source_kind_name(d.kind) +
+                                     " models, but no class in the folder's name; "
                                      "name it with --class (chair, table, airplane, bird, vase, lamp)" +
                                      (u.dir == root ? "" : " or rename the folder"));
 }
@@ -58,17 +59,23 @@ std::optional<DetectedSource> detect_psb(const SourceRequest& request) {
     for (const std::string& p : present) list += (list.empty() ? "" : ", ") + p;
     if (!request.categories.empty()) {
         for (const std::string& want : request.categories) {
-            if (!present.count(want)) throw std::runtime_error((root / want).string() + ": no such category folder (present: " + list + ")");
-            if (!parse_class(want)) throw std::runtime_error(root.string() + ": category '" + want + "' is no s2d class");
+            if (!present.count(want))
+                throw std::runtime_error((root / want).string() + ": no such category folder (present: " + list + ")");
+            if (!parse_class(want))
+                throw std::runtime_error(root.string() + ": category '" + want + "' is no s2d class");
             d.units.push_back({root / want, parse_class(want), want});
         }
         return d;
     }
     for (const std::string& name : present) {
-        if (auto c = parse_class(name)) d.units.push_back({root / name, c, name});
-        else d.notes.push_back((root / name).string() + ": category '" + name + "' is no s2d class; skipped");
+        if (auto c = parse_class(name))
+            d.units.push_back({root / name, c, name});
+        else
+            d.notes.push_back((root / name).string() + ": category '" + name + "' is no s2d class; skipped");
     }
-    if (d.units.empty()) throw std::runtime_error(root.string() + ": a Labeled PSB folder, but none of its categories (" + list + ") is an s2d class");
+    if (d.units.empty())
+        throw std::runtime_error(root.string() + ": a Labeled PSB folder, but none of its categories (" + list +
+                                 ") is an s2d class");
     return d;
 }
 
@@ -80,7 +87,8 @@ std::vector<ModelJob> list_psb(const SourceRequest& request, const DetectedSourc
             if (request.limit && taken >= request.limit) break;
             const fs::path labels = off.parent_path() / (off.stem().string() + "_labels.txt");
             if (!fs::exists(labels)) {
-                if (report) report->warnings.push_back(off.string() + ": no " + labels.filename().string() + "; skipped");
+                if (report)
+                    report->warnings.push_back(off.string() + ": no " + labels.filename().string() + "; skipped");
                 continue;
             }
             jobs.push_back({off, labels, u.object_class, u.category + "/" + off.stem().string()});
@@ -90,9 +98,11 @@ std::vector<ModelJob> list_psb(const SourceRequest& request, const DetectedSourc
     return jobs;
 }
 
-Model import_psb(const ModelJob& j, const SourceRequest&, const DetectedSource&, const ImportOptions& options, ImportReport* report) {
+Model import_psb(const ModelJob& j, const SourceRequest&, const DetectedSource&, const ImportOptions& options,
+                 ImportReport* report) {
     const geometry::Mesh probe = geometry::read_off(j.file);
-    return import_labeled_mesh(j.file, read_psb_labels(j.labels, probe.faces.size()), *j.object_class, j.key, options, report);
+    return import_labeled_mesh(j.file, read_psb_labels(j.labels, probe.faces.size()), *j.object_class, j.key, options,
+                               report);
 }
 
 LabelMapping psb_mapping(const SourceRequest& request) { return mapping_or(request, labeled_psb_mapping()); }
@@ -135,20 +145,26 @@ std::vector<ModelJob> list_partnet(const SourceRequest& request, const DetectedS
     }
     for (const auto& [category, n] : skipped)
         if (report)
-            report->warnings.push_back(request.path.string() + ": " + std::to_string(n) + " PartNet shape" + (n == 1 ? "" : "s") + " of category '" +
-                                       category + "' skipped: s2d has no labels for it (import them as a class with --categories " + category +
-                                       " --class CLASS and a --mapping file)");
+            report->warnings.push_back(
+                request.path.string() + ": " + std::to_string(n) + " PartNet shape" + (n == 1 ? "" : "s") +
+                " of category '" + category +
+                "' skipped: s2d has no labels for it (import them as a class with --categories " + category +
+                " --class CLASS and a --mapping file)");
     if (jobs.empty()) {
         std::string found;
-        for (const auto& [category, n] : skipped) found += (found.empty() ? "" : ", ") + std::to_string(n) + " " + category;
-        throw std::runtime_error(request.path.string() + ": PartNet shapes, but none of a category s2d can import" +
-                                 (wanted.empty() ? std::string(" (Chair, Table, Lamp, Vase)") : std::string(" among --categories")) +
-                                 (found.empty() ? std::string() : "; found " + found + " (import one as a class with --categories NAME --class CLASS)"));
+        for (const auto& [category, n] : skipped)
+            found += (found.empty() ? "" : ", ") + std::to_string(n) + " " + category;
+        throw std::runtime_error(
+            request.path.string() + ": PartNet shapes, but none of a category s2d can import" +
+            (wanted.empty() ? std::string(" (Chair, Table, Lamp, Vase)") : std::string(" among --categories")) +
+            (found.empty() ? std::string()
+                           : "; found " + found + " (import one as a class with --categories NAME --class CLASS)"));
     }
     return jobs;
 }
 
-Model import_partnet(const ModelJob& j, const SourceRequest&, const DetectedSource&, const ImportOptions& options, ImportReport* report) {
+Model import_partnet(const ModelJob& j, const SourceRequest&, const DetectedSource&, const ImportOptions& options,
+                     ImportReport* report) {
     return import_partnet_shape(read_partnet_shape(j.file), *j.object_class, options, report);
 }
 
@@ -164,15 +180,16 @@ struct CosegPair {
 };
 
 std::optional<CosegPair> coseg_pair(const fs::path& dir) {
-    if (fs::is_directory(dir / "shapes") && fs::is_directory(dir / "gt") && !files_with(dir / "shapes", {".off"}).empty() &&
-        !files_with(dir / "gt", {".seg"}).empty())
+    if (fs::is_directory(dir / "shapes") && fs::is_directory(dir / "gt") &&
+        !files_with(dir / "shapes", {".off"}).empty() && !files_with(dir / "gt", {".seg"}).empty())
         return CosegPair{dir / "shapes", dir / "gt"};
     if (!files_with(dir, {".off"}).empty() && !files_with(dir, {".seg"}).empty()) return CosegPair{dir, dir};
     return std::nullopt;
 }
 
 std::optional<DetectedSource> detect_coseg(const SourceRequest& request) {
-    const std::vector<fs::path> units = find_units(request.path, [](const fs::path& p) { return coseg_pair(p).has_value(); });
+    const std::vector<fs::path> units =
+        find_units(request.path, [](const fs::path& p) { return coseg_pair(p).has_value(); });
     if (units.empty()) return std::nullopt;
     return units_by_folder(SourceKind::Coseg, request, units);
 }
@@ -196,10 +213,12 @@ std::vector<ModelJob> list_coseg(const SourceRequest& request, const DetectedSou
     return jobs;
 }
 
-Model import_coseg(const ModelJob& j, const SourceRequest&, const DetectedSource&, const ImportOptions& options, ImportReport* report) {
+Model import_coseg(const ModelJob& j, const SourceRequest&, const DetectedSource&, const ImportOptions& options,
+                   ImportReport* report) {
     const geometry::Mesh probe = geometry::read_off(j.file);
     // COSEG labels are numbers; the mapping names them.
-    return import_labeled_mesh(j.file, read_coseg_labels(j.labels, probe.faces.size(), {}), *j.object_class, j.key, options, report);
+    return import_labeled_mesh(j.file, read_coseg_labels(j.labels, probe.faces.size(), {}), *j.object_class, j.key,
+                               options, report);
 }
 
 LabelMapping coseg_source_mapping(const SourceRequest& request) { return mapping_or(request, coseg_mapping()); }
@@ -228,7 +247,8 @@ std::vector<ModelJob> list_gltf(const SourceRequest& request, const DetectedSour
     return jobs;
 }
 
-Model import_gltf(const ModelJob& j, const SourceRequest& request, const DetectedSource& d, const ImportOptions& options, ImportReport* report) {
+Model import_gltf(const ModelJob& j, const SourceRequest& request, const DetectedSource& d,
+                  const ImportOptions& options, ImportReport* report) {
     return import_gltf_model(j.file, request.object_class, options, report, d.units.front().object_class);
 }
 
@@ -237,7 +257,8 @@ LabelMapping default_source_mapping(const SourceRequest& request) { return mappi
 // ---- OBJ folders: files whose groups or objects name the parts --------------------------------
 
 std::optional<DetectedSource> detect_obj(const SourceRequest& request) {
-    const std::vector<fs::path> units = find_units(request.path, [](const fs::path& p) { return !files_with(p, {".obj"}).empty(); });
+    const std::vector<fs::path> units =
+        find_units(request.path, [](const fs::path& p) { return !files_with(p, {".obj"}).empty(); });
     if (units.empty()) return std::nullopt;
     return units_by_folder(SourceKind::ObjFolder, request, units);
 }
@@ -255,7 +276,8 @@ std::vector<ModelJob> list_obj(const SourceRequest& request, const DetectedSourc
     return jobs;
 }
 
-Model import_obj(const ModelJob& j, const SourceRequest&, const DetectedSource&, const ImportOptions& options, ImportReport* report) {
+Model import_obj(const ModelJob& j, const SourceRequest&, const DetectedSource&, const ImportOptions& options,
+                 ImportReport* report) {
     return import_obj_model(j.file, *j.object_class, options, report, j.key);
 }
 

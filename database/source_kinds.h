@@ -31,8 +31,8 @@ struct FolderSourceKind {
     // Every model the source holds, in its order, at most request.limit per unit or class;
     // what is skipped goes to report's warnings.
     std::vector<ModelJob> (*list)(const SourceRequest& request, const DetectedSource& source, ImportReport* report);
-    Model (*import)(const ModelJob& job, const SourceRequest& request, const DetectedSource& source, const ImportOptions& options,
-                    ImportReport* report);
+    Model (*import)(const ModelJob& job, const SourceRequest& request, const DetectedSource& source,
+                    const ImportOptions& options, ImportReport* report);
     // The label mapping for the kind, with request.mapping (a file) on top or instead.
     LabelMapping (*mapping)(const SourceRequest& request);
 };

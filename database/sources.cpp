@@ -16,19 +16,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
-uint64_t listing_checksum(const std::string& listing) { return io::checksum({reinterpret_cast<const uint8_t*>(listing.data()), listing.size()}); }
+uint64_t listing_checksum(const std::string& listing) {
+    return io::checksum({reinterpret_cast<const uint8_t*>(listing.data()), listing.size()});
+}
 
 // The generator's collection: its models by index, listed by its parameters.
-ImportedSource import_generated(const SourceRequest& request, const AnalysisParams& analysis, const std::function<void(size_t, size_t)>& progress,
-                                const ModelSelection& selection) {
+ImportedSource import_generated(const SourceRequest& request, const AnalysisParams& analysis,
+                                const std::function<void(size_t, size_t)>& progress, const ModelSelection& selection) {
     ImportedSource out;
     out.record.kind = source_kind_name(SourceKind::Generator);
     const GeneratorParams& g_params = *request.generator;
     out.listed = size_t(std::max(g_params.count, 0));
     out.places = selected_places(selection, out.listed);
-    out.listing = listing_checksum("generator " + std::to_string(g_params.seed) + " " + std::to_string(g_params.count) + " " +
-                                   std::to_string(g_params.coherence));
-    GeneratedCollection g = analyse_generated_collection(g_params, analysis, progress, selection.whole() ? nullptr : &out.places);
+    out.listing = listing_checksum("generator " + std::to_string(g_params.seed) + " " + std::to_string(g_params.count) +
+                                   " " + std::to_string(g_params.coherence));
+    GeneratedCollection g =
+        analyse_generated_collection(g_params, analysis, progress, selection.whole() ? nullptr : &out.places);
     out.models = std::move(g.models);
     out.styles = std::move(g.styles);
     out.record.details = {{"seed", g_params.seed}, {"count", g_params.count}, {"coherence", g_params.coherence}};
@@ -57,7 +60,8 @@ void gather_reports(const SourceRequest& request, const std::vector<ImportReport
     }
     if (!left_out.empty()) {
         std::string list;
-        for (const auto& [path, n] : left_out) list += (list.empty() ? "" : ", ") + path + " (" + std::to_string(n) + (n == 1 ? " shape)" : " shapes)");
+        for (const auto& [path, n] : left_out)
+            list += (list.empty() ? "" : ", ") + path + " (" + std::to_string(n) + (n == 1 ? " shape)" : " shapes)");
         report.warnings.push_back(request.path.string() + ": parts no label maps, left out: " + list +
                                   "; to keep them, map their names in a --mapping file");
     }
@@ -86,19 +90,24 @@ DetectedSource detect_source(const SourceRequest& request) {
     const fs::path& root = request.path;
     if (!fs::exists(root)) throw std::runtime_error(root.string() + ": no such file or folder");
     if (!fs::is_directory(root))
-        throw std::runtime_error(root.string() + ": is a file; a source is a folder (a Labeled PSB, COSEG, OBJ or glTF collection)");
+        throw std::runtime_error(root.string() +
+                                 ": is a file; a source is a folder (a Labeled PSB, COSEG, OBJ or glTF collection)");
     for (const FolderSourceKind& kind : folder_source_kinds())
         if (std::optional<DetectedSource> d = kind.detect(request)) return *d;
-    throw std::runtime_error(root.string() + ": not a source s2d can build from. Looked for: a Labeled PSB folder (<Category>/<id>.off "
-                             "with <id>_labels.txt), a COSEG folder (shapes/*.off with gt/*.seg, or *.off beside *.seg), PartNet shape "
-                             "folders (meta.json, result.json, objs/), a folder "
-                             "of OBJ files whose groups name the parts, a folder of glTF/glb files whose nodes name the parts. "
-                             "Found: " + contents_of(root));
+    throw std::runtime_error(
+        root.string() +
+        ": not a source s2d can build from. Looked for: a Labeled PSB folder (<Category>/<id>.off "
+        "with <id>_labels.txt), a COSEG folder (shapes/*.off with gt/*.seg, or *.off beside *.seg), PartNet shape "
+        "folders (meta.json, result.json, objs/), a folder "
+        "of OBJ files whose groups name the parts, a folder of glTF/glb files whose nodes name the parts. "
+        "Found: " +
+        contents_of(root));
 }
 
 std::vector<size_t> selected_places(const ModelSelection& selection, size_t listed) {
     if (selection.shards == 0 || selection.shard >= selection.shards)
-        throw std::invalid_argument("shard " + std::to_string(selection.shard) + " of " + std::to_string(selection.shards) + " does not exist");
+        throw std::invalid_argument("shard " + std::to_string(selection.shard) + " of " +
+                                    std::to_string(selection.shards) + " does not exist");
     std::vector<size_t> places;
     for (size_t i = selection.shard; i < listed; i += selection.shards) places.push_back(i);
     if (selection.sample && selection.sample < places.size()) {
@@ -110,8 +119,9 @@ std::vector<size_t> selected_places(const ModelSelection& selection, size_t list
     return places;
 }
 
-ImportedSource import_source(const SourceRequest& request, const OrientationOverrides& overrides, const AnalysisParams& analysis,
-                             ImportReport* report, const std::function<void(size_t, size_t)>& progress, const ModelSelection& selection) {
+ImportedSource import_source(const SourceRequest& request, const OrientationOverrides& overrides,
+                             const AnalysisParams& analysis, ImportReport* report,
+                             const std::function<void(size_t, size_t)>& progress, const ModelSelection& selection) {
     const DetectedSource d = detect_source(request);
     if (report) report->warnings.insert(report->warnings.end(), d.notes.begin(), d.notes.end());
     if (d.kind == SourceKind::Generator) return import_generated(request, analysis, progress, selection);

@@ -28,14 +28,14 @@ enum class SourceKind { LabeledPsb, Coseg, PartNet, ObjFolder, GltfFolder, Gener
 const char* source_kind_name(SourceKind kind);  // "labeled-psb", "coseg", "partnet", "obj-folder", ...
 
 struct SourceRequest {
-    std::filesystem::path path;              // the folder (unused for the generator)
+    std::filesystem::path path;                // the folder (unused for the generator)
     std::optional<GeneratorParams> generator;  // set: the procedural collection instead of a folder
-    std::optional<ObjectClass> object_class; // for folders that do not say which class they hold
-    std::filesystem::path mapping;           // label-mapping file for this source (empty: the format's own;
-                                             // PartNet: entries on top of its default)
-    std::vector<std::string> categories;     // Labeled PSB: these category folders; PartNet: these model_cat
-                                             // values, any case (empty: every one present)
-    size_t limit = 0;                        // at most this many models per category or class (0: all)
+    std::optional<ObjectClass> object_class;   // for folders that do not say which class they hold
+    std::filesystem::path mapping;             // label-mapping file for this source (empty: the format's own;
+                                               // PartNet: entries on top of its default)
+    std::vector<std::string> categories;       // Labeled PSB: these category folders; PartNet: these model_cat
+                                               // values, any case (empty: every one present)
+    size_t limit = 0;                          // at most this many models per category or class (0: all)
 };
 
 // Which of a source's models an import takes, by their place in the source's own order (the
@@ -85,8 +85,9 @@ struct ImportedSource {
 std::vector<size_t> selected_places(const ModelSelection& selection, size_t listed);
 
 // Detects and imports one source, the models `selection` takes; models are analysed in parallel.
-ImportedSource import_source(const SourceRequest& request, const OrientationOverrides& overrides, const AnalysisParams& analysis,
-                             ImportReport* report = nullptr, const std::function<void(size_t, size_t)>& progress = {},
+ImportedSource import_source(const SourceRequest& request, const OrientationOverrides& overrides,
+                             const AnalysisParams& analysis, ImportReport* report = nullptr,
+                             const std::function<void(size_t, size_t)>& progress = {},
                              const ModelSelection& selection = {});
 
 }  // namespace s2d::database

@@ -12,7 +12,9 @@ namespace s2d::database {
 class StageClock {
 public:
     StageClock() : wall_(std::chrono::steady_clock::now()), cpu_(std::clock()) {}
-    double wall_seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_).count(); }
+    double wall_seconds() const {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_).count();
+    }
     double cpu_seconds() const { return double(std::clock() - cpu_) / CLOCKS_PER_SEC; }
     // Adds `name` (wall seconds) and `name`_cpu (CPU seconds) to `stages`.
     void record(std::map<std::string, double>& stages, const std::string& name) const {

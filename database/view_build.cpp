@@ -52,7 +52,9 @@ std::optional<PartWords> load_part_words(const std::filesystem::path& file) {
     }
 }
 
-void append(std::vector<float>& to, const features::GalfFeatures& f) { to.insert(to.end(), f.values.begin(), f.values.end()); }
+void append(std::vector<float>& to, const features::GalfFeatures& f) {
+    to.insert(to.end(), f.values.begin(), f.values.end());
+}
 
 }  // namespace
 
@@ -80,7 +82,9 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models) 
         geometry::symmetric_eigen(c, values, vectors);
         glm::vec3 axis = glm::normalize(glm::vec3(vectors[2]));
         // Point it toward the viewer's side of the model frame (+z, then +y, then +x first).
-        if (axis.z < -1e-3f || (std::abs(axis.z) <= 1e-3f && (axis.y < -1e-3f || (std::abs(axis.y) <= 1e-3f && axis.x < 0.0f)))) axis = -axis;
+        if (axis.z < -1e-3f ||
+            (std::abs(axis.z) <= 1e-3f && (axis.y < -1e-3f || (std::abs(axis.y) <= 1e-3f && axis.x < 0.0f))))
+            axis = -axis;
         out[label] = axis;
     }
     return out;
@@ -90,9 +94,10 @@ namespace {
 
 // Both halves of the build (pass 1 trains, pass 2 describes every part); `given` skips pass 1,
 // `describe_parts` false stops after it.
-ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir,
-                        const BuildProgress& progress, ViewBuildReport* report, const ViewBuildBackends& backends,
-                        const ViewBuildSchedule& schedule, const ViewData* given, bool describe_parts) {
+ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams& params,
+                        const std::filesystem::path& work_dir, const BuildProgress& progress, ViewBuildReport* report,
+                        const ViewBuildBackends& backends, const ViewBuildSchedule& schedule, const ViewData* given,
+                        bool describe_parts) {
     ViewBuildReport local;
     ViewBuildReport& rep = report ? *report : local;
     rep = {};
@@ -112,7 +117,9 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
         }
     }
     auto vocab_file = [&](int t) { return work_dir / ("vocabulary-" + std::to_string(t) + ".s2dv"); };
-    auto part_file = [&](size_t m, size_t p) { return work_dir / ("part-" + std::to_string(m) + "-" + std::to_string(p) + ".words"); };
+    auto part_file = [&](size_t m, size_t p) {
+        return work_dir / ("part-" + std::to_string(m) + "-" + std::to_string(p) + ".words");
+    };
     ViewData data;
     data.params = params;
     data.common_view = given ? given->common_view : common_views(models);
@@ -121,9 +128,10 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
     for (const Model& m : models)
         for (const Part& part : m.parts)
             if (!data.common_view.count(part.label))
-                throw std::runtime_error(m.name + ": label '" + part.label + "' (" + class_name(m.object_class) +
-                                         ") has no common view in the vocabulary set: none of its sampled models has it; train the set "
-                                         "on a larger sample (s2d vocabularies --sample)");
+                throw std::runtime_error(
+                    m.name + ": label '" + part.label + "' (" + class_name(m.object_class) +
+                    ") has no common view in the vocabulary set: none of its sampled models has it; train the set "
+                    "on a larger sample (s2d vocabularies --sample)");
     contours::ViewSphere sphere(params.views);
     features::Describer describer(params.describe, &data.vocabularies);
     const int dims = params.describe.galf.dims();
@@ -133,12 +141,14 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
         for (size_t p = 0; p < models[m].parts.size(); ++p) parts.push_back({m, p});
 
     bool vocabularies_kept = keep;
-    for (int t = 0; t < index::kTermCount && keep; ++t) vocabularies_kept = vocabularies_kept && std::filesystem::exists(vocab_file(t));
+    for (int t = 0; t < index::kTermCount && keep; ++t)
+        vocabularies_kept = vocabularies_kept && std::filesystem::exists(vocab_file(t));
     if (given) {
         data.vocabularies = given->vocabularies;
         vocabularies_kept = true;
     } else if (vocabularies_kept) {
-        for (int t = 0; t < index::kTermCount; ++t) data.vocabularies[size_t(t)] = index::read_vocabulary(vocab_file(t));
+        for (int t = 0; t < index::kTermCount; ++t)
+            data.vocabularies[size_t(t)] = index::read_vocabulary(vocab_file(t));
     }
 
     // Pass 1: features of a random subset of the parts, to train the three vocabularies.
@@ -149,7 +159,8 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
     std::shuffle(order.begin(), order.end(), rng);
     std::array<std::vector<float>, index::kTermCount> samples;
     const size_t per_view = 1024 / 3;  // a rough count of features in a drawing, for the sample size
-    size_t train_parts = std::clamp<size_t>(params.vocabulary_samples / (per_view * size_t(params.views)) + 1, 1, parts.size());
+    size_t train_parts =
+        std::clamp<size_t>(params.vocabulary_samples / (per_view * size_t(params.views)) + 1, 1, parts.size());
     if (vocabularies_kept) train_parts = 0;
     std::vector<features::PartDrawings> trained(train_parts);
     const std::string sampling = "drawing for the vocabularies";
@@ -167,16 +178,21 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
     std::vector<features::LineImage> calibration;
     if (backends.context && backends.requested != gpu::Backend::Cpu && !parts.empty()) {
         const Part& first = models[parts[0].first].parts[parts[0].second];
-        features::PartDrawings d = trained.empty() ? describer.draw_part(first.mesh, sphere.frames(), data.common_view.at(first.label)) : trained[0];
+        features::PartDrawings d =
+            trained.empty() ? describer.draw_part(first.mesh, sphere.frames(), data.common_view.at(first.label))
+                            : trained[0];
         calibration.assign(d.sphere.begin(), d.sphere.begin() + std::ptrdiff_t(std::min<size_t>(12, d.sphere.size())));
     }
     features::FeatureBackendChoice choice =
-        calibration.empty() ? features::FeatureBackendChoice{}
-                            : features::choose_feature_backends(backends.requested, backends.context, calibration, index::Vocabulary{});
-    auto device = std::make_unique<features::Describer>(params.describe, &data.vocabularies, features::DescribeBackends{backends.context, choice});
+        calibration.empty()
+            ? features::FeatureBackendChoice{}
+            : features::choose_feature_backends(backends.requested, backends.context, calibration, index::Vocabulary{});
+    auto device = std::make_unique<features::Describer>(params.describe, &data.vocabularies,
+                                                        features::DescribeBackends{backends.context, choice});
 
     for (const features::PartDrawings& d : trained)
-        for (const features::GalfFeatures& f : device->features(d.sphere)) append(samples[size_t(index::Term::Sketch)], f);
+        for (const features::GalfFeatures& f : device->features(d.sphere))
+            append(samples[size_t(index::Term::Sketch)], f);
     if (progress && train_parts) progress(sampling, train_parts, sampling_total);
     // The style and detail terms have two drawings a part: draw on every part for them, a
     // batch of parts at a time, in the parts' order.
@@ -190,7 +206,8 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
             auto [m, p] = parts[size_t(i)];
             const Part& part = models[m].parts[p];
             glm::vec3 cv = data.common_view.at(part.label);
-            common[size_t(i) - start] = describer.draw(part.mesh, {contours::view_frame(cv), contours::view_frame(-cv)});
+            common[size_t(i) - start] =
+                describer.draw(part.mesh, {contours::view_frame(cv), contours::view_frame(-cv)});
         }
         std::vector<features::LineImage> styles, details;
         for (const auto& pair : common)
@@ -198,7 +215,8 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
                 styles.push_back(n);
                 details.push_back(describer.detail_window(n));
             }
-        std::vector<features::GalfFeatures> style_features = device->features(styles), detail_features = device->features(details);
+        std::vector<features::GalfFeatures> style_features = device->features(styles),
+                                            detail_features = device->features(details);
         for (size_t k = 0; k < styles.size(); ++k) {
             append(samples[size_t(index::Term::Style)], style_features[k]);
             append(samples[size_t(index::Term::Detail)], detail_features[k]);
@@ -216,14 +234,21 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
             std::vector<size_t> pick(count);
             for (size_t i = 0; i < count; ++i) pick[i] = i;
             std::shuffle(pick.begin(), pick.end(), rng);
-            for (size_t i = 0; i < params.vocabulary_samples; ++i) kept.insert(kept.end(), s.begin() + std::ptrdiff_t(pick[i] * dims), s.begin() + std::ptrdiff_t((pick[i] + 1) * dims));
+            for (size_t i = 0; i < params.vocabulary_samples; ++i)
+                kept.insert(kept.end(), s.begin() + std::ptrdiff_t(pick[i] * dims),
+                            s.begin() + std::ptrdiff_t((pick[i] + 1) * dims));
             s = std::move(kept);
             count = params.vocabulary_samples;
         }
         int words = int(std::min<size_t>(size_t(params.vocabulary_words), count));
-        if (words < 1) throw std::runtime_error("no features to train vocabulary " + std::to_string(t) + " (are the parts' drawings empty?)");
-        data.vocabularies[size_t(t)] = index::train_vocabulary(
-            s, dims, {.words = words, .max_iterations = params.kmeans_iterations, .seed = params.seed + uint64_t(t), .stop = schedule.stop});
+        if (words < 1)
+            throw std::runtime_error("no features to train vocabulary " + std::to_string(t) +
+                                     " (are the parts' drawings empty?)");
+        data.vocabularies[size_t(t)] = index::train_vocabulary(s, dims,
+                                                               {.words = words,
+                                                                .max_iterations = params.kmeans_iterations,
+                                                                .seed = params.seed + uint64_t(t),
+                                                                .stop = schedule.stop});
         ++rep.vocabularies_trained;
         if (keep) index::write_vocabulary(vocab_file(t), data.vocabularies[size_t(t)]);
     }
@@ -231,10 +256,13 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
     if (!vocabularies_kept) training_clock.record(rep.stage_seconds, "vocabulary_training");
     if (!calibration.empty()) {
         std::vector<float> values;
-        for (const features::GalfFeatures& f : describer.features(calibration)) values.insert(values.end(), f.values.begin(), f.values.end());
-        choice.assign = features::choose_assign_backend(backends.requested, backends.context, values, calibration.size(),
-                                                        data.vocabularies[size_t(index::Term::Sketch)]);
-        device = std::make_unique<features::Describer>(params.describe, &data.vocabularies, features::DescribeBackends{backends.context, choice});
+        for (const features::GalfFeatures& f : describer.features(calibration))
+            values.insert(values.end(), f.values.begin(), f.values.end());
+        choice.assign =
+            features::choose_assign_backend(backends.requested, backends.context, values, calibration.size(),
+                                            data.vocabularies[size_t(index::Term::Sketch)]);
+        device = std::make_unique<features::Describer>(params.describe, &data.vocabularies,
+                                                       features::DescribeBackends{backends.context, choice});
     }
     rep.backends = choice.summary();
     if (!describe_parts) return data;
@@ -271,8 +299,10 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
         so_far.vocabularies = data.vocabularies;
         so_far.words.resize(models.size());
         for (size_t m = 0; m < models.size(); ++m) {
-            if (ready_groups.count(class_group(models[m].object_class))) so_far.words[m] = data.words[m];
-            else so_far.words[m].resize(models[m].parts.size());
+            if (ready_groups.count(class_group(models[m].object_class)))
+                so_far.words[m] = data.words[m];
+            else
+                so_far.words[m].resize(models[m].parts.size());
         }
         schedule.group_ready(group, so_far);
     };
@@ -294,7 +324,8 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
             auto [m, p] = parts[*item];
             const Part& part = models[m].parts[p];
             bool reused = kept_words(m, p);
-            if (!reused) finish(m, p, device->describe_part(part.mesh, sphere.frames(), data.common_view.at(part.label)));
+            if (!reused)
+                finish(m, p, device->describe_part(part.mesh, sphere.frames(), data.common_view.at(part.label)));
             part_done(*item, reused);
         }
     } else {
@@ -306,8 +337,10 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
             for (size_t k = 0; k < kPartBatch; ++k) {
                 std::optional<size_t> item = queue.next();
                 if (!item) break;
-                if (kept_words(parts[*item].first, parts[*item].second)) part_done(*item, true);
-                else todo.push_back(*item);
+                if (kept_words(parts[*item].first, parts[*item].second))
+                    part_done(*item, true);
+                else
+                    todo.push_back(*item);
             }
             if (todo.empty()) {
                 if (schedule.stop.stop_requested() || done == parts.size()) break;
@@ -334,15 +367,18 @@ ViewData run_view_build(const std::vector<Model>& models, const ViewBuildParams&
 
 }  // namespace
 
-ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir,
-                         const BuildProgress& progress, ViewBuildReport* report, const ViewBuildBackends& backends,
-                         const ViewBuildSchedule& schedule, const ViewData* trained) {
+ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params,
+                         const std::filesystem::path& work_dir, const BuildProgress& progress, ViewBuildReport* report,
+                         const ViewBuildBackends& backends, const ViewBuildSchedule& schedule,
+                         const ViewData* trained) {
     return run_view_build(models, params, work_dir, progress, report, backends, schedule, trained, true);
 }
 
-ViewData train_vocabularies(const std::vector<Model>& models, const ViewBuildParams& params, const BuildProgress& progress,
-                            ViewBuildReport* report, const ViewBuildBackends& backends, std::stop_token stop) {
-    return run_view_build(models, params, {}, progress, report, backends, ViewBuildSchedule{.stop = stop}, nullptr, false);
+ViewData train_vocabularies(const std::vector<Model>& models, const ViewBuildParams& params,
+                            const BuildProgress& progress, ViewBuildReport* report, const ViewBuildBackends& backends,
+                            std::stop_token stop) {
+    return run_view_build(models, params, {}, progress, report, backends, ViewBuildSchedule{.stop = stop}, nullptr,
+                          false);
 }
 
 }  // namespace s2d::database

@@ -31,7 +31,7 @@ struct ViewBuildReport {
 // measures each stage both ways on the build's own drawings and keeps the faster.
 struct ViewBuildBackends {
     gpu::Backend requested = gpu::Backend::Automatic;  // as on the command line
-    gpu::Context* context = nullptr;  // without one, everything runs on the CPU
+    gpu::Context* context = nullptr;                   // without one, everything runs on the CPU
 };
 
 using BuildProgress = std::function<void(const std::string& stage, size_t done, size_t total)>;
@@ -63,13 +63,15 @@ std::map<std::string, glm::vec3> common_views(const std::vector<Model>& models);
 // a time, each term's drawings of the batch in one submission.
 // `trained`: the common views and vocabularies to describe with, trained before (s2d
 // vocabularies; its params must be `params`) instead of trained here from `models`.
-ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params, const std::filesystem::path& work_dir = {},
-                         const BuildProgress& progress = {}, ViewBuildReport* report = nullptr, const ViewBuildBackends& backends = {},
+ViewData build_view_data(const std::vector<Model>& models, const ViewBuildParams& params,
+                         const std::filesystem::path& work_dir = {}, const BuildProgress& progress = {},
+                         ViewBuildReport* report = nullptr, const ViewBuildBackends& backends = {},
                          const ViewBuildSchedule& schedule = {}, const ViewData* trained = nullptr);
 
 // The first half alone: the common views over `models` and the three vocabularies trained on
 // their drawings, as a ViewData without words (what a sharded build's shards all describe with).
-ViewData train_vocabularies(const std::vector<Model>& models, const ViewBuildParams& params, const BuildProgress& progress = {},
-                            ViewBuildReport* report = nullptr, const ViewBuildBackends& backends = {}, std::stop_token stop = {});
+ViewData train_vocabularies(const std::vector<Model>& models, const ViewBuildParams& params,
+                            const BuildProgress& progress = {}, ViewBuildReport* report = nullptr,
+                            const ViewBuildBackends& backends = {}, std::stop_token stop = {});
 
 }  // namespace s2d::database

@@ -19,8 +19,8 @@ namespace s2d::database {
 inline constexpr uint32_t kVocabularySetFormatVersion = 1;
 
 struct VocabularySet {
-    ViewData trained;                                    // params, common views, vocabularies; no words
-    std::string created_by;                              // "s2d 0.1.0"
+    ViewData trained;                                      // params, common views, vocabularies; no words
+    std::string created_by;                                // "s2d 0.1.0"
     nlohmann::json collection = nlohmann::json::object();  // sources (path, kind, listed, listing), sample, seed
 };
 

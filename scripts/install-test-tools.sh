@@ -8,7 +8,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 validator_version=2.0.0-dev.3.10
 dir=${S2D_GLTF_VALIDATOR_DIR:-$root/.cache/gltf-validator}
-packages=(clang-14 libclang-rt-14-dev libomp-14-dev slurmctld slurmd slurm-client munge)
+packages=(clang-14 clang-format-14 libclang-rt-14-dev libomp-14-dev slurmctld slurmd slurm-client munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -149,6 +149,18 @@ endif()
 s2d_cli_test(build_backend_unknown 1 "--backend: unknown backend 'metal' \\(auto, vulkan, cpu\\)" build ${fixtures} --backend metal --out ${cli_out}/x.s2db)
 s2d_cli_test(build_class_unknown 1 "--class 'sofa': no such class" build ${fixtures} --class sofa --out ${cli_out}/x.s2db)
 
+# The layout (.clang-format): every C++ file of the tree in it, and the check catches one that is not.
+find_program(S2D_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(S2D_CLANG_FORMAT)
+  add_test(NAME format.check COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -DCLANG_FORMAT=${S2D_CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.cmake)
+  add_test(NAME format.catches_unformatted COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1
+           "-DEXPECT_REGEX=engine/bad.cpp: not in the layout of .clang-format.*1 of 1 files are not formatted"
+           "-DCOMMAND=${CMAKE_COMMAND};-DROOT=${fixtures}/format_violation;-DCLANG_FORMAT=${S2D_CLANG_FORMAT};-DSTYLE_FILE=${CMAKE_SOURCE_DIR}/.clang-format;-P;${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.cmake" -P "${expect}")
+else()
+  add_test(NAME format.check COMMAND ${CMAKE_COMMAND} -E echo "clang-format is not installed: scripts/install-test-tools.sh installs clang-format-14")
+  set_tests_properties(format.check PROPERTIES WILL_FAIL TRUE)
+endif()
+
 # The tiers (docs/architecture.md): the real tree is clean, and the check catches a tree that is not.
 add_test(NAME layering.tree COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
 add_test(NAME layering.catches_violations COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1

@@ -38,7 +38,8 @@ uint32_t find_chair(bool armrests) {
         if (model.object_class != database::ObjectClass::Chair) continue;
         bool has_arm = false;
         for (const database::Part& p : model.parts) has_arm |= p.label == "armrest" && p.counterpart >= 0;
-        if (has_arm != armrests || model.parts_labelled("seat").empty() || model.parts_labelled("back").empty()) continue;
+        if (has_arm != armrests || model.parts_labelled("seat").empty() || model.parts_labelled("back").empty())
+            continue;
         assembly::Box seat = assembly::box_of(model.parts[size_t(model.parts_labelled("seat")[0])].mesh);
         assembly::Box back = assembly::box_of(model.parts[size_t(model.parts_labelled("back")[0])].mesh);
         if (back.lo.y > seat.centre().y) return m;
@@ -52,8 +53,8 @@ SourcePart part_of(uint32_t model, const std::string& label) {
 }
 
 void expect_near(glm::vec3 a, glm::vec3 b, float tol, const char* what) {
-    EXPECT_LT(glm::distance(a, b), tol) << what << ": (" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", "
-                                        << b.z << ")";
+    EXPECT_LT(glm::distance(a, b), tol) << what << ": (" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", "
+                                        << b.y << ", " << b.z << ")";
 }
 
 TEST(Assembly, FitToOwnProjectionIsIdentity) {
@@ -98,7 +99,8 @@ TEST(Assembly, R1PartAgainstItsOwnSourceNeighbourLandsWhereItWas) {
         for (const char* label : {"back", "legs"}) {
             size_t i = assembly::add_part(design, db().models, part_of(m, label), canvas, std::nullopt, params).at(0);
             const geometry::Mesh& source = db().models[m].parts[part_of(m, label).part].mesh;
-            expect_near(assembly::box_of(design.parts[i].mesh).centre(), assembly::box_of(source).centre(), 1e-4f, label);
+            expect_near(assembly::box_of(design.parts[i].mesh).centre(), assembly::box_of(source).centre(), 1e-4f,
+                        label);
         }
     }
 }
@@ -110,7 +112,8 @@ TEST(Assembly, R1KeepsInsertionRatiosAgainstAScaledNeighbour) {
     assembly::PlacedPart seat;
     seat.source = part_of(m, "seat");
     seat.label = "seat";
-    seat.transform = assembly::scaling_about(glm::vec3(0.0f), glm::vec3(1.5f, 0.8f, 1.3f)).then(assembly::translation_by({0.1f, -0.05f, 0.02f}));
+    seat.transform = assembly::scaling_about(glm::vec3(0.0f), glm::vec3(1.5f, 0.8f, 1.3f))
+                         .then(assembly::translation_by({0.1f, -0.05f, 0.02f}));
     seat.mesh = assembly::transformed(model.parts[seat.source.part].mesh, seat.transform);
     design.parts.push_back(seat);
     for (const char* label : {"back", "legs"}) {
@@ -118,9 +121,10 @@ TEST(Assembly, R1KeepsInsertionRatiosAgainstAScaledNeighbour) {
         const geometry::Mesh& mesh = model.parts[p.part].mesh;
         assembly::PartTransform fit = assembly::scaling_about(assembly::box_of(mesh).centre(), glm::vec3(1.2f));
         assembly::PartTransform placed = assembly::place_part(db().models, design, p, fit);
-        assembly::InsertionRatios want = assembly::insertion_ratios(assembly::box_of(mesh), assembly::box_of(model.parts[seat.source.part].mesh));
-        assembly::InsertionRatios got = assembly::insertion_ratios(assembly::transformed(assembly::box_of(mesh), placed),
-                                                                   assembly::box_of(design.parts[0].mesh));
+        assembly::InsertionRatios want =
+            assembly::insertion_ratios(assembly::box_of(mesh), assembly::box_of(model.parts[seat.source.part].mesh));
+        assembly::InsertionRatios got = assembly::insertion_ratios(
+            assembly::transformed(assembly::box_of(mesh), placed), assembly::box_of(design.parts[0].mesh));
         for (int a = 0; a < 3; ++a) {
             EXPECT_EQ(got.relation[a], want.relation[a]) << label << " axis " << a;
             EXPECT_NEAR(got.value[a], want.value[a], 1e-3f) << label << " axis " << a;
@@ -163,7 +167,8 @@ TEST(Assembly, R3PlacesTheExactMirrorImageOfTheCounterpart) {
     geometry::Plane plane = assembly::design_plane(design, db().models);
     ASSERT_EQ(mirror.mesh.positions.size(), arm.mesh.positions.size());
     for (size_t i = 0; i < arm.mesh.positions.size(); ++i)
-        ASSERT_LT(glm::distance(plane.reflect(arm.mesh.positions[i]), mirror.mesh.positions[i]), 1e-5f) << "vertex " << i;
+        ASSERT_LT(glm::distance(plane.reflect(arm.mesh.positions[i]), mirror.mesh.positions[i]), 1e-5f)
+            << "vertex " << i;
     // Faces keep facing outwards: the winding flips with the reflection.
     EXPECT_EQ(mirror.mesh.faces[0], glm::uvec3(arm.mesh.faces[0].x, arm.mesh.faces[0].z, arm.mesh.faces[0].y));
     // The mirror lands where the source model's other armrest is.
@@ -180,7 +185,8 @@ void expect_snapped(const assembly::PlacedPart& p, const std::string& what) {
     EXPECT_LT(r.max_contact_distance, 0.01f) << what << ": contacts must end on the neighbour (model diagonal 1)";
     EXPECT_LT(r.rigidity_error, 0.05f) << what;
     EXPECT_EQ(r.inverted_faces, 0) << what;
-    for (const glm::vec3& v : p.mesh.positions) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << what;
+    for (const glm::vec3& v : p.mesh.positions)
+        ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << what;
 }
 
 TEST(Assembly, SnappingDragsContactsOntoNeighboursOfAnotherModel) {
@@ -188,7 +194,8 @@ TEST(Assembly, SnappingDragsContactsOntoNeighboursOfAnotherModel) {
     uint32_t a = find_chair(false);
     uint32_t b = a;
     for (uint32_t m = a + 1; m < db().models.size(); ++m)
-        if (db().models[m].object_class == database::ObjectClass::Chair && !db().models[m].parts_labelled("legs").empty()) {
+        if (db().models[m].object_class == database::ObjectClass::Chair &&
+            !db().models[m].parts_labelled("legs").empty()) {
             b = m;
             break;
         }
@@ -207,7 +214,9 @@ TEST(Assembly, ABackIsPlacedAndSnappedOnATableTopServingAsTheSeat) {
     // the back's seat neighbour was looked for by its exact label only.
     uint32_t chair = find_chair(false), table = 0;
     for (uint32_t m = 0; m < db().models.size(); ++m)
-        if (db().models[m].object_class == database::ObjectClass::Table && !db().models[m].parts_labelled("top").empty()) table = m;
+        if (db().models[m].object_class == database::ObjectClass::Table &&
+            !db().models[m].parts_labelled("top").empty())
+            table = m;
     ASSERT_EQ(db().models[table].object_class, database::ObjectClass::Table);
     assembly::Design design;
     assembly::CanvasView canvas;
@@ -234,7 +243,8 @@ TEST(Assembly, MeshGapIsTheLeastVertexToSurfaceDistance) {
 TEST(Assembly, ShapeMatchingStretchesOnlyAsMuchAsTheContactsAsk) {
     geometry::Mesh bar = geometry::make_box({-0.5f, -0.05f, -0.05f}, {0.5f, 0.05f, 0.05f}, 12);
     // Pull the ends apart by 10%: the bar must reach both targets, and stay finite and unfolded.
-    std::vector<assembly::SnapTarget> targets = {{{-0.5f, 0.0f, 0.0f}, {-0.55f, 0.0f, 0.0f}}, {{0.5f, 0.0f, 0.0f}, {0.55f, 0.0f, 0.0f}}};
+    std::vector<assembly::SnapTarget> targets = {{{-0.5f, 0.0f, 0.0f}, {-0.55f, 0.0f, 0.0f}},
+                                                 {{0.5f, 0.0f, 0.0f}, {0.55f, 0.0f, 0.0f}}};
     geometry::Mesh m = bar;
     assembly::SnapResult r = assembly::snap_by_shape_matching(m, targets);
     EXPECT_FALSE(r.rigid);
@@ -250,7 +260,8 @@ TEST(Assembly, ShapeMatchingStretchesOnlyAsMuchAsTheContactsAsk) {
     r = assembly::snap_by_shape_matching(m, {{{-0.5f, 0, 0}, {-0.4f, 0.1f, 0}}, {{0.5f, 0, 0}, {0.6f, 0.1f, 0}}});
     EXPECT_TRUE(r.rigid);
     EXPECT_EQ(r.rigidity_error, 0.0f);
-    for (size_t i = 0; i < m.positions.size(); ++i) ASSERT_LT(glm::distance(m.positions[i], bar.positions[i] + glm::vec3(0.1f, 0.1f, 0)), 1e-5f);
+    for (size_t i = 0; i < m.positions.size(); ++i)
+        ASSERT_LT(glm::distance(m.positions[i], bar.positions[i] + glm::vec3(0.1f, 0.1f, 0)), 1e-5f);
 }
 
 TEST(Assembly, ClosestPointOnMesh) {

@@ -97,7 +97,8 @@ TEST(ContourLines, FadingDropsTheWeakestSuggestiveContours) {
             if (s.kind == S2D_SEGMENT_SUGGESTIVE) kept.push_back(s);
         return kept;
     };
-    std::vector<contours::Segment> all = suggestive(0.01f, 0.0f), faded = suggestive(0.01f, 0.03f), raised = suggestive(0.04f, 0.0f);
+    std::vector<contours::Segment> all = suggestive(0.01f, 0.0f), faded = suggestive(0.01f, 0.03f),
+                                   raised = suggestive(0.04f, 0.0f);
     EXPECT_GT(all.size(), faded.size());
     EXPECT_GT(faded.size(), 0u);
     ASSERT_EQ(faded.size(), raised.size());
@@ -151,7 +152,8 @@ void expect_gpu_matches_cpu(gpu::Context& context, const geometry::Mesh& mesh, c
         gpu_total += a.a_pixels;
         cpu_total += a.b_pixels;
         cpu_segments += contours::extract_segments(prepared, views[size_t(v)], params).size();
-        EXPECT_GE(a.worst(), 0.95) << name << " view " << v << ": gpu " << a.a_pixels << " px, cpu " << a.b_pixels << " px";
+        EXPECT_GE(a.worst(), 0.95) << name << " view " << v << ": gpu " << a.a_pixels << " px, cpu " << a.b_pixels
+                                   << " px";
     }
     std::printf("%s: %d views, worst agreement %.4f, line pixels gpu %zu cpu %zu, segments gpu %u cpu %zu\n", name,
                 gpu_images.views, worst, gpu_total, cpu_total, renderer.last_timings().segments, cpu_segments);
@@ -163,7 +165,8 @@ void expect_gpu_matches_cpu(gpu::Context& context, const geometry::Mesh& mesh, c
 TEST_F(ContourGpu, MatchesCpuReferenceOnTorusAndVase) {
     expect_gpu_matches_cpu(context(), geometry::make_torus(1.0f, 0.4f, 96, 48), every_nth_view(1), "torus");
     expect_gpu_matches_cpu(context(), wavy_vase(), every_nth_view(4), "vase");
-    expect_gpu_matches_cpu(context(), geometry::make_cylinder(0.5f, 1.5f, 48, 12, false), every_nth_view(9), "open cylinder");
+    expect_gpu_matches_cpu(context(), geometry::make_cylinder(0.5f, 1.5f, 48, 12, false), every_nth_view(9),
+                           "open cylinder");
 }
 
 TEST_F(ContourGpu, AtlasBatchingMatchesCpuReference) {
@@ -171,10 +174,12 @@ TEST_F(ContourGpu, AtlasBatchingMatchesCpuReference) {
 }
 
 TEST_F(ContourGpu, ComputeRasterMatchesCpuReference) {
-    expect_gpu_matches_cpu(context(), geometry::make_torus(1.0f, 0.4f, 96, 48), every_nth_view(2), "torus (compute)", contours::ViewBatching::Compute);
-    expect_gpu_matches_cpu(context(), wavy_vase(), every_nth_view(3), "vase (compute)", contours::ViewBatching::Compute);
-    expect_gpu_matches_cpu(context(), geometry::make_cylinder(0.5f, 1.5f, 48, 12, false), every_nth_view(9), "open cylinder (compute)",
+    expect_gpu_matches_cpu(context(), geometry::make_torus(1.0f, 0.4f, 96, 48), every_nth_view(2), "torus (compute)",
                            contours::ViewBatching::Compute);
+    expect_gpu_matches_cpu(context(), wavy_vase(), every_nth_view(3), "vase (compute)",
+                           contours::ViewBatching::Compute);
+    expect_gpu_matches_cpu(context(), geometry::make_cylinder(0.5f, 1.5f, 48, 12, false), every_nth_view(9),
+                           "open cylinder (compute)", contours::ViewBatching::Compute);
     if (testing::datasets_dir())
         for (auto [category, id] : {std::pair{"Chair", 101}, {"Airplane", 61}}) {
             auto mesh = testing::labeled_psb(category, id);
@@ -223,12 +228,14 @@ namespace {
 
 TEST_F(ContourGpu, AutomaticBackendPicksTheCpuPathOnCpuDevices) {
     bool cpu_device = context().device_info().type == "cpu";
-    EXPECT_EQ(gpu::resolve_unmeasured(gpu::Backend::Automatic, &context()), cpu_device ? gpu::Backend::Cpu : gpu::Backend::Vulkan);
+    EXPECT_EQ(gpu::resolve_unmeasured(gpu::Backend::Automatic, &context()),
+              cpu_device ? gpu::Backend::Cpu : gpu::Backend::Vulkan);
     EXPECT_EQ(gpu::resolve_unmeasured(gpu::Backend::Vulkan, &context()), gpu::Backend::Vulkan);
     EXPECT_EQ(gpu::resolve_unmeasured(gpu::Backend::Cpu, &context()), gpu::Backend::Cpu);
     EXPECT_EQ(gpu::resolve_unmeasured(gpu::Backend::Automatic, nullptr), gpu::Backend::Cpu);
     EXPECT_EQ(gpu::parse_backend("vulkan"), gpu::Backend::Vulkan);
-    EXPECT_EQ(testing::error_of([] { gpu::parse_backend("metal", "--renderer"); }), "--renderer: unknown backend 'metal' (auto, vulkan, cpu)");
+    EXPECT_EQ(testing::error_of([] { gpu::parse_backend("metal", "--renderer"); }),
+              "--renderer: unknown backend 'metal' (auto, vulkan, cpu)");
 }
 
 }  // namespace

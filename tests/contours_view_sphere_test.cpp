@@ -51,7 +51,8 @@ TEST(ViewSphere, NearestViewMatchesBruteForceAndFindsItself) {
         int best = sphere.nearest(d);
         float best_angle = std::acos(std::clamp(glm::dot(glm::normalize(d), sphere[best].toward_camera), -1.0f, 1.0f));
         for (int i = 0; i < sphere.size(); ++i)
-            EXPECT_GE(std::acos(std::clamp(glm::dot(glm::normalize(d), sphere[i].toward_camera), -1.0f, 1.0f)) + 1e-6f, best_angle);
+            EXPECT_GE(std::acos(std::clamp(glm::dot(glm::normalize(d), sphere[i].toward_camera), -1.0f, 1.0f)) + 1e-6f,
+                      best_angle);
     }
 }
 

@@ -30,7 +30,8 @@ TEST(Generator, IsDeterministicAndEveryPartIsWatertight) {
     for (size_t i = 0; i < a.size(); ++i) {
         classes.insert(a[i].object_class);
         ASSERT_EQ(a[i].pieces.size(), b[i].pieces.size());
-        for (size_t k = 0; k < a[i].pieces.size(); ++k) EXPECT_EQ(a[i].pieces[k].mesh.positions, b[i].pieces[k].mesh.positions);
+        for (size_t k = 0; k < a[i].pieces.size(); ++k)
+            EXPECT_EQ(a[i].pieces[k].mesh.positions, b[i].pieces[k].mesh.positions);
         EXPECT_EQ(a[i].style, b[i].style);
     }
     EXPECT_EQ(classes.size(), 6u);
@@ -47,9 +48,11 @@ TEST(Generator, EveryPieceIsClosedOutwardAndWithinItsBudget) {
         for (const auto& p : g.pieces) {
             model_faces += p.mesh.faces.size();
             bool finite = true;
-            for (glm::vec3 v : p.mesh.positions) finite = finite && std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+            for (glm::vec3 v : p.mesh.positions)
+                finite = finite && std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
             ASSERT_TRUE(finite) << g.name << " " << p.name;
-            EXPECT_TRUE(geometry::is_closed(p.mesh)) << g.name << " " << p.name << " has " << geometry::boundary_edges(p.mesh).size() << " open edges";
+            EXPECT_TRUE(geometry::is_closed(p.mesh))
+                << g.name << " " << p.name << " has " << geometry::boundary_edges(p.mesh).size() << " open edges";
             EXPECT_GT(geometry::signed_volume(p.mesh), 0.0) << g.name << " " << p.name << " is wound inward";
             EXPECT_GE(p.mesh.faces.size(), 200u) << g.name << " " << p.name;
             EXPECT_LE(p.mesh.faces.size(), 12000u) << g.name << " " << p.name;
@@ -86,73 +89,73 @@ TEST(Generator, ModelsHaveRealWorldDimensions) {
         std::string family = g.style["family"];
         // Sizes follow the part variants (a family's model may take another family's part).
         switch (g.object_class) {
-        case ObjectClass::Chair: {
-            float seat_top = geometry::bounds(by_label.at("seat")).max.y;
-            bool low = g.style["legs"] == "bun";  // a club chair's seat on short feet
-            EXPECT_GT(seat_top, low ? 0.15f : 0.4f) << g.name;
-            EXPECT_LT(seat_top, family == "stool" ? 0.8f : 0.56f) << g.name;
-            EXPECT_NEAR(b.min.y, 0.0f, 0.005f) << g.name << " does not stand on the floor";
-            if (by_label.count("back") && !low) {
-                EXPECT_GT(b.max.y, 0.7f) << g.name;
-                EXPECT_LT(b.max.y, 1.2f) << g.name;
+            case ObjectClass::Chair: {
+                float seat_top = geometry::bounds(by_label.at("seat")).max.y;
+                bool low = g.style["legs"] == "bun";  // a club chair's seat on short feet
+                EXPECT_GT(seat_top, low ? 0.15f : 0.4f) << g.name;
+                EXPECT_LT(seat_top, family == "stool" ? 0.8f : 0.56f) << g.name;
+                EXPECT_NEAR(b.min.y, 0.0f, 0.005f) << g.name << " does not stand on the floor";
+                if (by_label.count("back") && !low) {
+                    EXPECT_GT(b.max.y, 0.7f) << g.name;
+                    EXPECT_LT(b.max.y, 1.2f) << g.name;
+                }
+                break;
             }
-            break;
-        }
-        case ObjectClass::Table: {
-            float top = geometry::bounds(by_label.at("top")).max.y;
-            EXPECT_NEAR(b.min.y, 0.0f, 0.005f) << g.name << " does not stand on the floor";
-            if (family == "coffee") {
-                EXPECT_NEAR(top, 0.42f, 0.05f) << g.name;
-            } else {
-                EXPECT_NEAR(top, 0.74f, 0.03f) << g.name;
+            case ObjectClass::Table: {
+                float top = geometry::bounds(by_label.at("top")).max.y;
+                EXPECT_NEAR(b.min.y, 0.0f, 0.005f) << g.name << " does not stand on the floor";
+                if (family == "coffee") {
+                    EXPECT_NEAR(top, 0.42f, 0.05f) << g.name;
+                } else {
+                    EXPECT_NEAR(top, 0.74f, 0.03f) << g.name;
+                }
+                EXPECT_GT(b.extent().x, 0.6f) << g.name;
+                EXPECT_LT(b.extent().x, 2.3f) << g.name;
+                break;
             }
-            EXPECT_GT(b.extent().x, 0.6f) << g.name;
-            EXPECT_LT(b.extent().x, 2.3f) << g.name;
-            break;
-        }
-        case ObjectClass::Airplane: {
-            // Span against length: about 1 for airliners and jets, 0.6-0.7 for fighters,
-            // over 2 for gliders.
-            float ratio = b.extent().x / b.extent().z;
-            if (family == "glider" && g.style["wings"] == "glider") {
-                EXPECT_GT(ratio, 1.7f) << g.name;
-            } else if (family == "fighter" && g.style["wings"] == "delta") {
-                EXPECT_LT(ratio, 0.9f) << g.name;
-            } else if (g.style["wings"] == "swept" || g.style["wings"] == "straight") {
-                EXPECT_NEAR(ratio, 0.95f, 0.3f) << g.name;
+            case ObjectClass::Airplane: {
+                // Span against length: about 1 for airliners and jets, 0.6-0.7 for fighters,
+                // over 2 for gliders.
+                float ratio = b.extent().x / b.extent().z;
+                if (family == "glider" && g.style["wings"] == "glider") {
+                    EXPECT_GT(ratio, 1.7f) << g.name;
+                } else if (family == "fighter" && g.style["wings"] == "delta") {
+                    EXPECT_LT(ratio, 0.9f) << g.name;
+                } else if (g.style["wings"] == "swept" || g.style["wings"] == "straight") {
+                    EXPECT_NEAR(ratio, 0.95f, 0.3f) << g.name;
+                }
+                if (g.style["fuselage"] == "airliner") {
+                    EXPECT_GT(b.extent().z, 29.0f) << g.name;
+                }
+                if (g.style["fuselage"] == "glider") {
+                    EXPECT_LT(b.extent().z, 9.0f) << g.name;
+                }
+                break;
             }
-            if (g.style["fuselage"] == "airliner") {
-                EXPECT_GT(b.extent().z, 29.0f) << g.name;
+            case ObjectClass::Bird: {
+                // Wingspan as field guides give it, tip to tip along the wings, whatever the point
+                // of the beat: twice the farthest wing point from the body's axis.
+                float length = b.extent().z, reach = 0.0f;
+                for (glm::vec3 p : by_label.at("wings").positions) reach = std::max(reach, std::hypot(p.x, p.y));
+                EXPECT_GT(2.0f * reach, 1.2f * length) << g.name << " wings are not spread";
+                if (family == "songbird") {
+                    EXPECT_LT(length, 0.4f) << g.name;
+                }
+                break;
             }
-            if (g.style["fuselage"] == "glider") {
-                EXPECT_LT(b.extent().z, 9.0f) << g.name;
-            }
-            break;
-        }
-        case ObjectClass::Bird: {
-            // Wingspan as field guides give it, tip to tip along the wings, whatever the point
-            // of the beat: twice the farthest wing point from the body's axis.
-            float length = b.extent().z, reach = 0.0f;
-            for (glm::vec3 p : by_label.at("wings").positions) reach = std::max(reach, std::hypot(p.x, p.y));
-            EXPECT_GT(2.0f * reach, 1.2f * length) << g.name << " wings are not spread";
-            if (family == "songbird") {
-                EXPECT_LT(length, 0.4f) << g.name;
-            }
-            break;
-        }
-        case ObjectClass::Vase:
-            EXPECT_NEAR(b.min.y, 0.0f, 0.005f) << g.name;
-            EXPECT_GT(b.extent().y, 0.05f) << g.name;
-            EXPECT_LT(b.extent().y, 0.95f) << g.name;
-            break;
-        case ObjectClass::Lamp:
-            if (g.style["pole"] == "straight" || g.style["pole"] == "arched") {
-                EXPECT_GT(b.extent().y, 1.3f) << g.name;
-            }
-            if (g.style["pole"] == "stem" || g.style["pole"] == "articulated") {
-                EXPECT_LT(b.extent().y, 1.0f) << g.name;
-            }
-            break;
+            case ObjectClass::Vase:
+                EXPECT_NEAR(b.min.y, 0.0f, 0.005f) << g.name;
+                EXPECT_GT(b.extent().y, 0.05f) << g.name;
+                EXPECT_LT(b.extent().y, 0.95f) << g.name;
+                break;
+            case ObjectClass::Lamp:
+                if (g.style["pole"] == "straight" || g.style["pole"] == "arched") {
+                    EXPECT_GT(b.extent().y, 1.3f) << g.name;
+                }
+                if (g.style["pole"] == "stem" || g.style["pole"] == "articulated") {
+                    EXPECT_LT(b.extent().y, 1.0f) << g.name;
+                }
+                break;
         }
     }
 }
@@ -211,7 +214,8 @@ TEST(Generator, AnalysisFindsTheKnownRelations) {
     int checked_pairs = 0;
     for (const GeneratedModel& g : database::generate_collection(params)) {
         std::filesystem::path file = dir / (g.name.substr(g.name.find('/') + 1) + ".glb");
-        geometry::write_gltf(file, g.pieces, {{"s2d_class", database::class_name(g.object_class)}, {"s2d_frame", "y-up z-front"}});
+        geometry::write_gltf(file, g.pieces,
+                             {{"s2d_class", database::class_name(g.object_class)}, {"s2d_frame", "y-up z-front"}});
         database::Model m = database::import_gltf_model(file, std::nullopt, {});
         // Every generated model is built mirror-symmetric about x = 0.
         EXPECT_TRUE(m.symmetry.found) << m.name << " error " << m.symmetry.error;
@@ -219,7 +223,8 @@ TEST(Generator, AnalysisFindsTheKnownRelations) {
         // Pieces named ".left"/".right" of a paired label become a symmetric pair of parts.
         std::map<std::string, int> sided;
         for (const auto& p : g.pieces)
-            if (p.name.find(".left") != std::string::npos && database::is_paired_label(g.object_class, database::label_of_node(p.name)))
+            if (p.name.find(".left") != std::string::npos &&
+                database::is_paired_label(g.object_class, database::label_of_node(p.name)))
                 sided[database::label_of_node(p.name)]++;
         for (auto [label, n] : sided) {
             std::vector<int> parts = m.parts_labelled(label);
@@ -292,7 +297,9 @@ TEST(Gltf, BadFilesAndNamesGiveClearErrors) {
         database::import_gltf_model(odd, std::nullopt, {});
         FAIL();
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("odd.glb: part name 'lid' gives label 'lid', which is no vase label"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("odd.glb: part name 'lid' gives label 'lid', which is no vase label"),
+                  std::string::npos)
+            << e.what();
     }
 }
 
@@ -308,7 +315,8 @@ namespace {
 TEST(LightField, RepresentativeIsTheCentreNotTheOutlier) {
     database::GeneratorParams params;
     std::vector<database::Model> chairs;
-    for (int i = 0; i < 5; ++i) chairs.push_back(database::analyse_generated(database::generate_model(ObjectClass::Chair, i, params), {}));
+    for (int i = 0; i < 5; ++i)
+        chairs.push_back(database::analyse_generated(database::generate_model(ObjectClass::Chair, i, params), {}));
     // An outlier filed as a chair: an airplane.
     chairs.push_back(database::analyse_generated(database::generate_model(ObjectClass::Airplane, 0, params), {}));
     chairs.back().object_class = ObjectClass::Chair;
@@ -362,7 +370,8 @@ TEST(Generator, EveryPartsContourMeshIsFinite) {
                         first = std::min(first, v);
                     }
             }
-            EXPECT_EQ(bad, 0u) << g.name << " " << part.label << ": " << bad << " non-finite values, first at vertex " << first;
+            EXPECT_EQ(bad, 0u) << g.name << " " << part.label << ": " << bad << " non-finite values, first at vertex "
+                               << first;
             EXPECT_TRUE(std::isfinite(cm.radius) && std::isfinite(cm.feature_size)) << g.name << " " << part.label;
         }
     }

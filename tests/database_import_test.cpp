@@ -42,7 +42,9 @@ TEST(ImportPsb, ChairsHavePartsAsLabelledAndEveryFaceOnce) {
     REQUIRE_DATASETS();
     database::ImportOptions options;
     database::ImportReport report;
-    std::vector<Model> chairs = database::import_source({.path = psb(), .categories = {"Chair"}, .limit = 4}, {}, options.analysis, &report).models;
+    std::vector<Model> chairs =
+        database::import_source({.path = psb(), .categories = {"Chair"}, .limit = 4}, {}, options.analysis, &report)
+            .models;
     ASSERT_EQ(chairs.size(), 4u);
     for (const Model& m : chairs) {
         geometry::Mesh source = geometry::read_off(m.source);
@@ -80,7 +82,9 @@ TEST(ImportPsb, ArmrestsAndWingsAreSymmetricPairsAboutTheGlobalPlane) {
     REQUIRE_DATASETS();
     database::ImportOptions options;
     int chairs_with_pairs = 0, planes_found = 0, models = 0;
-    for (const Model& m : database::import_source({.path = psb(), .categories = {"Chair", "Airplane"}, .limit = 5}, {}, options.analysis).models) {
+    for (const Model& m :
+         database::import_source({.path = psb(), .categories = {"Chair", "Airplane"}, .limit = 5}, {}, options.analysis)
+             .models) {
         ++models;
         planes_found += m.symmetry.found;
         if (!m.symmetry.found) continue;
@@ -101,7 +105,8 @@ TEST(ImportPsb, ArmrestsAndWingsAreSymmetricPairsAboutTheGlobalPlane) {
         const std::string middle = m.object_class == database::ObjectClass::Chair ? "seat" : "fuselage";
         EXPECT_TRUE(m.parts[size_t(m.parts_labelled(middle)[0])].self_symmetric) << m.name;
     }
-    std::printf("%d models, %d with a global plane, %d with a split symmetric pair\n", models, planes_found, chairs_with_pairs);
+    std::printf("%d models, %d with a global plane, %d with a split symmetric pair\n", models, planes_found,
+                chairs_with_pairs);
     EXPECT_GE(planes_found, models * 7 / 10);
     EXPECT_GE(chairs_with_pairs, 3);
 }
@@ -109,7 +114,8 @@ TEST(ImportPsb, ArmrestsAndWingsAreSymmetricPairsAboutTheGlobalPlane) {
 TEST(ImportPsb, AirplanesShareOneFrame) {
     REQUIRE_DATASETS();
     database::ImportOptions options;
-    const std::vector<Model> planes = database::import_source({.path = psb(), .categories = {"Airplane"}, .limit = 6}, {}, options.analysis).models;
+    const std::vector<Model> planes =
+        database::import_source({.path = psb(), .categories = {"Airplane"}, .limit = 6}, {}, options.analysis).models;
     ASSERT_EQ(planes.size(), 6u) << "the loop below checks something";
     for (const Model& m : planes) {
         glm::vec3 body = label_centroid(m, "fuselage");
@@ -127,7 +133,8 @@ TEST(ImportPsb, AirplanesShareOneFrame) {
 TEST(ImportPsb, TablesAreUpright) {
     REQUIRE_DATASETS();
     database::ImportOptions options;
-    const std::vector<Model> tables = database::import_source({.path = psb(), .categories = {"Table"}}, {}, options.analysis).models;
+    const std::vector<Model> tables =
+        database::import_source({.path = psb(), .categories = {"Table"}}, {}, options.analysis).models;
     ASSERT_GE(tables.size(), 10u) << "the loop below checks something";
     for (const Model& m : tables) {
         EXPECT_LT(label_centroid(m, "legs").y, label_centroid(m, "top").y) << m.name;
@@ -141,15 +148,17 @@ TEST(ImportCoseg, ReadsSegFilesWithALabelMap) {
     options.mapping.by_class[database::ObjectClass::Chair] = {{"1", "back"}, {"2", "seat"}, {"3", "legs"}};
     // (Shape 0 of the sample has no back label; shape 1 has all three.)
     geometry::Mesh mesh = geometry::read_off(dir / "shapes" / "1.off");
-    std::vector<std::string> labels = database::read_coseg_labels(dir / "gt" / "1.seg", mesh.faces.size(),
-                                                                  {{1, "1"}, {2, "2"}, {3, "3"}});
-    Model m = database::import_labeled_mesh(dir / "shapes" / "1.off", labels, database::ObjectClass::Chair, "coseg/1", options);
+    std::vector<std::string> labels =
+        database::read_coseg_labels(dir / "gt" / "1.seg", mesh.faces.size(), {{1, "1"}, {2, "2"}, {3, "3"}});
+    Model m = database::import_labeled_mesh(dir / "shapes" / "1.off", labels, database::ObjectClass::Chair, "coseg/1",
+                                            options);
     EXPECT_EQ(m.parts_labelled("seat").size(), 1u);
     EXPECT_EQ(m.parts_labelled("back").size(), 1u);
     EXPECT_LT(label_centroid(m, "legs").y, label_centroid(m, "seat").y);
     EXPECT_GT(label_centroid(m, "back").y, label_centroid(m, "seat").y);
-    EXPECT_THROW(database::read_coseg_labels(dir / "gt" / "1.seg", mesh.faces.size() + 5, {{1, "1"}, {2, "2"}, {3, "3"}}),
-                 geometry::MeshError);
+    EXPECT_THROW(
+        database::read_coseg_labels(dir / "gt" / "1.seg", mesh.faces.size() + 5, {{1, "1"}, {2, "2"}, {3, "3"}}),
+        geometry::MeshError);
 }
 
 std::filesystem::path write(const std::string& name, const std::string& text) {
@@ -160,8 +169,11 @@ std::filesystem::path write(const std::string& name, const std::string& text) {
 
 TEST(ImportPsb, BadLabelFilesGiveClearErrors) {
     std::string e = error_of([&] { database::read_psb_labels(write("a_labels.txt", "seat\n1 2 3 99 \n"), 10); });
-    EXPECT_NE(e.find("a_labels.txt:2: face 99 does not exist (the mesh has 10 faces): is this the labels file of another mesh?"),
-              std::string::npos) << e;
+    EXPECT_NE(
+        e.find(
+            "a_labels.txt:2: face 99 does not exist (the mesh has 10 faces): is this the labels file of another mesh?"),
+        std::string::npos)
+        << e;
     e = error_of([&] { database::read_psb_labels(write("b_labels.txt", "seat\n1 2\nback\n2 3\n"), 3); });
     EXPECT_NE(e.find("b_labels.txt:4: face 2 is labelled 'seat' on line 2 and 'back' here"), std::string::npos) << e;
     e = error_of([&] { database::read_psb_labels(write("c_labels.txt", "seat\n1 2\n"), 4); });
@@ -170,9 +182,11 @@ TEST(ImportPsb, BadLabelFilesGiveClearErrors) {
     EXPECT_NE(e.find("d_labels.txt:2: expected a face index, found 'x'"), std::string::npos) << e;
 
     // A label without a mapping names the label and the file.
-    std::filesystem::path off = write("tetra.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+    std::filesystem::path off =
+        write("tetra.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
     e = error_of([&] {
-        database::import_labeled_mesh(off, {"support", "support", "cushion", "support"}, database::ObjectClass::Chair, "t", {});
+        database::import_labeled_mesh(off, {"support", "support", "cushion", "support"}, database::ObjectClass::Chair,
+                                      "t", {});
     });
     EXPECT_NE(e.find("tetra.off: label 'cushion' has no mapping to a chair label"), std::string::npos) << e;
     e = error_of([&] { database::read_label_mapping(write("map.json", R"({"chair": {"support": "cushion"}})")); });

@@ -51,7 +51,8 @@ struct ShapeWriter {
     void finish(const std::string& category, const std::string& anno, json root) {
         root["id"] = 0;
         std::ofstream(dir / "result.json") << json::array({root}).dump();
-        std::ofstream(dir / "meta.json") << json{{"model_id", "x"}, {"anno_id", anno}, {"version", "2"}, {"model_cat", category}}.dump();
+        std::ofstream(dir / "meta.json")
+            << json{{"model_id", "x"}, {"anno_id", anno}, {"version", "2"}, {"model_cat", category}}.dump();
     }
 };
 
@@ -69,7 +70,10 @@ void write_chair(const fs::path& dir, int index, bool footrest) {
     std::map<std::string, std::vector<json>> by_label;
     for (const geometry::NamedMesh& piece : g.pieces) {
         const std::string label = database::label_of_node(piece.name);
-        const std::string leaf_name = label == "seat" ? "seat_surface" : label == "back" ? "back_surface" : label == "legs" ? "leg" : "arm_sofa_style";
+        const std::string leaf_name = label == "seat"   ? "seat_surface"
+                                      : label == "back" ? "back_surface"
+                                      : label == "legs" ? "leg"
+                                                        : "arm_sofa_style";
         by_label[label].push_back(w.leaf(leaf_name, piece.mesh));
     }
     std::vector<json> children;
@@ -111,7 +115,9 @@ TEST(OneSided, ATwoSidedScrambledBoxBecomesOneClosedOutwardBox) {
     double volume = 0.0;
     for (const glm::uvec3& f : one.faces) {
         for (int i = 0; i < 3; ++i) EXPECT_TRUE(directed.insert({f[i], f[(i + 1) % 3]}).second);
-        volume += glm::dot(glm::dvec3(one.positions[f.x]), glm::cross(glm::dvec3(one.positions[f.y]), glm::dvec3(one.positions[f.z]))) / 6.0;
+        volume += glm::dot(glm::dvec3(one.positions[f.x]),
+                           glm::cross(glm::dvec3(one.positions[f.y]), glm::dvec3(one.positions[f.z]))) /
+                  6.0;
     }
     EXPECT_NEAR(volume, 6.0, 1e-4);
 }
@@ -136,13 +142,15 @@ TEST(PartNet, ShapesTakeLabelsAtTheLevelTheirNamesAppearAndReportWhatNothingMaps
         EXPECT_EQ(m.object_class, ObjectClass::Chair);
         // Every generated piece is there once (the two-sided copies made one-sided), under its label.
         std::map<std::string, size_t> want;
-        for (const geometry::NamedMesh& piece : g.pieces) want[database::label_of_node(piece.name)] += piece.mesh.faces.size();
+        for (const geometry::NamedMesh& piece : g.pieces)
+            want[database::label_of_node(piece.name)] += piece.mesh.faces.size();
         for (const auto& [label, faces] : want) EXPECT_EQ(faces_labelled(m, label), faces) << m.name << " " << label;
     }
     EXPECT_EQ(report.left_out.size(), 1u);
     EXPECT_EQ(report.left_out["chair/footrest"], 2u);
     bool said = false;
-    for (const std::string& w : report.warnings) said |= w.find("parts no label maps, left out: chair/footrest (2 shapes)") != std::string::npos;
+    for (const std::string& w : report.warnings)
+        said |= w.find("parts no label maps, left out: chair/footrest (2 shapes)") != std::string::npos;
     EXPECT_TRUE(said);
 }
 
@@ -151,21 +159,23 @@ TEST(PartNet, AMappingFileAddsNamesOnTopOfTheDefault) {
     write_chair(root / "1000", 0, true);
     std::ofstream(root.parent_path() / "partnet-mapping.json") << R"({"chair": {"footrest": "legs"}})";
     database::ImportReport report;
-    database::ImportedSource s = database::import_source({.path = root, .mapping = root.parent_path() / "partnet-mapping.json"}, {}, {}, &report);
+    database::ImportedSource s = database::import_source(
+        {.path = root, .mapping = root.parent_path() / "partnet-mapping.json"}, {}, {}, &report);
     ASSERT_EQ(s.models.size(), 1u);
     database::GeneratedModel g = database::generate_model(ObjectClass::Chair, 0, {});
     size_t legs = 0;
     for (const geometry::NamedMesh& piece : g.pieces)
         if (database::label_of_node(piece.name) == "legs") legs += piece.mesh.faces.size();
     EXPECT_EQ(faces_labelled(s.models[0], "legs"), legs + 12);  // the footrest's box joins the legs
-    EXPECT_GT(faces_labelled(s.models[0], "seat"), 0u);          // the default still labels the rest
+    EXPECT_GT(faces_labelled(s.models[0], "seat"), 0u);         // the default still labels the rest
     EXPECT_TRUE(report.left_out.empty());
 }
 
 TEST(PartNet, TablesAreLabelledThroughTheirIsALevel) {
     fs::path root = testing::fresh_scratch_dir("partnet-tables");
     ShapeWriter w = start_shape(root / "2000");
-    json top = w.inner("tabletop", {w.leaf("tabletop_surface", geometry::make_box({-1, 0.9f, -0.6f}, {1, 1, 0.6f}, 2))});
+    json top =
+        w.inner("tabletop", {w.leaf("tabletop_surface", geometry::make_box({-1, 0.9f, -0.6f}, {1, 1, 0.6f}, 2))});
     std::vector<json> legs;
     for (int i = 0; i < 4; ++i) {
         float x = i % 2 ? 0.8f : -0.8f, z = i / 2 ? 0.4f : -0.4f;
@@ -193,7 +203,8 @@ TEST(PartNet, CategoriesWithoutS2dLabelsAreSkippedAndSaidSo) {
     database::ImportedSource s = database::import_source({.path = root}, {}, {}, &report);
     EXPECT_EQ(s.models.size(), 1u);
     bool said = false;
-    for (const std::string& w2 : report.warnings) said |= w2.find("1 PartNet shape of category 'Bag' skipped") != std::string::npos;
+    for (const std::string& w2 : report.warnings)
+        said |= w2.find("1 PartNet shape of category 'Bag' skipped") != std::string::npos;
     EXPECT_TRUE(said);
     // Only a category s2d has no labels for: an error, not an empty database.
     std::string e = error_of([&] { database::import_source({.path = root, .categories = {"bag"}}, {}, {}); });
@@ -211,21 +222,32 @@ TEST(PartNet, HostileFoldersAreRefusedNamingTheFileAndWhatIsWrong) {
     };
     const std::string chair_meta = R"({"model_cat": "Chair", "anno_id": "1"})";
     auto refused = [&](const fs::path& dir) {
-        return error_of([&] { database::import_partnet_shape(database::read_partnet_shape(dir), ObjectClass::Chair, {.mapping = database::partnet_mapping()}); });
+        return error_of([&] {
+            database::import_partnet_shape(database::read_partnet_shape(dir), ObjectClass::Chair,
+                                           {.mapping = database::partnet_mapping()});
+        });
     };
-    std::string e = refused(shape("escape", R"([{"name": "chair", "children": [{"name": "chair_seat", "objs": ["../../../etc/passwd"]}]}])", chair_meta));
-    EXPECT_NE(e.find("escape/result.json: chair/chair_seat: \"../../../etc/passwd\" is no obj name"), std::string::npos) << e;
+    std::string e = refused(
+        shape("escape", R"([{"name": "chair", "children": [{"name": "chair_seat", "objs": ["../../../etc/passwd"]}]}])",
+              chair_meta));
+    EXPECT_NE(e.find("escape/result.json: chair/chair_seat: \"../../../etc/passwd\" is no obj name"), std::string::npos)
+        << e;
     e = refused(shape("not-array", R"({"name": "chair"})", chair_meta));
     EXPECT_NE(e.find("not-array/result.json: expected an array holding the one root node"), std::string::npos) << e;
     e = refused(shape("no-cat", R"([{"name": "chair"}])", R"({"anno_id": "1"})"));
     EXPECT_NE(e.find("no-cat/meta.json: no \"model_cat\""), std::string::npos) << e;
     e = refused(shape("number-cat", R"([{"name": "chair"}])", R"({"model_cat": 3})"));
     EXPECT_NE(e.find("number-cat/meta.json: \"model_cat\" is not a string"), std::string::npos) << e;
-    e = refused(shape("no-mesh", R"([{"name": "chair", "children": [{"name": "chair_seat", "objs": ["original-1"]}]}])", chair_meta));
+    e = refused(shape("no-mesh", R"([{"name": "chair", "children": [{"name": "chair_seat", "objs": ["original-1"]}]}])",
+                      chair_meta));
     EXPECT_NE(e.find("no-mesh/objs/original-1.obj"), std::string::npos) << e;
-    e = refused(shape("twice", R"([{"name": "chair", "children": [{"name": "chair_seat", "objs": ["a"]}, {"name": "chair_back", "objs": ["a"]}]}])", chair_meta));
+    e = refused(shape(
+        "twice",
+        R"([{"name": "chair", "children": [{"name": "chair_seat", "objs": ["a"]}, {"name": "chair_back", "objs": ["a"]}]}])",
+        chair_meta));
     EXPECT_NE(e.find("twice/result.json: obj 'a' is listed twice"), std::string::npos) << e;
-    e = refused(shape("nothing-maps", R"([{"name": "chair", "children": [{"name": "cushion", "objs": ["a"]}]}])", chair_meta));
+    e = refused(
+        shape("nothing-maps", R"([{"name": "chair", "children": [{"name": "cushion", "objs": ["a"]}]}])", chair_meta));
     EXPECT_NE(e.find("nothing-maps: no part maps to a chair label (parts: chair/cushion)"), std::string::npos) << e;
     e = refused(shape("name-type", R"([{"name": "chair", "children": [{"name": 7}]}])", chair_meta));
     EXPECT_NE(e.find("name-type/result.json: a node under chair has no \"name\" string"), std::string::npos) << e;
@@ -234,14 +256,15 @@ TEST(PartNet, HostileFoldersAreRefusedNamingTheFileAndWhatIsWrong) {
 // The one real data_v0 shape of the sample: a mug (body and handle), imported as a vase.
 TEST(PartNet, TheRealSampleMugImportsAsAVaseWithBodyAndHandle) {
     auto datasets = testing::datasets_dir();
-    if (!datasets || !fs::exists(*datasets / "partnet-sample" / "8554" / "result.json")) GTEST_SKIP() << "partnet-sample not present";
+    if (!datasets || !fs::exists(*datasets / "partnet-sample" / "8554" / "result.json"))
+        GTEST_SKIP() << "partnet-sample not present";
     const fs::path source = *datasets / "partnet-sample";
     // Without --class, a mug is of no s2d class: skipped, and said so.
     std::string e = error_of([&] { database::import_source({.path = source}, {}, {}); });
     EXPECT_NE(e.find("none of a category s2d can import"), std::string::npos) << e;
     database::ImportReport report;
-    database::ImportedSource s =
-        database::import_source({.path = source, .object_class = ObjectClass::Vase, .categories = {"Mug"}}, {}, {}, &report);
+    database::ImportedSource s = database::import_source(
+        {.path = source, .object_class = ObjectClass::Vase, .categories = {"Mug"}}, {}, {}, &report);
     ASSERT_EQ(s.models.size(), 1u);
     const database::Model& m = s.models[0];
     EXPECT_EQ(m.name, "partnet/8554");

@@ -77,7 +77,9 @@ TEST(ProgressiveBuild, EachGroupIsUsableEarlyWithTheFinishedFilesWords) {
     database::BuildRequest request = small_request(fresh("early.s2db"));
     std::vector<EarlyDatabase> early;
     request.schedule.wanted_group = [&] { return lamps; };
-    request.schedule.group_ready = [&](int group, std::shared_ptr<const database::Database> so_far) { early.push_back({group, so_far}); };
+    request.schedule.group_ready = [&](int group, std::shared_ptr<const database::Database> so_far) {
+        early.push_back({group, so_far});
+    };
     database::Database finished = database::build(request);
     ASSERT_TRUE(std::filesystem::exists(request.out));
 
@@ -90,7 +92,8 @@ TEST(ProgressiveBuild, EachGroupIsUsableEarlyWithTheFinishedFilesWords) {
         EXPECT_EQ(database::encode_models(e.db->models), database::encode_models(finished.models));
         ASSERT_TRUE(e.db->views.has_value());
         for (int t = 0; t < index::kTermCount; ++t)
-            EXPECT_EQ(e.db->views->vocabularies[size_t(t)].centroids, finished.views->vocabularies[size_t(t)].centroids);
+            EXPECT_EQ(e.db->views->vocabularies[size_t(t)].centroids,
+                      finished.views->vocabularies[size_t(t)].centroids);
         for (size_t m = 0; m < finished.models.size(); ++m)
             for (size_t p = 0; p < finished.models[m].parts.size(); ++p) {
                 bool done = finished_groups.count(database::class_group(finished.models[m].object_class)) > 0;
@@ -104,7 +107,8 @@ TEST(ProgressiveBuild, EachGroupIsUsableEarlyWithTheFinishedFilesWords) {
     database::Database from_file = evaluation::early_database(finished, early[0].group);
     EXPECT_EQ(database::encode_view_data(*from_file.views), database::encode_view_data(*early[0].db->views));
     // Only a finished database goes to a file.
-    std::string e = testing::error_of([&] { database::write_database(testing::scratch_dir() / "never.s2db", *early[0].db); });
+    std::string e =
+        testing::error_of([&] { database::write_database(testing::scratch_dir() / "never.s2db", *early[0].db); });
     EXPECT_NE(e.find("has no words yet"), std::string::npos) << e;
     EXPECT_FALSE(std::filesystem::exists(testing::scratch_dir() / "never.s2db"));
 }
@@ -129,9 +133,9 @@ TEST(ProgressiveBuild, RetrievalOnAnEarlyDatabaseOffersFinishedPartsAndItsSessio
     EXPECT_GT(described, 0u);
 
     // A vase designed on the early database, and the same steps on the finished file.
-    nlohmann::json steps = {{{"op", "class"}, {"class", "vase"}},   {{"op", "label"}, {"label", "body"}},
-                            {{"op", "trace"}, {"label", "body"}},   {{"op", "choose"}, {"rank", 0}},
-                            {{"op", "label"}, {"label", "neck"}},   {{"op", "trace"}, {"label", "neck"}},
+    nlohmann::json steps = {{{"op", "class"}, {"class", "vase"}}, {{"op", "label"}, {"label", "body"}},
+                            {{"op", "trace"}, {"label", "body"}}, {{"op", "choose"}, {"rank", 0}},
+                            {{"op", "label"}, {"label", "neck"}}, {{"op", "trace"}, {"label", "neck"}},
                             {{"op", "choose"}, {"rank", 0}}};
     session::Session s(early);
     session::ScriptOptions quiet;

@@ -134,7 +134,9 @@ TEST(Shards, ARerunShardWritesTheSameShardAgain) {
 
 TEST(Shards, MergeRefusesEveryShardItCannotUseNamingIt) {
     const Sharded& s = three_shards();
-    auto merge = [&](std::vector<fs::path> files) { return error_of([&] { database::merge_shards(files, "s2d test"); }); };
+    auto merge = [&](std::vector<fs::path> files) {
+        return error_of([&] { database::merge_shards(files, "s2d test"); });
+    };
 
     std::string e = merge({s.shards[0], s.shards[2]});
     EXPECT_NE(e.find("shard 1 of 3 is missing"), std::string::npos) << e;
@@ -153,7 +155,8 @@ TEST(Shards, MergeRefusesEveryShardItCannotUseNamingIt) {
     EXPECT_NE(e.find("whole.s2db: not a shard"), std::string::npos) << e;
 
     // Shards of a split into 2, of other vocabularies, other parameters, another collection.
-    auto shard_with = [&](database::BuildRequest r, uint32_t k, uint32_t n, const database::VocabularySet* set, const std::string& file) {
+    auto shard_with = [&](database::BuildRequest r, uint32_t k, uint32_t n, const database::VocabularySet* set,
+                          const std::string& file) {
         r.selection = {.shard = k, .shards = n};
         r.vocabularies = set;
         r.out = s.dir / file;

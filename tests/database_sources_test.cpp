@@ -28,13 +28,15 @@ void write_obj_model(const fs::path& file, ObjectClass c, int index) {
     for (const geometry::NamedMesh& piece : g.pieces) {
         out << "g " << piece.name << "\n";
         for (const glm::vec3& v : piece.mesh.positions) out << "v " << v.x << " " << v.y << " " << v.z << "\n";
-        for (const glm::uvec3& f : piece.mesh.faces) out << "f " << f.x + base << " " << f.y + base << " " << f.z + base << "\n";
+        for (const glm::uvec3& f : piece.mesh.faces)
+            out << "f " << f.x + base << " " << f.y + base << " " << f.z + base << "\n";
         base += piece.mesh.positions.size();
     }
 }
 
 // A generated model as COSEG files: one OFF mesh and one integer label per face.
-void write_coseg_model(const fs::path& off, const fs::path& seg, ObjectClass c, int index, const std::map<std::string, int>& ids) {
+void write_coseg_model(const fs::path& off, const fs::path& seg, ObjectClass c, int index,
+                       const std::map<std::string, int>& ids) {
     database::GeneratedModel g = database::generate_model(c, index, {});
     geometry::Mesh mesh;
     std::vector<int> labels;
@@ -65,7 +67,8 @@ TEST(Sources, AFolderOfNoKnownKindSaysWhatWasLookedForAndFound) {
     EXPECT_NE(e.find("Looked for: a Labeled PSB folder"), std::string::npos) << e;
     EXPECT_NE(e.find("COSEG"), std::string::npos) << e;
     EXPECT_NE(e.find("Found: 1 .txt file, 1 folder (misc/)"), std::string::npos) << e;
-    EXPECT_NE(error_of([&] { database::detect_source({.path = dir / "nothing-here"}); }).find("no such file or folder"), std::string::npos);
+    EXPECT_NE(error_of([&] { database::detect_source({.path = dir / "nothing-here"}); }).find("no such file or folder"),
+              std::string::npos);
 }
 
 TEST(Sources, ObjFoldersTakeTheirClassFromTheFolderOrAsked) {
@@ -86,7 +89,9 @@ TEST(Sources, ObjFoldersTakeTheirClassFromTheFolderOrAsked) {
     fs::path things = testing::fresh_scratch_dir("things");
     write_obj_model(things / "a.obj", ObjectClass::Table, 0);
     std::string e = error_of([&] { database::detect_source({.path = things}); });
-    EXPECT_NE(e.find("things: obj-folder models, but no class in the folder's name; name it with --class"), std::string::npos) << e;
+    EXPECT_NE(e.find("things: obj-folder models, but no class in the folder's name; name it with --class"),
+              std::string::npos)
+        << e;
     EXPECT_EQ(database::import_source({.path = things, .object_class = ObjectClass::Table}, {}, {}).models.size(), 1u);
     fs::path by_class = testing::fresh_scratch_dir("collection");
     fs::create_directories(by_class / "tables");
@@ -110,7 +115,8 @@ TEST(Sources, GltfFilesKeepTheClassTheirSceneNamesWhateverTheFolderSays) {
     EXPECT_EQ(s.models[0].object_class, ObjectClass::Table);
     EXPECT_EQ(s.models[1].object_class, ObjectClass::Chair);
     // --class overrides both: the table's parts are then no chair's.
-    std::string e = error_of([&] { database::import_source({.path = dir, .object_class = ObjectClass::Chair}, {}, {}); });
+    std::string e =
+        error_of([&] { database::import_source({.path = dir, .object_class = ObjectClass::Chair}, {}, {}); });
     EXPECT_NE(e.find("t.glb: part name 'top' gives label 'top', which is no chair label"), std::string::npos) << e;
 }
 

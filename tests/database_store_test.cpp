@@ -29,7 +29,8 @@ database::Database small_database() {
     labels.resize(mesh.faces.size(), "legs");
     database::normalize_into_frame(mesh, glm::mat3(1.0f));
     database::Database db;
-    db.models.push_back(database::cut_into_parts(mesh, labels, database::ObjectClass::Chair, "test/stool", "made by the test"));
+    db.models.push_back(
+        database::cut_into_parts(mesh, labels, database::ObjectClass::Chair, "test/stool", "made by the test"));
     db.meta.created_by = "test";
     db.meta.sources.push_back({"some/folder", "labeled-psb", 1, {{"note", "test"}}});
     db.meta.stage_seconds["import_and_analysis"] = 1.5;
@@ -67,7 +68,10 @@ TEST(Store, WriteThenReadGivesIdenticalContent) {
 TEST(Store, RealModelsRoundTrip) {
     if (!testing::datasets_dir()) GTEST_SKIP() << "datasets not present";
     database::Database db;
-    db.models = database::import_source({.path = *testing::datasets_dir() / "labeled-psb", .categories = {"Chair", "Airplane"}, .limit = 2}, {}, {}).models;
+    db.models =
+        database::import_source(
+            {.path = *testing::datasets_dir() / "labeled-psb", .categories = {"Chair", "Airplane"}, .limit = 2}, {}, {})
+            .models;
     std::filesystem::path p = temp("psb.s2db");
     database::write_database(p, db);
     database::Database back = database::read_database(p);
@@ -91,7 +95,10 @@ TEST(Store, DamageIsRefusedWithItsOwnMessage) {
     EXPECT_NE(with(good.substr(0, good.size() - 100), "truncated.s2db").find("truncated: section"), std::string::npos);
     std::string future = good;
     future[4] = 42;
-    EXPECT_NE(with(future, "future.s2db").find("format version 42 is newer than this s2d reads (" + std::to_string(database::kDatabaseFormatVersion) + ")"), std::string::npos);
+    EXPECT_NE(with(future, "future.s2db")
+                  .find("format version 42 is newer than this s2d reads (" +
+                        std::to_string(database::kDatabaseFormatVersion) + ")"),
+              std::string::npos);
     // A well-formed file of an older format version (as an older s2d wrote it).
     io::SectionFile sections = io::SectionFile::read(p, "S2DB", database::kDatabaseFormatVersion);
     std::filesystem::path older = temp("older.s2db");

@@ -64,8 +64,10 @@ TEST_F(Describe, APartsOwnDrawingThroughTheOnlinePathGivesItsStoredWords) {
             for (int v = 0; v < li.views; ++v) {
                 features::LineImage picture(li.size, li.size, li.view(v));
                 features::Words online = encoder.words_of_picture(picture);
-                EXPECT_EQ(online, db_->views->words[m][p].sketch[size_t(v)]) << db_->models[m].name << " part " << p << " view " << v;
-                differ_with_defaults += defaults.words(index::Term::Sketch, defaults.normalize_picture(picture)) != online;
+                EXPECT_EQ(online, db_->views->words[m][p].sketch[size_t(v)])
+                    << db_->models[m].name << " part " << p << " view " << v;
+                differ_with_defaults +=
+                    defaults.words(index::Term::Sketch, defaults.normalize_picture(picture)) != online;
                 ++drawings;
             }
         }
@@ -87,7 +89,10 @@ TEST(DatabaseFormat, AVersion2FileIsRefusedWithHowToRebuild) {
         FAIL() << "a version-2 file was read";
     } catch (const io::FileError& e) {
         std::string m = e.what();
-        EXPECT_NE(m.find("old.s2db: format version 2 was written by an older s2d (this one reads " + std::to_string(database::kDatabaseFormatVersion)), std::string::npos) << m;
+        EXPECT_NE(m.find("old.s2db: format version 2 was written by an older s2d (this one reads " +
+                         std::to_string(database::kDatabaseFormatVersion)),
+                  std::string::npos)
+            << m;
         EXPECT_NE(m.find("s2d build SOURCES --out"), std::string::npos) << m;
         EXPECT_NE(m.find("s2d default-database --rebuild"), std::string::npos) << m;
     }

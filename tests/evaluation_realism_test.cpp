@@ -25,11 +25,13 @@ TEST(Realism, ChamferIsZeroForACopySymmetricAndItsValueForAShift) {
 }
 
 evaluation::RealismShape shape_of(ObjectClass c, int index, uint64_t seed) {
-    return evaluation::realism_shape(database::analyse_generated(database::generate_model(c, index, {}), {}), 1024, seed);
+    return evaluation::realism_shape(database::analyse_generated(database::generate_model(c, index, {}), {}), 1024,
+                                     seed);
 }
 
 TEST(Realism, ACopyTurnedAQuarterIsFoundAndMeasuresNearZero) {
-    std::vector<evaluation::RealismShape> real = {shape_of(ObjectClass::Chair, 0, 1), shape_of(ObjectClass::Chair, 1, 2), shape_of(ObjectClass::Chair, 2, 3)};
+    std::vector<evaluation::RealismShape> real = {
+        shape_of(ObjectClass::Chair, 0, 1), shape_of(ObjectClass::Chair, 1, 2), shape_of(ObjectClass::Chair, 2, 3)};
     // Candidates: chair 1 sampled afresh and turned a quarter about +y, and a table.
     evaluation::RealismShape turned = shape_of(ObjectClass::Chair, 1, 99);
     for (glm::vec3& p : turned.points) p = {-p.z, p.y, p.x};

@@ -25,7 +25,8 @@ TEST(Bootstrap, IntervalOfAFairCoinHoldsItsMeanAndNarrowsWithMoreValues) {
     std::vector<double> few, many;
     for (int i = 0; i < 20; ++i) few.push_back(i % 2);
     for (int i = 0; i < 2000; ++i) many.push_back(i % 2);
-    const evaluation::MeanInterval a = evaluation::bootstrap_mean(few, 2000, 1), b = evaluation::bootstrap_mean(many, 2000, 1);
+    const evaluation::MeanInterval a = evaluation::bootstrap_mean(few, 2000, 1),
+                                   b = evaluation::bootstrap_mean(many, 2000, 1);
     EXPECT_DOUBLE_EQ(a.mean, 0.5);
     EXPECT_LT(a.low, 0.5);
     EXPECT_GT(a.high, 0.5);
@@ -79,7 +80,8 @@ TEST(PartRecall, RanksAreOfThePartItselfWithTheContextModelHeldOut) {
             if (q.rank_alone == 1) {
                 // First is the part itself or its mirrored other side.
                 EXPECT_EQ(q.first_alone.model, q.model);
-                EXPECT_TRUE(int(q.first_alone.part) == int(q.part) || int(q.first_alone.part) == m.parts[q.part].counterpart);
+                EXPECT_TRUE(int(q.first_alone.part) == int(q.part) ||
+                            int(q.first_alone.part) == m.parts[q.part].counterpart);
             }
             found += q.rank_alone > 0;
         }
@@ -105,7 +107,8 @@ TEST(PartRecall, ExactTracesFindTheirPartAndRoughSketchesLessOften) {
     EXPECT_GT(exact, 0.8);
     const evaluation::RecallResult& between = small_result();  // canvases between the views
     double rr_between = 0.0;
-    for (const evaluation::RecallQuery& q : between.levels[0].queries) rr_between += q.rank_alone > 0 ? 1.0 / q.rank_alone : 0.0;
+    for (const evaluation::RecallQuery& q : between.levels[0].queries)
+        rr_between += q.rank_alone > 0 ? 1.0 / q.rank_alone : 0.0;
     EXPECT_LT(rr_between / double(between.levels[0].queries.size()), exact);
     EXPECT_LT(rough, exact) << "noise 2 sketches are further from their drawings";
     const auto summary = evaluation::summarise_recall(r, p);

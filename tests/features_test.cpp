@@ -139,7 +139,9 @@ TEST(Skeleton, IsOnePixelWideAndKeepsConnectivity) {
     while (!stack.empty()) {
         auto [x, y] = stack.back();
         stack.pop_back();
-        if (x < 0 || y < 0 || x >= thick.width || y >= thick.height || thick.at(x, y) || outside[size_t(y) * thick.width + x]) continue;
+        if (x < 0 || y < 0 || x >= thick.width || y >= thick.height || thick.at(x, y) ||
+            outside[size_t(y) * thick.width + x])
+            continue;
         outside[size_t(y) * thick.width + x] = 1;
         stack.insert(stack.end(), {{x + 1, y}, {x - 1, y}, {x, y + 1}, {x, y - 1}});
     }
@@ -147,7 +149,8 @@ TEST(Skeleton, IsOnePixelWideAndKeepsConnectivity) {
         for (int dy = -2; dy <= 3; ++dy)
             for (int dx = -2; dx <= 3; ++dx) {
                 const int hx = x + dx, hy = y + dy;
-                if (hx >= 0 && hy >= 0 && hx < thick.width && hy < thick.height && !thick.at(hx, hy) && !outside[size_t(hy) * thick.width + hx])
+                if (hx >= 0 && hy >= 0 && hx < thick.width && hy < thick.height && !thick.at(hx, hy) &&
+                    !outside[size_t(hy) * thick.width + hx])
                     return true;
             }
         return false;
@@ -155,7 +158,8 @@ TEST(Skeleton, IsOnePixelWideAndKeepsConnectivity) {
     int blocks = 0;
     for (int y = 0; y + 1 < skel.height; ++y)
         for (int x = 0; x + 1 < skel.width; ++x)
-            blocks += skel.at(x, y) && skel.at(x + 1, y) && skel.at(x, y + 1) && skel.at(x + 1, y + 1) && !near_hole(x, y);
+            blocks +=
+                skel.at(x, y) && skel.at(x + 1, y) && skel.at(x, y + 1) && skel.at(x + 1, y + 1) && !near_hole(x, y);
     EXPECT_EQ(blocks, 0);
     EXPECT_LT(skel.line_pixels(), thick.line_pixels() / 3);
 }
@@ -182,7 +186,8 @@ int expect_gpu_thinning_equals_cpu(gpu::Context& context, const std::vector<Line
 TEST_F(FeaturesGpu, SkeletonGpuEqualsCpuBitForBit) {
     std::vector<LineImage> batch;
     for (uint32_t seed = 0; seed < 4; ++seed)
-        batch.push_back(features::normalize_sketch(wobbly_chair_back(seed), {.size = 320, .stroke_width_px = 2.0f + float(seed) * 2.0f}));
+        batch.push_back(features::normalize_sketch(wobbly_chair_back(seed),
+                                                   {.size = 320, .stroke_width_px = 2.0f + float(seed) * 2.0f}));
     for (int v : {10, 80, 150}) batch.push_back(contour_view(v));
     EXPECT_GE(expect_gpu_thinning_equals_cpu(context(), batch), 2);
 }
@@ -208,7 +213,8 @@ TEST_F(FeaturesGpu, SkeletonGpuEqualsCpuOnOddSizesAndBorders) {
 TEST_F(FeaturesGpu, GalfGpuMatchesCpuOnContoursAndSketches) {
     std::vector<LineImage> images;
     for (int v : {5, 60, 120}) images.push_back(features::skeletonize(features::normalize_image(contour_view(v))));
-    for (uint32_t seed : {1u, 2u}) images.push_back(features::skeletonize(features::normalize_sketch(wobbly_chair_back(seed))));
+    for (uint32_t seed : {1u, 2u})
+        images.push_back(features::skeletonize(features::normalize_sketch(wobbly_chair_back(seed))));
     features::GalfGpu gpu(context(), 320, {}, 4);  // a batch smaller than the input: two submissions
     features::GalfExtractor cpu(320);
     auto gpu_maps = gpu.responses(images);
@@ -228,7 +234,8 @@ TEST_F(FeaturesGpu, GalfGpuMatchesCpuOnContoursAndSketches) {
         features::GalfFeatures f = cpu.extract(images[i]);
         ASSERT_EQ(f.keypoints, gpu_features[i].keypoints) << "image " << i;
         double worst_d = 0.0;
-        for (size_t k = 0; k < f.values.size(); ++k) worst_d = std::max(worst_d, double(std::abs(f.values[k] - gpu_features[i].values[k])));
+        for (size_t k = 0; k < f.values.size(); ++k)
+            worst_d = std::max(worst_d, double(std::abs(f.values[k] - gpu_features[i].values[k])));
         EXPECT_LT(worst_d, 1e-3) << "image " << i;  // descriptors are unit vectors
     }
 }
@@ -266,7 +273,8 @@ TEST(Normalize, CentreWindowHasTwoThirdsOfTheBoxArea) {
 
 // resample_region's definition, pixel by pixel: a destination pixel is a line when a source
 // pixel of the region under it is (the nearest source pixel when enlarging).
-LineImage resample_per_pixel(const LineImage& image, const features::Region& region, const features::NormalizeParams& params) {
+LineImage resample_per_pixel(const LineImage& image, const features::Region& region,
+                             const features::NormalizeParams& params) {
     const int size = params.size;
     LineImage out(size, size);
     float longest = std::max(region.size().x, region.size().y);
@@ -318,11 +326,13 @@ TEST(Normalize, SeparablePoolingEqualsThePerPixelDefinition) {
                 features::NormalizeParams params;
                 params.size = size;
                 EXPECT_EQ(features::resample_region(p, r, params).pixels, resample_per_pixel(p, r, params).pixels)
-                    << "picture " << compared / 12 << ", region " << r.min.x << "," << r.min.y << " - " << r.max.x << "," << r.max.y << ", size " << size;
+                    << "picture " << compared / 12 << ", region " << r.min.x << "," << r.min.y << " - " << r.max.x
+                    << "," << r.max.y << ", size " << size;
                 ++compared;
             }
         LineImage n = features::normalize_image(p);
-        EXPECT_EQ(features::centre_window_image(n).pixels, resample_per_pixel(n, features::centre_window(n), {}).pixels);
+        EXPECT_EQ(features::centre_window_image(n).pixels,
+                  resample_per_pixel(n, features::centre_window(n), {}).pixels);
     }
     EXPECT_EQ(compared, 72);
 }
@@ -344,11 +354,14 @@ TEST(Strokes, RoundTripAndBadInput) {
         return std::string();
     };
     EXPECT_NE(error("{").find("bad.json: not valid JSON"), std::string::npos);
-    EXPECT_NE(error(R"({"format":"s2d-strokes","version":1,"strokes":[{"points":[[1,2],[null,3]]}]})").find("stroke 0: point 1: must be [x, y]"),
+    EXPECT_NE(error(R"({"format":"s2d-strokes","version":1,"strokes":[{"points":[[1,2],[null,3]]}]})")
+                  .find("stroke 0: point 1: must be [x, y]"),
               std::string::npos);
-    EXPECT_NE(error(R"({"format":"s2d-strokes","version":1,"strokes":[{"points":[]}]})").find("stroke 0: has no points"),
-              std::string::npos);
-    EXPECT_NE(error(R"({"format":"s2d-strokes","version":1,"canvas":[100,100],"strokes":[{"points":[[1e9,2]]}]})").find("absurdly far"),
+    EXPECT_NE(
+        error(R"({"format":"s2d-strokes","version":1,"strokes":[{"points":[]}]})").find("stroke 0: has no points"),
+        std::string::npos);
+    EXPECT_NE(error(R"({"format":"s2d-strokes","version":1,"canvas":[100,100],"strokes":[{"points":[[1e9,2]]}]})")
+                  .find("absurdly far"),
               std::string::npos);
     EXPECT_NE(error(R"({"format":"s2d-strokes","version":99,"strokes":[]})").find("newer"), std::string::npos);
     EXPECT_NE(error(R"({"format":"svg","version":1,"strokes":[]})").find("not an s2d stroke file"), std::string::npos);
@@ -400,19 +413,25 @@ TEST(SvgSketch, PathsBecomeStrokesInCanvasPixels) {
         return std::string("(no error)");
     };
     const std::string head = R"svg(<svg viewBox="0 0 10 10">)svg";
-    EXPECT_NE(error_of(head + R"svg(<path d="M0 0 A1 1 0 0 1 5 5"/></svg>)svg").find("path command 'A' is not supported"), std::string::npos);
+    EXPECT_NE(
+        error_of(head + R"svg(<path d="M0 0 A1 1 0 0 1 5 5"/></svg>)svg").find("path command 'A' is not supported"),
+        std::string::npos);
     EXPECT_NE(error_of(head + R"svg(<path d="M0 0 L1"/></svg>)svg").find("a number expected"), std::string::npos);
     EXPECT_NE(error_of(head + R"svg(<path d="5 5"/></svg>)svg").find("starts with a number"), std::string::npos);
     EXPECT_NE(error_of(head + R"svg(<circle r="3"/></svg>)svg").find("<circle> is not a stroke"), std::string::npos);
     // The place: the element's trail from the root and its line.
-    EXPECT_NE(error_of(head + "\n<g>\n<path d=\"M0 0\"/>\n<path d=\"M0 0 X\"/></g></svg>").find("bad.svg: svg > g 1 > path 2 (line 4): "),
+    EXPECT_NE(error_of(head + "\n<g>\n<path d=\"M0 0\"/>\n<path d=\"M0 0 X\"/></g></svg>")
+                  .find("bad.svg: svg > g 1 > path 2 (line 4): "),
               std::string::npos)
         << error_of(head + "\n<g>\n<path d=\"M0 0\"/>\n<path d=\"M0 0 X\"/></g></svg>");
-    EXPECT_NE(error_of(head + R"svg(<g transform="skewX(3)"><path d="M0 0"/></g></svg>)svg").find("skewX"), std::string::npos);
-    EXPECT_NE(error_of(R"svg(<svg><path d="M0 0 L1 1"/></svg>)svg").find("neither a viewBox nor a width"), std::string::npos);
+    EXPECT_NE(error_of(head + R"svg(<g transform="skewX(3)"><path d="M0 0"/></g></svg>)svg").find("skewX"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"svg(<svg><path d="M0 0 L1 1"/></svg>)svg").find("neither a viewBox nor a width"),
+              std::string::npos);
     EXPECT_NE(error_of("<svg viewBox=\"0 0 1 1\"><path d=\"M0 0\"></svg>").find("not XML"), std::string::npos);
     EXPECT_NE(error_of(head + R"svg(<path d="M1e30 0"/></svg>)svg").find("out of range"), std::string::npos);
-    EXPECT_EQ(error_of(head + R"svg(<path d="M0 0 L1 1"/></svg>)svg").find("bad.svg"), std::string::npos) << "a good file has no error";
+    EXPECT_EQ(error_of(head + R"svg(<path d="M0 0 L1 1"/></svg>)svg").find("bad.svg"), std::string::npos)
+        << "a good file has no error";
 }
 
 // The TU-Berlin airplanes (when ../shared is present): every stroke of every file, inside the
@@ -420,7 +439,8 @@ TEST(SvgSketch, PathsBecomeStrokesInCanvasPixels) {
 TEST(SvgSketch, ReadsTheTuBerlinSketches) {
     const std::filesystem::path dir = std::filesystem::path(S2D_DATASETS_DIR) / "tu-berlin-sketches" / "airplane";
     if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " is not here";
-    const std::map<std::string, size_t> strokes = {{"1.svg", 19}, {"2.svg", 14}, {"3.svg", 10}, {"4.svg", 35}, {"5.svg", 12}};
+    const std::map<std::string, size_t> strokes = {
+        {"1.svg", 19}, {"2.svg", 14}, {"3.svg", 10}, {"4.svg", 35}, {"5.svg", 12}};
     for (const auto& [file, count] : strokes) {
         features::Sketch s = features::read_svg_sketch(dir / file);
         EXPECT_EQ(s.strokes.size(), count) << file;
@@ -447,7 +467,8 @@ TEST(Galf, CoarseResponseGridEqualsFullResolutionAtItsPixels) {
     for (int o = 0; o < 4; ++o)
         for (int y = 0; y < 160; ++y)
             for (int x = 0; x < 160; ++x) {
-                float va = a[size_t(o)][size_t(2 * y) * 320 + size_t(2 * x)], vb = b[size_t(o)][size_t(y) * 160 + size_t(x)];
+                float va = a[size_t(o)][size_t(2 * y) * 320 + size_t(2 * x)],
+                      vb = b[size_t(o)][size_t(y) * 160 + size_t(x)];
                 peak = std::max(peak, double(va));
                 worst = std::max(worst, double(std::abs(va - vb)));
             }
@@ -503,7 +524,8 @@ TEST_F(FeaturesGpu, DescriberOnVulkanGivesTheCpuWords) {
         features::GalfFeatures f = cpu.features(d);
         values.insert(values.end(), f.values.begin(), f.values.end());
     }
-    vocabularies[size_t(index::Term::Sketch)] = index::train_vocabulary(values, 64, {.words = 200, .max_iterations = 5, .seed = 3});
+    vocabularies[size_t(index::Term::Sketch)] =
+        index::train_vocabulary(values, 64, {.words = 200, .max_iterations = 5, .seed = 3});
     const std::vector<features::Words> a = cpu.words(index::Term::Sketch, drawings);
     // Both Vulkan paths: the fused pass (where the device has shaderFloat64) and the stages one
     // by one with every intermediate on the host.
@@ -513,7 +535,9 @@ TEST_F(FeaturesGpu, DescriberOnVulkanGivesTheCpuWords) {
         features::Describer gpu(params, &vocabularies, on_gpu);
         std::vector<features::Words> b = gpu.words(index::Term::Sketch, drawings);
         // Which path ran: the Describer fuses only where the device has shaderFloat64.
-        const char* path = !fuse ? "staged" : context().has_float64() ? "fused" : "staged (fused asked; no shaderFloat64)";
+        const char* path = !fuse                     ? "staged"
+                           : context().has_float64() ? "fused"
+                                                     : "staged (fused asked; no shaderFloat64)";
         ASSERT_EQ(a.size(), b.size());
         size_t words = 0, differ = 0;
         for (size_t i = 0; i < a.size(); ++i) {
@@ -521,19 +545,19 @@ TEST_F(FeaturesGpu, DescriberOnVulkanGivesTheCpuWords) {
             for (size_t k = 0; k < a[i].size(); ++k) differ += a[i][k] != b[i][k];
             words += a[i].size();
         }
-        std::printf("%zu drawings, %zu words: %zu differ between the Vulkan (%s) and CPU paths\n", a.size(), words, differ, path);
+        std::printf("%zu drawings, %zu words: %zu differ between the Vulkan (%s) and CPU paths\n", a.size(), words,
+                    differ, path);
         EXPECT_GT(words, 2000u);
         EXPECT_LE(differ, words / 1000);  // at least 99.9% identical
     }
 }
 
 // The fused pass (thinning, GALF and assignment without the host between them) against the
-// CPU stages one by one, on a real chair's drawings (testing::real_chair), two sketches and an empty drawing, in GALF batches of 4 (several transforms per
-// submission, the last one partly empty): the same keypoints, descriptors within 1e-6 of the
-// staged Vulkan path's (the CPU's describe() on the same response maps: the same double
-// arithmetic, but for a multiply-add the CPU compiler may fuse) and 1e-5 of the CPU's
-// (through the responses' 1e-4 of their peak), and the words of at least 99.9% of the
-// features.
+// CPU stages one by one, on a real chair's drawings (testing::real_chair), two sketches and an empty drawing, in GALF
+// batches of 4 (several transforms per submission, the last one partly empty): the same keypoints, descriptors within
+// 1e-6 of the staged Vulkan path's (the CPU's describe() on the same response maps: the same double arithmetic, but for
+// a multiply-add the CPU compiler may fuse) and 1e-5 of the CPU's (through the responses' 1e-4 of their peak), and the
+// words of at least 99.9% of the features.
 TEST_F(FeaturesGpu, FusedPassMatchesTheCpuStages) {
     if (!context().has_float64()) GTEST_SKIP() << "the fused pass needs shaderFloat64";
     const testing::NamedTestMesh chair = testing::real_chair();
@@ -575,8 +599,10 @@ TEST_F(FeaturesGpu, FusedPassMatchesTheCpuStages) {
         for (size_t k = 0; k < cpu_words.size(); ++k) differ += got.words[i][k] != cpu_words[k];
         words += cpu_words.size();
     }
-    std::printf("%zu drawings, %zu features: descriptors within %.2e of the CPU's, %.2e of the staged Vulkan path's, %zu words differ\n",
-                drawings.size(), words, worst, worst_staged, differ);
+    std::printf(
+        "%zu drawings, %zu features: descriptors within %.2e of the CPU's, %.2e of the staged Vulkan path's, %zu words "
+        "differ\n",
+        drawings.size(), words, worst, worst_staged, differ);
     EXPECT_TRUE(got.words.back().empty());  // the empty drawing
     EXPECT_GT(words, 2000u);
     EXPECT_LT(worst, 1e-5);

@@ -52,10 +52,10 @@ TEST(Curvature, TorusMatchesAnalyticCurvatures) {
     double worst1 = 0.0, worst2 = 0.0;
     for (size_t i = 0; i < torus.positions.size(); ++i) {
         glm::vec3 p = torus.positions[i];
-        float rho = std::sqrt(p.x * p.x + p.z * p.z);            // distance from the axis
-        float cos_phi = (rho - major) / minor;                    // position around the tube
+        float rho = std::sqrt(p.x * p.x + p.z * p.z);  // distance from the axis
+        float cos_phi = (rho - major) / minor;         // position around the tube
         float k_tube = 1.0f / minor;
-        float k_ring = cos_phi / (major + minor * cos_phi);       // negative on the inner side
+        float k_ring = cos_phi / (major + minor * cos_phi);  // negative on the inner side
         worst1 = std::max(worst1, double(std::abs(c.k1[i] - k_tube)));
         worst2 = std::max(worst2, double(std::abs(c.k2[i] - k_ring)));
     }
@@ -124,12 +124,13 @@ TEST(Sampling, UnitUniformIsTheStandardLibrarysDraw) {
 TEST(ShapeDistribution, IgnoresScaleAndTellsShapesApart) {
     geometry::Mesh sphere = geometry::make_icosphere(1.0f, 3), big = geometry::make_icosphere(5.0f, 3);
     geometry::Mesh rod = geometry::make_cylinder(0.1f, 4.0f, 16, 8, true);
-    std::vector<float> a = geometry::d2_distribution(sphere), b = geometry::d2_distribution(big), c = geometry::d2_distribution(rod);
+    std::vector<float> a = geometry::d2_distribution(sphere), b = geometry::d2_distribution(big),
+                       c = geometry::d2_distribution(rod);
     float total = 0.0f;
     for (float v : a) total += v;
     EXPECT_NEAR(total, 1.0f, 1e-4f);
-    EXPECT_LT(geometry::d2_distance(a, b), 0.1f);   // same shape, other size
-    EXPECT_GT(geometry::d2_distance(a, c), 0.4f);   // another shape
+    EXPECT_LT(geometry::d2_distance(a, b), 0.1f);  // same shape, other size
+    EXPECT_GT(geometry::d2_distance(a, c), 0.4f);  // another shape
     // The D2 of a sphere is linear in the distance (p(d) ~ d / 2r^2): rising, then cut at 2r.
     EXPECT_LT(a[2], a[10]);
 }

@@ -69,7 +69,8 @@ TEST(Sections, AreCounterClockwiseAndTheirSize) {
 
 TEST(Sections, OffsetMovesEveryPointByTheDistance) {
     Section grown = offset_section(circle_section(1.0f, 64), 0.25f);
-    for (glm::vec2 p : grown) EXPECT_NEAR(glm::length(p), 1.0 + 0.25 / std::cos(kPi / 64.0), 1e-5) << p.x;  // the miter at each vertex
+    for (glm::vec2 p : grown)
+        EXPECT_NEAR(glm::length(p), 1.0 + 0.25 / std::cos(kPi / 64.0), 1e-5) << p.x;  // the miter at each vertex
     Section shrunk = offset_section(rounded_rect_section(1.0f, 0.5f, 0.0f, 1), -0.1f);
     EXPECT_NEAR(signed_area(shrunk), 1.8 * 0.8, 1e-5);
 }
@@ -120,8 +121,9 @@ TEST(Sweep, SectionStaysPerpendicularAndAtItsRadiusAlongABend) {
         EXPECT_LT(to_circle, 0.1001f);
     }
     // A taper to a point, and a twist: still closed.
-    Mesh spike = sweep(path, rounded_rect_section(0.1f, 0.05f, 0.02f, 4), {.scale = [](float t) { return glm::vec2(1.0f - t); },
-                                                                         .twist = [](float t) { return 2.0f * t; }});
+    Mesh spike =
+        sweep(path, rounded_rect_section(0.1f, 0.05f, 0.02f, 4),
+              {.scale = [](float t) { return glm::vec2(1.0f - t); }, .twist = [](float t) { return 2.0f * t; }});
     expect_closed_and_outward(spike, "tapered twisted sweep");
 }
 

@@ -31,7 +31,8 @@ std::string read_error(const std::string& name, const std::string& text) {
 const char* kTetraOff = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 
 TEST(MeshIo, ReadsOffWithCommentsAndPolygons) {
-    auto mesh = geometry::read_mesh(write_file("quad.off", "OFF # header\n# a comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"));
+    auto mesh = geometry::read_mesh(
+        write_file("quad.off", "OFF # header\n# a comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"));
     EXPECT_EQ(mesh.positions.size(), 4u);
     ASSERT_EQ(mesh.faces.size(), 2u);  // the quad as a fan of two triangles
     EXPECT_EQ(mesh.faces[1], glm::uvec3(0, 2, 3));
@@ -58,7 +59,8 @@ TEST(MeshIo, ObjRoundTrip) {
     ASSERT_EQ(back.positions.size(), torus.positions.size());
     ASSERT_EQ(back.faces, torus.faces);
     // Exactly: the writer gives each coordinate in the shortest form that reads back to it.
-    for (size_t i = 0; i < back.positions.size(); ++i) EXPECT_EQ(back.positions[i], torus.positions[i]) << "vertex " << i;
+    for (size_t i = 0; i < back.positions.size(); ++i)
+        EXPECT_EQ(back.positions[i], torus.positions[i]) << "vertex " << i;
 }
 
 TEST(MeshIo, ReadsRealLabeledPsbModels) {
@@ -96,20 +98,23 @@ TEST_P(MeshIoBadInput, GivesClearErrorWithFileAndLine) {
 INSTANTIATE_TEST_SUITE_P(
     AllKinds, MeshIoBadInput,
     ::testing::Values(
-        BadInput{"empty.off", "", "file is empty"},
-        BadInput{"blank.obj", "\n\n  \n", "file is empty"},
+        BadInput{"empty.off", "", "file is empty"}, BadInput{"blank.obj", "\n\n  \n", "file is empty"},
         BadInput{"no_header.off", "4 1 0\n0 0 0\n", "expected 'OFF' header"},
         BadInput{"short.off", "OFF\n10 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", ":2: header promises 10 vertices"},
-        BadInput{"few_indices.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", ":6: face has 2 of its 3 vertex indices"},
+        BadInput{"few_indices.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n",
+                 ":6: face has 2 of its 3 vertex indices"},
         BadInput{"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", ":6: vertex index 7 out of range"},
         BadInput{"negative.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", ":6: negative vertex index -1"},
         BadInput{"nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", ":4: a vertex coordinate is not finite"},
         BadInput{"inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n", ":3: a vertex coordinate is not finite"},
-        BadInput{"token.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n", ":4: expected a number for a vertex coordinate, found 'x'"},
+        BadInput{"token.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n",
+                 ":4: expected a number for a vertex coordinate, found 'x'"},
         BadInput{"count_token.off", "OFF\nthree 1 0\n", ":2: expected an integer for the vertex count"},
-        BadInput{"degenerate.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n", ":6: degenerate face: vertex 1 repeats"},
+        BadInput{"degenerate.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n",
+                 ":6: degenerate face: vertex 1 repeats"},
         BadInput{"zero_area.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n", ":6: degenerate face: zero area"},
-        BadInput{"two_vertex_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", ":6: a face needs at least 3 vertices"},
+        BadInput{"two_vertex_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n",
+                 ":6: a face needs at least 3 vertices"},
         BadInput{"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", ":4: vertex index 4 out of range"},
         BadInput{"relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n", ":4: vertex index -4 out of range"},
         BadInput{"zero_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", ":4: vertex index 0"},
@@ -127,12 +132,15 @@ TEST(MeshIo, DegenerateFacesCanBeDroppedWithWarnings) {
     geometry::MeshReadOptions options;
     options.allow_degenerate = true;
     geometry::MeshReadReport report;
-    auto mesh = geometry::read_off(write_file("mixed.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 1 2\n3 0 1 3\n"), options, &report);
+    auto mesh = geometry::read_off(
+        write_file("mixed.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 1 2\n3 0 1 3\n"), options, &report);
     EXPECT_EQ(mesh.faces.size(), 1u);
     ASSERT_EQ(report.warnings.size(), 1u);
-    EXPECT_NE(report.warnings[0].find("mixed.off:8: degenerate face: zero area (dropped)"), std::string::npos) << report.warnings[0];
+    EXPECT_NE(report.warnings[0].find("mixed.off:8: degenerate face: zero area (dropped)"), std::string::npos)
+        << report.warnings[0];
     // All faces degenerate: the mesh has no area, which is an error even then.
-    EXPECT_THROW(geometry::read_off(write_file("flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n"), options), MeshError);
+    EXPECT_THROW(geometry::read_off(write_file("flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n"), options),
+                 MeshError);
 }
 
 TEST(MeshIo, MissingFileNamesThePath) {

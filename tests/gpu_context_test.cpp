@@ -27,7 +27,8 @@ TEST(GpuDevices, ListIncludesCpuDevicesAndSelectorsWork) {
     std::vector<gpu::DeviceInfo> devices = gpu::list_devices();
     ASSERT_FALSE(devices.empty());
     // Choosing by index and by a name substring gives that device.
-    if (!devices.back().usable) GTEST_SKIP() << devices.back().name << " is not usable by s2d: " << devices.back().unusable_reason;
+    if (!devices.back().usable)
+        GTEST_SKIP() << devices.back().name << " is not usable by s2d: " << devices.back().unusable_reason;
     gpu::ContextOptions by_index;
     by_index.device_selector = std::to_string(devices.back().index);
     {
@@ -47,7 +48,8 @@ TEST(GpuDevices, UnknownSelectorIsAClearError) {
         gpu::Context c(options);
         FAIL() << "expected NoDeviceError";
     } catch (const gpu::NoDeviceError& e) {
-        EXPECT_NE(std::string(e.what()).find("no Vulkan device matches 'no-such-gpu-xyz'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("no Vulkan device matches 'no-such-gpu-xyz'"), std::string::npos)
+            << e.what();
     }
     options.device_selector = "999";
     EXPECT_THROW(gpu::Context c(options), gpu::NoDeviceError);
@@ -60,7 +62,8 @@ TEST(GpuCheck, FailureCarriesCallResultFileAndLine) {
     } catch (const gpu::VulkanError& e) {
         std::string what = e.what();
         EXPECT_EQ(e.result(), VK_ERROR_OUT_OF_DEVICE_MEMORY);
-        EXPECT_NE(what.find("VK_ERROR_OUT_OF_DEVICE_MEMORY failed with VK_ERROR_OUT_OF_DEVICE_MEMORY"), std::string::npos);
+        EXPECT_NE(what.find("VK_ERROR_OUT_OF_DEVICE_MEMORY failed with VK_ERROR_OUT_OF_DEVICE_MEMORY"),
+                  std::string::npos);
         EXPECT_NE(what.find("gpu_context_test.cpp:"), std::string::npos) << what;
     }
     EXPECT_EQ(gpu::result_name(VkResult(-12345)), "VkResult(-12345)");
@@ -76,12 +79,12 @@ TEST_F(GpuTest, BufferFillCopyReadback) {
         timer.reset(cmd);
         timer.stamp(cmd, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT);
         vkCmdFillBuffer(cmd, device_buffer.handle(), 0, VK_WHOLE_SIZE, 0xC0FFEE11u);
-        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                            VK_ACCESS_2_TRANSFER_READ_BIT);
+        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
         VkBufferCopy region{0, 0, n * 4};
         vkCmdCopyBuffer(cmd, device_buffer.handle(), readback.handle(), 1, &region);
-        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                            VK_ACCESS_2_HOST_READ_BIT);
+        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
         timer.stamp(cmd, 1, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT);
     });
     readback.invalidate();

@@ -26,7 +26,8 @@ namespace {
 
 std::filesystem::path dir() {
     static std::filesystem::path d = [] {
-        std::filesystem::path p = std::filesystem::temp_directory_path() / ("s2d-hostile-" + std::to_string(::getpid()));
+        std::filesystem::path p =
+            std::filesystem::temp_directory_path() / ("s2d-hostile-" + std::to_string(::getpid()));
         std::filesystem::create_directories(p);
         return p;
     }();
@@ -47,7 +48,8 @@ double refused(const std::function<void()>& read, const std::vector<std::string>
         read();
         ADD_FAILURE() << "accepted";
     } catch (const std::exception& e) {
-        for (const std::string& part : expected) EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+        for (const std::string& part : expected)
+            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
     }
     return double(peak_kb() - before) / 1024.0;
 }
@@ -72,7 +74,8 @@ TEST(HostileInput, AHundredMegabyteStrokeFile) {
         for (size_t written = 0; written < (size_t(100) << 20); written += chunk.size()) out << chunk;
         out << "[1, 1]]}]}";
     }
-    const double mib = refused([&] { features::read_sketch(path); }, {"huge-strokes.json", "bytes, more than s2d reads"});
+    const double mib =
+        refused([&] { features::read_sketch(path); }, {"huge-strokes.json", "bytes, more than s2d reads"});
     EXPECT_LT(mib, kBoundMiB);
 }
 
@@ -88,7 +91,8 @@ TEST(HostileInput, JsonNestedAHundredThousandDeep) {
     // And a stroke file nested as deep.
     const auto strokes = dir() / "deep-strokes.json";
     io::write_file_atomically(strokes, R"({"format": "s2d-strokes", "version": 1, "strokes": )" + deep + "}");
-    EXPECT_LT(refused([&] { features::read_sketch(strokes); }, {"deep-strokes.json", "nested more than 64 deep"}), kBoundMiB);
+    EXPECT_LT(refused([&] { features::read_sketch(strokes); }, {"deep-strokes.json", "nested more than 64 deep"}),
+              kBoundMiB);
 }
 
 // PNG's chunk checksum (CRC-32, polynomial 0xedb88320).
@@ -152,10 +156,12 @@ TEST(HostileInput, ADatabaseWhoseSectionsClaimGigabytes) {
     const size_t raw_at = at + 16, header_end = at + 32;
     const uint64_t claim = uint64_t(64) << 30;
     std::memcpy(bytes.data() + raw_at, &claim, 8);
-    const uint64_t sum = io::checksum(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), header_end));
+    const uint64_t sum =
+        io::checksum(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), header_end));
     std::memcpy(bytes.data() + header_end, &sum, 8);
     io::write_file_atomically(path, bytes);
-    const double mib = refused([&] { io::SectionFile::read(path, "S2DB", 1); }, {"claims.s2db", "section models", "68719476736"});
+    const double mib =
+        refused([&] { io::SectionFile::read(path, "S2DB", 1); }, {"claims.s2db", "section models", "68719476736"});
     EXPECT_LT(mib, kBoundMiB);
     // Through the database reader too, with its own message.
     EXPECT_LT(refused([&] { database::read_database(path); }, {"claims.s2db"}), kBoundMiB);
@@ -166,7 +172,9 @@ TEST(HostileInput, ADatabaseWhoseSectionsClaimGigabytes) {
 TEST(HostileInput, FoundByFuzzing_APngChunkClaimingAGigabyte) {
     // stb_image grew its buffer to the IDAT chunk's claimed length (1.19 GB for 70 bytes).
     const auto path = dir() / "idat-claims.png";
-    io::write_file_atomically(path, io::read_file(std::filesystem::path(S2D_SOURCE_DIR) / "tests/fuzz/regressions/fuzz_line_picture/idat-claims-a-gigabyte.png"));
+    io::write_file_atomically(path,
+                              io::read_file(std::filesystem::path(S2D_SOURCE_DIR) /
+                                            "tests/fuzz/regressions/fuzz_line_picture/idat-claims-a-gigabyte.png"));
     const double mib = refused([&] { image::read_image(path, 1); }, {"idat-claims.png", "damaged PNG", "claims"});
     EXPECT_LT(mib, kBoundMiB);
 }
@@ -174,7 +182,8 @@ TEST(HostileInput, FoundByFuzzing_APngChunkClaimingAGigabyte) {
 TEST(HostileInput, FoundByFuzzing_NumbersPastADouble) {
     // nlohmann's out_of_range escaped the readers without the file's name.
     const auto path = dir() / "overflow.json";
-    io::write_file_atomically(path, std::string(R"({"format": "s2d-strokes", "version": 1, "strokes": [{"points": [[1e400, 1]]}]})"));
+    io::write_file_atomically(
+        path, std::string(R"({"format": "s2d-strokes", "version": 1, "strokes": [{"points": [[1e400, 1]]}]})"));
     refused([&] { features::read_sketch(path); }, {"overflow.json", "out of range"});
 }
 
@@ -193,7 +202,8 @@ TEST(HostileInput, FoundByFuzzing_GltfIndicesTheFileDoesNotHave) {
     // A glb whose accessor names a buffer view that is not there: vector::at's out_of_range
     // escaped without the file's name.
     const auto path = dir() / "missing-view.glb";
-    io::write_file_atomically(path, io::read_file(std::filesystem::path(S2D_SOURCE_DIR) / "tests/fuzz/regressions/fuzz_glb/buffer-view-missing.glb"));
+    io::write_file_atomically(path, io::read_file(std::filesystem::path(S2D_SOURCE_DIR) /
+                                                  "tests/fuzz/regressions/fuzz_glb/buffer-view-missing.glb"));
     refused([&] { geometry::read_gltf(path); }, {"missing-view.glb", "does not exist"});
 }
 
@@ -206,16 +216,20 @@ std::string gltf_with(const std::string& accessors, const std::string& nodes) {
 
 TEST(HostileInput, AGltfAccessorClaimingABillionElements) {
     const auto path = dir() / "billion.gltf";
-    io::write_file_atomically(path, gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 1000000000, "type": "VEC3"}])", R"([{"mesh": 0}])"));
-    const double mib = refused([&] { geometry::read_gltf(path); }, {"billion.gltf", "claims 1000000000 elements, more than its buffer holds"});
+    io::write_file_atomically(
+        path, gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 1000000000, "type": "VEC3"}])",
+                        R"([{"mesh": 0}])"));
+    const double mib = refused([&] { geometry::read_gltf(path); },
+                               {"billion.gltf", "claims 1000000000 elements, more than its buffer holds"});
     EXPECT_LT(mib, kBoundMiB);
 }
 
 TEST(HostileInput, FoundByFuzzing_GltfIndicesThatAreFloats) {
     // Indices read from a float accessor: -1 converted to an unsigned index is undefined (UBSan).
     const auto path = dir() / "float-indices.gltf";
-    std::string text = gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}, {"bufferView": 0, "componentType": 5126, "count": 3, "type": "SCALAR"}])",
-                                 R"([{"mesh": 0}])");
+    std::string text = gltf_with(
+        R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}, {"bufferView": 0, "componentType": 5126, "count": 3, "type": "SCALAR"}])",
+        R"([{"mesh": 0}])");
     text.replace(text.find(R"({"POSITION": 0})"), 15, R"({"POSITION": 0}, "indices": 1)");
     io::write_file_atomically(path, text);
     refused([&] { geometry::read_gltf(path); }, {"float-indices.gltf", "holds floats where indices belong"});
@@ -225,23 +239,26 @@ TEST(HostileInput, FoundByFuzzing_GltfPositionsThatAreNotFinite) {
     // A NaN coordinate in a glb's buffer reached the part analysis, where the shape
     // distribution's bin of a NaN distance is undefined (UBSan; fuzz_glb, 13,747 executions in).
     const auto nan = dir() / "nan-position.gltf";
-    std::string text = gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}])", R"([{"mesh": 0}])");
+    std::string text =
+        gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}])", R"([{"mesh": 0}])");
     const std::string zeros = "AAAAAAAAAAAAAAAAAACAPw", first_is_nan = "AADAfwAAAAAAAAAAAACAPw";
     text.replace(text.find(zeros), zeros.size(), first_is_nan);
     io::write_file_atomically(nan, text);
     refused([&] { geometry::read_gltf(nan); }, {"nan-position.gltf", "vertex 0 at a position that is not finite"});
     // Finite coordinates that a node's scale takes past the float range.
     const auto huge = dir() / "huge-scale.gltf";
-    io::write_file_atomically(huge, gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}])",
-                                              R"([{"mesh": 0, "scale": [1e39, 1e39, 1e39]}])"));
+    io::write_file_atomically(huge,
+                              gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}])",
+                                        R"([{"mesh": 0, "scale": [1e39, 1e39, 1e39]}])"));
     refused([&] { geometry::read_gltf(huge); }, {"huge-scale.gltf", "not finite"});
 }
 
 TEST(HostileInput, AGltfNodeTreeWithACycle) {
     // Node 0's child is node 1, whose child is node 0: walking the tree would never end.
     const auto path = dir() / "cycle.gltf";
-    io::write_file_atomically(path, gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}])",
-                                              R"([{"mesh": 0, "children": [1]}, {"children": [0]}])"));
+    io::write_file_atomically(path,
+                              gltf_with(R"([{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}])",
+                                        R"([{"mesh": 0, "children": [1]}, {"children": [0]}])"));
     refused([&] { geometry::read_gltf(path); }, {"cycle.gltf", "reached twice"});
 }
 

@@ -28,8 +28,8 @@ float squared_distance(const float* a, const float* b, int dims) {
 
 // How many GPU words differ from `expected`; each difference must be between two words equally
 // near the feature within float rounding.
-size_t differing_words(const index::Vocabulary& vocabulary, const std::vector<float>& values, const std::vector<uint32_t>& expected,
-                       const std::vector<uint32_t>& gpu) {
+size_t differing_words(const index::Vocabulary& vocabulary, const std::vector<float>& values,
+                       const std::vector<uint32_t>& expected, const std::vector<uint32_t>& gpu) {
     const int dims = vocabulary.dims;
     size_t differ = 0;
     for (size_t i = 0; i < std::min(expected.size(), gpu.size()); ++i) {
@@ -49,7 +49,8 @@ TEST_F(IndexGpu, AssignmentMatchesCpu) {
     features::GalfExtractor galf(320);
     std::vector<float> values;
     for (int v = 0; v < li.views; ++v) {
-        features::LineImage im = features::skeletonize(features::normalize_image(features::LineImage(li.size, li.size, li.view(v))));
+        features::LineImage im =
+            features::skeletonize(features::normalize_image(features::LineImage(li.size, li.size, li.view(v))));
         features::GalfFeatures f = galf.extract(im);
         values.insert(values.end(), f.values.begin(), f.values.end());
     }
@@ -74,8 +75,10 @@ TEST_F(IndexGpu, AssignmentMatchesCpu) {
     if (index::assign_words_uses_fma()) {
         EXPECT_EQ(differ_from_kernel, 0u);
     }
-    std::printf("%zu features; GPU differs from the reference on %zu, from the CPU kernel on %zu; the kernel from the reference on %zu\n",
-                cpu.size(), differ, differ_from_kernel, blocked_differ);
+    std::printf(
+        "%zu features; GPU differs from the reference on %zu, from the CPU kernel on %zu; the kernel from the "
+        "reference on %zu\n",
+        cpu.size(), differ, differ_from_kernel, blocked_differ);
     EXPECT_LE(differ, cpu.size() / 1000);
     EXPECT_GT(cpu.size(), 5000u);
 }
@@ -88,7 +91,8 @@ TEST_F(IndexGpu, AssignmentMatchesCpuForOtherSizes) {
     const int dims = 32;
     std::vector<float> values(size_t(6000) * dims);
     for (float& v : values) v = u(rng);
-    index::Vocabulary vocabulary = index::train_vocabulary(values, dims, {.words = 1000, .max_iterations = 2, .seed = 3});
+    index::Vocabulary vocabulary =
+        index::train_vocabulary(values, dims, {.words = 1000, .max_iterations = 2, .seed = 3});
     ASSERT_EQ(vocabulary.size(), 1000);
     std::vector<uint32_t> cpu = index::assign_words(vocabulary, values);
     index::WordAssignerGpu gpu_assigner(context(), vocabulary);
@@ -113,14 +117,17 @@ TEST_F(IndexGpu, AssignmentRefusesFeatureSizesItCannotHold) {
 TEST_F(IndexGpu, HistogramScoringRanksAsTheInvertedIndex) {
     if (!context().has_float64()) GTEST_SKIP() << "the device has no 64-bit floats in shaders";
     std::filesystem::path chair = std::filesystem::path(S2D_DATASETS_DIR) / "labeled-psb" / "Chair" / "101.off";
-    geometry::Mesh mesh = std::filesystem::exists(chair) ? geometry::read_off(chair) : geometry::make_torus(1.0f, 0.35f, 64, 32);
+    geometry::Mesh mesh =
+        std::filesystem::exists(chair) ? geometry::read_off(chair) : geometry::make_torus(1.0f, 0.35f, 64, 32);
     contours::ViewSphere sphere(42);
-    contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(mesh), sphere.frames(), contours::ContourParams{});
+    contours::LineImages li =
+        contours::render_contours_cpu(contours::prepare_contour_mesh(mesh), sphere.frames(), contours::ContourParams{});
     features::GalfExtractor galf(320);
     std::vector<std::vector<float>> per_view;
     std::vector<float> all;
     for (int v = 0; v < li.views; ++v) {
-        features::GalfFeatures f = galf.extract(features::skeletonize(features::normalize_image(features::LineImage(li.size, li.size, li.view(v)))));
+        features::GalfFeatures f = galf.extract(
+            features::skeletonize(features::normalize_image(features::LineImage(li.size, li.size, li.view(v)))));
         per_view.push_back(f.values);
         all.insert(all.end(), f.values.begin(), f.values.end());
     }

@@ -41,20 +41,23 @@ const Corpus& corpus() {
             meshes.push_back(geometry::make_revolution(profile, 48));
         }
         for (int i = 0; i < 3; ++i) meshes.push_back(geometry::make_torus(1.0f, 0.2f + 0.15f * float(i), 64, 32));
-        for (int i = 0; i < 3; ++i) meshes.push_back(geometry::make_box({-1, -0.2f - 0.3f * float(i), -0.5f}, {1, 0.5f, 0.5f}, 4));
+        for (int i = 0; i < 3; ++i)
+            meshes.push_back(geometry::make_box({-1, -0.2f - 0.3f * float(i), -0.5f}, {1, 0.5f, 0.5f}, 4));
         contours::ViewSphere sphere(169);
         Corpus out;
         features::GalfExtractor galf(320);
         std::vector<contours::LineImages> drawn;
         for (const geometry::Mesh& m : meshes)
-            drawn.push_back(contours::render_contours_cpu(contours::prepare_contour_mesh(m), sphere.frames(), contours::ContourParams{}));
+            drawn.push_back(contours::render_contours_cpu(contours::prepare_contour_mesh(m), sphere.frames(),
+                                                          contours::ContourParams{}));
         const int views = sphere.size();
         out.images.resize(drawn.size() * size_t(views));
         out.features.resize(out.images.size());
 #pragma omp parallel for schedule(dynamic)
         for (int i = 0; i < int(out.images.size()); ++i) {
             const contours::LineImages& li = drawn[size_t(i / views)];
-            out.images[size_t(i)] = features::skeletonize(features::normalize_image(LineImage(li.size, li.size, li.view(i % views))));
+            out.images[size_t(i)] =
+                features::skeletonize(features::normalize_image(LineImage(li.size, li.size, li.view(i % views))));
             out.features[size_t(i)] = galf.extract(out.images[size_t(i)]);
         }
         return out;
@@ -76,7 +79,8 @@ const Trained& trained() {
         for (size_t i = 0; i < c.features.size(); i += 3)
             sample.insert(sample.end(), c.features[i].values.begin(), c.features[i].values.end());
         Trained out;
-        out.vocabulary = index::train_vocabulary(sample, 64, {.words = 200, .max_iterations = 12, .seed = 3}, &out.report);
+        out.vocabulary =
+            index::train_vocabulary(sample, 64, {.words = 200, .max_iterations = 12, .seed = 3}, &out.report);
         std::vector<std::vector<uint32_t>> words;
         for (const auto& f : c.features) {
             words.push_back(index::assign_words(out.vocabulary, f.values));
@@ -91,7 +95,8 @@ const Trained& trained() {
 TEST(Vocabulary, KMeansInertiaDecreasesMonotonically) {
     const Trained& t = trained();
     ASSERT_GE(t.report.inertia.size(), 3u);
-    for (size_t i = 1; i < t.report.inertia.size(); ++i) EXPECT_LE(t.report.inertia[i], t.report.inertia[i - 1]) << "iteration " << i;
+    for (size_t i = 1; i < t.report.inertia.size(); ++i)
+        EXPECT_LE(t.report.inertia[i], t.report.inertia[i - 1]) << "iteration " << i;
     EXPECT_EQ(t.vocabulary.size(), 200);
 }
 
@@ -107,7 +112,8 @@ TEST(Vocabulary, TrainingIsDeterministicAndAssignmentIsNearest) {
     for (size_t i = 0; i < 3000; i += 37) {
         auto d = [&](int c) {
             float s = 0;
-            for (int k = 0; k < 8; ++k) s += (x[i * 8 + k] - a.centroids[size_t(c) * 8 + k]) * (x[i * 8 + k] - a.centroids[size_t(c) * 8 + k]);
+            for (int k = 0; k < 8; ++k)
+                s += (x[i * 8 + k] - a.centroids[size_t(c) * 8 + k]) * (x[i * 8 + k] - a.centroids[size_t(c) * 8 + k]);
             return s;
         };
         for (int c = 0; c < 20; ++c) EXPECT_LE(d(int(w[i])), d(c));
@@ -142,7 +148,9 @@ TEST(WordSearch, PrunedSearchGivesTheExhaustiveWordsOnRealDrawings) {
         float reference_distance;
         index::nearest_word_reference(v, std::span<const float>(all).subspan(i * 64, 64), &reference_distance);
         float d = 0.0f;
-        for (int k = 0; k < 64; ++k) d += (all[i * 64 + size_t(k)] - v.centroids[size_t(pruned[i]) * 64 + size_t(k)]) * (all[i * 64 + size_t(k)] - v.centroids[size_t(pruned[i]) * 64 + size_t(k)]);
+        for (int k = 0; k < 64; ++k)
+            d += (all[i * 64 + size_t(k)] - v.centroids[size_t(pruned[i]) * 64 + size_t(k)]) *
+                 (all[i * 64 + size_t(k)] - v.centroids[size_t(pruned[i]) * 64 + size_t(k)]);
         EXPECT_LE(d, reference_distance + 1e-5f) << "feature " << i;
     }
     // It prunes: most blocks are never measured (0.12 on the default database's words).
@@ -167,12 +175,15 @@ TEST(WordSearch, TiesDuplicatesAndOddSizesGiveTheExhaustiveWords) {
             for (int i = 0; i < 400; ++i)
                 for (int d = 0; d < dims; ++d) x.push_back(normal(rng));
             // Features on a word, halfway between two words, on a duplicated word, at zero.
-            for (int w = 0; w < words; w += 3) x.insert(x.end(), v.centroids.begin() + w * dims, v.centroids.begin() + (w + 1) * dims);
+            for (int w = 0; w < words; w += 3)
+                x.insert(x.end(), v.centroids.begin() + w * dims, v.centroids.begin() + (w + 1) * dims);
             // Halfway points: rounding decides them, so any difference in the arithmetic of the
             // scores between the pruned and the exhaustive kernels shows here.
             for (int step : {1, 7})
                 for (int w = 0; w + step < words; ++w)
-                    for (int d = 0; d < dims; ++d) x.push_back(0.5f * (v.centroids[size_t(w * dims + d)] + v.centroids[size_t((w + step) * dims + d)]));
+                    for (int d = 0; d < dims; ++d)
+                        x.push_back(0.5f *
+                                    (v.centroids[size_t(w * dims + d)] + v.centroids[size_t((w + step) * dims + d)]));
             x.insert(x.end(), size_t(dims), 0.0f);
             index::WordSearch search(v);
             const size_t n = x.size() / size_t(dims);
@@ -240,8 +251,10 @@ TEST(InvertedIndex, IdenticalImagesScoreOneAndEachRetrievesItselfFirst) {
         EXPECT_NEAR(ix.score(t.histograms[i], uint32_t(i)), 1.0, 1e-9);
         // Views of a symmetric shape can coincide exactly: then the tie goes to the lower id,
         // which must also score 1.
-        if (m[0].image == i) ++first;
-        else EXPECT_NEAR(m[0].score, 1.0, 1e-9) << "image " << i << " was beaten by " << m[0].image;
+        if (m[0].image == i)
+            ++first;
+        else
+            EXPECT_NEAR(m[0].score, 1.0, 1e-9) << "image " << i << " was beaten by " << m[0].image;
     }
     EXPECT_GT(checked, 250);
     EXPECT_GT(first, checked * 8 / 10);
@@ -352,7 +365,8 @@ TEST(AtomicFile, AFailedWriteLeavesTheOldFileIntact) {
     EXPECT_EQ(io::read_file(p), "old contents");
     io::write_file_atomically(p, std::string("new"));
     EXPECT_EQ(io::read_file(p), "new");
-    for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "f.bin") << "temporary file left";
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename(), "f.bin") << "temporary file left";
 }
 
 }  // namespace

@@ -66,7 +66,8 @@ fs::path scratch() {
 // A child process whose stdout is read line by line; stderr goes to a file beside its output.
 class Child {
 public:
-    Child(const std::vector<std::string>& args, const fs::path& stderr_file, const std::vector<std::string>& extra_env = {}) {
+    Child(const std::vector<std::string>& args, const fs::path& stderr_file,
+          const std::vector<std::string>& extra_env = {}) {
         int pipe_fds[2];
         if (::pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
         posix_spawn_file_actions_t actions;
@@ -134,7 +135,8 @@ private:
 std::optional<std::pair<size_t, size_t>> session_position(const std::string& line) {
     const size_t at = line.find("session at step ");
     size_t c = 0, n = 0;
-    if (at == std::string::npos || std::sscanf(line.c_str() + at, "session at step %zu of %zu", &c, &n) != 2) return std::nullopt;
+    if (at == std::string::npos || std::sscanf(line.c_str() + at, "session at step %zu of %zu", &c, &n) != 2)
+        return std::nullopt;
     return std::make_pair(c, n);
 }
 
@@ -169,7 +171,8 @@ protected:
             options.out_dir = scratch() / "reference";
             fs::create_directories(options.out_dir);
             options.step_pictures = false;
-            session::run_script(s, nlohmann::json(std::vector<nlohmann::json>(steps.begin(), steps.begin() + long(k))), script.parent_path(), options);
+            session::run_script(s, nlohmann::json(std::vector<nlohmann::json>(steps.begin(), steps.begin() + long(k))),
+                                script.parent_path(), options);
             out.push_back(s.steps());
         }
         return out;
@@ -179,27 +182,31 @@ protected:
     // loads, and is what the run had recorded at that step or later, or one step before it (the
     // step whose autosave the kill cut short): its steps are the start of the history after some
     // script step j >= done - 1 and hold at least the steps of the history after done - 1.
-    void check_autosave(const fs::path& autosave, size_t done, const std::vector<std::vector<nlohmann::json>>& history, int trial) {
+    void check_autosave(const fs::path& autosave, size_t done, const std::vector<std::vector<nlohmann::json>>& history,
+                        int trial) {
         if (done == 0 && !fs::exists(autosave)) return;
         ASSERT_TRUE(fs::exists(autosave)) << "trial " << trial << ": no autosave after " << done << " script steps";
         std::vector<nlohmann::json> kept;
         ASSERT_NO_THROW(kept = steps_of(autosave)) << "trial " << trial << ": the autosave is not a whole session file";
         const size_t from = done == 0 ? 0 : done - 1;
-        EXPECT_GE(kept.size(), history[from].size()) << "trial " << trial << ": the autosave is more than one step behind";
+        EXPECT_GE(kept.size(), history[from].size())
+            << "trial " << trial << ": the autosave is more than one step behind";
         bool matches = false;
         for (size_t j = from; j < history.size() && !matches; ++j)
             matches = kept.size() <= history[j].size() && std::equal(kept.begin(), kept.end(), history[j].begin());
-        EXPECT_TRUE(matches) << "trial " << trial << ": the autosave's " << kept.size() << " steps are not what the run had done after "
-                             << done << " script steps or later";
-        EXPECT_NO_THROW(session::Session::load(autosave, *index_)) << "trial " << trial << ": the autosave does not load";
+        EXPECT_TRUE(matches) << "trial " << trial << ": the autosave's " << kept.size()
+                             << " steps are not what the run had done after " << done << " script steps or later";
+        EXPECT_NO_THROW(session::Session::load(autosave, *index_))
+            << "trial " << trial << ": the autosave does not load";
     }
 };
 database::Database* KillTrials::db_ = nullptr;
 retrieval::RetrievalIndex* KillTrials::index_ = nullptr;
 
 std::vector<std::string> design_command(const fs::path& out) {
-    return {binary().string(), "design", database_file().string(), "--script", fixture("design_script.json").string(), "--out", out.string(),
-            "--no-pictures"};
+    return {
+        binary().string(), "design",     database_file().string(), "--script", fixture("design_script.json").string(),
+        "--out",           out.string(), "--no-pictures"};
 }
 
 TEST_F(KillTrials, DesignKilledAtRandomSteps) {
@@ -207,8 +214,7 @@ TEST_F(KillTrials, DesignKilledAtRandomSteps) {
     const fs::path whole = scratch() / "design-whole";
     {
         Child c(design_command(whole), scratch() / "design-whole.err");
-        while (c.line(Clock::now() + std::chrono::seconds(300))) {
-        }
+        while (c.line(Clock::now() + std::chrono::seconds(300))) {}
         ASSERT_FALSE(c.timed_out);
         const int status = c.wait();
         ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the uncut design run failed";
@@ -246,16 +252,21 @@ TEST_F(KillTrials, DesignKilledAtRandomSteps) {
         while (auto l = again.line(Clock::now() + std::chrono::seconds(300))) said += *l + "\n";
         ASSERT_FALSE(again.timed_out);
         const int status = again.wait();
-        EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "trial " << trial << ": the run after the kill failed";
+        EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+            << "trial " << trial << ": the run after the kill failed";
         if (finished) continue;  // killed after its end: nothing was unsaved
         const fs::path kept = out / "session.recovered.json";
-        EXPECT_NE(said.find("ended unsaved; its"), std::string::npos) << "trial " << trial << ": the unsaved session was not offered:\n" << said;
+        EXPECT_NE(said.find("ended unsaved; its"), std::string::npos)
+            << "trial " << trial << ": the unsaved session was not offered:\n"
+            << said;
         ASSERT_TRUE(fs::exists(kept)) << "trial " << trial;
-        EXPECT_EQ(io::read_file(kept), before) << "trial " << trial << ": the kept session is not the autosave the kill left";
+        EXPECT_EQ(io::read_file(kept), before)
+            << "trial " << trial << ": the kept session is not the autosave the kill left";
         ++reopened;
     }
     RecordProperty("reopened", reopened);
-    std::printf("kill trials: %d runs of s2d design killed, %d of them reopened with their unsaved session kept\n", n, reopened);
+    std::printf("kill trials: %d runs of s2d design killed, %d of them reopened with their unsaved session kept\n", n,
+                reopened);
     EXPECT_GT(reopened, 0) << "no trial left an unsaved session to reopen: the trials tested nothing";
 }
 
@@ -273,11 +284,13 @@ TEST_F(KillTrials, StudioKilledAtRandomSteps) {
         const size_t kill_after = std::uniform_int_distribution<size_t>(1, 9)(rng);
         size_t reported = 0, changes = 0;
         {
-            Child c({binary().string(), "studio", database_file().string(), "--input", fixture("studio_input.json").string(), "--out", out.string()},
+            Child c({binary().string(), "studio", database_file().string(), "--input",
+                     fixture("studio_input.json").string(), "--out", out.string()},
                     out / "studio.err");
             const auto deadline = Clock::now() + std::chrono::seconds(300);
             while (auto l = c.line(deadline)) {
-                if (auto pos = session_position(*l); pos && l->rfind("studio: session at step", 0) == 0) reported = pos->second, ++changes;
+                if (auto pos = session_position(*l); pos && l->rfind("studio: session at step", 0) == 0)
+                    reported = pos->second, ++changes;
                 if (changes == kill_after) c.kill_now();
             }
             ASSERT_FALSE(c.timed_out) << "trial " << trial << ": the studio hung";
@@ -290,25 +303,33 @@ TEST_F(KillTrials, StudioKilledAtRandomSteps) {
         EXPECT_NO_THROW(session::Session::load(autosave, *index_)) << "trial " << trial;
         const std::string before = io::read_file(autosave);
         // Saved by its "save" button after its last change: nothing unsaved to offer.
-        const bool saved = fs::exists(out / "studio-session.json") && io::read_file(out / "studio-session.json") == before;
+        const bool saved =
+            fs::exists(out / "studio-session.json") && io::read_file(out / "studio-session.json") == before;
         // Opened again: offered, restored with the button.
-        Child again({binary().string(), "studio", database_file().string(), "--input", fixture("studio_restore.json").string(), "--out", out.string()},
+        Child again({binary().string(), "studio", database_file().string(), "--input",
+                     fixture("studio_restore.json").string(), "--out", out.string()},
                     out / "studio-again.err");
         std::string said;
         while (auto l = again.line(Clock::now() + std::chrono::seconds(300))) said += *l + "\n";
         ASSERT_FALSE(again.timed_out) << "trial " << trial;
         const int status = again.wait();
-        EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "trial " << trial << ": the reopened studio failed:\n" << said;
+        EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+            << "trial " << trial << ": the reopened studio failed:\n"
+            << said;
         if (saved) {
-            EXPECT_EQ(said.find("ended unsaved"), std::string::npos) << "trial " << trial << ": a saved session offered again";
+            EXPECT_EQ(said.find("ended unsaved"), std::string::npos)
+                << "trial " << trial << ": a saved session offered again";
             continue;
         }
-        EXPECT_NE(said.find("the last session ended unsaved; its " + std::to_string(kept.size()) + " steps are kept"), std::string::npos)
-            << "trial " << trial << ":\n" << said;
+        EXPECT_NE(said.find("the last session ended unsaved; its " + std::to_string(kept.size()) + " steps are kept"),
+                  std::string::npos)
+            << "trial " << trial << ":\n"
+            << said;
         EXPECT_EQ(io::read_file(out / "studio-session.recovered.json"), before) << "trial " << trial;
         // Restored: the session's last position is the kept session's length.
         EXPECT_NE(said.find("of " + std::to_string(kept.size()) + " (autosave"), std::string::npos)
-            << "trial " << trial << ": the restore did not bring back the " << kept.size() << " steps:\n" << said;
+            << "trial " << trial << ": the restore did not bring back the " << kept.size() << " steps:\n"
+            << said;
         ++restored;
     }
     std::printf("kill trials: %d studio runs killed, %d of them restored with the restore button\n", n, restored);
@@ -321,15 +342,14 @@ TEST_F(KillTrials, KillDuringFinalWritesLeavesThePreviousFile) {
     const fs::path out = scratch() / "final-session";
     {
         Child c(design_command(out), scratch() / "final-session.err");
-        while (c.line(Clock::now() + std::chrono::seconds(300))) {
-        }
+        while (c.line(Clock::now() + std::chrono::seconds(300))) {}
         ASSERT_EQ(c.wait(), 0);
     }
     const std::string session_before = io::read_file(out / "session.json");
     {
-        Child c(design_command(out), scratch() / "final-session-2.err", {"S2D_INJECT_FAULT=kill-in-write:session.json"});
-        while (c.line(Clock::now() + std::chrono::seconds(300))) {
-        }
+        Child c(design_command(out), scratch() / "final-session-2.err",
+                {"S2D_INJECT_FAULT=kill-in-write:session.json"});
+        while (c.line(Clock::now() + std::chrono::seconds(300))) {}
         const int status = c.wait();
         ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the injected kill did not happen";
     }
@@ -339,16 +359,24 @@ TEST_F(KillTrials, KillDuringFinalWritesLeavesThePreviousFile) {
     // `s2d build`'s database: a small generated collection built once, then built again with
     // a kill in the middle of writing the database.
     const fs::path db = scratch() / "final.s2db";
-    const std::vector<std::string> build = {binary().string(), "build", (scratch() / "final-sources").string(), "--views", "2", "--size", "64",
-                                            "--vocab", "8", "--out", db.string()};
+    const std::vector<std::string> build = {binary().string(),
+                                            "build",
+                                            (scratch() / "final-sources").string(),
+                                            "--views",
+                                            "2",
+                                            "--size",
+                                            "64",
+                                            "--vocab",
+                                            "8",
+                                            "--out",
+                                            db.string()};
     {
-        Child g({binary().string(), "generate", "--count", "6", "--out", (scratch() / "final-sources").string()}, scratch() / "generate.err");
-        while (g.line(Clock::now() + std::chrono::seconds(300))) {
-        }
+        Child g({binary().string(), "generate", "--count", "6", "--out", (scratch() / "final-sources").string()},
+                scratch() / "generate.err");
+        while (g.line(Clock::now() + std::chrono::seconds(300))) {}
         ASSERT_EQ(g.wait(), 0) << "s2d generate failed";
         Child c(build, scratch() / "build.err");
-        while (c.line(Clock::now() + std::chrono::seconds(600))) {
-        }
+        while (c.line(Clock::now() + std::chrono::seconds(600))) {}
         ASSERT_EQ(c.wait(), 0) << "s2d build failed";
     }
     const std::string db_before = io::read_file(db);
@@ -356,8 +384,7 @@ TEST_F(KillTrials, KillDuringFinalWritesLeavesThePreviousFile) {
         std::vector<std::string> again = build;
         again.insert(again.end() - 2, {"--vocab-samples", "3000"});  // another database, so the write has new bytes
         Child c(again, scratch() / "build-2.err", {"S2D_INJECT_FAULT=kill-in-write:final.s2db"});
-        while (c.line(Clock::now() + std::chrono::seconds(600))) {
-        }
+        while (c.line(Clock::now() + std::chrono::seconds(600))) {}
         const int status = c.wait();
         ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the injected kill did not happen";
     }

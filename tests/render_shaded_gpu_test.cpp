@@ -22,9 +22,9 @@ namespace {
 class ShadedGpu : public testing::GpuTest {};
 
 struct Agreement {
-    size_t object = 0;     // pixels that are not background in either picture
-    size_t differ = 0;     // pixels more than 2 levels apart in a channel
-    int worst = 0;         // the largest difference
+    size_t object = 0;  // pixels that are not background in either picture
+    size_t differ = 0;  // pixels more than 2 levels apart in a channel
+    int worst = 0;      // the largest difference
 };
 
 Agreement compare(const image::Image8& a, const image::Image8& b) {
@@ -52,7 +52,8 @@ TEST_F(ShadedGpu, AgreesWithTheCpuReferenceOnGeneratedModels) {
     size_t pictures = 0;
     for (size_t m = 0; m < collection.models.size(); m += 3) {
         std::vector<render::ColoredMesh> meshes;
-        for (const database::Part& p : collection.models[m].parts) meshes.push_back({&p.mesh, render::label_color(p.label)});
+        for (const database::Part& p : collection.models[m].parts)
+            meshes.push_back({&p.mesh, render::label_color(p.label)});
         for (int view : {0, 5, 9})
             for (int size : {112, 480}) {
                 image::Image8 cpu = render::render_shaded(meshes, sphere[view], size);
@@ -63,14 +64,14 @@ TEST_F(ShadedGpu, AgreesWithTheCpuReferenceOnGeneratedModels) {
                 // Under 0.5% of the object's pixels, or 3 pixels for an object so thin that it
                 // is nearly all edge (an airliner seen edge-on at 112 px covers 393 pixels).
                 EXPECT_LE(a.differ, std::max<size_t>(3, size_t(0.005 * double(a.object))))
-                    << collection.models[m].name << " view " << view << " size " << size << ": " << a.differ << " of " << a.object
-                    << " pixels differ (worst by " << a.worst << ")";
+                    << collection.models[m].name << " view " << view << " size " << size << ": " << a.differ << " of "
+                    << a.object << " pixels differ (worst by " << a.worst << ")";
                 if (m == 0 && view == 5 && size == 480) {
                     image::write_png(testing::scratch_dir() / "shaded-cpu.png", cpu);
                     image::write_png(testing::scratch_dir() / "shaded-vulkan.png", vk);
                 }
-                std::printf("%s view %d size %d: %.2f%% of %zu pixels differ, worst by %d\n", collection.models[m].name.c_str(), view, size,
-                            100.0 * share, a.object, a.worst);
+                std::printf("%s view %d size %d: %.2f%% of %zu pixels differ, worst by %d\n",
+                            collection.models[m].name.c_str(), view, size, 100.0 * share, a.object, a.worst);
                 ++pictures;
             }
     }
@@ -90,7 +91,8 @@ TEST_F(ShadedGpu, MeshesKeptOnTheDeviceAreReplacedWhenTheyChange) {
     EXPECT_EQ(gpu.render_framed({{&a, {0.9f, 0.4f, 0.3f}}}, view, 96, glm::vec3(0.0f), 1.2f).pixels, first.pixels);
     for (glm::vec3& p : a.positions) p.x += 0.2f;  // the same mesh object, moved
     EXPECT_NE(gpu.render_framed({{&a, {0.9f, 0.4f, 0.3f}}}, view, 96, glm::vec3(0.0f), 1.2f).pixels, first.pixels);
-    EXPECT_NE(gpu.render_framed({{&a, {0.2f, 0.4f, 0.9f}}}, view, 96, glm::vec3(0.0f), 1.2f).pixels, first.pixels);  // recoloured
+    EXPECT_NE(gpu.render_framed({{&a, {0.2f, 0.4f, 0.9f}}}, view, 96, glm::vec3(0.0f), 1.2f).pixels,
+              first.pixels);  // recoloured
 }
 
 // Multisampled (4 samples) against the reference drawn at twice the size and averaged: the two
@@ -107,11 +109,13 @@ TEST_F(ShadedGpu, MultisampledAgreesWithTheSupersampledReference) {
     contours::ViewSphere sphere(12);
     for (size_t m = 0; m < collection.models.size(); m += 2) {
         std::vector<render::ColoredMesh> meshes;
-        for (const database::Part& p : collection.models[m].parts) meshes.push_back({&p.mesh, render::label_color(p.label)});
+        for (const database::Part& p : collection.models[m].parts)
+            meshes.push_back({&p.mesh, render::label_color(p.label)});
         for (int view : {2, 7}) {
             const render::ShadedPicture framing = render::shaded_framing(meshes, sphere[view]);
             const int size = 240;
-            image::Image8 cpu = render::render_shaded_framed_antialiased(meshes, sphere[view], size, framing.centre, framing.radius);
+            image::Image8 cpu =
+                render::render_shaded_framed_antialiased(meshes, sphere[view], size, framing.centre, framing.radius);
             image::Image8 vk = gpu.render(meshes, sphere[view], size);
             image::Image8 jagged = aliased.render(meshes, sphere[view], size);
             size_t object = 0, far_apart = 0, partial = 0;
@@ -119,7 +123,8 @@ TEST_F(ShadedGpu, MultisampledAgreesWithTheSupersampledReference) {
             for (int y = 0; y < size; ++y)
                 for (int x = 0; x < size; ++x) {
                     const uint8_t *p = cpu.at(x, y), *q = vk.at(x, y), *j = jagged.at(x, y);
-                    if (p[0] == 255 && p[1] == 255 && p[2] == 255 && q[0] == 255 && q[1] == 255 && q[2] == 255) continue;
+                    if (p[0] == 255 && p[1] == 255 && p[2] == 255 && q[0] == 255 && q[1] == 255 && q[2] == 255)
+                        continue;
                     ++object;
                     int d = 0;
                     for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(p[c]) - int(q[c])));
@@ -135,8 +140,10 @@ TEST_F(ShadedGpu, MultisampledAgreesWithTheSupersampledReference) {
             EXPECT_LT(mean, 8.0) << collection.models[m].name << " view " << view;
             EXPECT_LT(share, 0.01) << collection.models[m].name << " view " << view;
             EXPECT_GT(partial, size_t(size) / 4) << "the multisampled picture has no blended edge pixels";
-            std::printf("%s view %d: mean difference %.2f levels, %.2f%% of %zu pixels more than 64 apart, %zu edge pixels blended\n",
-                        collection.models[m].name.c_str(), view, mean, 100.0 * share, object, partial);
+            std::printf(
+                "%s view %d: mean difference %.2f levels, %.2f%% of %zu pixels more than 64 apart, %zu edge pixels "
+                "blended\n",
+                collection.models[m].name.c_str(), view, mean, 100.0 * share, object, partial);
             if (m == 0 && view == 2) {
                 image::write_png(testing::scratch_dir() / "shaded-msaa-cpu.png", cpu);
                 image::write_png(testing::scratch_dir() / "shaded-msaa-vulkan.png", vk);
@@ -158,7 +165,8 @@ TEST_F(ShadedGpu, TilesOfOnePassAreThePicturesDrawnAlone) {
     size_t distinct = 0;
     for (const auto& model : collection.models)
         for (const database::Part& p : model.parts) {
-            pictures.push_back(render::shaded_framing({{&p.mesh, render::label_color(p.label)}}, sphere[int(pictures.size() % 12)]));
+            pictures.push_back(
+                render::shaded_framing({{&p.mesh, render::label_color(p.label)}}, sphere[int(pictures.size() % 12)]));
             ++distinct;
         }
     ASSERT_GT(pictures.size(), 8u);
@@ -166,9 +174,11 @@ TEST_F(ShadedGpu, TilesOfOnePassAreThePicturesDrawnAlone) {
     EXPECT_EQ(gpu.meshes().uploads(), distinct);
     ASSERT_EQ(together.size(), pictures.size());
     for (size_t i = 0; i < pictures.size(); ++i) {
-        const image::Image8 alone = gpu.render_framed(pictures[i].meshes, pictures[i].view, 112, pictures[i].centre, pictures[i].radius);
+        const image::Image8 alone =
+            gpu.render_framed(pictures[i].meshes, pictures[i].view, 112, pictures[i].centre, pictures[i].radius);
         size_t differ = 0;
-        for (size_t k = 0; k < alone.pixels.size(); ++k) differ += std::abs(int(alone.pixels[k]) - int(together[i].pixels[k])) > 2;
+        for (size_t k = 0; k < alone.pixels.size(); ++k)
+            differ += std::abs(int(alone.pixels[k]) - int(together[i].pixels[k])) > 2;
         // A tile's offset moves where a vertex lands by a rounding step of the rasteriser's
         // sub-pixel grid, so a few edge samples flip (measured: at most 6 of 37,632 values).
         EXPECT_LE(differ, alone.pixels.size() / 1000) << "picture " << i;
@@ -220,35 +230,40 @@ TEST_F(ShadedGpu, OutlinesAgreeWithTheReference) {
     };
     for (size_t m = 0; m < collection.models.size(); m += 2) {
         std::vector<render::ColoredMesh> meshes;
-        for (const database::Part& p : collection.models[m].parts) meshes.push_back({&p.mesh, render::label_color(p.label)});
+        for (const database::Part& p : collection.models[m].parts)
+            meshes.push_back({&p.mesh, render::label_color(p.label)});
         for (int view : {1, 6}) {
             const int size = 240;
             render::ShadedPicture picture = render::shaded_framing(meshes, sphere[view]);
             const image::Image8 plain = single.paint_one(picture, size);
             picture.outlines = true;
             const image::Image8 vk = single.paint_one(picture, size);
-            const image::Image8 cpu = render::render_shaded_framed(meshes, sphere[view], size, picture.centre, picture.radius, true);
+            const image::Image8 cpu =
+                render::render_shaded_framed(meshes, sphere[view], size, picture.centre, picture.radius, true);
             const Agreement a = compare(cpu, vk);
             EXPECT_LT(double(a.differ) / double(a.object), 0.01) << collection.models[m].name << " view " << view;
             EXPECT_GT(dark(vk), dark(plain) + size_t(size)) << "no outline drawn";  // faces in shadow may be dark too
             const image::Image8 vk_aa = multi.paint_one(picture, size);
-            const image::Image8 cpu_aa =
-                render::render_shaded_framed_antialiased(meshes, sphere[view], size, picture.centre, picture.radius, true);
+            const image::Image8 cpu_aa = render::render_shaded_framed_antialiased(meshes, sphere[view], size,
+                                                                                  picture.centre, picture.radius, true);
             double sum = 0.0;
             size_t object = 0;
             for (int y = 0; y < size; ++y)
                 for (int x = 0; x < size; ++x) {
                     const uint8_t *p = cpu_aa.at(x, y), *q = vk_aa.at(x, y);
-                    if (p[0] == 255 && p[1] == 255 && p[2] == 255 && q[0] == 255 && q[1] == 255 && q[2] == 255) continue;
+                    if (p[0] == 255 && p[1] == 255 && p[2] == 255 && q[0] == 255 && q[1] == 255 && q[2] == 255)
+                        continue;
                     ++object;
                     int d = 0;
                     for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(p[c]) - int(q[c])));
                     sum += d;
                 }
             EXPECT_LT(sum / double(object), 16.0) << collection.models[m].name << " view " << view;
-            std::printf("%s view %d: single-sampled %.2f%% of %zu pixels differ; multisampled mean difference %.2f levels; %zu dark pixels\n",
-                        collection.models[m].name.c_str(), view, 100.0 * double(a.differ) / double(a.object), a.object,
-                        sum / double(object), dark(vk));
+            std::printf(
+                "%s view %d: single-sampled %.2f%% of %zu pixels differ; multisampled mean difference %.2f levels; %zu "
+                "dark pixels\n",
+                collection.models[m].name.c_str(), view, 100.0 * double(a.differ) / double(a.object), a.object,
+                sum / double(object), dark(vk));
             if (m == 0 && view == 1) {
                 image::write_png(testing::scratch_dir() / "outlines-cpu.png", cpu_aa);
                 image::write_png(testing::scratch_dir() / "outlines-vulkan.png", vk_aa);

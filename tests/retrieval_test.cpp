@@ -25,7 +25,8 @@ namespace {
 using retrieval::PartRef;
 
 const database::Database& db() {
-    static database::Database d = testing::small_generated_database(20);  // 6 chairs, 4 tables, ... one or more of every class
+    static database::Database d =
+        testing::small_generated_database(20);  // 6 chairs, 4 tables, ... one or more of every class
     return d;
 }
 
@@ -45,7 +46,8 @@ PartRef find(database::ObjectClass c, const std::string& label, int skip = 0) {
     return {};
 }
 
-retrieval::Query part_query(database::ObjectClass c, const std::string& label, PartRef sketched, int view, std::vector<PartRef> placed) {
+retrieval::Query part_query(database::ObjectClass c, const std::string& label, PartRef sketched, int view,
+                            std::vector<PartRef> placed) {
     retrieval::Query q;
     q.object_class = c;
     q.label = label;
@@ -100,7 +102,8 @@ TEST(Retrieval, DetailTermWithinOneCategory) {
         PartRef candidate{model, uint32_t(m.parts_labelled("wings")[0])};
         PartRef own{model, uint32_t(m.parts_labelled("fuselage")[0])};
         uint32_t id = ix().id_of(candidate), fid = ix().id_of(fuselage), theta = ix().id_of(own);
-        ASSERT_FALSE(ix().detail(theta, 0).empty() || ix().detail(theta, 1).empty()) << m.name << ": a fuselage has detail words";
+        ASSERT_FALSE(ix().detail(theta, 0).empty() || ix().detail(theta, 1).empty())
+            << m.name << ": a fuselage has detail words";
         ++checked;
         double detail = 0.5 * (index::cosine_similarity(ix().detail(fid, 0), ix().detail(theta, 0)) +
                                index::cosine_similarity(ix().detail(fid, 1), ix().detail(theta, 1)));
@@ -143,7 +146,8 @@ TEST(Retrieval, NeutralEmptyContextGivesTheMeanTerms) {
             mixed += with > 0 && without > 0;
             std::vector<retrieval::Candidate> brute = retrieval::retrieve_brute_force(ix(), q);
             ASSERT_EQ(out.size(), brute.size());
-            for (size_t i = 0; i < out.size(); ++i) EXPECT_EQ(out[i].part, brute[i].part) << sketched_label << " rank " << i;
+            for (size_t i = 0; i < out.size(); ++i)
+                EXPECT_EQ(out[i].part, brute[i].part) << sketched_label << " rank " << i;
         }
     EXPECT_GT(mixed, 0);
 }
@@ -170,11 +174,13 @@ TEST(Retrieval, InvertedIndexEqualsBruteForce) {
             retrieval::Query q = back_query(find(database::ObjectClass::Chair, "back", k), view, placed);
             // Both readings of the detail term: within category it compares other labels' parts;
             // the sketch term from the nearest view alone and as the best of the nearest few.
-            for (retrieval::DetailTerm detail : {retrieval::DetailTerm::AsWritten, retrieval::DetailTerm::WithinCategory})
+            for (retrieval::DetailTerm detail :
+                 {retrieval::DetailTerm::AsWritten, retrieval::DetailTerm::WithinCategory})
                 for (int nearby : {1, 3, 6}) {
                     q.scoring.detail = detail;
                     q.nearby_views = nearby;
-                    std::vector<retrieval::Candidate> a = retrieval::retrieve(ix(), q), b = retrieval::retrieve_brute_force(ix(), q);
+                    std::vector<retrieval::Candidate> a = retrieval::retrieve(ix(), q),
+                                                      b = retrieval::retrieve_brute_force(ix(), q);
                     ASSERT_EQ(a.size(), b.size()) << "query " << k << " view " << view;
                     for (size_t i = 0; i < a.size(); ++i) {
                         EXPECT_EQ(a[i].part, b[i].part);
@@ -204,7 +210,9 @@ TEST(Retrieval, NearbyViewsAreByAngleAndTheSketchTermIsTheirBest) {
     for (int nearby : {1, 2, 4}) {
         q.nearby_views = nearby;
         double best = 0.0;
-        for (int i = 0; i < nearby; ++i) best = std::max(best, index::cosine_similarity(q.sketch, ix().sketch(ix().id_of(back), ix().nearby_views(2)[size_t(i)])));
+        for (int i = 0; i < nearby; ++i)
+            best = std::max(best, index::cosine_similarity(
+                                      q.sketch, ix().sketch(ix().id_of(back), ix().nearby_views(2)[size_t(i)])));
         EXPECT_EQ(retrieval::score_candidate(ix(), q, ix().id_of(back)).sketch_term, best);
     }
     q.nearby_views = 0;
@@ -214,7 +222,8 @@ TEST(Retrieval, NearbyViewsAreByAngleAndTheSketchTermIsTheirBest) {
     // More than the database has: all of them.
     q.nearby_views = retrieval::RetrievalIndex::kMaxNearbyViews;
     double best = 0.0;
-    for (int view = 0; view < ix().views(); ++view) best = std::max(best, index::cosine_similarity(q.sketch, ix().sketch(ix().id_of(back), view)));
+    for (int view = 0; view < ix().views(); ++view)
+        best = std::max(best, index::cosine_similarity(q.sketch, ix().sketch(ix().id_of(back), view)));
     EXPECT_EQ(retrieval::score_candidate(ix(), q, ix().id_of(back)).sketch_term, best);
 }
 
@@ -233,7 +242,8 @@ TEST(Retrieval, ATraceOfAPartsDrawingFindsItFromEveryView) {
             canvas.size = session::kCanvasSize;
             evaluation::HumanSketchParams trace;
             trace.level = 0.0f;
-            const features::Sketch sketch = evaluation::human_sketch(db().models[back.model].parts[back.part].mesh, canvas, trace, 7);
+            const features::Sketch sketch =
+                evaluation::human_sketch(db().models[back.model].parts[back.part].mesh, canvas, trace, 7);
             if (sketch.strokes.empty()) continue;
             retrieval::Query q = back_query(back, view, {});
             q.sketch = encoder.encode(sketch);
@@ -281,9 +291,9 @@ TEST(Retrieval, SearchSpaceIsTheFirstSetWithAFullPage) {
     hand.views->params.views = 1;
     const W back_sketch[6] = {{50}, {1, 60}, {2, 61}, {3, 62}, {63}, {1, 64}};
     const std::array<W, 2> back_detail[6] = {{W{117}, W{118}}, {W{100, 110}, W{111}}, {W{112}, W{113}},
-                                             {W{114}, W{101}}, {W{100}, W{119}}, {W{115}, W{116}}};
+                                             {W{114}, W{101}}, {W{100}, W{119}},      {W{115}, W{116}}};
     const std::array<W, 2> seat_style[6] = {{W{200}, W{201}}, {W{200, 210}, W{211}}, {W{212}, W{201}},
-                                            {W{213}, W{214}}, {W{215}, W{216}}, {W{217}, W{218}}};
+                                            {W{213}, W{214}}, {W{215}, W{216}},      {W{217}, W{218}}};
     for (int k = 0; k < 6; ++k) {
         database::Model m;
         m.name = "chair-" + std::to_string(k);
@@ -298,7 +308,8 @@ TEST(Retrieval, SearchSpaceIsTheFirstSetWithAFullPage) {
         back.detail = back_detail[k];
         back.style = {W{uint16_t(230 + k)}, W{uint16_t(240 + k)}};
         seat.sketch = {W{uint16_t(70 + k)}};
-        seat.detail = k == 0 ? std::array<W, 2>{W{100}, W{101}} : std::array<W, 2>{W{uint16_t(120 + k)}, W{uint16_t(130 + k)}};
+        seat.detail =
+            k == 0 ? std::array<W, 2>{W{100}, W{101}} : std::array<W, 2>{W{uint16_t(120 + k)}, W{uint16_t(130 + k)}};
         seat.style = seat_style[k];
         hand.views->words.push_back({back, seat});
     }
@@ -311,9 +322,11 @@ TEST(Retrieval, SearchSpaceIsTheFirstSetWithAFullPage) {
         q.top = top;
         std::set<uint32_t> models;
         for (const retrieval::Candidate& c : retrieval::retrieve(index, q)) models.insert(c.part.model);
-        std::vector<retrieval::Candidate> a = retrieval::retrieve(index, q), b = retrieval::retrieve_brute_force(index, q);
+        std::vector<retrieval::Candidate> a = retrieval::retrieve(index, q),
+                                          b = retrieval::retrieve_brute_force(index, q);
         EXPECT_EQ(a.size(), b.size());
-        for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) EXPECT_EQ(a[i].part, b[i].part) << "top " << top << " rank " << i;
+        for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+            EXPECT_EQ(a[i].part, b[i].part) << "top " << top << " rank " << i;
         return models;
     };
     EXPECT_EQ(space(1), (std::set<uint32_t>{1}));
@@ -471,7 +484,8 @@ TEST(WholeObject, AModelsOwnDrawingFindsItFirstWithinItsGroup) {
         EXPECT_EQ(r[0].model, m) << db().models[m].name;
         EXPECT_NEAR(r[0].score, 1.0, 1e-9);
         for (const auto& x : r)
-            EXPECT_EQ(database::class_group(db().models[x.model].object_class), database::class_group(db().models[m].object_class));
+            EXPECT_EQ(database::class_group(db().models[x.model].object_class),
+                      database::class_group(db().models[m].object_class));
     }
     EXPECT_THROW(whole.rank(database::ObjectClass::Chair, whole.view_histograms(0)[0], 99, 5), std::invalid_argument);
 }
@@ -487,7 +501,8 @@ TEST(WholeObject, HubnessIsTheMeanOfTheBestCosinesAndComesOffTheScore) {
     for (uint32_t m = 0; m < db().models.size(); ++m) {
         std::vector<double> cosines;
         for (uint32_t o = 0; o < db().models.size(); ++o)
-            if (o != m && database::class_group(db().models[o].object_class) == database::class_group(db().models[m].object_class))
+            if (o != m && database::class_group(db().models[o].object_class) ==
+                              database::class_group(db().models[m].object_class))
                 cosines.push_back(index::cosine_similarity(h[m], h[o]));
         std::sort(cosines.rbegin(), cosines.rend());
         cosines.resize(std::min(cosines.size(), size_t(retrieval::WholeObjectIndex::kHubNeighbours)));
@@ -501,7 +516,8 @@ TEST(WholeObject, HubnessIsTheMeanOfTheBestCosinesAndComesOffTheScore) {
     ASSERT_GT(whole.hub_weight, 0.0) << "the default corrects for hubs";
     const std::vector<retrieval::ModelMatch> r = whole.rank(db().models[m].object_class, h[m], view, 100);
     for (size_t i = 0; i < r.size(); ++i) {
-        EXPECT_NEAR(r[i].score, index::cosine_similarity(h[m], h[r[i].model]) - whole.hub_weight * hubs[r[i].model], 1e-12);
+        EXPECT_NEAR(r[i].score, index::cosine_similarity(h[m], h[r[i].model]) - whole.hub_weight * hubs[r[i].model],
+                    1e-12);
         if (i) {
             EXPECT_GE(r[i - 1].score, r[i].score);
         }

@@ -41,15 +41,22 @@ const retrieval::RetrievalIndex& ix() {
 }
 
 std::filesystem::path temp_dir() {
-    std::filesystem::path d = std::filesystem::temp_directory_path() / ("s2d-session-test-" + std::to_string(::getpid()));
+    std::filesystem::path d =
+        std::filesystem::temp_directory_path() / ("s2d-session-test-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
 }
 
 // Everything a state holds, as bytes: equal digests mean equal states.
 std::string digest(const session::SessionState& s) {
-    json j = {{"class", s.has_class ? int(s.object_class) : -1}, {"ref", s.reference_model}, {"az", s.azimuth}, {"el", s.elevation},
-              {"label", s.label}, {"l1", s.lambda1}, {"l2", s.lambda2}, {"top", s.top}};
+    json j = {{"class", s.has_class ? int(s.object_class) : -1},
+              {"ref", s.reference_model},
+              {"az", s.azimuth},
+              {"el", s.elevation},
+              {"label", s.label},
+              {"l1", s.lambda1},
+              {"l2", s.lambda2},
+              {"top", s.top}};
     for (const auto& st : s.sketch.strokes) {
         json pts = json::array();
         for (glm::vec2 p : st.points) pts.push_back({p.x, p.y});
@@ -59,7 +66,8 @@ std::string digest(const session::SessionState& s) {
     for (const auto& p : s.suggestions) j["suggestions"].push_back({p.model, p.part});
     std::string out = j.dump();
     for (const auto& p : s.design.parts) {
-        out += p.label + std::to_string(p.source.model) + ":" + std::to_string(p.source.part) + ":" + std::to_string(p.mirror_of);
+        out += p.label + std::to_string(p.source.model) + ":" + std::to_string(p.source.part) + ":" +
+               std::to_string(p.mirror_of);
         out.append(reinterpret_cast<const char*>(p.mesh.positions.data()), p.mesh.positions.size() * sizeof(glm::vec3));
         out.append(reinterpret_cast<const char*>(p.mesh.faces.data()), p.mesh.faces.size() * sizeof(glm::uvec3));
     }
@@ -166,12 +174,15 @@ TEST(Session, AutosavesAfterEveryChange) {
 // Refused when opened, and refused when run as a design script (one reader of session files),
 // saying `script_why` then (default: `why`; none: a script is not checked, as for the database,
 // which only opening knows).
-void expect_refused(const std::filesystem::path& path, const std::string& why, std::optional<std::string> script_why = std::string()) {
+void expect_refused(const std::filesystem::path& path, const std::string& why,
+                    std::optional<std::string> script_why = std::string()) {
     if (script_why && script_why->empty()) script_why = why;
     for (int script = 0; script <= int(script_why.has_value()); ++script) {
         try {
-            if (script) session::read_script(path);
-            else session::Session::load(path, ix());
+            if (script)
+                session::read_script(path);
+            else
+                session::Session::load(path, ix());
             ADD_FAILURE() << path << " was not refused" << (script ? " as a script" : "");
         } catch (const session::SessionError& e) {
             std::string msg = e.what();
@@ -187,7 +198,8 @@ std::string resigned(json j) {
     const std::string body = j.dump();
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx",
-                  static_cast<unsigned long long>(io::checksum(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(body.data()), body.size()))));
+                  static_cast<unsigned long long>(io::checksum(
+                      std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(body.data()), body.size()))));
     j["checksum"] = hex;
     return j.dump();
 }
@@ -215,7 +227,8 @@ TEST(Session, DamagedFilesAreRefusedAndTheAutosaveOffered) {
     foreign.erase("checksum");
     foreign["checksum"] = "x";
     expect_refused(write("foreign.json", foreign.dump()), "checksum");
-    expect_refused(write("notes.json", "{\"format\": \"something\"}"), "not an s2d session file", "not a design script");
+    expect_refused(write("notes.json", "{\"format\": \"something\"}"), "not an s2d session file",
+                   "not a design script");
     json past = json::parse(text);
     past["cursor"] = past["steps"].size() + 1;
     expect_refused(write("past.json", resigned(past)), "its cursor is past its last step");
@@ -229,7 +242,8 @@ TEST(Session, DamagedFilesAreRefusedAndTheAutosaveOffered) {
     EXPECT_EQ(script.back(), json({{"op", "undo"}}));
     // With an autosave beside it, the refusal offers it.
     write("truncated.json.autosave", text);
-    expect_refused(dir / "truncated.json", "truncated.json.autosave (" + std::to_string(s.steps().size()) + " steps) can be opened instead",
+    expect_refused(dir / "truncated.json",
+                   "truncated.json.autosave (" + std::to_string(s.steps().size()) + " steps) can be opened instead",
                    "not valid JSON");
     EXPECT_NO_THROW(session::Session::load(dir / "truncated.json.autosave", ix()));
 }
@@ -266,7 +280,8 @@ TEST(Session, BadStepsAreRefusedAndChangeNothing) {
     refused({{"op", "view"}, {"azimuth", 0}, {"elevation", 120}}, "within -90..90");
     refused({{"op", "stroke"}, {"points", json::array()}}, "stroke: has no points");
     refused({{"op", "stroke"}, {"points", {{1, 2}, {"a", 3}}}}, "stroke: point 1: must be [x, y]");
-    refused({{"op", "stroke"}, {"points", {{1, 2}, {1e7, 3}}}}, "stroke: point 1: coordinate (10000000.000000, 3.000000) is absurdly far");
+    refused({{"op", "stroke"}, {"points", {{1, 2}, {1e7, 3}}}},
+            "stroke: point 1: coordinate (10000000.000000, 3.000000) is absurdly far");
     refused({{"op", "stroke"}, {"points", {{1, 2}, {4, 3}}}, {"pressure", {0.5}}}, "one value per point");
     refused({{"op", "choose"}, {"rank", 0}}, "there is no candidate 0");
     refused({{"op", "suggestion"}, {"index", 2}}, "there is no suggestion 2");
@@ -336,7 +351,8 @@ TEST(Canvas, AStrokeOverAPartGuessesThatPartsLabel) {
     for (const database::Part& p : db().models[st.reference_model].parts) {
         // A stroke along the inner third of the part's projected box, well inside it.
         const assembly::Rect r = assembly::projected_rect(p.mesh, canvas);
-        const glm::vec2 a = canvas.to_pixel(glm::mix(r.lo, r.hi, glm::vec2(0.45f))), b = canvas.to_pixel(glm::mix(r.lo, r.hi, glm::vec2(0.55f)));
+        const glm::vec2 a = canvas.to_pixel(glm::mix(r.lo, r.hi, glm::vec2(0.45f))),
+                        b = canvas.to_pixel(glm::mix(r.lo, r.hi, glm::vec2(0.55f)));
         const std::string label = session::guess_label(db(), st, {a, b});
         // Parts overlap (a back over its legs); most strokes must land on their own part.
         guessed += label == p.label;
@@ -393,7 +409,8 @@ TEST(Canvas, TheGalleryOffersCandidatesWhileThereAreAnyThenSuggestions) {
     }
     EXPECT_EQ(session::gallery_caption(g, 0).rfind("1  ", 0), 0u);
     const retrieval::PartRef first = g.entries[0].ref;
-    s.apply({{"op", "choose"}, {"rank", 0}, {"part", {{"model", db().models[first.model].name}, {"part", first.part}}}});
+    s.apply(
+        {{"op", "choose"}, {"rank", 0}, {"part", {{"model", db().models[first.model].name}, {"part", first.part}}}});
     g = session::gallery_of(db(), s.state(), 100);
     ASSERT_FALSE(g.candidates);
     ASSERT_EQ(g.entries.size(), s.state().suggestions.size());
@@ -464,8 +481,8 @@ TEST(Rebuild, AcceptanceIsCalibratedWithoutStyles) {
     evaluation::Acceptance styled = evaluation::calibrate_acceptance(db(), p);
     EXPECT_FALSE(styled.calibrated);
     EXPECT_EQ(styled.d2_tolerance, p.d2_tolerance);
-    std::printf("without styles: D2 within %.3f passes %.0f%% of %zu pairs; with styles %.0f%%\n", a.d2_tolerance, 100 * a.pass_fraction,
-                a.pairs, 100 * styled.pass_fraction);
+    std::printf("without styles: D2 within %.3f passes %.0f%% of %zu pairs; with styles %.0f%%\n", a.d2_tolerance,
+                100 * a.pass_fraction, a.pairs, 100 * styled.pass_fraction);
 }
 
 TEST(Rebuild, PairedDifferenceAndItsInterval) {
@@ -521,7 +538,8 @@ TEST(Rebuild, HumanSketchesAreRougherThanTracesAndKeepTheOutline) {
     EXPECT_NEAR(bhi.y, ahi.y, 0.15f * size);
     // The outline of a drawing is a part of its lines, and a closed box's inside is not in it.
     features::LineImage square(40, 40);
-    for (int i = 5; i < 35; ++i) square.at(i, 5) = square.at(i, 34) = square.at(5, i) = square.at(34, i) = square.at(i, 20) = 255;
+    for (int i = 5; i < 35; ++i)
+        square.at(i, 5) = square.at(i, 34) = square.at(5, i) = square.at(34, i) = square.at(i, 20) = 255;
     features::LineImage outline = evaluation::outline_of(square);
     EXPECT_TRUE(outline.at(5, 20) && outline.at(20, 5) && outline.at(34, 30));
     EXPECT_FALSE(outline.at(20, 20)) << "the cross bar is interior";
@@ -559,7 +577,8 @@ TEST(Rebuild, SimulatedUserCountsClicksAndTimesEveryPart) {
     sketching.take_suggestions = false;
     sketching.lambdas = {p.lambdas.back()};
     for (const auto& [c, by_lambda] : evaluation::evaluate_rebuilds(ix(), sketching).runs)
-        for (const evaluation::DesignRun& d : by_lambda.begin()->second) EXPECT_EQ(d.suggested, 0) << database::class_name(c);
+        for (const evaluation::DesignRun& d : by_lambda.begin()->second)
+            EXPECT_EQ(d.suggested, 0) << database::class_name(c);
     std::string clicks = evaluation::clicks_markdown(r, p), times = evaluation::timing_markdown(r, db());
     EXPECT_NE(clicks.find("| chair | 2 |"), std::string::npos) << clicks;
     EXPECT_NE(clicks.find("(95% CI)"), std::string::npos) << clicks;
@@ -599,7 +618,8 @@ TEST(Session, EveryPartOfTheDemosTouchesTheDesignAfterEveryStep) {
     float worst = 0.0f;
     std::string worst_at;
     for (const char* demo : {"chair", "table", "airplane", "vase", "lamp", "bird"}) {
-        const std::filesystem::path file = std::filesystem::path(S2D_SOURCE_DIR) / "ui" / "demos" / ("demo-" + std::string(demo) + ".json");
+        const std::filesystem::path file =
+            std::filesystem::path(S2D_SOURCE_DIR) / "ui" / "demos" / ("demo-" + std::string(demo) + ".json");
         json steps = session::read_script(file);
         session::Session s(ix());
         session::ScriptOptions options;
@@ -616,14 +636,17 @@ TEST(Session, EveryPartOfTheDemosTouchesTheDesignAfterEveryStep) {
             if (d.parts.size() < 2) continue;
             for (size_t i = 0; i < d.parts.size(); ++i) {
                 const float share = assembly::gap_to_design(d, i);
-                std::string at = std::string(demo) + " step " + std::to_string(k + 1) + " (" + steps[k].value("op", "") + "), " +
-                                 d.parts[i].label + " of " + db().models[d.parts[i].source.model].name;
-                EXPECT_LT(share, 0.01f) << at << ": " << 100.0f * share << "% of the diagonal from the nearest other part";
+                std::string at = std::string(demo) + " step " + std::to_string(k + 1) + " (" +
+                                 steps[k].value("op", "") + "), " + d.parts[i].label + " of " +
+                                 db().models[d.parts[i].source.model].name;
+                EXPECT_LT(share, 0.01f) << at << ": " << 100.0f * share
+                                        << "% of the diagonal from the nearest other part";
                 if (share > worst) worst = share, worst_at = at;
             }
         }
     }
-    std::printf("worst gap over the six demos: %.3f%% of the design's diagonal (%s)\n", 100.0 * worst, worst_at.c_str());
+    std::printf("worst gap over the six demos: %.3f%% of the design's diagonal (%s)\n", 100.0 * worst,
+                worst_at.c_str());
 }
 
 }  // namespace
@@ -644,7 +667,8 @@ TEST(Session, ReplaceSwapsAPartInOneStepAndOneUndoBringsItBack) {
     };
     const size_t back = index_of("back");
     ASSERT_LT(back, s.state().design.parts.size());
-    const retrieval::PartRef old_back{s.state().design.parts[back].source.model, s.state().design.parts[back].source.part};
+    const retrieval::PartRef old_back{s.state().design.parts[back].source.model,
+                                      s.state().design.parts[back].source.part};
     s.apply({{"op", "label"}, {"label", "back"}});
     for (const json& st : traced_strokes(s, "back")) s.apply(st);
     size_t rank = 0;
@@ -652,7 +676,8 @@ TEST(Session, ReplaceSwapsAPartInOneStepAndOneUndoBringsItBack) {
     ASSERT_LT(rank, s.state().candidates.size()) << "no other back to replace it with";
     const retrieval::PartRef new_back = s.state().candidates[rank].part;
     const size_t parts = s.state().design.parts.size();
-    apply_undo_redo(s, {{"op", "replace"}, {"index", back}, {"rank", rank}});  // undo restores the state before, exactly
+    apply_undo_redo(s,
+                    {{"op", "replace"}, {"index", back}, {"rank", rank}});  // undo restores the state before, exactly
     const auto& d = s.state().design;
     EXPECT_EQ(d.parts.size(), parts);
     size_t backs = 0;
@@ -691,12 +716,14 @@ TEST(Session, ScriptNumbersThatAreNotWholeAreRefused) {
         session::run_script(s, steps, temp_dir(), options);
         ADD_FAILURE() << "a seed of 2.9e47 was taken";
     } catch (const session::SessionError& e) {
-        EXPECT_NE(std::string(e.what()).find("'seed' must be a non-negative whole number"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("'seed' must be a non-negative whole number"), std::string::npos)
+            << e.what();
     }
     const std::filesystem::path script = temp_dir() / "version.json", saved = temp_dir() / "cursor.json";
     io::write_file_atomically(script, std::string(R"({"format": "s2d-design-script", "version": 1e300, "steps": []})"));
     EXPECT_THROW(session::read_script(script), session::SessionError);
-    io::write_file_atomically(saved, std::string(R"({"format": "s2d-session", "version": 1, "cursor": -1e300, "steps": []})"));
+    io::write_file_atomically(saved,
+                              std::string(R"({"format": "s2d-session", "version": 1, "cursor": -1e300, "steps": []})"));
     EXPECT_THROW(session::read_script(saved), session::SessionError);
 }
 

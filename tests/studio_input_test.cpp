@@ -49,15 +49,28 @@ TEST(StrokeInput, OneBatchMakesTheStrokesThatManyFramesMake) {
 TEST(StrokeInput, PressesOffTheCanvasOrUnderAWindowStartNothingAndPointsAreClamped) {
     CanvasArea canvas{{0.0f, 0.0f}, 100.0f, true};
     StrokeInput in;
-    EXPECT_TRUE(finished(in.feed({{Kind::Press, {150.0f, 10.0f}}, {Kind::Move, {20.0f, 20.0f}}, {Kind::Release, {30.0f, 30.0f}}}, canvas, false)).empty());
+    EXPECT_TRUE(
+        finished(
+            in.feed({{Kind::Press, {150.0f, 10.0f}}, {Kind::Move, {20.0f, 20.0f}}, {Kind::Release, {30.0f, 30.0f}}},
+                    canvas, false))
+            .empty());
     canvas.accepts_press = false;
-    EXPECT_TRUE(finished(in.feed({{Kind::Press, {10.0f, 10.0f}}, {Kind::Move, {20.0f, 20.0f}}, {Kind::Release, {30.0f, 30.0f}}}, canvas, false)).empty());
+    EXPECT_TRUE(
+        finished(in.feed({{Kind::Press, {10.0f, 10.0f}}, {Kind::Move, {20.0f, 20.0f}}, {Kind::Release, {30.0f, 30.0f}}},
+                         canvas, false))
+            .empty());
     canvas.accepts_press = true;
-    auto s = finished(in.feed({{Kind::Press, {90.0f, 10.0f}}, {Kind::Move, {250.0f, 10.0f}}, {Kind::Release, {250.0f, -40.0f}}}, canvas, false));
+    auto s = finished(
+        in.feed({{Kind::Press, {90.0f, 10.0f}}, {Kind::Move, {250.0f, 10.0f}}, {Kind::Release, {250.0f, -40.0f}}},
+                canvas, false));
     ASSERT_EQ(s.size(), 1u);
     EXPECT_EQ(s[0], (std::vector<glm::vec2>{{90.0f, 10.0f}, {99.0f, 10.0f}, {99.0f, 0.0f}}));
     // A press while a stroke is under way (a second button event) does not restart it.
-    auto t = finished(in.feed({{Kind::Press, {10.0f, 10.0f}}, {Kind::Move, {20.0f, 10.0f}}, {Kind::Press, {50.0f, 50.0f}}, {Kind::Release, {30.0f, 10.0f}}}, canvas, false));
+    auto t = finished(in.feed({{Kind::Press, {10.0f, 10.0f}},
+                               {Kind::Move, {20.0f, 10.0f}},
+                               {Kind::Press, {50.0f, 50.0f}},
+                               {Kind::Release, {30.0f, 10.0f}}},
+                              canvas, false));
     ASSERT_EQ(t.size(), 1u);
     EXPECT_EQ(t[0].size(), 3u);
 }
@@ -65,7 +78,8 @@ TEST(StrokeInput, PressesOffTheCanvasOrUnderAWindowStartNothingAndPointsAreClamp
 TEST(StrokeInput, TheEraserErasesWherePressed) {
     const CanvasArea canvas{{10.0f, 10.0f}, 100.0f, true};
     StrokeInput in;
-    std::vector<StrokeAction> a = in.feed({{Kind::Press, {40.0f, 50.0f}}, {Kind::Move, {60.0f, 50.0f}}, {Kind::Release, {60.0f, 50.0f}}}, canvas, true);
+    std::vector<StrokeAction> a = in.feed(
+        {{Kind::Press, {40.0f, 50.0f}}, {Kind::Move, {60.0f, 50.0f}}, {Kind::Release, {60.0f, 50.0f}}}, canvas, true);
     ASSERT_EQ(a.size(), 1u);
     EXPECT_EQ(a[0].kind, StrokeAction::Kind::Erase);
     EXPECT_EQ(a[0].a, glm::vec2(30.0f, 40.0f));

@@ -33,8 +33,10 @@ TEST(RetrievalWorker, AnswersTheNewestStateWhileTheSketchGoesOn) {
     size_t refused = 0, offered = 0;
     auto poll = [&] {
         if (std::optional<RetrievalResult> r = worker.take_result()) {
-            if (s.offer_candidates(r->serial, std::move(r->candidates), r->ms)) ++offered;
-            else if (++refused; s.state().retrieval_pending) worker.request(s.state());
+            if (s.offer_candidates(r->serial, std::move(r->candidates), r->ms))
+                ++offered;
+            else if (++refused; s.state().retrieval_pending)
+                worker.request(s.state());
         }
     };
     // Strokes come faster than retrieval answers: most answers are for states already left.
@@ -51,7 +53,8 @@ TEST(RetrievalWorker, AnswersTheNewestStateWhileTheSketchGoesOn) {
     ASSERT_FALSE(s.state().retrieval_pending) << "no answer for the newest state";
     EXPECT_GE(offered, 1u);
     ASSERT_FALSE(s.state().candidates.empty());
-    while (worker.busy()) std::this_thread::sleep_for(std::chrono::milliseconds(2));  // one caller of the encoder at a time
+    while (worker.busy())
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));  // one caller of the encoder at a time
     const std::vector<retrieval::Candidate> direct = s.compute_candidates(s.state());
     ASSERT_EQ(direct.size(), s.state().candidates.size());
     for (size_t i = 0; i < direct.size(); ++i) {

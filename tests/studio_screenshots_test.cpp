@@ -68,7 +68,8 @@ TEST(StudioScreenshots, EveryStageShowsWhatItShould) {
     EXPECT_EQ(start.width, 1280);
     EXPECT_EQ(start.height, 800);
     EXPECT_EQ(count(start, kCanvas, stroke_blue), 0) << "no strokes before drawing";
-    EXPECT_GT(count(start, kCanvas, [](const uint8_t* p) { return p[0] < 230; }), 300) << "the reference model's shadow";
+    EXPECT_GT(count(start, kCanvas, [](const uint8_t* p) { return p[0] < 230; }), 300)
+        << "the reference model's shadow";
     EXPECT_GT(count(sketched, kCanvas, stroke_blue), 200) << "the sketched seat";
     EXPECT_GT(count(sketched, kGallery, coloured), 2000) << "candidate thumbnails";
     EXPECT_EQ(count(sketched, kDesign, coloured), 0) << "nothing placed yet";

@@ -42,7 +42,8 @@ TEST_F(ViewBuildGpu, EveryStageOnVulkanGivesTheCpuBuildsWords) {
     database::ViewBuildParams p = testing::small_view_params(6, 128, 24, 20000, 5);
     database::ViewBuildReport cpu_report, gpu_report;
     database::ViewData cpu = database::build_view_data(db.models, p, {}, {}, &cpu_report);
-    database::ViewData gpu = database::build_view_data(db.models, p, {}, {}, &gpu_report, {gpu::Backend::Vulkan, &context()});
+    database::ViewData gpu =
+        database::build_view_data(db.models, p, {}, {}, &gpu_report, {gpu::Backend::Vulkan, &context()});
     EXPECT_EQ(gpu_report.backends, "thin vulkan, gabor vulkan, assign vulkan");
     EXPECT_EQ(cpu_report.backends, "thin cpu, gabor cpu, assign cpu");
     Agreement a = compare(cpu, gpu);
@@ -61,7 +62,8 @@ TEST_F(ViewBuildGpu, AutomaticChoosesPerStageAndKeepsTheWords) {
     database::ViewBuildParams p = testing::small_view_params(4, 128, 24, 20000, 5);
     database::ViewBuildReport report;
     database::ViewData cpu = database::build_view_data(db.models, p);
-    database::ViewData chosen = database::build_view_data(db.models, p, {}, {}, &report, {gpu::Backend::Automatic, &context()});
+    database::ViewData chosen =
+        database::build_view_data(db.models, p, {}, {}, &report, {gpu::Backend::Automatic, &context()});
     // Every stage was measured both ways.
     EXPECT_NE(report.backends.find("thin"), std::string::npos);
     EXPECT_NE(report.backends.find("ms/image"), std::string::npos) << report.backends;

@@ -22,18 +22,19 @@ namespace {
 float deg(float d) { return d * kPi / 180.0f; }
 
 struct Fuselage {
-    float L, R;            // length and radius of the cylindrical part
-    float nose, tail;      // shares of the length in the nose and the tail cone
-    float upsweep;         // how far the tail's centre line rises, in radii
-    float canopy;          // a canopy bump's height in radii (0: none)
-    float canopy_at;       // where along the length (0 nose, 1 tail) it peaks
-    bool pod;              // a glider's pod and boom
+    float L, R;        // length and radius of the cylindrical part
+    float nose, tail;  // shares of the length in the nose and the tail cone
+    float upsweep;     // how far the tail's centre line rises, in radii
+    float canopy;      // a canopy bump's height in radii (0: none)
+    float canopy_at;   // where along the length (0 nose, 1 tail) it peaks
+    bool pod;          // a glider's pod and boom
     // Radius at s (0 the nose, 1 the tail) and the centre line's height.
     float radius(float s) const {
         if (pod) {
             if (s < 0.28f) return R * std::sqrt(std::max(0.0f, 1.0f - std::pow(1.0f - s / 0.28f, 2.0f)));
             float u = std::min(1.0f, (s - 0.28f) / 0.3f);
-            return R * (1.0f - 0.78f * (3.0f * u * u - 2.0f * u * u * u)) * (s > 0.97f ? std::sqrt(std::max(0.0f, (1.0f - s) / 0.03f)) * 0.8f + 0.2f : 1.0f);
+            return R * (1.0f - 0.78f * (3.0f * u * u - 2.0f * u * u * u)) *
+                   (s > 0.97f ? std::sqrt(std::max(0.0f, (1.0f - s) / 0.03f)) * 0.8f + 0.2f : 1.0f);
         }
         if (s < nose) return R * std::pow(std::max(0.0f, 1.0f - std::pow(1.0f - s / nose, 2.0f)), 0.5f);
         if (s > 1.0f - tail) {
@@ -72,12 +73,12 @@ Mesh fuselage_mesh(const Fuselage& f) {
 // A lifting surface: airfoil sections from the root station to the tip, chord along -z from
 // the leading edge, thickness along the surface's normal.
 struct Surface {
-    vec3 root_le;      // leading edge at the root
-    float span;        // root to tip along the surface
+    vec3 root_le;                              // leading edge at the root
+    float span;                                // root to tip along the surface
     float root_chord, taper, sweep, dihedral;  // sweep of the leading edge and dihedral, radians
-    float thickness;   // thickness ratio at the root (thinner towards the tip)
-    bool vertical;     // a fin: span along +y, thickness along x
-    float cant = 0.0f; // a fin leaning outward (radians about z)
+    float thickness;                           // thickness ratio at the root (thinner towards the tip)
+    bool vertical;                             // a fin: span along +y, thickness along x
+    float cant = 0.0f;                         // a fin leaning outward (radians about z)
 };
 
 Mesh surface_mesh(const Surface& s) {
@@ -119,18 +120,23 @@ Mesh turbofan(vec3 front, float length, float r) {
     std::vector<vec2> outer;
     for (int i = 0; i <= 10; ++i) {
         float t = float(i) / 10.0f;
-        outer.push_back({r * (0.86f + 0.14f * std::sin(kPi * std::min(1.0f, 0.25f + 0.9f * t)) - 0.18f * t * t), length * t});
+        outer.push_back(
+            {r * (0.86f + 0.14f * std::sin(kPi * std::min(1.0f, 0.25f + 0.9f * t)) - 0.18f * t * t), length * t});
     }
-    Mesh nacelle = stood_between(geometry::make_shell_of_revolution(outer, 0.08f * r, 32), front, front - vec3(0, 0, length));
+    Mesh nacelle =
+        stood_between(geometry::make_shell_of_revolution(outer, 0.08f * r, 32), front, front - vec3(0, 0, length));
     std::vector<vec2> core;
     for (int i = 0; i <= 16; ++i) {
         float t = float(i) / 16.0f;
-        float rr = t < 0.15f ? 0.72f * r * std::sqrt(t / 0.15f) : t < 0.8f ? 0.72f * r * (1.0f - 0.25f * (t - 0.15f) / 0.65f) : 0.54f * r * (1.0f - (t - 0.8f) / 0.2f);
+        float rr = t < 0.15f  ? 0.72f * r * std::sqrt(t / 0.15f)
+                   : t < 0.8f ? 0.72f * r * (1.0f - 0.25f * (t - 0.15f) / 0.65f)
+                              : 0.54f * r * (1.0f - (t - 0.8f) / 0.2f);
         core.push_back({rr, length * 1.1f * t});
     }
     core.front().x = 0.0f;
     core.back().x = 0.0f;
-    Mesh spinner = stood_between(geometry::make_revolution(core, 24), front - vec3(0, 0, 0.1f * length), front - vec3(0, 0, 1.2f * length));
+    Mesh spinner = stood_between(geometry::make_revolution(core, 24), front - vec3(0, 0, 0.1f * length),
+                                 front - vec3(0, 0, 1.2f * length));
     geometry::orient_outward(spinner);
     return joined({nacelle, spinner});
 }
@@ -150,11 +156,12 @@ void airplane(GeneratedModel& g, Dice& d, double coherence) {
     struct Typical {
         const char *fuselage, *wings, *tail, *engines;
     };
-    static const std::map<std::string, Typical> typical = {{"airliner", {"airliner", "swept", "swept", "podded"}},
-                                                           {"turboprop", {"airliner", "straight", "straight", "turboprop"}},
-                                                           {"bizjet", {"bizjet", "swept", "t-tail", "aft"}},
-                                                           {"fighter", {"fighter", "delta", "twin", "none"}},
-                                                           {"glider", {"glider", "glider", "t-tail", "none"}}};
+    static const std::map<std::string, Typical> typical = {
+        {"airliner", {"airliner", "swept", "swept", "podded"}},
+        {"turboprop", {"airliner", "straight", "straight", "turboprop"}},
+        {"bizjet", {"bizjet", "swept", "t-tail", "aft"}},
+        {"fighter", {"fighter", "delta", "twin", "none"}},
+        {"glider", {"glider", "glider", "t-tail", "none"}}};
     const Typical& ty = typical.at(family);
     std::string fus = choose(d, ty.fuselage, {"airliner", "bizjet", "fighter", "glider"}, coherence);
     std::string wing = choose(d, ty.wings, {"swept", "straight", "delta", "glider"}, coherence);
@@ -163,21 +170,36 @@ void airplane(GeneratedModel& g, Dice& d, double coherence) {
     g.style = {{"family", family}, {"fuselage", fus}, {"wings", wing}, {"tail", tail}, {"engines", engines}};
 
     Fuselage f{};
-    if (fus == "airliner") f = {d.uniform(30.0f, 40.0f), d.uniform(1.6f, 2.0f), 0.09f, 0.26f, 0.75f, 0.0f, 0.0f, false};
-    else if (fus == "bizjet") f = {d.uniform(18.0f, 28.0f), d.uniform(1.0f, 1.3f), 0.14f, 0.32f, 0.7f, 0.25f, 0.08f, false};
-    else if (fus == "fighter") f = {d.uniform(14.0f, 19.0f), d.uniform(0.75f, 0.95f), 0.3f, 0.18f, 0.25f, 0.75f, 0.22f, false};
-    else f = {d.uniform(7.0f, 8.5f), d.uniform(0.36f, 0.42f), 0.2f, 0.0f, 0.0f, 0.9f, 0.14f, true};
+    if (fus == "airliner")
+        f = {d.uniform(30.0f, 40.0f), d.uniform(1.6f, 2.0f), 0.09f, 0.26f, 0.75f, 0.0f, 0.0f, false};
+    else if (fus == "bizjet")
+        f = {d.uniform(18.0f, 28.0f), d.uniform(1.0f, 1.3f), 0.14f, 0.32f, 0.7f, 0.25f, 0.08f, false};
+    else if (fus == "fighter")
+        f = {d.uniform(14.0f, 19.0f), d.uniform(0.75f, 0.95f), 0.3f, 0.18f, 0.25f, 0.75f, 0.22f, false};
+    else
+        f = {d.uniform(7.0f, 8.5f), d.uniform(0.36f, 0.42f), 0.2f, 0.0f, 0.0f, 0.9f, 0.14f, true};
     add(g, "fuselage", fuselage_mesh(f), fus);
 
     // Wings: where they sit and their planform.
     const float s_wing = fus == "fighter" ? 0.42f : fus == "glider" ? 0.28f : 0.4f;
     Surface w{};
     w.vertical = false;
-    if (wing == "swept") w = {{0, -0.45f * f.R, 0}, 0.5f * f.L * d.uniform(0.85f, 1.0f), 0.0f, d.uniform(0.24f, 0.32f), deg(d.uniform(26.0f, 33.0f)), deg(d.uniform(4.0f, 7.0f)), 0.13f, false};
-    else if (wing == "straight") w = {{0, 0.72f * f.R, 0}, 0.5f * f.L * d.uniform(0.9f, 1.05f), 0.0f, d.uniform(0.5f, 0.65f), deg(d.uniform(1.0f, 4.0f)), deg(d.uniform(0.0f, 3.0f)), 0.15f, false};
-    else if (wing == "delta") w = {{0, -0.1f * f.R, 0}, 0.5f * f.L * d.uniform(0.55f, 0.7f), 0.0f, d.uniform(0.1f, 0.25f), deg(d.uniform(45.0f, 58.0f)), deg(d.uniform(-2.0f, 0.0f)), 0.06f, false};
-    else w = {{0, 0.45f * f.R, 0}, 0.5f * f.L * d.uniform(2.0f, 2.4f), 0.0f, d.uniform(0.35f, 0.5f), deg(d.uniform(-1.5f, 1.0f)), deg(d.uniform(2.0f, 4.0f)), 0.15f, false};
-    float aspect = wing == "glider" ? d.uniform(18.0f, 24.0f) : wing == "delta" ? d.uniform(2.2f, 3.0f) : wing == "straight" ? d.uniform(10.0f, 12.0f) : d.uniform(8.0f, 10.0f);
+    if (wing == "swept")
+        w = {{0, -0.45f * f.R, 0},         0.5f * f.L * d.uniform(0.85f, 1.0f), 0.0f,  d.uniform(0.24f, 0.32f),
+             deg(d.uniform(26.0f, 33.0f)), deg(d.uniform(4.0f, 7.0f)),          0.13f, false};
+    else if (wing == "straight")
+        w = {{0, 0.72f * f.R, 0},        0.5f * f.L * d.uniform(0.9f, 1.05f), 0.0f,  d.uniform(0.5f, 0.65f),
+             deg(d.uniform(1.0f, 4.0f)), deg(d.uniform(0.0f, 3.0f)),          0.15f, false};
+    else if (wing == "delta")
+        w = {{0, -0.1f * f.R, 0},          0.5f * f.L * d.uniform(0.55f, 0.7f), 0.0f,  d.uniform(0.1f, 0.25f),
+             deg(d.uniform(45.0f, 58.0f)), deg(d.uniform(-2.0f, 0.0f)),         0.06f, false};
+    else
+        w = {{0, 0.45f * f.R, 0},         0.5f * f.L * d.uniform(2.0f, 2.4f), 0.0f,  d.uniform(0.35f, 0.5f),
+             deg(d.uniform(-1.5f, 1.0f)), deg(d.uniform(2.0f, 4.0f)),         0.15f, false};
+    float aspect = wing == "glider"     ? d.uniform(18.0f, 24.0f)
+                   : wing == "delta"    ? d.uniform(2.2f, 3.0f)
+                   : wing == "straight" ? d.uniform(10.0f, 12.0f)
+                                        : d.uniform(8.0f, 10.0f);
     float full_span = 2.0f * w.span;
     w.root_chord = 2.0f * full_span / (aspect * (1.0f + w.taper));  // area = span^2 / aspect
     w.root_le.x = 0.3f * f.R;
@@ -189,7 +211,9 @@ void airplane(GeneratedModel& g, Dice& d, double coherence) {
     // The fin (or twin fins), then the horizontal tail on the fuselage or on the fin's top.
     bool twin = tail == "twin";
     const float s_tail = fus == "glider" ? 0.88f : 0.86f;
-    const float fin_height = fus == "glider" ? 1.3f : fus == "fighter" ? 3.2f * f.R * (twin ? 1.0f : 1.2f) : d.uniform(2.6f, 3.4f) * f.R;
+    const float fin_height = fus == "glider"    ? 1.3f
+                             : fus == "fighter" ? 3.2f * f.R * (twin ? 1.0f : 1.2f)
+                                                : d.uniform(2.6f, 3.4f) * f.R;
     Surface fin{};
     fin.vertical = true;
     fin.root_chord = fus == "glider" ? 1.0f : fus == "fighter" ? 0.22f * f.L : 0.16f * f.L;
@@ -214,7 +238,8 @@ void airplane(GeneratedModel& g, Dice& d, double coherence) {
     stab.thickness = 0.1f;
     stab.taper = d.uniform(0.35f, 0.55f);
     bool on_fin = tail == "t-tail";
-    float stab_span = on_fin ? 0.32f * full_span * (fus == "glider" ? 0.55f : 1.0f) : 0.36f * full_span * (wing == "glider" ? 0.3f : 1.0f);
+    float stab_span = on_fin ? 0.32f * full_span * (fus == "glider" ? 0.55f : 1.0f)
+                             : 0.36f * full_span * (wing == "glider" ? 0.3f : 1.0f);
     stab_span = std::clamp(stab_span, 1.2f * f.R, 0.45f * f.L);
     stab.span = 0.5f * stab_span;
     stab.root_chord = on_fin ? 0.8f * fin.root_chord * fin.taper + 0.2f * fin.root_chord : 0.75f * fin.root_chord;
@@ -240,7 +265,8 @@ void airplane(GeneratedModel& g, Dice& d, double coherence) {
             vec3 le = leading_edge_at(w, along);
             vec3 front = le + vec3(0.0f, -0.06f * chord_at(w, along) - 1.25f * rn, 0.55f * len);
             pods.push_back(turbofan(front, len, rn));
-            pods.push_back(pylon(le + vec3(0.0f, 0.0f, -0.3f * chord_at(w, along)), front + vec3(0.0f, 0.9f * rn, -0.15f * len), 0.6f * len));
+            pods.push_back(pylon(le + vec3(0.0f, 0.0f, -0.3f * chord_at(w, along)),
+                                 front + vec3(0.0f, 0.9f * rn, -0.15f * len), 0.6f * len));
         }
         add_mirrored_pair(g, "engines", joined(pods), engines);
     } else if (engines == "turboprop") {
@@ -251,7 +277,8 @@ void airplane(GeneratedModel& g, Dice& d, double coherence) {
         std::vector<vec2> nac;
         for (int i = 0; i <= 20; ++i) {
             float t = float(i) / 20.0f;
-            nac.push_back({rn * (t < 0.12f ? std::sqrt(t / 0.12f) : 1.0f - 0.75f * std::pow((t - 0.12f) / 0.88f, 2.0f)), (1.3f * c + 0.6f * rn) * t});
+            nac.push_back({rn * (t < 0.12f ? std::sqrt(t / 0.12f) : 1.0f - 0.75f * std::pow((t - 0.12f) / 0.88f, 2.0f)),
+                           (1.3f * c + 0.6f * rn) * t});
         }
         nac.front().x = 0.0f;
         nac.back().x = 0.0f;
@@ -266,10 +293,12 @@ void airplane(GeneratedModel& g, Dice& d, double coherence) {
             float a = 2.0f * kPi * (float(k) + 0.25f) / float(blades);
             vec3 dir(std::cos(a), std::sin(a), 0.0f);
             vec3 hub = nose - vec3(0.0f, 0.0f, 0.25f * rn);
-            parts.push_back(geometry::sweep({hub + 0.3f * rn * dir, hub + 0.5f * prop * dir, hub + prop * dir}, geometry::ellipse_section(0.16f * rn, 0.03f * rn, 10),
-                                            {.scale = [](float t) { return vec2(1.0f + 0.6f * bump(t, 0.35f, 0.3f) - 0.5f * t, 1.0f - 0.5f * t); },
-                                             .twist = [](float t) { return 0.9f - 0.6f * t; }},
-                                            {0, 0, 1}));
+            parts.push_back(geometry::sweep(
+                {hub + 0.3f * rn * dir, hub + 0.5f * prop * dir, hub + prop * dir},
+                geometry::ellipse_section(0.16f * rn, 0.03f * rn, 10),
+                {.scale = [](float t) { return vec2(1.0f + 0.6f * bump(t, 0.35f, 0.3f) - 0.5f * t, 1.0f - 0.5f * t); },
+                 .twist = [](float t) { return 0.9f - 0.6f * t; }},
+                {0, 0, 1}));
         }
         add_mirrored_pair(g, "engines", joined(parts), engines);
     } else if (engines == "aft") {
@@ -277,7 +306,14 @@ void airplane(GeneratedModel& g, Dice& d, double coherence) {
         float s_eng = 0.72f;
         vec3 front(f.radius(s_eng) + 1.05f * rn, f.centre_y(s_eng) + 0.35f * f.R, f.z(s_eng) + 0.5f * len);
         Mesh pod = turbofan(front, len, rn);
-        Surface stub{{0.5f * f.radius(s_eng), front.y, front.z - 0.4f * len}, front.x - 0.5f * f.radius(s_eng) - 0.85f * rn, 0.55f * len, 0.9f, deg(10.0f), 0.0f, 0.1f, false};
+        Surface stub{{0.5f * f.radius(s_eng), front.y, front.z - 0.4f * len},
+                     front.x - 0.5f * f.radius(s_eng) - 0.85f * rn,
+                     0.55f * len,
+                     0.9f,
+                     deg(10.0f),
+                     0.0f,
+                     0.1f,
+                     false};
         add_mirrored_pair(g, "engines", joined({pod, surface_mesh(stub)}), engines);
     }
 }

@@ -17,7 +17,6 @@
 namespace s2d::database::shapes {
 namespace {
 
-
 struct BirdFrame {
     float L;           // body length
     float wx, wy;      // body half width and half height, in body lengths
@@ -60,10 +59,12 @@ Mesh head_mesh(const std::string& v, const BirdFrame& f) {
     Section section = ellipse_section(0.32f * r, 0.3f * r, 12);
     SweepShape taper{.scale = [](float t) { return vec2(1.0f - 0.97f * t); }};
     if (v == "hooked") {
-        path = bezier(base, base + vec3(0, 0.15f * r, 0.6f * r), base + vec3(0, 0.05f * r, 1.1f * r), base + vec3(0, -0.55f * r, 1.05f * r), 16);
+        path = bezier(base, base + vec3(0, 0.15f * r, 0.6f * r), base + vec3(0, 0.05f * r, 1.1f * r),
+                      base + vec3(0, -0.55f * r, 1.05f * r), 16);
         section = ellipse_section(0.3f * r, 0.42f * r, 12);
     } else if (v == "long-bill") {
-        path = bezier(base, base + vec3(0, 0, 0.8f * r), base + vec3(0, -0.05f * r, 1.6f * r), base + vec3(0, -0.3f * r, 2.1f * r), 16);
+        path = bezier(base, base + vec3(0, 0, 0.8f * r), base + vec3(0, -0.05f * r, 1.6f * r),
+                      base + vec3(0, -0.3f * r, 2.1f * r), 16);
         section = ellipse_section(0.22f * r, 0.3f * r, 12);
         taper.scale = [](float t) { return vec2(1.0f - 0.7f * t, 1.0f - 0.6f * t + 0.25f * bump(t, 0.92f, 0.07f)); };
     } else if (v == "flat-bill") {
@@ -77,8 +78,10 @@ Mesh head_mesh(const std::string& v, const BirdFrame& f) {
     // A long neck from inside the body's chest up into the head (waterfowl), or a short one.
     vec3 chest(0.0f, 0.5f * f.wy * f.L, 0.38f * f.L);
     if (glm::distance(chest, f.head) > 1.5f * r) {
-        std::vector<vec3> neck = bezier(chest, chest + vec3(0, 0.3f * (f.head.y - chest.y), 0.2f * f.L), f.head + vec3(0, -0.8f * r, -0.4f * r), f.head, 16);
-        parts.push_back(sweep(neck, ellipse_section(0.6f * r, 0.7f * r, 16), {.scale = [](float t) { return vec2(1.3f - 0.4f * t); }}, {0, 0, 1}));
+        std::vector<vec3> neck = bezier(chest, chest + vec3(0, 0.3f * (f.head.y - chest.y), 0.2f * f.L),
+                                        f.head + vec3(0, -0.8f * r, -0.4f * r), f.head, 16);
+        parts.push_back(sweep(neck, ellipse_section(0.6f * r, 0.7f * r, 16),
+                              {.scale = [](float t) { return vec2(1.3f - 0.4f * t); }}, {0, 0, 1}));
     }
     return joined(parts);
 }
@@ -110,7 +113,7 @@ Mesh wing_mesh(const std::string& v, const BirdFrame& f, Dice& d) {
             c = chord * (1.0f - 0.85f * std::pow(u, 1.4f));
             le_back = 0.55f * chord * std::pow(u, 1.6f);
             y = semi * (0.22f * std::min(u, 0.45f) - 0.2f * std::max(0.0f, u - 0.45f));  // the gull's bent wing
-        } else {  // "pointed"
+        } else {                                                                         // "pointed"
             c = chord * (1.0f - 0.9f * u);
             le_back = 0.9f * chord * u * u;
             y = 0.06f * semi * u;
@@ -120,7 +123,8 @@ Mesh wing_mesh(const std::string& v, const BirdFrame& f, Dice& d) {
         for (vec2 p : foil) {
             float x = p.x / c;
             float camber = 0.06f * c * 4.0f * x * (1.0f - x);
-            ring.push_back({root_x + semi * u - 0.7f * root_x * (1.0f - u) * (i == 0 ? 1.0f : 0.0f), root_y + y + p.y + camber, root_z - le_back - p.x});
+            ring.push_back({root_x + semi * u - 0.7f * root_x * (1.0f - u) * (i == 0 ? 1.0f : 0.0f),
+                            root_y + y + p.y + camber, root_z - le_back - p.x});
         }
         rings.push_back(std::move(ring));
     }
@@ -134,7 +138,8 @@ Mesh wing_mesh(const std::string& v, const BirdFrame& f, Dice& d) {
             vec3 start = tip + vec3(-0.04f * semi, 0.0f, -tip_c * (0.1f + 0.17f * float(k)));
             vec3 dir = glm::normalize(vec3(std::cos(a), 0.03f * float(k), std::sin(a) * 0.9f));
             float len = (0.28f - 0.025f * std::abs(float(k) - 1.5f)) * semi;
-            parts.push_back(sweep({start, start + 0.5f * len * dir, start + len * dir}, ellipse_section(0.06f * chord, 0.012f * chord, 10),
+            parts.push_back(sweep({start, start + 0.5f * len * dir, start + len * dir},
+                                  ellipse_section(0.06f * chord, 0.012f * chord, 10),
                                   {.scale = [](float t) { return vec2(1.0f - 0.6f * t * t, 1.0f); }}, {0, 1, 0}));
         }
     }
@@ -160,11 +165,23 @@ Mesh tail_mesh(const std::string& v, const BirdFrame& f) {
         }
         outline.push_back({0.05f * L, root});
     } else if (v == "notched") {
-        outline = {{-0.05f * L, root}, {-0.11f * L, root - 0.42f * L}, {0.0f, root - 0.34f * L}, {0.11f * L, root - 0.42f * L}, {0.05f * L, root}};
+        outline = {{-0.05f * L, root},
+                   {-0.11f * L, root - 0.42f * L},
+                   {0.0f, root - 0.34f * L},
+                   {0.11f * L, root - 0.42f * L},
+                   {0.05f * L, root}};
     } else if (v == "wedge") {
-        outline = {{-0.06f * L, root}, {-0.12f * L, root - 0.3f * L}, {0.0f, root - 0.36f * L}, {0.12f * L, root - 0.3f * L}, {0.06f * L, root}};
+        outline = {{-0.06f * L, root},
+                   {-0.12f * L, root - 0.3f * L},
+                   {0.0f, root - 0.36f * L},
+                   {0.12f * L, root - 0.3f * L},
+                   {0.06f * L, root}};
     } else {  // "short"
-        outline = {{-0.06f * L, root}, {-0.08f * L, root - 0.16f * L}, {0.0f, root - 0.2f * L}, {0.08f * L, root - 0.16f * L}, {0.06f * L, root}};
+        outline = {{-0.06f * L, root},
+                   {-0.08f * L, root - 0.16f * L},
+                   {0.0f, root - 0.2f * L},
+                   {0.08f * L, root - 0.16f * L},
+                   {0.06f * L, root}};
     }
     // Densified, so the tail bends smoothly when tilted; make_slab takes either winding.
     std::vector<vec3> closed;
@@ -194,7 +211,8 @@ Mesh legs_mesh(const std::string& v, const BirdFrame& f) {
             vec3 tip = ankle + len * dir;
             std::vector<vec3> toe = {ankle, ankle + 0.5f * len * dir + vec3(0, 0.005f * L, 0), tip};
             if (v == "taloned") toe.push_back(tip + vec3(0.0f, -0.03f * L, 0.01f * L * dir.z));
-            parts.push_back(sweep(toe, circle_section(0.6f * r, 8), {.scale = [](float t) { return vec2(1.0f - 0.7f * t); }}));
+            parts.push_back(
+                sweep(toe, circle_section(0.6f * r, 8), {.scale = [](float t) { return vec2(1.0f - 0.7f * t); }}));
         }
         if (v == "webbed") {
             Section web;
@@ -218,10 +236,11 @@ void bird(GeneratedModel& g, Dice& d, double coherence) {
     struct Typical {
         const char *body, *head, *wings, *tail, *legs;
     };
-    static const std::map<std::string, Typical> typical = {{"songbird", {"plump", "short-beak", "rounded", "notched", "perching"}},
-                                                           {"raptor", {"stout", "hooked", "broad-fingered", "fan", "taloned"}},
-                                                           {"seabird", {"slender", "long-bill", "long-pointed", "wedge", "webbed"}},
-                                                           {"waterfowl", {"boat", "flat-bill", "pointed", "short", "webbed"}}};
+    static const std::map<std::string, Typical> typical = {
+        {"songbird", {"plump", "short-beak", "rounded", "notched", "perching"}},
+        {"raptor", {"stout", "hooked", "broad-fingered", "fan", "taloned"}},
+        {"seabird", {"slender", "long-bill", "long-pointed", "wedge", "webbed"}},
+        {"waterfowl", {"boat", "flat-bill", "pointed", "short", "webbed"}}};
     const Typical& ty = typical.at(family);
     std::string body = choose(d, ty.body, {"plump", "stout", "slender", "boat"}, coherence);
     std::string head = choose(d, ty.head, {"short-beak", "hooked", "long-bill", "flat-bill"}, coherence);
@@ -232,13 +251,17 @@ void bird(GeneratedModel& g, Dice& d, double coherence) {
     g.style = {{"family", family}, {"body", body}, {"head", head}, {"wings", wings}, {"tail", tail}, {"legs", legs}};
 
     BirdFrame f{};
-    f.L = family == "songbird" ? d.uniform(0.13f, 0.17f) : family == "waterfowl" ? d.uniform(0.5f, 0.95f) : d.uniform(0.45f, 0.65f);
-    static const std::map<std::string, vec2> girth = {{"plump", {0.21f, 0.22f}}, {"stout", {0.17f, 0.18f}}, {"slender", {0.13f, 0.14f}}, {"boat", {0.18f, 0.14f}}};
+    f.L = family == "songbird"    ? d.uniform(0.13f, 0.17f)
+          : family == "waterfowl" ? d.uniform(0.5f, 0.95f)
+                                  : d.uniform(0.45f, 0.65f);
+    static const std::map<std::string, vec2> girth = {
+        {"plump", {0.21f, 0.22f}}, {"stout", {0.17f, 0.18f}}, {"slender", {0.13f, 0.14f}}, {"boat", {0.18f, 0.14f}}};
     f.wx = girth.at(body).x;
     f.wy = girth.at(body).y;
     f.head_r = (family == "songbird" ? 0.14f : family == "raptor" ? 0.12f : 0.09f) * f.L;
     bool long_neck = head == "flat-bill";
-    f.head = long_neck ? vec3(0.0f, 0.42f * f.L, 0.62f * f.L) : vec3(0.0f, 0.6f * f.wy * f.L, 0.5f * f.L + 0.35f * f.head_r);
+    f.head =
+        long_neck ? vec3(0.0f, 0.42f * f.L, 0.62f * f.L) : vec3(0.0f, 0.6f * f.wy * f.L, 0.5f * f.L + 0.35f * f.head_r);
     f.belly = -f.wy * f.L;
     // Birds are drawn at any point of the wing beat, gliding birds mostly level or raised.
     f.wing_raise = family == "raptor" ? d.uniform(0.0f, 0.35f) : d.uniform(-0.25f, 0.5f);

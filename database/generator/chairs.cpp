@@ -19,7 +19,6 @@
 namespace s2d::database::shapes {
 namespace {
 
-
 struct ChairFrame {
     float w, dp;     // seat width (x) and depth (z)
     float h, t;      // seat bottom height and thickness
@@ -37,7 +36,10 @@ struct ChairFrame {
 };
 
 // Radius profiles of turnings, t = 0 at the foot.
-float windsor_leg(float t) { return 0.62f + 0.38f * t + 0.35f * bump(t, 0.62f, 0.12f) - 0.18f * bump(t, 0.42f, 0.04f) + 0.2f * bump(t, 0.4f, 0.03f); }
+float windsor_leg(float t) {
+    return 0.62f + 0.38f * t + 0.35f * bump(t, 0.62f, 0.12f) - 0.18f * bump(t, 0.42f, 0.04f) +
+           0.2f * bump(t, 0.4f, 0.03f);
+}
 float ladder_post(float t) { return 0.85f + 0.15f * bump(t, 0.97f, 0.04f) - 0.1f * bump(t, 0.93f, 0.015f); }
 float spindle(float t) { return 0.7f + 0.3f * bump(t, 0.3f, 0.25f); }
 float rung(float t) { return 0.75f + 0.25f * bump(t, 0.5f, 0.3f); }
@@ -50,13 +52,17 @@ Mesh seat_mesh(const std::string& v, const ChairFrame& f) {
         displace(m, [&](vec3 p) {
             if (p.y < f.h + 0.6f * f.t) return vec3(0.0f);
             float s = 0.22f * f.w;
-            float hollow = std::exp(-((p.x - 0.2f * f.w) * (p.x - 0.2f * f.w) + (p.z + 0.05f * f.dp) * (p.z + 0.05f * f.dp)) / (s * s)) +
-                           std::exp(-((p.x + 0.2f * f.w) * (p.x + 0.2f * f.w) + (p.z + 0.05f * f.dp) * (p.z + 0.05f * f.dp)) / (s * s));
+            float hollow =
+                std::exp(-((p.x - 0.2f * f.w) * (p.x - 0.2f * f.w) + (p.z + 0.05f * f.dp) * (p.z + 0.05f * f.dp)) /
+                         (s * s)) +
+                std::exp(-((p.x + 0.2f * f.w) * (p.x + 0.2f * f.w) + (p.z + 0.05f * f.dp) * (p.z + 0.05f * f.dp)) /
+                         (s * s));
             return vec3(0.0f, -0.45f * f.t * hollow, 0.0f);
         });
         return m;
     }
-    if (v == "rush") return make_rounded_box({-0.5f * f.w, f.h, -0.5f * f.dp}, {0.5f * f.w, f.top, 0.5f * f.dp}, 0.4f * f.t, 3);
+    if (v == "rush")
+        return make_rounded_box({-0.5f * f.w, f.h, -0.5f * f.dp}, {0.5f * f.w, f.top, 0.5f * f.dp}, 0.4f * f.t, 3);
     if (v == "padded" || v == "upholstered") {
         float e = v == "padded" ? 3.0f : 4.5f;
         Mesh m = make_slab(superellipse_section(0.5f * f.w, 0.5f * f.dp, e, 56), f.h, f.top, 0.45f * f.t, 4, 6);
@@ -105,15 +111,19 @@ Mesh back_mesh(const std::string& v, const ChairFrame& f, Dice& d) {
         int n = 5 + 2 * d.pick(3);
         for (int i = 1; i <= n; ++i) {
             float x = half * (-1.0f + 2.0f * float(i) / float(n + 1));
-            float y = base + (f.bh + 0.4f * f.t) * std::pow(std::sqrt(std::max(0.0f, 1.0f - (x / half) * (x / half))), 0.7f);
+            float y =
+                base + (f.bh + 0.4f * f.t) * std::pow(std::sqrt(std::max(0.0f, 1.0f - (x / half) * (x / half))), 0.7f);
             vec3 zc(0.0f, 0.0f, -0.06f * (1.0f - (x / half) * (x / half)));
-            parts.push_back(turned_between(f.lean(vec3(x, base, z) + zc), f.lean(vec3(x, y, z) + zc), 0.009f, spindle, 12, 10));
+            parts.push_back(
+                turned_between(f.lean(vec3(x, base, z) + zc), f.lean(vec3(x, y, z) + zc), 0.009f, spindle, 12, 10));
         }
         return joined(parts);
     }
     if (v == "ladder") {
         std::vector<Mesh> parts;
-        for (float x : {-half, half}) parts.push_back(turned_between(f.lean({x, base, z}), f.lean({x, f.top + f.bh, z}), 0.018f, ladder_post, 24, 14));
+        for (float x : {-half, half})
+            parts.push_back(
+                turned_between(f.lean({x, base, z}), f.lean({x, f.top + f.bh, z}), 0.018f, ladder_post, 24, 14));
         int n = 3 + d.pick(3);
         for (int i = 0; i < n; ++i) {
             float y = f.top + f.bh * (0.35f + 0.6f * float(i) / float(n - 1));
@@ -128,12 +138,15 @@ Mesh back_mesh(const std::string& v, const ChairFrame& f, Dice& d) {
     }
     if (v == "splat") {
         std::vector<Mesh> parts;
-        for (float x : {-half, half}) parts.push_back(square_rod(f.lean({x, base, z}), f.lean({x, f.top + f.bh, z}), 0.016f, 0.018f, 0.005f, 0.85f));
+        for (float x : {-half, half})
+            parts.push_back(
+                square_rod(f.lean({x, base, z}), f.lean({x, f.top + f.bh, z}), 0.016f, 0.018f, 0.005f, 0.85f));
         // A crest rail bowed back, and a shaped splat from the seat up into it.
         std::vector<vec3> crest;
         for (int k = 0; k <= 20; ++k) {
             float x = (half + 0.015f) * (-1.0f + 2.0f * float(k) / 20.0f);
-            crest.push_back(f.lean({x, f.top + f.bh - 0.03f + 0.02f * (1.0f - (x / half) * (x / half)), z - 0.03f * (1.0f - (x / half) * (x / half))}));
+            crest.push_back(f.lean({x, f.top + f.bh - 0.03f + 0.02f * (1.0f - (x / half) * (x / half)),
+                                    z - 0.03f * (1.0f - (x / half) * (x / half))}));
         }
         parts.push_back(sweep(crest, rounded_rect_section(0.012f, 0.035f, 0.01f, 3), {}, {0, 0, 1}));
         std::vector<vec2> outline;  // a vase-shaped splat: narrow waist low, wide shoulders
@@ -147,7 +160,9 @@ Mesh back_mesh(const std::string& v, const ChairFrame& f, Dice& d) {
         for (auto it = outline.rbegin(); it != outline.rend(); ++it) splat.push_back({-it->x, it->y});
         // Built lying in xz (z standing for height), then stood up at the back and bent.
         Mesh panel = make_slab(splat, -0.01f, 0.01f, 0.004f, 2, 3);
-        displace(panel, [&](vec3 p) { return f.lean({p.x, p.z, z + p.y - 0.03f * (1.0f - (p.x / half) * (p.x / half))}) - p; });
+        displace(panel, [&](vec3 p) {
+            return f.lean({p.x, p.z, z + p.y - 0.03f * (1.0f - (p.x / half) * (p.x / half))}) - p;
+        });
         parts.push_back(panel);
         return joined(parts);
     }
@@ -166,14 +181,21 @@ Mesh back_mesh(const std::string& v, const ChairFrame& f, Dice& d) {
         });
         if (club) return panel;
         // The office back's spine from under the seat's rear up to the cushion.
-        Mesh spine = square_rod({0.0f, f.h + 0.01f, f.rear + 0.02f}, f.lean({0.0f, y0 + 0.1f, f.rear + 0.02f}), 0.035f, 0.012f, 0.008f);
+        Mesh spine = square_rod({0.0f, f.h + 0.01f, f.rear + 0.02f}, f.lean({0.0f, y0 + 0.1f, f.rear + 0.02f}), 0.035f,
+                                0.012f, 0.008f);
         return joined({panel, spine});
     }
     // "tube": an inverted U of bent tube from the seat's rear, a sling panel across its top.
-    std::vector<vec3> u = filleted({f.lean({-half, base, z}), f.lean({-half, f.top + f.bh, z}), f.lean({half, f.top + f.bh, z}), f.lean({half, base, z})}, 0.08f, 8);
+    std::vector<vec3> u = filleted({f.lean({-half, base, z}), f.lean({-half, f.top + f.bh, z}),
+                                    f.lean({half, f.top + f.bh, z}), f.lean({half, base, z})},
+                                   0.08f, 8);
     Mesh frame = tube(resample_by_length(u, 48), 0.012f, 12);
     Mesh sling = make_slab(rounded_rect_section(half, 0.4f * f.bh * 0.5f, 0.03f, 4), -0.006f, 0.006f, 0.003f, 1, 3);
-    displace(sling, [&](vec3 p) { return f.lean({p.x, f.top + 0.72f * f.bh + p.z, z - 0.015f + p.y - 0.02f * (1.0f - (p.x / half) * (p.x / half))}) - p; });
+    displace(sling, [&](vec3 p) {
+        return f.lean(
+                   {p.x, f.top + 0.72f * f.bh + p.z, z - 0.015f + p.y - 0.02f * (1.0f - (p.x / half) * (p.x / half))}) -
+               p;
+    });
     return joined({frame, sling});
 }
 
@@ -200,14 +222,16 @@ Mesh legs_mesh(const std::string& v, const ChairFrame& f, Dice& d) {
             feet.push_back(foot);
         }
         std::vector<Mesh> parts;
-        for (int i = 0; i < n; ++i) parts.push_back(turned_between(feet[size_t(i)], tops[size_t(i)], 0.021f, windsor_leg, 32, 14));
+        for (int i = 0; i < n; ++i)
+            parts.push_back(turned_between(feet[size_t(i)], tops[size_t(i)], 0.021f, windsor_leg, 32, 14));
         auto at = [&](int i, float t) { return glm::mix(feet[size_t(i)], tops[size_t(i)], t); };
         if (stool) {
             std::vector<vec3> ring;
             for (int k = 0; k < n; ++k) ring.push_back(at(k, 0.3f));
             ring.push_back(ring.front());
             // A ring of n straight rungs through the legs at 30% height.
-            for (int k = 0; k < n; ++k) parts.push_back(turned_between(ring[size_t(k)], ring[size_t(k + 1)], 0.012f, rung, 12, 10));
+            for (int k = 0; k < n; ++k)
+                parts.push_back(turned_between(ring[size_t(k)], ring[size_t(k + 1)], 0.012f, rung, 12, 10));
         } else {
             // The H-stretcher: side rungs front to back, a middle rung between them.
             vec3 left = 0.5f * (at(0, 0.35f) + at(2, 0.35f)), right = 0.5f * (at(1, 0.35f) + at(3, 0.35f));
@@ -224,7 +248,8 @@ Mesh legs_mesh(const std::string& v, const ChairFrame& f, Dice& d) {
         for (vec3 p : c) {
             vec3 foot = p + vec3(0.0f, 0.0f, p.z < 0.0f && !turned ? -0.025f : 0.0f);  // rear legs raked back
             vec3 top(p.x, f.h + 0.005f, p.z);
-            parts.push_back(turned ? turned_between(foot, top, 0.02f, ladder_post, 24, 14) : square_rod(foot, top, 0.014f, 0.014f, 0.004f, 1.45f));
+            parts.push_back(turned ? turned_between(foot, top, 0.02f, ladder_post, 24, 14)
+                                   : square_rod(foot, top, 0.014f, 0.014f, 0.004f, 1.45f));
         }
         if (turned) {
             // Rungs on all four sides, two at the front.
@@ -239,10 +264,13 @@ Mesh legs_mesh(const std::string& v, const ChairFrame& f, Dice& d) {
             float ya = f.h - 0.045f;
             parts.push_back(make_rounded_box({-ix, ya, iz - 0.01f}, {ix, f.h + 0.004f, iz + 0.01f}, 0.004f, 1));
             parts.push_back(make_rounded_box({-ix, ya, -iz - 0.01f}, {ix, f.h + 0.004f, -iz + 0.01f}, 0.004f, 1));
-            for (float x : {-ix, ix}) parts.push_back(make_rounded_box({x - 0.01f, ya, -iz}, {x + 0.01f, f.h + 0.004f, iz}, 0.004f, 1));
+            for (float x : {-ix, ix})
+                parts.push_back(make_rounded_box({x - 0.01f, ya, -iz}, {x + 0.01f, f.h + 0.004f, iz}, 0.004f, 1));
             if (d.chance(0.6)) {
                 float ys = 0.16f;
-                for (float x : {-ix, ix}) parts.push_back(square_rod({x, ys, -iz - 0.012f}, {x, ys, iz}, 0.009f, 0.012f, 0.003f, 1.0f, {1, 0, 0}));
+                for (float x : {-ix, ix})
+                    parts.push_back(
+                        square_rod({x, ys, -iz - 0.012f}, {x, ys, iz}, 0.009f, 0.012f, 0.003f, 1.0f, {1, 0, 0}));
                 parts.push_back(square_rod({-ix, ys, 0.0f}, {ix, ys, 0.0f}, 0.009f, 0.012f, 0.003f, 1.0f, {0, 0, 1}));
             }
         }
@@ -252,22 +280,29 @@ Mesh legs_mesh(const std::string& v, const ChairFrame& f, Dice& d) {
         std::vector<Mesh> parts;
         const float hub = 0.1f, reach = 0.33f;
         // Gas column with its shroud, the tilt mechanism under the seat.
-        parts.push_back(turned_between({0, hub - 0.02f, 0}, {0, f.h - 0.05f, 0}, 0.028f, [](float t) { return t < 0.55f ? 1.25f : 0.8f; }, 24, 20));
+        parts.push_back(turned_between(
+            {0, hub - 0.02f, 0}, {0, f.h - 0.05f, 0}, 0.028f, [](float t) { return t < 0.55f ? 1.25f : 0.8f; }, 24,
+            20));
         parts.push_back(make_rounded_box({-0.11f, f.h - 0.055f, -0.12f}, {0.11f, f.h + 0.005f, 0.1f}, 0.012f, 2));
-        parts.push_back(turned_between({0, hub - 0.04f, 0}, {0, hub + 0.04f, 0}, 0.05f, [](float t) { return 1.0f - 0.3f * t; }, 6, 20));
+        parts.push_back(turned_between(
+            {0, hub - 0.04f, 0}, {0, hub + 0.04f, 0}, 0.05f, [](float t) { return 1.0f - 0.3f * t; }, 6, 20));
         for (int i = 0; i < 5; ++i) {
             float a = 2.0f * kPi * float(i) / 5.0f;
             vec3 dir(std::sin(a), 0.0f, std::cos(a));
             vec3 tip = dir * reach + vec3(0, 0.055f, 0);
             // Each arm tapers and dips to its caster.
-            std::vector<vec3> arm = bezier(vec3(0, hub, 0), dir * (0.4f * reach) + vec3(0, hub, 0), dir * (0.8f * reach) + vec3(0, 0.07f, 0), tip, 12);
-            parts.push_back(sweep(arm, rounded_rect_section(0.022f, 0.018f, 0.008f, 3), {.scale = [](float t) { return vec2(1.0f - 0.35f * t); }}, {0, 1, 0}));
+            std::vector<vec3> arm = bezier(vec3(0, hub, 0), dir * (0.4f * reach) + vec3(0, hub, 0),
+                                           dir * (0.8f * reach) + vec3(0, 0.07f, 0), tip, 12);
+            parts.push_back(sweep(arm, rounded_rect_section(0.022f, 0.018f, 0.008f, 3),
+                                  {.scale = [](float t) { return vec2(1.0f - 0.35f * t); }}, {0, 1, 0}));
             // The caster: a stem down from the arm's tip and a wheel on an axle across the arm.
-            parts.push_back(turned_between(tip - vec3(0, 0.03f, 0), tip + vec3(0, 0.005f, 0), 0.011f, [](float) { return 1.0f; }, 2, 10));
+            parts.push_back(turned_between(
+                tip - vec3(0, 0.03f, 0), tip + vec3(0, 0.005f, 0), 0.011f, [](float) { return 1.0f; }, 2, 10));
             vec3 side = glm::normalize(glm::cross(dir, vec3(0, 1, 0)));
             vec3 axle = tip - vec3(0.0f, 0.03f, 0.0f) - 0.015f * dir;
-            parts.push_back(turned_between(axle - 0.013f * side, axle + 0.013f * side, 0.025f,
-                                           [](float t) { return 1.0f - 0.35f * std::pow(2.0f * t - 1.0f, 4.0f); }, 8, 18));
+            parts.push_back(turned_between(
+                axle - 0.013f * side, axle + 0.013f * side, 0.025f,
+                [](float t) { return 1.0f - 0.35f * std::pow(2.0f * t - 1.0f, 4.0f); }, 8, 18));
         }
         return joined(parts);
     }
@@ -275,16 +310,24 @@ Mesh legs_mesh(const std::string& v, const ChairFrame& f, Dice& d) {
         // One tube: seat rail left from the rear to the front, down to the floor, the runner back,
         // across the rear, and the same on the right.
         float x = 0.5f * f.w - 0.02f, y = f.h - 0.012f, zf = 0.5f * f.dp - 0.02f, zr = -0.5f * f.dp + 0.03f;
-        std::vector<vec3> corners = {{-x, y, zr}, {-x, y, zf}, {-x, 0.012f, zf + 0.04f}, {-x, 0.012f, zr - 0.06f},
-                                     {x, 0.012f, zr - 0.06f}, {x, 0.012f, zf + 0.04f}, {x, y, zf}, {x, y, zr}};
+        std::vector<vec3> corners = {{-x, y, zr},
+                                     {-x, y, zf},
+                                     {-x, 0.012f, zf + 0.04f},
+                                     {-x, 0.012f, zr - 0.06f},
+                                     {x, 0.012f, zr - 0.06f},
+                                     {x, 0.012f, zf + 0.04f},
+                                     {x, y, zf},
+                                     {x, y, zr}};
         return tube(resample_by_length(filleted(corners, 0.09f, 8), 90), 0.0125f, 14);
     }
     if (v == "bun") {
         std::vector<Mesh> parts;
         for (float sx : {-1.0f, 1.0f})
             for (float sz : {-1.0f, 1.0f})
-                parts.push_back(turned_between({sx * (0.5f * f.w - 0.06f), 0.0f, sz * (0.5f * f.dp - 0.06f)}, {sx * (0.5f * f.w - 0.06f), f.h + 0.005f, sz * (0.5f * f.dp - 0.06f)},
-                                               0.035f, [](float t) { return 0.7f + 0.3f * std::sin(kPi * std::min(1.0f, 0.2f + t)); }, 10, 14));
+                parts.push_back(turned_between(
+                    {sx * (0.5f * f.w - 0.06f), 0.0f, sz * (0.5f * f.dp - 0.06f)},
+                    {sx * (0.5f * f.w - 0.06f), f.h + 0.005f, sz * (0.5f * f.dp - 0.06f)}, 0.035f,
+                    [](float t) { return 0.7f + 0.3f * std::sin(kPi * std::min(1.0f, 0.2f + t)); }, 10, 14));
         return joined(parts);
     }
     return legs_mesh("tapered", f, d);
@@ -296,37 +339,46 @@ Mesh armrest_mesh(const std::string& v, const ChairFrame& f) {
     const float zf = 0.5f * f.dp - 0.04f, x = f.half_width(zf - 0.03f, 0.03f), ya = f.top + 0.22f;
     const float zr = -f.b + 0.045f - f.tilt * (ya - f.top) + 0.01f;
     if (v == "upholstered") {
-        Mesh m = make_rounded_box({0.5f * f.w - 0.01f, f.h, f.rear + 0.02f}, {0.5f * f.w + 0.13f, ya, 0.5f * f.dp}, 0.05f, 4);
+        Mesh m = make_rounded_box({0.5f * f.w - 0.01f, f.h, f.rear + 0.02f}, {0.5f * f.w + 0.13f, ya, 0.5f * f.dp},
+                                  0.05f, 4);
         // A rolled top, higher at the front.
         displace(m, [&](vec3 p) { return vec3(0.0f, p.y > ya - 0.06f ? 0.02f * (p.z - f.rear) / f.dp : 0.0f, 0.0f); });
         return m;
     }
     if (v == "office-t") {
-        Mesh post = square_rod({x + 0.035f, f.h - 0.01f, -0.02f}, {x + 0.035f, ya, -0.02f}, 0.012f, 0.03f, 0.008f, 1.0f, {0, 0, 1});
+        Mesh post = square_rod({x + 0.035f, f.h - 0.01f, -0.02f}, {x + 0.035f, ya, -0.02f}, 0.012f, 0.03f, 0.008f, 1.0f,
+                               {0, 0, 1});
         Mesh bracket = make_rounded_box({x - 0.08f, f.h - 0.022f, -0.06f}, {x + 0.05f, f.h + 0.002f, 0.02f}, 0.006f, 1);
         Mesh pad = make_rounded_box({x + 0.005f, ya - 0.005f, -0.15f}, {x + 0.065f, ya + 0.03f, 0.12f}, 0.014f, 3);
         return joined({post, bracket, pad});
     }
     if (v == "tube") {
-        std::vector<vec3> loop = filleted({{x + 0.01f, ya, zr - 0.01f}, {x + 0.01f, ya, zf}, {x + 0.01f, f.h - 0.012f, zf - 0.06f}}, 0.08f, 8);
+        std::vector<vec3> loop = filleted(
+            {{x + 0.01f, ya, zr - 0.01f}, {x + 0.01f, ya, zf}, {x + 0.01f, f.h - 0.012f, zf - 0.06f}}, 0.08f, 8);
         Mesh arm = tube(resample_by_length(loop, 36), 0.011f, 12);
-        Mesh pad = make_rounded_box({x - 0.008f, ya + 0.006f, zr + 0.06f}, {x + 0.028f, ya + 0.022f, zf - 0.05f}, 0.007f, 2);
+        Mesh pad =
+            make_rounded_box({x - 0.008f, ya + 0.006f, zr + 0.06f}, {x + 0.028f, ya + 0.022f, zf - 0.05f}, 0.007f, 2);
         return joined({arm, pad});
     }
     // "windsor" or "dining": a flat arm from the back forward, on a turned support at the front
     // (a square one for the dining chair), with a swept curl at its front end.
     bool turned = v == "windsor";
-    std::vector<vec3> arm = catmull_rom(std::vector<vec3>{{x - 0.01f, ya, zr}, {x + 0.02f, ya + 0.005f, 0.0f}, {x + 0.035f, ya - 0.01f, zf + 0.02f}}, 20);
-    Mesh rail = sweep(arm, rounded_rect_section(0.026f, 0.01f, 0.006f, 3), {.scale = [](float t) { return vec2(1.0f + 0.3f * bump(t, 1.0f, 0.25f), 1.0f); }}, {1, 0, 0});
+    std::vector<vec3> arm = catmull_rom(
+        std::vector<vec3>{{x - 0.01f, ya, zr}, {x + 0.02f, ya + 0.005f, 0.0f}, {x + 0.035f, ya - 0.01f, zf + 0.02f}},
+        20);
+    Mesh rail = sweep(arm, rounded_rect_section(0.026f, 0.01f, 0.006f, 3),
+                      {.scale = [](float t) { return vec2(1.0f + 0.3f * bump(t, 1.0f, 0.25f), 1.0f); }}, {1, 0, 0});
     vec3 foot(x + 0.02f, f.top - 0.01f, zf - 0.03f), head(x + 0.03f, ya - 0.005f, zf - 0.01f);
-    Mesh support = turned ? turned_between(foot, head, 0.013f, spindle, 14, 10) : square_rod(foot, head, 0.012f, 0.012f, 0.003f, 0.9f);
+    Mesh support = turned ? turned_between(foot, head, 0.013f, spindle, 14, 10)
+                          : square_rod(foot, head, 0.012f, 0.012f, 0.003f, 0.9f);
     return joined({rail, support});
 }
 
 }  // namespace
 
 void chair(GeneratedModel& g, Dice& d, double coherence) {
-    static const std::vector<std::string> families = {"windsor", "ladder-back", "dining", "office", "cantilever", "club", "stool"};
+    static const std::vector<std::string> families = {"windsor",    "ladder-back", "dining", "office",
+                                                      "cantilever", "club",        "stool"};
     const std::string family = d.one_of(families);
     struct Typical {
         const char *seat, *back, *legs, *armrest;
@@ -342,18 +394,31 @@ void chair(GeneratedModel& g, Dice& d, double coherence) {
         {"stool", {"round", "none", "splayed-ring", "none", 0.0}},
     };
     const Typical& ty = typical.at(family);
-    std::string seat = choose(d, ty.seat, {"saddle", "rush", "panel", "padded", "sling", "upholstered", "round"}, coherence);
-    std::string back = family == "stool" ? "none" : choose(d, ty.back, {"spindle", "ladder", "splat", "padded", "tube", "upholstered"}, coherence);
-    std::string legs = choose(d, ty.legs, {"turned-splayed", "turned", "tapered", "five-star", "cantilever", "bun", "splayed-ring"}, coherence);
+    std::string seat =
+        choose(d, ty.seat, {"saddle", "rush", "panel", "padded", "sling", "upholstered", "round"}, coherence);
+    std::string back =
+        family == "stool"
+            ? "none"
+            : choose(d, ty.back, {"spindle", "ladder", "splat", "padded", "tube", "upholstered"}, coherence);
+    std::string legs =
+        choose(d, ty.legs, {"turned-splayed", "turned", "tapered", "five-star", "cantilever", "bun", "splayed-ring"},
+               coherence);
     bool arms = back != "none" && d.chance(ty.arms);
-    std::string armrest = arms ? choose(d, ty.armrest, {"windsor", "dining", "office-t", "tube", "upholstered"}, coherence) : "none";
+    std::string armrest =
+        arms ? choose(d, ty.armrest, {"windsor", "dining", "office-t", "tube", "upholstered"}, coherence) : "none";
 
     ChairFrame f{};
     const bool club = family == "club", stool = family == "stool";
     f.w = club ? d.uniform(0.52f, 0.6f) : stool ? d.uniform(0.34f, 0.4f) : d.uniform(0.42f, 0.5f);
     f.dp = club ? d.uniform(0.5f, 0.58f) : stool ? f.w : d.uniform(0.4f, 0.48f);
-    f.t = seat == "upholstered" ? d.uniform(0.12f, 0.16f) : seat == "padded" ? 0.07f : seat == "rush" ? 0.05f : d.uniform(0.03f, 0.045f);
-    float seat_top = club ? d.uniform(0.4f, 0.44f) : stool ? d.uniform(0.45f, 0.76f) : family == "office" ? d.uniform(0.44f, 0.52f) : d.uniform(0.43f, 0.48f);
+    f.t = seat == "upholstered" ? d.uniform(0.12f, 0.16f)
+          : seat == "padded"    ? 0.07f
+          : seat == "rush"      ? 0.05f
+                                : d.uniform(0.03f, 0.045f);
+    float seat_top = club                 ? d.uniform(0.4f, 0.44f)
+                     : stool              ? d.uniform(0.45f, 0.76f)
+                     : family == "office" ? d.uniform(0.44f, 0.52f)
+                                          : d.uniform(0.43f, 0.48f);
     if (legs == "bun") seat_top = std::min(seat_top, f.t + 0.16f);  // bun feet are short: the seat sits low
     f.h = seat_top - f.t;
     f.top = seat_top;
@@ -361,7 +426,8 @@ void chair(GeneratedModel& g, Dice& d, double coherence) {
     f.bh = club ? d.uniform(0.35f, 0.45f) : family == "office" ? d.uniform(0.45f, 0.6f) : d.uniform(0.38f, 0.55f);
     f.tilt = family == "office" || club ? d.uniform(0.12f, 0.22f) : d.uniform(0.05f, 0.16f);
     f.splay = stool ? d.uniform(0.05f, 0.09f) : d.uniform(0.03f, 0.06f);
-    static const std::map<std::string, float> exponents = {{"saddle", 2.6f}, {"padded", 3.0f}, {"upholstered", 4.5f}, {"round", 2.0f}};
+    static const std::map<std::string, float> exponents = {
+        {"saddle", 2.6f}, {"padded", 3.0f}, {"upholstered", 4.5f}, {"round", 2.0f}};
     f.e = exponents.count(seat) ? exponents.at(seat) : 12.0f;
     f.a = seat == "round" ? 0.5f * std::min(f.w, f.dp) : 0.5f * f.w;
     f.b = seat == "round" ? 0.5f * std::min(f.w, f.dp) : 0.5f * f.dp;

@@ -9,9 +9,11 @@
 
 namespace s2d::database::shapes {
 
-Dice::Dice(uint64_t seed, ObjectClass c, int index) : rng(seed * 1000003u + uint64_t(c) * 7919u + uint64_t(index) * 104729u) {}
+Dice::Dice(uint64_t seed, ObjectClass c, int index)
+    : rng(seed * 1000003u + uint64_t(c) * 7919u + uint64_t(index) * 104729u) {}
 
-std::string choose(Dice& d, const std::string& family_choice, const std::vector<std::string>& options, double coherence) {
+std::string choose(Dice& d, const std::string& family_choice, const std::vector<std::string>& options,
+                   double coherence) {
     if (d.chance(coherence)) return family_choice;
     return options[size_t(d.pick(int(options.size())))];
 }
@@ -39,8 +41,10 @@ Mesh stood_between(Mesh m, vec3 a, vec3 b) {
     glm::mat4 turn(1.0f);
     float c = glm::dot(y, dir);
     vec3 axis = glm::cross(y, dir);
-    if (glm::length(axis) > 1e-6f) turn = glm::rotate(glm::mat4(1.0f), std::acos(std::clamp(c, -1.0f, 1.0f)), glm::normalize(axis));
-    else if (c < 0.0f) turn = glm::rotate(glm::mat4(1.0f), glm::pi<float>(), vec3(1, 0, 0));
+    if (glm::length(axis) > 1e-6f)
+        turn = glm::rotate(glm::mat4(1.0f), std::acos(std::clamp(c, -1.0f, 1.0f)), glm::normalize(axis));
+    else if (c < 0.0f)
+        turn = glm::rotate(glm::mat4(1.0f), glm::pi<float>(), vec3(1, 0, 0));
     geometry::apply(m, glm::translate(glm::mat4(1.0f), a) * turn);
     return m;
 }

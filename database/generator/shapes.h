@@ -35,12 +35,16 @@ struct Dice {
     float uniform(float a, float b) { return std::uniform_real_distribution<float>(a, b)(rng); }
     int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); }
     bool chance(double p) { return std::uniform_real_distribution<double>(0.0, 1.0)(rng) < p; }
-    template <class T> const T& one_of(const std::vector<T>& options) { return options[size_t(pick(int(options.size())))]; }
+    template <class T>
+    const T& one_of(const std::vector<T>& options) {
+        return options[size_t(pick(int(options.size())))];
+    }
 };
 
 // A part's variant: the family's choice with probability `coherence`, else any of `options`
 // (the family's own choice among them).
-std::string choose(Dice& d, const std::string& family_choice, const std::vector<std::string>& options, double coherence);
+std::string choose(Dice& d, const std::string& family_choice, const std::vector<std::string>& options,
+                   double coherence);
 
 // Adds a piece named "label" or "label.side" (label_of_node reads the label back), recording
 // its variant.

@@ -33,7 +33,8 @@ std::vector<PlacedNeighbour> placed_neighbours(const Design& design, const datab
 }
 
 std::vector<size_t> add_part(Design& design, const std::vector<database::Model>& models, SourcePart part,
-                             const CanvasView& canvas, const std::optional<Rect>& sketch, const AssemblyParams& params) {
+                             const CanvasView& canvas, const std::optional<Rect>& sketch,
+                             const AssemblyParams& params) {
     const database::Model& m = models.at(part.model);
     const database::Part& source = m.parts.at(part.part);
     PlacedPart placed;
@@ -89,7 +90,8 @@ std::vector<size_t> add_part(Design& design, const std::vector<database::Model>&
         placed.report.inverted_faces = snap.inverted_faces;
         for (size_t i = 0; i < targets.size(); ++i) {
             glm::vec3 on = closest_point_on_mesh(design.parts[target_part[i]].mesh, snap.moved_points[i]);
-            placed.report.max_contact_distance = std::max(placed.report.max_contact_distance, glm::distance(on, snap.moved_points[i]));
+            placed.report.max_contact_distance =
+                std::max(placed.report.max_contact_distance, glm::distance(on, snap.moved_points[i]));
         }
     }
     placed.report.snapping_ms = ms_since(t0);
@@ -97,7 +99,8 @@ std::vector<size_t> add_part(Design& design, const std::vector<database::Model>&
     t0 = Clock::now();
     if (params.stitching)
         for (const PlacedNeighbour& n : neighbours)
-            placed.report.seam_vertices += sew_open_borders(placed.mesh, design.parts[n.design_part].mesh, params.stitch.seam_distance);
+            placed.report.seam_vertices +=
+                sew_open_borders(placed.mesh, design.parts[n.design_part].mesh, params.stitch.seam_distance);
     placed.report.stitching_ms += ms_since(t0);
 
     std::vector<size_t> added{design.parts.size()};

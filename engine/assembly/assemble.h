@@ -25,7 +25,8 @@ struct AssemblyParams {
 // the design parts added. `sketch`: the sketch's box on `canvas`, or nullopt for a part added
 // without one (an accepted suggestion keeps its source size).
 std::vector<size_t> add_part(Design& design, const std::vector<database::Model>& models, SourcePart part,
-                             const CanvasView& canvas, const std::optional<Rect>& sketch, const AssemblyParams& params = {});
+                             const CanvasView& canvas, const std::optional<Rect>& sketch,
+                             const AssemblyParams& params = {});
 
 // Removes design part `index` and the parts mirrored from it.
 void remove_part(Design& design, size_t index);

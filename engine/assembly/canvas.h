@@ -12,8 +12,8 @@ namespace s2d::assembly {
 
 struct CanvasView {
     contours::ViewFrame frame = contours::view_frame(glm::vec3(0.0f, 0.0f, 1.0f));
-    int size = 480;            // pixels, square
-    float half_extent = 0.55f; // model units from the centre to the canvas edge (radius 0.5 plus a margin)
+    int size = 480;             // pixels, square
+    float half_extent = 0.55f;  // model units from the centre to the canvas edge (radius 0.5 plus a margin)
 
     float pixels_per_unit() const { return 0.5f * float(size) / half_extent; }
     // A canvas pixel (origin top left, y down) as (right, up) coordinates in the view plane.

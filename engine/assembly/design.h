@@ -23,17 +23,17 @@ struct AssemblyReport {
     float rigidity_error = 0.0f;        // RMS distance of vertices from their shape-matching goals / part diagonal
     float edge_strain = 0.0f;           // mean |relative edge-length change|
     int inverted_faces = 0;
-    int seam_vertices = 0;              // open-border vertices sewn to a neighbour's border
-    bool smooth_scaled = false;         // a connector's local smoothness was kept by scaling
+    int seam_vertices = 0;       // open-border vertices sewn to a neighbour's border
+    bool smooth_scaled = false;  // a connector's local smoothness was kept by scaling
     double total_ms() const { return fit_ms + placement_ms + snapping_ms + stitching_ms; }
 };
 
 struct PlacedPart {
     SourcePart source;
     std::string label;
-    PartTransform transform;   // source model frame -> design, before deformation
-    geometry::Mesh mesh;       // in the design, deformed
-    int mirror_of = -1;        // placed by rule R3 as the mirror image of this design part
+    PartTransform transform;  // source model frame -> design, before deformation
+    geometry::Mesh mesh;      // in the design, deformed
+    int mirror_of = -1;       // placed by rule R3 as the mirror image of this design part
     AssemblyReport report;
 };
 

@@ -40,9 +40,12 @@ PartTransform fit_to_sketch(const geometry::Mesh& part, const CanvasView& canvas
     float scale = 1.0f;
     auto ratio = [](float a, float b) { return b > 1e-6f ? a / b : 1.0f; };
     bool sketch_thin_x = ss.x < thin * ss.y, sketch_thin_y = ss.y < thin * ss.x;
-    if (sketch_thin_x || ps.x < thin * ps.y) scale = ratio(ss.y, ps.y);
-    else if (sketch_thin_y || ps.y < thin * ps.x) scale = ratio(ss.x, ps.x);
-    else scale = std::sqrt(ratio(ss.x, ps.x) * ratio(ss.y, ps.y));
+    if (sketch_thin_x || ps.x < thin * ps.y)
+        scale = ratio(ss.y, ps.y);
+    else if (sketch_thin_y || ps.y < thin * ps.x)
+        scale = ratio(ss.x, ps.x);
+    else
+        scale = std::sqrt(ratio(ss.x, ps.x) * ratio(ss.y, ps.y));
     if (!std::isfinite(scale) || scale <= 0.0f) scale = 1.0f;
     // Keep the part within a sane range of its own size: a stray dot must not shrink it to nothing.
     scale = std::clamp(scale, 0.1f, 10.0f);

@@ -15,7 +15,9 @@ struct PartTransform {
 
     glm::vec3 apply(glm::vec3 p) const { return scale * p + translation; }
     // This transform followed by `then`.
-    PartTransform then(const PartTransform& next) const { return {next.scale * scale, next.scale * translation + next.translation}; }
+    PartTransform then(const PartTransform& next) const {
+        return {next.scale * scale, next.scale * translation + next.translation};
+    }
     bool operator==(const PartTransform&) const = default;
 };
 

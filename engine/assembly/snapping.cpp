@@ -26,7 +26,8 @@ glm::vec3 closest_on_triangle(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm::vec3 c
     float vb = d5 * d2 - d1 * d6;
     if (vb <= 0.0f && d2 >= 0.0f && d6 <= 0.0f) return a + ac * (d2 / (d2 - d6));
     float va = d3 * d6 - d5 * d4;
-    if (va <= 0.0f && (d4 - d3) >= 0.0f && (d5 - d6) >= 0.0f) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+    if (va <= 0.0f && (d4 - d3) >= 0.0f && (d5 - d6) >= 0.0f)
+        return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
     float denom = 1.0f / (va + vb + vc);
     return a + ab * (vb * denom) + ac * (vc * denom);
 }
@@ -75,7 +76,8 @@ struct ClusterFit {
 // Solves K c = r for the coefficients of radial basis functions at `centres` (Gaussian
 // elimination with partial pivoting; a small ridge keeps coincident centres solvable).
 template <class Kernel>
-std::vector<glm::dvec3> solve_kernel_system(const std::vector<glm::dvec3>& centres, const std::vector<glm::dvec3>& r, Kernel kernel) {
+std::vector<glm::dvec3> solve_kernel_system(const std::vector<glm::dvec3>& centres, const std::vector<glm::dvec3>& r,
+                                            Kernel kernel) {
     const size_t n = centres.size();
     std::vector<double> k(n * n);
     std::vector<glm::dvec3> c = r;
@@ -136,7 +138,8 @@ float mesh_gap(const geometry::Mesh& a, const geometry::Mesh& b, float beyond) {
     return gap;
 }
 
-SnapResult snap_by_shape_matching(geometry::Mesh& mesh, const std::vector<SnapTarget>& targets, const SnapParams& params) {
+SnapResult snap_by_shape_matching(geometry::Mesh& mesh, const std::vector<SnapTarget>& targets,
+                                  const SnapParams& params) {
     SnapResult result;
     if (targets.empty() || mesh.positions.empty()) {
         for (const SnapTarget& t : targets) result.moved_points.push_back(t.point);
@@ -181,8 +184,10 @@ SnapResult snap_by_shape_matching(geometry::Mesh& mesh, const std::vector<SnapTa
     for (size_t i = 0; i < nv; ++i) free_count += dragged_by[i] == 0;
     size_t stride = std::max<size_t>(1, free_count / size_t(std::max(1, params.max_particles)));
     for (size_t i = 0, k = 0; i < nv; ++i) {
-        if (dragged_by[i]) particles.push_back(uint32_t(i));
-        else if (k++ % stride == 0) particles.push_back(uint32_t(i));
+        if (dragged_by[i])
+            particles.push_back(uint32_t(i));
+        else if (k++ % stride == 0)
+            particles.push_back(uint32_t(i));
     }
 
     ClusterGrid grid;
@@ -252,7 +257,8 @@ SnapResult snap_by_shape_matching(geometry::Mesh& mesh, const std::vector<SnapTa
         for (size_t k = 0; k < np; ++k)
             for (int j = 0; j < 8; ++j) {
                 size_t c = size_t(idx[k][j]);
-                apq[c] += double(w[k][j]) * glm::outerProduct(x[k] - clusters[c].centre, x0[k] - clusters[c].rest_centre);
+                apq[c] +=
+                    double(w[k][j]) * glm::outerProduct(x[k] - clusters[c].centre, x0[k] - clusters[c].rest_centre);
             }
         for (size_t c = 0; c < clusters.size(); ++c)
             if (clusters[c].weight > 0.0) clusters[c].rotation = polar_rotation(apq[c], clusters[c].rotation);

@@ -33,7 +33,7 @@ struct SnapParams {
     int cells = 3;                // cluster grid cells along the part's longest side
     int max_particles = 500;
     int max_iterations = 30;
-    float tolerance = 1e-5f;      // stop when no particle moves more than this (x part diagonal)
+    float tolerance = 1e-5f;  // stop when no particle moves more than this (x part diagonal)
 };
 
 struct SnapResult {
@@ -41,11 +41,12 @@ struct SnapResult {
     float edge_strain = 0.0f;     // mean |relative edge-length change|
     int inverted_faces = 0;       // faces whose normal turned by more than 90 degrees
     int iterations = 0;
-    bool rigid = false;           // the contacts agreed: a translation was enough
+    bool rigid = false;                   // the contacts agreed: a translation was enough
     std::vector<glm::vec3> moved_points;  // where each SnapTarget's point went
 };
 
-SnapResult snap_by_shape_matching(geometry::Mesh& mesh, const std::vector<SnapTarget>& targets, const SnapParams& params = {});
+SnapResult snap_by_shape_matching(geometry::Mesh& mesh, const std::vector<SnapTarget>& targets,
+                                  const SnapParams& params = {});
 
 // The nearest point of a mesh's surface to `q` (every triangle tested).
 glm::vec3 closest_point_on_mesh(const geometry::Mesh& mesh, glm::vec3 q);

@@ -138,19 +138,24 @@ std::vector<Segment> extract_segments(const ContourMesh& mesh, const ViewFrame& 
         if (ga <= 0.0f && gb <= 0.0f) continue;
         glm::vec3 a = mix(p[x.a0], p[x.a1], x.ta);
         glm::vec3 b = mix(p[x.b0], p[x.b1], x.tb);
-        if (ga <= 0.0f) a = mix(a, b, ga / (ga - gb));
-        else if (gb <= 0.0f) b = mix(b, a, gb / (gb - ga));
+        if (ga <= 0.0f)
+            a = mix(a, b, ga / (ga - gb));
+        else if (gb <= 0.0f)
+            b = mix(b, a, gb / (gb - ga));
         segments.push_back({a, b, S2D_SEGMENT_SUGGESTIVE});
     }
     // Crease edges between a front- and a back-facing face are silhouettes.
     if (params.silhouettes)
         for (uint32_t c = 0; c < mesh.crease_count(); ++c) {
             const uint32_t* e = &mesh.creases[4 * size_t(c)];
-            auto corner = [&](uint32_t f, int k) { return glm::vec3(mesh.vertices[mesh.indices[3 * size_t(f) + size_t(k)]].position_k1); };
+            auto corner = [&](uint32_t f, int k) {
+                return glm::vec3(mesh.vertices[mesh.indices[3 * size_t(f) + size_t(k)]].position_k1);
+            };
             bool front_a = face_facing(corner(e[2], 0), corner(e[2], 1), corner(e[2], 2), view.toward_camera) >= 0.0f;
             bool front_b = face_facing(corner(e[3], 0), corner(e[3], 1), corner(e[3], 2), view.toward_camera) >= 0.0f;
             if (front_a != front_b)
-                segments.push_back({glm::vec3(mesh.vertices[e[0]].position_k1), glm::vec3(mesh.vertices[e[1]].position_k1), S2D_SEGMENT_SILHOUETTE});
+                segments.push_back({glm::vec3(mesh.vertices[e[0]].position_k1),
+                                    glm::vec3(mesh.vertices[e[1]].position_k1), S2D_SEGMENT_SILHOUETTE});
         }
     if (params.boundaries)
         for (uint32_t e = 0; e < mesh.boundary_count(); ++e)
@@ -159,7 +164,8 @@ std::vector<Segment> extract_segments(const ContourMesh& mesh, const ViewFrame& 
     return segments;
 }
 
-LineImages render_contours_cpu(const ContourMesh& mesh, const std::vector<ViewFrame>& views, const ContourParams& params) {
+LineImages render_contours_cpu(const ContourMesh& mesh, const std::vector<ViewFrame>& views,
+                               const ContourParams& params) {
     const int size = params.image_size;
     ContourSetup setup = contour_setup(mesh, params);
     LineImages out;

@@ -20,10 +20,10 @@ struct ContourMesh {
     // Sharp edges (faces meeting at more than kCreaseAngleDegrees): #C by 4, the edge's two
     // vertices and its two faces. Their vertices carry dir1.w = 1 (ContourVertex).
     std::vector<uint32_t> creases;
-    glm::vec3 center{0.0f};                           // centre of the bounding box
-    float radius = 1.0f;                              // bounding radius about `center`
-    float edge_length = 1.0f;                         // median edge length (depth offset)
-    float feature_size = 1.0f;                        // rtsc's feature size (suggestive threshold)
+    glm::vec3 center{0.0f};     // centre of the bounding box
+    float radius = 1.0f;        // bounding radius about `center`
+    float edge_length = 1.0f;   // median edge length (depth offset)
+    float feature_size = 1.0f;  // rtsc's feature size (suggestive threshold)
     bool closed = false;
 
     uint32_t vertex_count() const { return uint32_t(vertices.size()); }

@@ -27,8 +27,8 @@ enum class ViewBatching {
 inline constexpr int kDrawingVersion = 3;
 
 struct ContourParams {
-    int image_size = 320;           // square images, the paper's 320 x 320
-    float line_width_px = 1.5f;     // drawn line width in pixels
+    int image_size = 320;        // square images, the paper's 320 x 320
+    float line_width_px = 1.5f;  // drawn line width in pixels
     // Suggestive contours are kept where D_w kr > sc_threshold / feature_size^2, with rtsc's
     // feature size (rtsc_feature_size; 0.01 is rtsc's default threshold).
     float sc_threshold = 0.01f;
@@ -40,10 +40,10 @@ struct ContourParams {
     // Lines are moved toward the camera by this many median edge lengths before the depth test,
     // so a line lying on the surface is not hidden by the surface's own facets.
     float depth_offset = 1.5f;
-    float margin = 0.05f;           // image half extent = bounding radius * (1 + margin)
+    float margin = 0.05f;  // image half extent = bounding radius * (1 + margin)
     bool silhouettes = true;
     bool suggestive = true;
-    bool boundaries = true;         // open borders of meshes (parts cut out of a model)
+    bool boundaries = true;  // open borders of meshes (parts cut out of a model)
     CullMode cull = CullMode::Automatic;
     // How the views share one submission. On lavapipe the two graphics modes run at the same
     // speed (its single-threaded vertex stage is the bottleneck, bench/contours_bench) and the

@@ -33,8 +33,10 @@ void dispatch(VkCommandBuffer cmd, const gpu::Pipeline& p, const Push& push, uin
 ContourRenderer::ContourRenderer(gpu::Context& context, const ContourParams& params)
     : context_(context), params_(params), timer_(context, 8) {
     if (params.image_size < 8 || params.image_size > 4096)
-        throw std::invalid_argument("contour image size must be within 8..4096, is " + std::to_string(params.image_size));
-    texel_sets_ = std::make_unique<gpu::DescriptorSets>(context, std::vector<VkDescriptorType>(4, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER), 1);
+        throw std::invalid_argument("contour image size must be within 8..4096, is " +
+                                    std::to_string(params.image_size));
+    texel_sets_ = std::make_unique<gpu::DescriptorSets>(
+        context, std::vector<VkDescriptorType>(4, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER), 1);
     texel_set_ = texel_sets_->allocate();
     gpu::ComputeOptions texel_options;
     texel_options.set_layouts = {texel_sets_->layout()};
@@ -66,8 +68,10 @@ ContourRenderer::ContourRenderer(gpu::Context& context, const ContourParams& par
     lines_ = gpu::create_graphics_pipeline(context, lines);
 
     if (params.batching == ViewBatching::Compute) {
-        raster_depth_ = gpu::create_compute_pipeline(context, "contour_raster_depth.comp", sizeof(gpu_layout::ContourRasterPush), texel_options);
-        raster_lines_ = gpu::create_compute_pipeline(context, "contour_raster_lines.comp", sizeof(gpu_layout::ContourRasterPush));
+        raster_depth_ = gpu::create_compute_pipeline(context, "contour_raster_depth.comp",
+                                                     sizeof(gpu_layout::ContourRasterPush), texel_options);
+        raster_lines_ =
+            gpu::create_compute_pipeline(context, "contour_raster_lines.comp", sizeof(gpu_layout::ContourRasterPush));
     }
     counter_buffer_ = gpu::Buffer(context, sizeof(gpu_layout::ContourCounters), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
                                   gpu::MemoryKind::DeviceLocal);
@@ -93,18 +97,21 @@ void ContourRenderer::ensure_targets(int views) {
     target_height_ = height;
     target_layers_ = layers;
     if (params_.batching == ViewBatching::Compute) {  // buffers instead of attachments
-        raster_depth_buffer_ = gpu::Buffer(context_, VkDeviceSize(width) * height * layers * 4, 0, gpu::MemoryKind::DeviceLocal);
+        raster_depth_buffer_ =
+            gpu::Buffer(context_, VkDeviceSize(width) * height * layers * 4, 0, gpu::MemoryKind::DeviceLocal);
         raster_pixels_ = gpu::Buffer(context_, VkDeviceSize(width) * height * layers, 0, gpu::MemoryKind::DeviceLocal);
         pixel_readback_ = gpu::Buffer(context_, VkDeviceSize(width) * height * layers, 0, gpu::MemoryKind::Readback);
         return;
     }
     color_ = gpu::Image(context_, {kColorFormat, width, height, layers,
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
-    depth_image_ = gpu::Image(context_, {kDepthFormat, width, height, layers, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
+    depth_image_ =
+        gpu::Image(context_, {kDepthFormat, width, height, layers, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
     pixel_readback_ = gpu::Buffer(context_, VkDeviceSize(width) * height * layers, 0, gpu::MemoryKind::Readback);
 }
 
-void ContourRenderer::ensure_buffer(gpu::Buffer& buffer, VkDeviceSize size, VkBufferUsageFlags usage, gpu::MemoryKind kind) {
+void ContourRenderer::ensure_buffer(gpu::Buffer& buffer, VkDeviceSize size, VkBufferUsageFlags usage,
+                                    gpu::MemoryKind kind) {
     size = std::max<VkDeviceSize>(size, 16);
     if (buffer.handle() != VK_NULL_HANDLE && buffer.size() >= size) return;
     // Grow with headroom so a stream of similar meshes does not reallocate every time.
@@ -117,16 +124,21 @@ LineImages ContourRenderer::render(const ContourMesh& mesh, const std::vector<Vi
     ensure_targets(n_views);
 
     const VkBufferUsageFlags texels = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
-    ensure_buffer(vertex_buffer_, mesh.vertices.size() * sizeof(gpu_layout::ContourVertex), texels, gpu::MemoryKind::Upload);
-    ensure_buffer(index_buffer_, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT | texels, gpu::MemoryKind::Upload);
+    ensure_buffer(vertex_buffer_, mesh.vertices.size() * sizeof(gpu_layout::ContourVertex), texels,
+                  gpu::MemoryKind::Upload);
+    ensure_buffer(index_buffer_, mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT | texels,
+                  gpu::MemoryKind::Upload);
     ensure_buffer(boundary_buffer_, mesh.boundary.size() * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
     ensure_buffer(crease_buffer_, (1 + mesh.creases.size()) * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
     ensure_buffer(view_buffer_, views.size() * sizeof(gpu_layout::ContourView), texels, gpu::MemoryKind::Upload);
-    ensure_buffer(perview_buffer_, VkDeviceSize(mesh.vertices.size()) * views.size() * sizeof(gpu_layout::ContourPerView), texels,
+    ensure_buffer(perview_buffer_,
+                  VkDeviceSize(mesh.vertices.size()) * views.size() * sizeof(gpu_layout::ContourPerView), texels,
                   gpu::MemoryKind::DeviceLocal);
-    std::memcpy(vertex_buffer_.mapped(), mesh.vertices.data(), mesh.vertices.size() * sizeof(gpu_layout::ContourVertex));
+    std::memcpy(vertex_buffer_.mapped(), mesh.vertices.data(),
+                mesh.vertices.size() * sizeof(gpu_layout::ContourVertex));
     std::memcpy(index_buffer_.mapped(), mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
-    if (!mesh.boundary.empty()) std::memcpy(boundary_buffer_.mapped(), mesh.boundary.data(), mesh.boundary.size() * sizeof(uint32_t));
+    if (!mesh.boundary.empty())
+        std::memcpy(boundary_buffer_.mapped(), mesh.boundary.data(), mesh.boundary.size() * sizeof(uint32_t));
     // The crease list starts with its count (the push block has no room for another field).
     auto* creases = static_cast<uint32_t*>(crease_buffer_.mapped());
     creases[0] = mesh.crease_count();
@@ -138,9 +150,10 @@ LineImages ContourRenderer::render(const ContourMesh& mesh, const std::vector<Vi
         const gpu::Buffer* buffers[4] = {&vertex_buffer_, &index_buffer_, &view_buffer_, &perview_buffer_};
         const VkFormat formats[4] = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_UINT, VK_FORMAT_R32G32B32A32_SFLOAT,
                                      VK_FORMAT_R32G32B32A32_SFLOAT};
-        const VkDeviceSize bytes[4] = {mesh.vertices.size() * sizeof(gpu_layout::ContourVertex), mesh.indices.size() * sizeof(uint32_t),
-                                       views.size() * sizeof(gpu_layout::ContourView),
-                                       VkDeviceSize(mesh.vertices.size()) * views.size() * sizeof(gpu_layout::ContourPerView)};
+        const VkDeviceSize bytes[4] = {
+            mesh.vertices.size() * sizeof(gpu_layout::ContourVertex), mesh.indices.size() * sizeof(uint32_t),
+            views.size() * sizeof(gpu_layout::ContourView),
+            VkDeviceSize(mesh.vertices.size()) * views.size() * sizeof(gpu_layout::ContourPerView)};
         for (uint32_t b = 0; b < 4; ++b) {
             texel_views_.push_back(gpu::create_texel_view(context_, *buffers[b], formats[b], 0, bytes[b]));
             texel_sets_->write(texel_set_, b, texel_views_.back().get());
@@ -148,8 +161,9 @@ LineImages ContourRenderer::render(const ContourMesh& mesh, const std::vector<Vi
     }
 
     // A first guess at the segment count: silhouettes grow like sqrt(#F) per view.
-    uint32_t capacity =
-        uint32_t(n_views) * (uint32_t(16.0 * std::sqrt(double(mesh.face_count()))) + mesh.boundary_count() + mesh.crease_count() / 2) + 1024;
+    uint32_t capacity = uint32_t(n_views) * (uint32_t(16.0 * std::sqrt(double(mesh.face_count()))) +
+                                             mesh.boundary_count() + mesh.crease_count() / 2) +
+                        1024;
     LineImages out;
     uint32_t emitted = 0;
     timings_ = {};
@@ -161,10 +175,12 @@ LineImages ContourRenderer::render(const ContourMesh& mesh, const std::vector<Vi
     throw std::runtime_error("contour segment buffer overflowed twice");
 }
 
-bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t capacity, LineImages& out, uint32_t& emitted) {
+bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t capacity, LineImages& out,
+                                 uint32_t& emitted) {
     const uint32_t size = uint32_t(params_.image_size);
     const uint32_t views = uint32_t(n_views);
-    ensure_buffer(segment_buffer_, VkDeviceSize(capacity) * sizeof(gpu_layout::ContourSegment), 0, gpu::MemoryKind::DeviceLocal);
+    ensure_buffer(segment_buffer_, VkDeviceSize(capacity) * sizeof(gpu_layout::ContourSegment), 0,
+                  gpu::MemoryKind::DeviceLocal);
 
     ContourSetup setup = contour_setup(mesh, params_);
     gpu_layout::ContourPush push{};
@@ -197,14 +213,17 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
         init.capacity = capacity;
         vkCmdUpdateBuffer(cmd, counter_buffer_.handle(), 0, sizeof(init), &init);
         gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
         timer_.stamp(cmd, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT);
 
         // perview, segments and the compute rasteriser share the texel set (the same layout).
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, perview_.layout.get(), 0, 1, &texel_set_, 0, nullptr);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, perview_.layout.get(), 0, 1, &texel_set_, 0,
+                                nullptr);
         dispatch(cmd, perview_, push, groups(mesh.vertex_count(), 64), views);
         gpu::compute_to_compute_barrier(cmd);
-        dispatch(cmd, segments_, push, groups(mesh.face_count() + mesh.boundary_count() + mesh.crease_count(), 64), views);
+        dispatch(cmd, segments_, push, groups(mesh.face_count() + mesh.boundary_count() + mesh.crease_count(), 64),
+                 views);
         gpu::compute_to_compute_barrier(cmd);
         dispatch(cmd, finish_, push, 1, 1);
         gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
@@ -237,18 +256,20 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
             vkCmdEndRendering(cmd);
             timer_.stamp(cmd, 2, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT);
 
-            gpu::image_barrier(cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                               VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                               VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+            gpu::image_barrier(cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                               VK_ACCESS_2_TRANSFER_READ_BIT);
             VkBufferImageCopy region{};
             region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers};
             region.imageExtent = {width, height, 1};
-            vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pixel_readback_.handle(), 1, &region);
+            vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pixel_readback_.handle(),
+                                   1, &region);
         }
         VkBufferCopy counter_copy{0, 0, sizeof(gpu_layout::ContourCounters)};
         vkCmdCopyBuffer(cmd, counter_buffer_.handle(), counter_readback_.handle(), 1, &counter_copy);
-        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                            VK_ACCESS_2_HOST_READ_BIT);
+        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
         timer_.stamp(cmd, 3, VK_PIPELINE_STAGE_2_COPY_BIT);
     });
 
@@ -285,13 +306,14 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
 
 // Depth, then lines, in compute: the same pixels as render_contours_cpu() (same projection,
 // pixel-centre test and depth test). The fills come first; the segment pass has finished.
-void ContourRenderer::raster_in_compute(VkCommandBuffer cmd, const ContourMesh& mesh, const ContourSetup& setup, uint32_t views,
-                                        uint32_t capacity) {
+void ContourRenderer::raster_in_compute(VkCommandBuffer cmd, const ContourMesh& mesh, const ContourSetup& setup,
+                                        uint32_t views, uint32_t capacity) {
     const uint32_t size = uint32_t(params_.image_size);
     gpu::compute_to_compute_barrier(cmd);  // the segments and their count are written
     vkCmdFillBuffer(cmd, raster_depth_buffer_.handle(), 0, VK_WHOLE_SIZE, 0x3f800000u);  // 1.0f: nothing drawn
     vkCmdFillBuffer(cmd, raster_pixels_.handle(), 0, VK_WHOLE_SIZE, 0u);
-    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                         VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     gpu_layout::ContourRasterPush push{};
     push.views = view_buffer_.address();
@@ -306,12 +328,13 @@ void ContourRenderer::raster_in_compute(VkCommandBuffer cmd, const ContourMesh& 
     push.cull_back_faces = setup.cull_back_faces ? 1u : 0u;
     push.line_half_width_px = 0.5f * params_.line_width_px;
     push.depth_offset = setup.depth_offset;
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, raster_depth_.layout.get(), 0, 1, &texel_set_, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, raster_depth_.layout.get(), 0, 1, &texel_set_, 0,
+                            nullptr);
     dispatch(cmd, raster_depth_, push, groups(mesh.face_count(), 64), views);
     gpu::compute_to_compute_barrier(cmd);
     dispatch(cmd, raster_lines_, push, groups(capacity, 64), 1);  // past the stored count they return at once
-    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                        VK_ACCESS_2_TRANSFER_READ_BIT);
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     timer_.stamp(cmd, 2, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
     VkBufferCopy region{0, 0, raster_pixels_.size()};
     vkCmdCopyBuffer(cmd, raster_pixels_.handle(), pixel_readback_.handle(), 1, &region);

@@ -25,12 +25,12 @@ namespace s2d::contours {
 struct ContourTimings {
     // GPU time of each stage, from timestamps. (lavapipe runs the two compute passes so that
     // a timestamp between them is not meaningful, so they are reported together.)
-    double compute_ms = 0.0;   // n.v, kr, D_w kr per (vertex, view), then segments per (face, view)
-    double raster_ms = 0.0;    // depth of the mesh and the lines, every view
+    double compute_ms = 0.0;  // n.v, kr, D_w kr per (vertex, view), then segments per (face, view)
+    double raster_ms = 0.0;   // depth of the mesh and the lines, every view
     double readback_ms = 0.0;
-    double gpu_ms = 0.0;       // all passes
-    uint32_t segments = 0;     // line segments drawn
-    int attempts = 0;          // 2 when the segment buffer had to grow
+    double gpu_ms = 0.0;    // all passes
+    uint32_t segments = 0;  // line segments drawn
+    int attempts = 0;       // 2 when the segment buffer had to grow
 };
 
 class ContourRenderer {
@@ -40,7 +40,8 @@ public:
     // Draws `views` of `mesh`; the result has one layer per view.
     LineImages render(const ContourMesh& mesh, const std::vector<ViewFrame>& views);
     // Several meshes back to back with the same views (pipelines and buffers are reused).
-    std::vector<LineImages> render_all(const std::vector<const ContourMesh*>& meshes, const std::vector<ViewFrame>& views);
+    std::vector<LineImages> render_all(const std::vector<const ContourMesh*>& meshes,
+                                       const std::vector<ViewFrame>& views);
 
     const ContourTimings& last_timings() const { return timings_; }
     const ContourParams& params() const { return params_; }
@@ -50,7 +51,8 @@ private:
     uint32_t atlas_columns(int views) const;
     void ensure_buffer(gpu::Buffer& buffer, VkDeviceSize size, VkBufferUsageFlags usage, gpu::MemoryKind kind);
     bool try_render(const ContourMesh& mesh, int views, uint32_t capacity, LineImages& out, uint32_t& emitted);
-    void raster_in_compute(VkCommandBuffer cmd, const ContourMesh& mesh, const ContourSetup& setup, uint32_t views, uint32_t capacity);
+    void raster_in_compute(VkCommandBuffer cmd, const ContourMesh& mesh, const ContourSetup& setup, uint32_t views,
+                           uint32_t capacity);
 
     gpu::Context& context_;
     ContourParams params_;
@@ -68,7 +70,7 @@ private:
     std::unique_ptr<gpu::DescriptorSets> texel_sets_;  // the compute passes' per-lane data as texels
     VkDescriptorSet texel_set_ = VK_NULL_HANDLE;
     std::vector<gpu::UniqueBufferView> texel_views_;
-    gpu::Pipeline raster_depth_, raster_lines_;         // ViewBatching::Compute
+    gpu::Pipeline raster_depth_, raster_lines_;  // ViewBatching::Compute
     gpu::Buffer raster_depth_buffer_, raster_pixels_;
     ContourTimings timings_;
 };

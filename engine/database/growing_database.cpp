@@ -24,7 +24,9 @@ private:
 
 }  // namespace
 
-std::unique_ptr<GrowingDatabase> finished_database(Database db) { return std::make_unique<FinishedDatabase>(std::move(db)); }
+std::unique_ptr<GrowingDatabase> finished_database(Database db) {
+    return std::make_unique<FinishedDatabase>(std::move(db));
+}
 
 std::string class_progress_text(const BuildStatus& status, ObjectClass c, bool usable) {
     std::string name = class_name(c);

@@ -18,8 +18,8 @@ struct ClassProgress {
 };
 
 struct BuildStatus {
-    std::string stage;           // what the build is doing ("training vocabularies", ...)
-    size_t done = 0, total = 0;  // within that stage
+    std::string stage;                             // what the build is doing ("training vocabularies", ...)
+    size_t done = 0, total = 0;                    // within that stage
     std::map<ObjectClass, ClassProgress> classes;  // empty until the collection is imported
     bool complete = false;
     std::string error;  // why the build failed; nothing more comes after one

@@ -3,17 +3,16 @@
 #include <algorithm>
 #include <stdexcept>
 
-
 namespace s2d::database {
 
 const char* class_name(ObjectClass c) {
     switch (c) {
-    case ObjectClass::Chair: return "chair";
-    case ObjectClass::Table: return "table";
-    case ObjectClass::Airplane: return "airplane";
-    case ObjectClass::Bird: return "bird";
-    case ObjectClass::Vase: return "vase";
-    case ObjectClass::Lamp: return "lamp";
+        case ObjectClass::Chair: return "chair";
+        case ObjectClass::Table: return "table";
+        case ObjectClass::Airplane: return "airplane";
+        case ObjectClass::Bird: return "bird";
+        case ObjectClass::Vase: return "vase";
+        case ObjectClass::Lamp: return "lamp";
     }
     return "?";
 }
@@ -28,12 +27,12 @@ std::optional<ObjectClass> parse_class(std::string_view name) {
 
 int class_group(ObjectClass c) {
     switch (c) {
-    case ObjectClass::Chair:
-    case ObjectClass::Table: return 0;
-    case ObjectClass::Airplane:
-    case ObjectClass::Bird: return 1;
-    case ObjectClass::Vase: return 2;
-    case ObjectClass::Lamp: return 3;
+        case ObjectClass::Chair:
+        case ObjectClass::Table: return 0;
+        case ObjectClass::Airplane:
+        case ObjectClass::Bird: return 1;
+        case ObjectClass::Vase: return 2;
+        case ObjectClass::Lamp: return 3;
     }
     return -1;
 }

@@ -12,7 +12,7 @@ namespace s2d::database {
 
 enum class ObjectClass { Chair, Table, Airplane, Bird, Vase, Lamp };
 inline constexpr ObjectClass kAllClasses[] = {ObjectClass::Chair, ObjectClass::Table, ObjectClass::Airplane,
-                                              ObjectClass::Bird, ObjectClass::Vase, ObjectClass::Lamp};
+                                              ObjectClass::Bird,  ObjectClass::Vase,  ObjectClass::Lamp};
 
 const char* class_name(ObjectClass c);  // "chair", "table", ...
 std::optional<ObjectClass> parse_class(std::string_view name);

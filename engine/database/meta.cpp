@@ -20,7 +20,8 @@ nlohmann::json meta_to_json(const BuildMeta& m) {
     j["format"] = "s2d-database";
     j["created_by"] = m.created_by;
     j["sources"] = nlohmann::json::array();
-    for (const SourceRecord& s : m.sources) j["sources"].push_back({{"path", s.path}, {"kind", s.kind}, {"models", s.models}, {"details", s.details}});
+    for (const SourceRecord& s : m.sources)
+        j["sources"].push_back({{"path", s.path}, {"kind", s.kind}, {"models", s.models}, {"details", s.details}});
     j["analysis"] = m.analysis;
     j["stage_seconds"] = m.stage_seconds;
     j["representatives"] = nlohmann::json::object();
@@ -30,8 +31,9 @@ nlohmann::json meta_to_json(const BuildMeta& m) {
     if (m.shard) {
         nlohmann::json places = nlohmann::json::array();
         for (const auto& [source, place] : m.shard->places) places.push_back({source, place});
-        j["shard"] = {{"index", m.shard->index},       {"count", m.shard->count},   {"vocabularies", m.shard->vocabularies},
-                      {"collection", m.shard->collection}, {"listed", m.shard->listed}, {"places", places}};
+        j["shard"] = {
+            {"index", m.shard->index},           {"count", m.shard->count},   {"vocabularies", m.shard->vocabularies},
+            {"collection", m.shard->collection}, {"listed", m.shard->listed}, {"places", places}};
     }
     return j;
 }
@@ -43,7 +45,8 @@ BuildMeta meta_from_json(const nlohmann::json& j, const std::string& origin) {
     if (!j.is_object()) fail("(top level)", "not a JSON object");
     // Each field read on its own, so a wrong type names the field it is in.
     std::string field;
-    auto get = [&]<typename T>(const nlohmann::json& from, const std::string& name, T fallback, const char* label = nullptr) -> T {
+    auto get = [&]<typename T>(const nlohmann::json& from, const std::string& name, T fallback,
+                               const char* label = nullptr) -> T {
         field = label ? label : name;
         auto it = from.find(name);
         return it == from.end() ? fallback : it->template get<T>();
@@ -55,8 +58,10 @@ BuildMeta meta_from_json(const nlohmann::json& j, const std::string& origin) {
         if (!sources.is_array()) fail("sources", "not an array");
         for (const auto& s : sources) {
             if (!s.is_object()) fail("sources", "an entry is not an object");
-            m.sources.push_back({get(s, "path", std::string(), "sources.path"), get(s, "kind", std::string(), "sources.kind"),
-                                 get(s, "models", size_t(0), "sources.models"), get(s, "details", nlohmann::json::object(), "sources.details")});
+            m.sources.push_back({get(s, "path", std::string(), "sources.path"),
+                                 get(s, "kind", std::string(), "sources.kind"),
+                                 get(s, "models", size_t(0), "sources.models"),
+                                 get(s, "details", nlohmann::json::object(), "sources.details")});
         }
         m.analysis = get(j, "analysis", nlohmann::json::object());
         m.stage_seconds = get(j, "stage_seconds", std::map<std::string, double>{});
@@ -75,7 +80,9 @@ BuildMeta meta_from_json(const nlohmann::json& j, const std::string& origin) {
             ShardRecord r;
             r.index = get(*shard, "index", uint32_t(0), "shard.index");
             r.count = get(*shard, "count", uint32_t(0), "shard.count");
-            if (r.count == 0 || r.index >= r.count) fail("shard", "shard " + std::to_string(r.index) + " of " + std::to_string(r.count) + " does not exist");
+            if (r.count == 0 || r.index >= r.count)
+                fail("shard",
+                     "shard " + std::to_string(r.index) + " of " + std::to_string(r.count) + " does not exist");
             r.vocabularies = get(*shard, "vocabularies", std::string(), "shard.vocabularies");
             r.collection = get(*shard, "collection", std::string(), "shard.collection");
             r.listed = get(*shard, "listed", std::vector<size_t>{}, "shard.listed");
@@ -84,7 +91,8 @@ BuildMeta meta_from_json(const nlohmann::json& j, const std::string& origin) {
                 if (!p.is_array() || p.size() != 2) fail("shard.places", "an entry is not a [source, place] pair");
                 const auto source = p[0].get<uint32_t>();
                 const auto place = p[1].get<size_t>();
-                if (source >= r.listed.size() || place >= r.listed[source]) fail("shard.places", "a place outside the collection");
+                if (source >= r.listed.size() || place >= r.listed[source])
+                    fail("shard.places", "a place outside the collection");
                 r.places.emplace_back(source, place);
             }
             m.shard = std::move(r);

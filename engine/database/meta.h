@@ -36,14 +36,14 @@ struct ShardRecord {
 };
 
 struct BuildMeta {
-    std::string created_by;                        // "s2d 0.5.0"
+    std::string created_by;  // "s2d 0.5.0"
     std::vector<SourceRecord> sources;
     nlohmann::json analysis = nlohmann::json::object();  // the analysis parameters used
-    std::map<std::string, double> stage_seconds;   // "import_and_analysis", "light_fields", "views"
+    std::map<std::string, double> stage_seconds;         // "import_and_analysis", "light_fields", "views"
     std::map<ObjectClass, std::string> representatives;  // the light-field centre of each class
-    std::map<std::string, nlohmann::json> styles;  // by model name (generated collections only)
-    std::string vocabularies;             // XXH3 of the vocabulary set described with (empty: trained here)
-    std::optional<ShardRecord> shard;     // set in a shard of a sharded build only
+    std::map<std::string, nlohmann::json> styles;        // by model name (generated collections only)
+    std::string vocabularies;          // XXH3 of the vocabulary set described with (empty: trained here)
+    std::optional<ShardRecord> shard;  // set in a shard of a sharded build only
 
     std::optional<std::string> representative(ObjectClass c) const;
     bool has_styles() const { return !styles.empty(); }

@@ -24,19 +24,19 @@ struct Piece {
 // two sides of a mirrored pair (two armrests, two wings) are a part each.
 struct Part {
     std::string label;
-    geometry::Mesh mesh;          // in the model's frame
+    geometry::Mesh mesh;  // in the model's frame
     std::vector<Piece> pieces;
     geometry::Obb obb;
-    int counterpart = -1;         // the mirrored other side (rule R3), or -1
-    bool self_symmetric = false;  // symmetric about the model's global plane (rule R2)
+    int counterpart = -1;                // the mirrored other side (rule R3), or -1
+    bool self_symmetric = false;         // symmetric about the model's global plane (rule R2)
     std::vector<uint32_t> source_faces;  // the faces of the source mesh it was cut from (when cut)
     std::vector<float> d2;               // D2 shape distribution (Osada 2002), for suggestion clustering
 };
 
 // Where two parts touch or nearly touch.
 struct Contact {
-    int a = -1, b = -1;                // part indices, a < b
-    std::vector<glm::vec3> points;     // representative contact points, in the model's frame
+    int a = -1, b = -1;             // part indices, a < b
+    std::vector<glm::vec3> points;  // representative contact points, in the model's frame
 };
 
 struct Model {

@@ -130,12 +130,14 @@ void write_database(const std::filesystem::path& path, const Database& db) {
         for (size_t m = 0; m < db.models.size(); ++m)
             for (size_t p = 0; p < db.models[m].parts.size(); ++p)
                 if (!has_words(*db.views, m, p))
-                    throw std::invalid_argument(path.string() + ": part " + std::to_string(p) + " of " + db.models[m].name +
+                    throw std::invalid_argument(path.string() + ": part " + std::to_string(p) + " of " +
+                                                db.models[m].name +
                                                 " has no words yet; only a finished database is written");
         file.set("views", encode_view_data(*db.views));
     }
     if (!db.light_fields.empty()) {
-        if (db.light_fields.size() != db.models.size()) throw std::invalid_argument(path.string() + ": light fields do not match the models");
+        if (db.light_fields.size() != db.models.size())
+            throw std::invalid_argument(path.string() + ": light fields do not match the models");
         io::ByteWriter w;
         w.u32(uint32_t(db.light_fields.size()));
         for (const std::vector<float>& f : db.light_fields) w.array(f);
@@ -148,30 +150,35 @@ Database read_database(const std::filesystem::path& path) {
     uint32_t version = 0;
     io::SectionFile file = io::SectionFile::read(path, kMagic, kDatabaseFormatVersion, &version);
     if (version < kDatabaseFormatVersion)
-        throw io::FileError(path.string() + ": format version " + std::to_string(version) + " was written by an older s2d (this one reads " +
-                            std::to_string(kDatabaseFormatVersion) + ", which stores every drawing parameter); build it again from its "
-                            "sources with `s2d build SOURCES --out " + path.string() + "`, or `s2d default-database --rebuild` for the default database");
+        throw io::FileError(path.string() + ": format version " + std::to_string(version) +
+                            " was written by an older s2d (this one reads " + std::to_string(kDatabaseFormatVersion) +
+                            ", which stores every drawing parameter); build it again from its "
+                            "sources with `s2d build SOURCES --out " +
+                            path.string() + "`, or `s2d default-database --rebuild` for the default database");
     Database db;
     const std::vector<uint8_t>& meta = file.get("meta");
-    const nlohmann::json meta_json =
-        io::parse_json(std::string_view(reinterpret_cast<const char*>(meta.data()), meta.size()), path.string() + ": section meta");
+    const nlohmann::json meta_json = io::parse_json(
+        std::string_view(reinterpret_cast<const char*>(meta.data()), meta.size()), path.string() + ": section meta");
     db.meta = meta_from_json(meta_json, path.string());
     db.models = decode_models(file.get("models"), path.string());
     if (db.meta.shard && db.meta.shard->places.size() != db.models.size())
-        throw io::FileError(path.string() + ": section meta, shard.places: " + std::to_string(db.meta.shard->places.size()) + " places for " +
-                            std::to_string(db.models.size()) + " models");
+        throw io::FileError(path.string() +
+                            ": section meta, shard.places: " + std::to_string(db.meta.shard->places.size()) +
+                            " places for " + std::to_string(db.models.size()) + " models");
     if (file.has("light_fields")) {
         const std::vector<uint8_t>& bytes = file.get("light_fields");
         io::ByteReader r(bytes, path.string() + ": section light_fields");
         const uint32_t count = r.u32("models");
-        if (count != db.models.size()) throw io::FileError(path.string() + ": section light_fields does not match the models");
+        if (count != db.models.size())
+            throw io::FileError(path.string() + ": section light_fields does not match the models");
         db.light_fields.resize(count);
         for (std::vector<float>& f : db.light_fields) f = r.array<float>("light field");
     }
     if (file.has("views")) {
         db.views = decode_view_data(file.get("views"), path.string());
         db.views_checksum = io::checksum(file.get("views"));
-        if (db.views->words.size() != db.models.size()) throw io::FileError(path.string() + ": section views does not match the models");
+        if (db.views->words.size() != db.models.size())
+            throw io::FileError(path.string() + ": section views does not match the models");
         for (size_t m = 0; m < db.models.size(); ++m)
             if (db.views->words[m].size() != db.models[m].parts.size())
                 throw io::FileError(path.string() + ": section views does not match the parts of " + db.models[m].name);
@@ -185,9 +192,12 @@ namespace {
 // each with the cores it kept busy where its CPU time was recorded, then any other stage.
 std::string describe_stages(const std::map<std::string, double>& stages) {
     static const std::vector<std::pair<std::string, std::string>> known = {
-        {"import_and_analysis", "import and analysis"},   {"light_fields", "light fields"},
-        {"vocabulary_drawings", "drawings for the vocabularies"}, {"vocabulary_training", "k-means"},
-        {"words", "every part's words"},                  {"views", "all drawing and describing"},
+        {"import_and_analysis", "import and analysis"},
+        {"light_fields", "light fields"},
+        {"vocabulary_drawings", "drawings for the vocabularies"},
+        {"vocabulary_training", "k-means"},
+        {"words", "every part's words"},
+        {"views", "all drawing and describing"},
     };
     std::ostringstream out;
     out << std::fixed << std::setprecision(1) << "  build:";
@@ -234,8 +244,8 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
         out << "  models: XXH3 " << print << "\n";
     }
     if (db.meta.shard)
-        out << "  shard " << db.meta.shard->index << " of " << db.meta.shard->count << " (vocabularies " << db.meta.shard->vocabularies
-            << ", collection " << db.meta.shard->collection << ")\n";
+        out << "  shard " << db.meta.shard->index << " of " << db.meta.shard->count << " (vocabularies "
+            << db.meta.shard->vocabularies << ", collection " << db.meta.shard->collection << ")\n";
     else if (!db.meta.vocabularies.empty())
         out << "  described with the vocabulary set " << db.meta.vocabularies << "\n";
     if (!db.meta.representatives.empty()) {
@@ -251,10 +261,11 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
                 for (const Words& w : p.sketch) words += w.size();
             }
         out << "  views: " << db.views->params.views << " per part + 2 common views; " << drawings << " drawings of "
-            << db.views->params.describe.normalize.size << "x" << db.views->params.describe.normalize.size << ", " << words << " sketch-term words\n";
-        out << "  vocabularies: sketch " << db.views->vocabularies[0].size() << ", detail " << db.views->vocabularies[1].size()
-            << ", style " << db.views->vocabularies[2].size() << " words; common views of " << db.views->common_view.size()
-            << " labels\n";
+            << db.views->params.describe.normalize.size << "x" << db.views->params.describe.normalize.size << ", "
+            << words << " sketch-term words\n";
+        out << "  vocabularies: sketch " << db.views->vocabularies[0].size() << ", detail "
+            << db.views->vocabularies[1].size() << ", style " << db.views->vocabularies[2].size()
+            << " words; common views of " << db.views->common_view.size() << " labels\n";
         // The same collection and parameters give the same words and vocabularies on every
         // run and machine: this is what to compare (tests/cli/reproducible_build.cmake).
         char print[32];
@@ -268,16 +279,19 @@ std::string describe(const Database& db, const std::filesystem::path& path) {
         const ViewBuildParams& p = db.views->params;
         const features::DescribeParams& d = p.describe;
         out << "  drawing: rules v" << d.drawing_version << ", rendered at " << d.contours.image_size << " px, lines "
-            << d.contours.line_width_px << " px, suggestive-contour threshold " << d.contours.sc_threshold << " (fade " << d.contours.sc_fade << "); Gabor f0 "
-            << d.galf.peak_frequency << ", line width " << d.galf.line_width << ", bandwidth " << d.galf.bandwidth_ratio
-            << "; GALF " << d.galf.grid << "x" << d.galf.grid << " keypoints, patch " << d.galf.feature_size << "; vocabularies from "
-            << p.vocabulary_samples << " samples, " << p.kmeans_iterations << " k-means iterations, seed " << p.seed << "\n";
+            << d.contours.line_width_px << " px, suggestive-contour threshold " << d.contours.sc_threshold << " (fade "
+            << d.contours.sc_fade << "); Gabor f0 " << d.galf.peak_frequency << ", line width " << d.galf.line_width
+            << ", bandwidth " << d.galf.bandwidth_ratio << "; GALF " << d.galf.grid << "x" << d.galf.grid
+            << " keypoints, patch " << d.galf.feature_size << "; vocabularies from " << p.vocabulary_samples
+            << " samples, " << p.kmeans_iterations << " k-means iterations, seed " << p.seed << "\n";
     }
     out << "  built by " << (db.meta.created_by.empty() ? "?" : db.meta.created_by) << " from";
-    for (const SourceRecord& s : db.meta.sources) out << " " << (s.path.empty() ? s.kind : s.path + " (" + s.kind + ")") << " " << s.models << " models;";
+    for (const SourceRecord& s : db.meta.sources)
+        out << " " << (s.path.empty() ? s.kind : s.path + " (" + s.kind + ")") << " " << s.models << " models;";
     out << "\n";
     if (!db.meta.stage_seconds.empty()) out << describe_stages(db.meta.stage_seconds);
-    if (db.meta.has_styles()) out << "  styles: " << db.meta.styles.size() << " models (the generator's truth, for evaluation)\n";
+    if (db.meta.has_styles())
+        out << "  styles: " << db.meta.styles.size() << " models (the generator's truth, for evaluation)\n";
     return out.str();
 }
 

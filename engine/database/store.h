@@ -29,7 +29,7 @@ inline constexpr uint32_t kDatabaseFormatVersion = 4;
 struct Database {
     std::vector<Model> models;
     BuildMeta meta;
-    std::optional<ViewData> views;                    // the matching data, once built
+    std::optional<ViewData> views;  // the matching data, once built
     // XXH3 of the matching data as stored (encode_view_data): the same collection and
     // parameters give the same value on every run and machine. Set by read_database from the
     // bytes it read (free); describe() computes it when unset.

@@ -66,7 +66,8 @@ ViewBuildParams read_view_params(io::ByteReader& r) {
     if (cull > uint32_t(contours::CullMode::None)) r.fail("contour culling", "unknown mode " + std::to_string(cull));
     c.cull = contours::CullMode(cull);
     uint32_t batching = r.u32("contour view batching");
-    if (batching > uint32_t(contours::ViewBatching::Compute)) r.fail("contour view batching", "unknown mode " + std::to_string(batching));
+    if (batching > uint32_t(contours::ViewBatching::Compute))
+        r.fail("contour view batching", "unknown mode " + std::to_string(batching));
     c.batching = contours::ViewBatching(batching);
     features::NormalizeParams& n = d.normalize;
     n.size = positive(r.u32("image size"), "image size");
@@ -93,15 +94,18 @@ uint64_t drawing_fingerprint(const std::vector<Model>& models, const ViewBuildPa
         for (const Part& part : m.parts) {
             w.string(part.label);
             const geometry::Mesh& mesh = part.mesh;
-            w.u64(io::checksum({reinterpret_cast<const uint8_t*>(mesh.positions.data()), mesh.positions.size() * sizeof(glm::vec3)}));
-            w.u64(io::checksum({reinterpret_cast<const uint8_t*>(mesh.faces.data()), mesh.faces.size() * sizeof(glm::uvec3)}));
+            w.u64(io::checksum(
+                {reinterpret_cast<const uint8_t*>(mesh.positions.data()), mesh.positions.size() * sizeof(glm::vec3)}));
+            w.u64(io::checksum(
+                {reinterpret_cast<const uint8_t*>(mesh.faces.data()), mesh.faces.size() * sizeof(glm::uvec3)}));
         }
     }
     return io::checksum(w.bytes());
 }
 
 bool has_words(const ViewData& data, size_t model, size_t part) {
-    return model < data.words.size() && part < data.words[model].size() && data.words[model][part].sketch.size() == size_t(data.params.views);
+    return model < data.words.size() && part < data.words[model].size() &&
+           data.words[model][part].sketch.size() == size_t(data.params.views);
 }
 
 std::vector<uint8_t> encode_view_data(const ViewData& d) {
@@ -141,7 +145,8 @@ ViewData decode_view_data(const std::vector<uint8_t>& bytes, const std::string& 
     for (index::Vocabulary& v : d.vocabularies) {
         v.dims = int(r.u32("vocabulary dims"));
         v.centroids = r.array<float>("vocabulary words");
-        if (v.dims <= 0 || v.centroids.size() % size_t(v.dims)) r.fail("vocabulary words", "not a whole number of words");
+        if (v.dims <= 0 || v.centroids.size() % size_t(v.dims))
+            r.fail("vocabulary words", "not a whole number of words");
         if (v.dims != d.params.describe.galf.dims()) r.fail("vocabulary dims", "do not match the GALF parameters");
     }
     uint32_t models = r.u32("model count");
@@ -157,7 +162,8 @@ ViewData decode_view_data(const std::vector<uint8_t>& bytes, const std::string& 
             auto words = [&](index::Term term, const char* field) {
                 Words w = r.array<uint16_t>(field);
                 for (uint16_t x : w)
-                    if (x >= d.vocabularies[size_t(term)].size()) r.fail(field, "word " + std::to_string(x) + " is not in the vocabulary");
+                    if (x >= d.vocabularies[size_t(term)].size())
+                        r.fail(field, "word " + std::to_string(x) + " is not in the vocabulary");
                 return w;
             };
             for (Words& v : p.sketch) v = words(index::Term::Sketch, "sketch words");

@@ -19,8 +19,8 @@
 namespace s2d::database {
 
 struct ViewBuildParams {
-    int views = 169;                      // view-sphere directions per part
-    features::DescribeParams describe;    // how each drawing becomes words
+    int views = 169;                    // view-sphere directions per part
+    features::DescribeParams describe;  // how each drawing becomes words
     int vocabulary_words = 2500;
     size_t vocabulary_samples = 1000000;  // features sampled to train each vocabulary
     int kmeans_iterations = 10;

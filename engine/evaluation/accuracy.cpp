@@ -77,7 +77,8 @@ AccuracyResult evaluate_accuracy(const retrieval::RetrievalIndex& ix, const Accu
             settings.nearby_views = p.nearby_views;
             settings.scoring = p.scoring;
             settings.top = size_t(p.top) + t.parts.size();  // room for the held-out model's own parts
-            retrieval::Query q = retrieval::canvas_query(ix, t.object_class, label, encoder.encode(sketch), canvas.frame.toward_camera, placed, settings);
+            retrieval::Query q = retrieval::canvas_query(ix, t.object_class, label, encoder.encode(sketch),
+                                                         canvas.frame.toward_camera, placed, settings);
             ++count;
             for (auto [l1, l2] : p.lambdas) {
                 q.lambda1 = l1;

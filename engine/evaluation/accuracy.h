@@ -22,7 +22,8 @@ namespace s2d::evaluation {
 struct AccuracyParams {
     int scenarios_per_group = 20;
     int min_context = 3;
-    std::vector<std::pair<double, double>> lambdas = {{0, 0}, {0, 0.5}, {0, 1}, {0.5, 0}, {0.5, 0.5}, {0.5, 1}, {1, 0}, {1, 0.5}, {1, 1}};
+    std::vector<std::pair<double, double>> lambdas = {{0, 0},   {0, 0.5}, {0, 1},   {0.5, 0}, {0.5, 0.5},
+                                                      {0.5, 1}, {1, 0},   {1, 0.5}, {1, 1}};
     int top = 10;
     int needed = 3;
     HumanSketchParams sketch;  // the clicks experiment's sketch model (rebuild.h)

@@ -74,7 +74,8 @@ std::vector<Stroke> joined(std::vector<Stroke> strokes, float reach) {
                 if (i == j || strokes[i].points.empty() || strokes[j].points.empty()) continue;
                 std::vector<glm::vec2>& a = strokes[i].points;
                 std::vector<glm::vec2> b = strokes[j].points;
-                if (glm::distance(a.back(), b.back()) < glm::distance(a.back(), b.front())) std::reverse(b.begin(), b.end());
+                if (glm::distance(a.back(), b.back()) < glm::distance(a.back(), b.front()))
+                    std::reverse(b.begin(), b.end());
                 if (glm::distance(a.back(), b.front()) > reach) continue;
                 a.insert(a.end(), b.begin(), b.end());
                 strokes.erase(strokes.begin() + std::ptrdiff_t(j));
@@ -118,7 +119,8 @@ LineImage outline_of(const LineImage& drawing) {
             if (drawing.at(x, y))
                 for (int dy = -1; dy <= 1; ++dy)
                     for (int dx = -1; dx <= 1; ++dx)
-                        if (x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h) wall[size_t(y + dy) * w + x + dx] = 1;
+                        if (x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h)
+                            wall[size_t(y + dy) * w + x + dx] = 1;
     std::vector<uint8_t> outside(size_t(w) * size_t(h), 0);
     std::vector<std::pair<int, int>> stack;
     auto visit = [&](int x, int y) {
@@ -142,21 +144,25 @@ LineImage outline_of(const LineImage& drawing) {
             bool near = false;
             for (int dy = -2; dy <= 2 && !near; ++dy)
                 for (int dx = -2; dx <= 2 && !near; ++dx)
-                    near = x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h && outside[size_t(y + dy) * w + x + dx];
+                    near =
+                        x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h && outside[size_t(y + dy) * w + x + dx];
             if (near) out.at(x, y) = 255;
         }
     return out;
 }
 
-features::Sketch human_sketch(const geometry::Mesh& part, const assembly::CanvasView& canvas, const HumanSketchParams& p, uint64_t seed) {
+features::Sketch human_sketch(const geometry::Mesh& part, const assembly::CanvasView& canvas,
+                              const HumanSketchParams& p, uint64_t seed) {
     std::mt19937_64 rng(seed);
     if (p.level <= 0.0f) return session::trace_strokes(session::canvas_line_drawing(part, canvas), {.seed = rng()});
     const float level = p.level;
     std::normal_distribution<float> normal(0.0f, 1.0f);
     std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
-    const assembly::CanvasView seen = turned(canvas, p.view_error_deg * level * normal(rng), p.view_error_deg * level * normal(rng));
+    const assembly::CanvasView seen =
+        turned(canvas, p.view_error_deg * level * normal(rng), p.view_error_deg * level * normal(rng));
     glm::vec3 scale(1.0f);
-    for (int a = 0; a < 3; ++a) scale[a] = std::max(0.3f, 1.0f + p.proportion_error * level * (1.0f - p.shadow_pull) * normal(rng));
+    for (int a = 0; a < 3; ++a)
+        scale[a] = std::max(0.3f, 1.0f + p.proportion_error * level * (1.0f - p.shadow_pull) * normal(rng));
     const LineImage drawing = session::canvas_line_drawing(rescaled(part, scale), seen);
     const LineImage outline = outline_of(drawing);
     LineImage interior = drawing;
@@ -165,11 +171,14 @@ features::Sketch human_sketch(const geometry::Mesh& part, const assembly::Canvas
 
     // The traced pieces, outline first; interior pieces mostly left out.
     const float dropped = std::min(1.0f, p.interior_dropped * level);
-    std::vector<Stroke> pieces = session::trace_strokes(outline, {.wobble_px = 0.0f, .drop_fraction = 0.0f, .seed = rng()}).strokes;
-    for (Stroke& s : session::trace_strokes(interior, {.wobble_px = 0.0f, .drop_fraction = 0.0f, .seed = rng()}).strokes)
+    std::vector<Stroke> pieces =
+        session::trace_strokes(outline, {.wobble_px = 0.0f, .drop_fraction = 0.0f, .seed = rng()}).strokes;
+    for (Stroke& s :
+         session::trace_strokes(interior, {.wobble_px = 0.0f, .drop_fraction = 0.0f, .seed = rng()}).strokes)
         if (uniform(rng) >= dropped) pieces.push_back(std::move(s));
     // A person draws something of a part that shows any line, however small.
-    if (pieces.empty()) pieces = session::trace_strokes(drawing, {.wobble_px = 0.0f, .min_chain_px = 1, .drop_fraction = 0.0f}).strokes;
+    if (pieces.empty())
+        pieces = session::trace_strokes(drawing, {.wobble_px = 0.0f, .min_chain_px = 1, .drop_fraction = 0.0f}).strokes;
     pieces = joined(std::move(pieces), p.join_px * level);
 
     features::Sketch sketch;
@@ -185,8 +194,10 @@ features::Sketch human_sketch(const geometry::Mesh& part, const assembly::Canvas
                 const float len = glm::length(d);
                 if (len <= 0.0f) continue;
                 const glm::vec2 past = tip + d / len * (p.overshoot_px * level * uniform(rng));
-                if (end) line.push_back(past);
-                else line.insert(line.begin(), past);
+                if (end)
+                    line.push_back(past);
+                else
+                    line.insert(line.begin(), past);
             }
         }
         Stroke s;

@@ -20,7 +20,7 @@
 namespace s2d::evaluation {
 
 struct HumanSketchParams {
-    float level = 1.0f;              // the noise knob: 0 a trace, 1 a quick sketch
+    float level = 1.0f;  // the noise knob: 0 a trace, 1 a quick sketch
     // Each at level 1 (they scale linearly with the level):
     float view_error_deg = 4.0f;     // standard deviation of the azimuth and elevation errors
     float proportion_error = 0.12f;  // standard deviation of each axis's relative scale error
@@ -32,8 +32,8 @@ struct HumanSketchParams {
     float wobble_px = 1.5f;          // hand tremor added to the trace's own
 };
 
-features::Sketch human_sketch(const geometry::Mesh& part, const assembly::CanvasView& canvas, const HumanSketchParams& params,
-                              uint64_t seed);
+features::Sketch human_sketch(const geometry::Mesh& part, const assembly::CanvasView& canvas,
+                              const HumanSketchParams& params, uint64_t seed);
 
 // The outline of a line drawing: its line pixels next to the background that reaches the
 // image border (the rest are interior lines). Exposed for tests.

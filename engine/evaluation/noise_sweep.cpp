@@ -20,7 +20,8 @@ double mean_excess(const std::vector<DesignRun>& runs) {
 
 }  // namespace
 
-NoiseSweep sweep_noise(const retrieval::RetrievalIndex& ix, const RebuildParams& params, const std::vector<float>& levels) {
+NoiseSweep sweep_noise(const retrieval::RetrievalIndex& ix, const RebuildParams& params,
+                       const std::vector<float>& levels) {
     NoiseSweep sweep;
     sweep.levels = levels;
     for (float level : levels) {
@@ -33,8 +34,9 @@ NoiseSweep sweep_noise(const retrieval::RetrievalIndex& ix, const RebuildParams&
 
 std::string noise_sweep_markdown(const NoiseSweep& sweep, const RebuildParams& p) {
     std::ostringstream out;
-    out << "| class | noise | designs x sketches | excess clicks, lambda (" << p.lambdas.front().first << ", " << p.lambdas.front().second
-        << ") | excess clicks, lambda (" << p.lambdas.back().first << ", " << p.lambdas.back().second << ") | difference (95% CI) |\n"
+    out << "| class | noise | designs x sketches | excess clicks, lambda (" << p.lambdas.front().first << ", "
+        << p.lambdas.front().second << ") | excess clicks, lambda (" << p.lambdas.back().first << ", "
+        << p.lambdas.back().second << ") | difference (95% CI) |\n"
         << "|---|---|---|---|---|---|\n";
     if (sweep.results.empty()) return out.str();
     for (const auto& [c, unused] : sweep.results.front().runs)
@@ -44,8 +46,9 @@ std::string noise_sweep_markdown(const NoiseSweep& sweep, const RebuildParams& p
             const std::vector<DesignRun>& b = by_lambda.at(p.lambdas.back());
             PairedDifference d = lambda_difference(by_lambda, p, p.lambdas.size() - 1);
             char buf[200];
-            std::snprintf(buf, sizeof buf, "| %s | %.2f | %zu | %.2f | %.2f | %+.2f (%+.2f, %+.2f) |\n", database::class_name(c),
-                          double(sweep.levels[i]), a.size(), mean_excess(a), mean_excess(b), d.mean, d.low, d.high);
+            std::snprintf(buf, sizeof buf, "| %s | %.2f | %zu | %.2f | %.2f | %+.2f (%+.2f, %+.2f) |\n",
+                          database::class_name(c), double(sweep.levels[i]), a.size(), mean_excess(a), mean_excess(b),
+                          d.mean, d.low, d.high);
             out << buf;
         }
     return out.str();
@@ -59,7 +62,8 @@ void write_noise_sweep_plot(const std::string& path, const NoiseSweep& sweep, co
     const size_t classes = sweep.results.empty() ? 0 : sweep.results.front().runs.size();
     const int rows = int((classes + columns - 1) / columns);
     image::Image8 im(left + columns * (panel_w + gap), top + std::max(1, rows) * (panel_h + gap + 20) + 30, 3, 255);
-    const uint8_t ink[3] = {40, 40, 40}, grid[3] = {215, 215, 215}, without[3] = {140, 140, 140}, with[3] = {40, 90, 200};
+    const uint8_t ink[3] = {40, 40, 40}, grid[3] = {215, 215, 215}, without[3] = {140, 140, 140},
+                  with[3] = {40, 90, 200};
     image::draw_text(im, left, 8, "excess clicks per design against sketch noise", 2, ink);
     if (classes == 0 || sweep.levels.empty()) {
         image::write_png(path, im);
@@ -94,7 +98,8 @@ void write_noise_sweep_plot(const std::string& path, const NoiseSweep& sweep, co
                 const int x = to_x(sweep.levels[i]), y = to_y(mean_excess(sweep.results[i].runs.at(c).at(l)));
                 image::draw_marker(im, x, y, 2, colour);
                 if (i > 0) {
-                    const int xp = to_x(sweep.levels[i - 1]), yp = to_y(mean_excess(sweep.results[i - 1].runs.at(c).at(l)));
+                    const int xp = to_x(sweep.levels[i - 1]),
+                              yp = to_y(mean_excess(sweep.results[i - 1].runs.at(c).at(l)));
                     image::draw_line(im, xp, yp, x, y, colour);
                 }
             }
@@ -105,7 +110,8 @@ void write_noise_sweep_plot(const std::string& path, const NoiseSweep& sweep, co
             char label[16];
             std::snprintf(label, sizeof label, "%.1f", double(sweep.levels[i]));
             image::draw_text(im, to_x(sweep.levels[i]) - 8, y1 + 6, label, 1, ink);
-            if (d.high < 0.0 || d.low > 0.0) image::draw_text(im, to_x(sweep.levels[i]) - 3, y0 + 2, "*", 2, d.high < 0.0 ? with : ink);
+            if (d.high < 0.0 || d.low > 0.0)
+                image::draw_text(im, to_x(sweep.levels[i]) - 3, y0 + 2, "*", 2, d.high < 0.0 ? with : ink);
         }
     }
     const int ly = im.height - 22;

@@ -15,7 +15,8 @@ struct NoiseSweep {
     std::vector<RebuildResult> results;  // one per level
 };
 
-NoiseSweep sweep_noise(const retrieval::RetrievalIndex& index, const RebuildParams& params, const std::vector<float>& levels);
+NoiseSweep sweep_noise(const retrieval::RetrievalIndex& index, const RebuildParams& params,
+                       const std::vector<float>& levels);
 
 // | class | noise | excess, first lambdas | excess, last lambdas | difference (95% CI) |
 std::string noise_sweep_markdown(const NoiseSweep& sweep, const RebuildParams& params);

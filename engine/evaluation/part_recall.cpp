@@ -34,7 +34,9 @@ int most_alike_model(const retrieval::RetrievalIndex& ix, uint32_t target) {
     float best_distance = 0.0f;
     for (uint32_t m = 0; m < db.models.size(); ++m) {
         const database::Model& other = db.models[m];
-        if (m == target || other.object_class != t.object_class || other.parts.empty() || !ix.described(ix.id_of({m, 0}))) continue;
+        if (m == target || other.object_class != t.object_class || other.parts.empty() ||
+            !ix.described(ix.id_of({m, 0})))
+            continue;
         const nlohmann::json* other_style = db.meta.style(other.name);
         const int agreement = style && other_style ? style_agreement(*style, *other_style) : 0;
         const float distance = model_shape_distance(t, other, labels);
@@ -47,7 +49,8 @@ int most_alike_model(const retrieval::RetrievalIndex& ix, uint32_t target) {
 // A seed for one sketch that does not depend on the context: the queries are paired.
 uint64_t sketch_seed(uint64_t seed, const RecallQuery& q, size_t level) {
     uint64_t h = seed * 0x9E3779B97F4A7C15ull;
-    for (uint64_t v : {uint64_t(q.model), uint64_t(q.part), uint64_t(std::bit_cast<uint32_t>(q.canvas_direction.x)), uint64_t(std::bit_cast<uint32_t>(q.canvas_direction.z)), uint64_t(level)}) {
+    for (uint64_t v : {uint64_t(q.model), uint64_t(q.part), uint64_t(std::bit_cast<uint32_t>(q.canvas_direction.x)),
+                       uint64_t(std::bit_cast<uint32_t>(q.canvas_direction.z)), uint64_t(level)}) {
         h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
         h *= 0xBF58476D1CE4E5B9ull;
     }
@@ -56,7 +59,8 @@ uint64_t sketch_seed(uint64_t seed, const RecallQuery& q, size_t level) {
 
 // Where the queried part ranks among the candidates, the context model's parts held out. Its
 // mirrored other side (a wing's other wing) is the same shape seen mirrored and counts as it.
-int rank_of(const std::vector<retrieval::Candidate>& ranked, const RecallQuery& q, int counterpart, retrieval::PartRef* first = nullptr) {
+int rank_of(const std::vector<retrieval::Candidate>& ranked, const RecallQuery& q, int counterpart,
+            retrieval::PartRef* first = nullptr) {
     int rank = 0;
     for (const retrieval::Candidate& c : ranked) {
         if (c.part.model == q.context_model) continue;
@@ -67,8 +71,8 @@ int rank_of(const std::vector<retrieval::Candidate>& ranked, const RecallQuery& 
 }
 
 // The sketch of a query at one level, as evaluate_recall() draws it.
-features::Sketch query_sketch(const retrieval::RetrievalIndex& ix, const RecallQuery& q,
-                              HumanSketchParams params, uint64_t seed) {
+features::Sketch query_sketch(const retrieval::RetrievalIndex& ix, const RecallQuery& q, HumanSketchParams params,
+                              uint64_t seed) {
     assembly::CanvasView canvas;
     canvas.frame = contours::view_frame(q.canvas_direction);
     canvas.size = session::kCanvasSize;
@@ -77,7 +81,8 @@ features::Sketch query_sketch(const retrieval::RetrievalIndex& ix, const RecallQ
 
 // The parts to sketch and the views to sketch them from, with their context models: the same
 // at every noise level.
-std::vector<RecallQuery> draw_queries(const retrieval::RetrievalIndex& ix, const RecallParams& p, int& without_context_model) {
+std::vector<RecallQuery> draw_queries(const retrieval::RetrievalIndex& ix, const RecallParams& p,
+                                      int& without_context_model) {
     const database::Database& db = ix.db();
     contours::ViewSphere sphere(ix.views());
     if (p.min_elevation_deg > p.max_elevation_deg || p.min_elevation_deg < -90.0f || p.max_elevation_deg > 90.0f)
@@ -86,7 +91,8 @@ std::vector<RecallQuery> draw_queries(const retrieval::RetrievalIndex& ix, const
     std::vector<int> band_views;
     for (int v = 0; v < sphere.size(); ++v)
         if (sphere[v].toward_camera.y >= y_lo && sphere[v].toward_camera.y <= y_hi) band_views.push_back(v);
-    if (p.canvas_at_views && band_views.empty()) throw std::invalid_argument("recall: no precomputed view lies within the elevation band");
+    if (p.canvas_at_views && band_views.empty())
+        throw std::invalid_argument("recall: no precomputed view lies within the elevation band");
     std::map<database::ObjectClass, std::vector<retrieval::PartRef>> by_class;
     for (uint32_t id = 0; id < ix.part_count(); ++id)
         if (ix.described(id)) by_class[db.models[ix.part(id).model].object_class].push_back(ix.part(id));
@@ -101,7 +107,8 @@ std::vector<RecallQuery> draw_queries(const retrieval::RetrievalIndex& ix, const
         for (uint32_t o = 0; o < db.models.size(); ++o) {
             if (o == part.model || db.models[o].object_class != m.object_class) continue;
             for (const database::Part& other : db.models[o].parts)
-                n += close_enough(other, m.parts[part.part], acceptance, db.meta.style(db.models[o].name), db.meta.style(m.name));
+                n += close_enough(other, m.parts[part.part], acceptance, db.meta.style(db.models[o].name),
+                                  db.meta.style(m.name));
         }
         return n;
     };
@@ -129,7 +136,8 @@ std::vector<RecallQuery> draw_queries(const retrieval::RetrievalIndex& ix, const
                 } else {
                     // Uniform on the band of the sphere: height uniform, azimuth uniform.
                     const float y = y_lo + (y_hi - y_lo) * float(rng() >> 11) * 0x1.0p-53f;
-                    const float azimuth = 6.2831853f * float(rng() >> 11) * 0x1.0p-53f, ring = std::sqrt(std::max(0.0f, 1.0f - y * y));
+                    const float azimuth = 6.2831853f * float(rng() >> 11) * 0x1.0p-53f,
+                                ring = std::sqrt(std::max(0.0f, 1.0f - y * y));
                     q.canvas_direction = glm::vec3(ring * std::sin(azimuth), y, ring * std::cos(azimuth));
                     q.view = sphere.nearest(q.canvas_direction);
                 }
@@ -165,7 +173,8 @@ RecallResult evaluate_recall(const retrieval::RetrievalIndex& ix, const RecallPa
             alone.scoring = p.scoring;
             alone.top = ix.part_count();  // every candidate: the rank of the part itself, wherever it is
             alone.lambda1 = alone.lambda2 = 0.0;
-            retrieval::Query query = retrieval::canvas_query(ix, m.object_class, m.parts[q.part].label, encoder.encode(sketch), q.canvas_direction, {}, alone);
+            retrieval::Query query = retrieval::canvas_query(ix, m.object_class, m.parts[q.part].label,
+                                                             encoder.encode(sketch), q.canvas_direction, {}, alone);
             q.rank_alone = rank_of(retrieval::retrieve(ix, query), q, m.parts[q.part].counterpart, &q.first_alone);
             const database::Model& context = db.models[q.context_model];
             for (uint32_t k = 0; k < context.parts.size(); ++k)
@@ -179,13 +188,16 @@ RecallResult evaluate_recall(const retrieval::RetrievalIndex& ix, const RecallPa
         RecallLevel& out = result.levels.emplace_back();
         out.level = p.levels[level];
         for (size_t i = 0; i < drawn.size(); ++i)
-            if (drew[i]) out.queries.push_back(done[i]);
-            else ++out.no_line;
+            if (drew[i])
+                out.queries.push_back(done[i]);
+            else
+                ++out.no_line;
     }
     return result;
 }
 
-std::map<database::ObjectClass, std::vector<RecallSummary>> summarise_recall(const RecallResult& r, const RecallParams& p) {
+std::map<database::ObjectClass, std::vector<RecallSummary>> summarise_recall(const RecallResult& r,
+                                                                             const RecallParams& p) {
     std::map<database::ObjectClass, std::vector<RecallSummary>> out;
     std::set<database::ObjectClass> classes;
     for (const RecallLevel& level : r.levels)
@@ -202,7 +214,8 @@ std::map<database::ObjectClass, std::vector<RecallSummary>> summarise_recall(con
                     at10[k] = ranks[k] >= 1 && ranks[k] <= 10;
                     rr[k] = ranks[k] >= 1 ? 1.0 / ranks[k] : 0.0;
                 }
-                const double row[9] = {at1[0], at10[0], rr[0], at1[1], at10[1], rr[1], at1[1] - at1[0], at10[1] - at10[0], rr[1] - rr[0]};
+                const double row[9] = {at1[0],          at10[0],           rr[0],        at1[1], at10[1], rr[1],
+                                       at1[1] - at1[0], at10[1] - at10[0], rr[1] - rr[0]};
                 for (int k = 0; k < 9; ++k) v[size_t(k)].push_back(row[k]);
             }
             RecallSummary s;
@@ -211,8 +224,11 @@ std::map<database::ObjectClass, std::vector<RecallSummary>> summarise_recall(con
             for (const RecallQuery& q : r.levels[l].queries)
                 if (q.object_class == c) twins.push_back(q.stand_ins);
             s.median_stand_ins = int(percentile(twins, 0.5));
-            MeanInterval* fields[9] = {&s.at1, &s.at10, &s.mrr, &s.at1_context, &s.at10_context, &s.mrr_context, &s.at1_gain, &s.at10_gain, &s.mrr_gain};
-            for (int k = 0; k < 9; ++k) *fields[k] = bootstrap_mean(v[size_t(k)], p.bootstrap_resamples, p.seed + uint64_t(l) * 16 + uint64_t(k));
+            MeanInterval* fields[9] = {&s.at1,         &s.at10,     &s.mrr,       &s.at1_context, &s.at10_context,
+                                       &s.mrr_context, &s.at1_gain, &s.at10_gain, &s.mrr_gain};
+            for (int k = 0; k < 9; ++k)
+                *fields[k] =
+                    bootstrap_mean(v[size_t(k)], p.bootstrap_resamples, p.seed + uint64_t(l) * 16 + uint64_t(k));
             out[c].push_back(s);
         }
     return out;
@@ -230,17 +246,19 @@ std::string with_interval(const MeanInterval& m, bool sign = false) {
 
 std::string recall_markdown(const RecallResult& r, const RecallParams& p) {
     std::ostringstream out;
-    out << "| class | noise | sketches | stand-ins (median) | recall@1 | recall@10 | MRR | recall@1, context | recall@10, context | MRR, context | recall@1 gain |\n"
+    out << "| class | noise | sketches | stand-ins (median) | recall@1 | recall@10 | MRR | recall@1, context | "
+           "recall@10, context | MRR, context | recall@1 gain |\n"
         << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& [c, levels] : summarise_recall(r, p))
         for (size_t l = 0; l < levels.size(); ++l) {
             const RecallSummary& s = levels[l];
             char noise[16];
             std::snprintf(noise, sizeof noise, "%.1f", double(r.levels[l].level));
-            out << "| " << database::class_name(c) << " | " << noise << " | " << s.queries << " | " << s.median_stand_ins << " | " << with_interval(s.at1) << " | "
-                << with_interval(s.at10) << " | " << with_interval(s.mrr) << " | " << with_interval(s.at1_context) << " | "
-                << with_interval(s.at10_context) << " | " << with_interval(s.mrr_context) << " | " << with_interval(s.at1_gain, true)
-                << (s.at1_gain.excludes_zero() ? " *" : "") << " |\n";
+            out << "| " << database::class_name(c) << " | " << noise << " | " << s.queries << " | "
+                << s.median_stand_ins << " | " << with_interval(s.at1) << " | " << with_interval(s.at10) << " | "
+                << with_interval(s.mrr) << " | " << with_interval(s.at1_context) << " | "
+                << with_interval(s.at10_context) << " | " << with_interval(s.mrr_context) << " | "
+                << with_interval(s.at1_gain, true) << (s.at1_gain.excludes_zero() ? " *" : "") << " |\n";
         }
     return out.str();
 }
@@ -251,7 +269,8 @@ void write_recall_plot(const std::string& path, const RecallResult& r, const Rec
     const int left = 50, top = 36, plot_w = 330, plot_h = 240, gap = 60, legend_w = 120;
     image::Image8 im(left + 2 * plot_w + gap + 30 + legend_w, top + 24 + plot_h + 50, 3, 255);
     const uint8_t ink[3] = {40, 40, 40}, grid[3] = {220, 220, 220};
-    static const uint8_t palette[][3] = {{200, 60, 50}, {40, 110, 200}, {40, 150, 80}, {210, 140, 20}, {130, 70, 170}, {30, 160, 170}, {120, 120, 120}};
+    static const uint8_t palette[][3] = {{200, 60, 50},  {40, 110, 200}, {40, 150, 80},  {210, 140, 20},
+                                         {130, 70, 170}, {30, 160, 170}, {120, 120, 120}};
     image::draw_text(im, left, 8, "part recall@10 against sketch noise", 2, ink);
     const auto summary = summarise_recall(r, p);
     float lo = r.levels.empty() ? 0.0f : r.levels.front().level, hi = lo;
@@ -306,8 +325,10 @@ void write_recall_plot(const std::string& path, const RecallResult& r, const Rec
     image::write_png(path, im);
 }
 
-image::Image8 recall_gallery(const retrieval::RetrievalIndex& ix, const RecallResult& r, const RecallParams& p, size_t level, int per_class) {
-    if (level >= r.levels.size()) throw std::invalid_argument("recall gallery: no noise level " + std::to_string(level));
+image::Image8 recall_gallery(const retrieval::RetrievalIndex& ix, const RecallResult& r, const RecallParams& p,
+                             size_t level, int per_class) {
+    if (level >= r.levels.size())
+        throw std::invalid_argument("recall gallery: no noise level " + std::to_string(level));
     const database::Database& db = ix.db();
     contours::ViewSphere sphere(ix.views());
     retrieval::SketchEncoder encoder(ix);
@@ -322,7 +343,8 @@ image::Image8 recall_gallery(const retrieval::RetrievalIndex& ix, const RecallRe
         const features::Sketch sketch = query_sketch(ix, q, params, sketch_seed(p.seed, q, level));
         tiles.push_back(describer.normalize_sketch(sketch));
         tiles.push_back(describer.draw(db.models[q.model].parts[q.part].mesh, {sphere[q.view]}).front());
-        tiles.push_back(describer.draw(db.models[q.first_alone.model].parts[q.first_alone.part].mesh, {sphere[q.view]}).front());
+        tiles.push_back(
+            describer.draw(db.models[q.first_alone.model].parts[q.first_alone.part].mesh, {sphere[q.view]}).front());
     }
     std::vector<std::span<const uint8_t>> masks;
     for (const features::LineImage& t : tiles) masks.push_back(t.pixels);

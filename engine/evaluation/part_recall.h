@@ -30,8 +30,8 @@ namespace s2d::evaluation {
 
 struct RecallParams {
     std::vector<float> levels = {0.0f, 0.5f, 1.0f, 2.0f};  // noise levels of the sketch model
-    int parts_per_class = 60;  // sketched parts per class, drawn at random (0: every part)
-    int views_per_part = 2;    // canvas views each part is sketched on, drawn at random
+    int parts_per_class = 60;                              // sketched parts per class, drawn at random (0: every part)
+    int views_per_part = 2;                                // canvas views each part is sketched on, drawn at random
     // The canvas views drawn are those people sketch from: near eye level or above, not from
     // below; any direction in that band (uniform on the sphere), so the precomputed view a
     // query is matched in is up to half the lattice's spacing off the canvas, as in the studio.
@@ -39,8 +39,8 @@ struct RecallParams {
     // Canvases at the precomputed views of the band instead (what is left is the sketch's own
     // error: the lattice's spacing taken out).
     bool canvas_at_views = false;
-    HumanSketchParams sketch;  // its level is set to each of `levels`
-    double lambda1 = 0.5, lambda2 = 0.5;  // the weights of the context terms, with context
+    HumanSketchParams sketch;                            // its level is set to each of `levels`
+    double lambda1 = 0.5, lambda2 = 0.5;                 // the weights of the context terms, with context
     int nearby_views = retrieval::Query{}.nearby_views;  // views the sketch term takes the best of
     retrieval::ContextScoring scoring;
     uint64_t seed = 1;
@@ -54,7 +54,7 @@ struct RecallQuery {
     uint32_t model = 0, part = 0;
     glm::vec3 canvas_direction{0.0f, 0.0f, 1.0f};  // toward the camera of the canvas sketched on
     int view = 0;                                  // the precomputed view nearest it
-    uint32_t context_model = 0;  // the model whose other parts are placed, held out
+    uint32_t context_model = 0;                    // the model whose other parts are placed, held out
     int rank_alone = 0, rank_in_context = 0;
     retrieval::PartRef first_alone;  // the first candidate without context (held-out model skipped)
     // Parts of other models the clicks experiment's user would accept in its place
@@ -65,7 +65,7 @@ struct RecallQuery {
 struct RecallLevel {
     float level = 0.0f;
     std::vector<RecallQuery> queries;  // the same parts and views at every level, in one order
-    int no_line = 0;  // sketches left out because the part shows no line from their view
+    int no_line = 0;                   // sketches left out because the part shows no line from their view
 };
 
 struct RecallResult {
@@ -86,7 +86,8 @@ struct RecallSummary {
     int median_stand_ins = 0;
 };
 // class -> one summary per level, in the order of params.levels
-std::map<database::ObjectClass, std::vector<RecallSummary>> summarise_recall(const RecallResult& r, const RecallParams& params);
+std::map<database::ObjectClass, std::vector<RecallSummary>> summarise_recall(const RecallResult& r,
+                                                                             const RecallParams& params);
 
 // | class | noise | sketches | stand-ins | recall@1 | recall@10 | MRR | ... with context | recall@1 gain |
 std::string recall_markdown(const RecallResult& r, const RecallParams& params);
@@ -96,7 +97,7 @@ void write_recall_plot(const std::string& path, const RecallResult& r, const Rec
 // What the sketch term compares, for the first `per_class` sketches of each class at the noise
 // level r.levels[level] (drawn again from `params`): a row each of the normalised sketch, the
 // sketched part's own drawing from the query view, and the first candidate's drawing from it.
-image::Image8 recall_gallery(const retrieval::RetrievalIndex& index, const RecallResult& r, const RecallParams& params, size_t level,
-                             int per_class);
+image::Image8 recall_gallery(const retrieval::RetrievalIndex& index, const RecallResult& r, const RecallParams& params,
+                             size_t level, int per_class);
 
 }  // namespace s2d::evaluation

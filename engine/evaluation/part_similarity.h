@@ -16,7 +16,8 @@ glm::vec3 box_proportions(const database::Part& p);
 float part_shape_distance(const database::Part& a, const database::Part& b);
 // How unlike two models are where they have the same labels: the mean part_shape_distance
 // over the labels of `labels_of` (each label's first part), 2 for a label `other` lacks.
-float model_shape_distance(const database::Model& labels_of, const database::Model& other, const std::vector<std::string>& labels);
+float model_shape_distance(const database::Model& labels_of, const database::Model& other,
+                           const std::vector<std::string>& labels);
 
 // How many attributes two recorded generator styles share (family and per-part variants).
 int style_agreement(const nlohmann::json& a, const nlohmann::json& b);

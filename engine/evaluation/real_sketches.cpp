@@ -18,7 +18,8 @@ namespace {
 std::vector<int> search_views(const contours::ViewSphere& sphere) {
     std::set<int> views;
     for (float el : {0.0f, 30.0f, 60.0f})
-        for (float az = 0.0f; az < 360.0f; az += 45.0f) views.insert(sphere.nearest(contours::direction_from_angles(az, el)));
+        for (float az = 0.0f; az < 360.0f; az += 45.0f)
+            views.insert(sphere.nearest(contours::direction_from_angles(az, el)));
     views.insert(sphere.nearest(contours::direction_from_angles(0.0f, 90.0f)));
     return {views.begin(), views.end()};
 }
@@ -28,9 +29,9 @@ std::vector<int> search_views(const contours::ViewSphere& sphere) {
 std::optional<database::ObjectClass> sketch_folder_class(const std::string& folder) {
     if (auto c = database::parse_class(folder)) return c;
     static const std::map<std::string, database::ObjectClass> aliases = {
-        {"armchair", database::ObjectClass::Chair},   {"floor_lamp", database::ObjectClass::Lamp},
-        {"floor lamp", database::ObjectClass::Lamp},  {"table_lamp", database::ObjectClass::Lamp},
-        {"tablelamp", database::ObjectClass::Lamp},   {"flying bird", database::ObjectClass::Bird},
+        {"armchair", database::ObjectClass::Chair},     {"floor_lamp", database::ObjectClass::Lamp},
+        {"floor lamp", database::ObjectClass::Lamp},    {"table_lamp", database::ObjectClass::Lamp},
+        {"tablelamp", database::ObjectClass::Lamp},     {"flying bird", database::ObjectClass::Bird},
         {"standing bird", database::ObjectClass::Bird}, {"airplanes", database::ObjectClass::Airplane},
     };
     auto it = aliases.find(folder);
@@ -38,7 +39,8 @@ std::optional<database::ObjectClass> sketch_folder_class(const std::string& fold
     return it->second;
 }
 
-RealSketchResult evaluate_real_sketches(const retrieval::RetrievalIndex& ix, const std::filesystem::path& dir, const RealSketchParams& p) {
+RealSketchResult evaluate_real_sketches(const retrieval::RetrievalIndex& ix, const std::filesystem::path& dir,
+                                        const RealSketchParams& p) {
     namespace fs = std::filesystem;
     if (!fs::is_directory(dir)) throw std::runtime_error(dir.string() + ": not a folder of sketch folders");
     const database::Database& db = ix.db();
@@ -46,7 +48,8 @@ RealSketchResult evaluate_real_sketches(const retrieval::RetrievalIndex& ix, con
     retrieval::WholeObjectIndex whole(ix, p.cache_dir);
     contours::ViewSphere sphere(ix.views());
     const std::vector<int> views =
-        p.view ? std::vector<int>{sphere.nearest(contours::direction_from_angles(p.view->x, p.view->y))} : search_views(sphere);
+        p.view ? std::vector<int>{sphere.nearest(contours::direction_from_angles(p.view->x, p.view->y))}
+               : search_views(sphere);
     RealSketchResult r;
     std::vector<fs::path> folders;
     for (const fs::directory_entry& e : fs::directory_iterator(dir))
@@ -59,7 +62,9 @@ RealSketchResult evaluate_real_sketches(const retrieval::RetrievalIndex& ix, con
             continue;
         }
         // Of files with the same name, a stroke file wins over SVG strokes, and both over a picture.
-        auto preference = [](const fs::path& f) { return f.extension() == ".json" ? 0 : f.extension() == ".svg" ? 1 : 2; };
+        auto preference = [](const fs::path& f) {
+            return f.extension() == ".json" ? 0 : f.extension() == ".svg" ? 1 : 2;
+        };
         std::map<std::string, fs::path> by_name;
         for (const fs::directory_entry& e : fs::directory_iterator(folder)) {
             const std::string ext = e.path().extension().string();
@@ -73,7 +78,8 @@ RealSketchResult evaluate_real_sketches(const retrieval::RetrievalIndex& ix, con
             int best_view = views.front();
             for (int v : views) {
                 std::vector<retrieval::ModelMatch> ranked = whole.rank(*c, h, v, p.top);
-                if (!ranked.empty() && (best.empty() || ranked.front().score > best.front().score)) best = std::move(ranked), best_view = v;
+                if (!ranked.empty() && (best.empty() || ranked.front().score > best.front().score))
+                    best = std::move(ranked), best_view = v;
             }
             int own = 0;
             for (const retrieval::ModelMatch& m : best) {
@@ -88,7 +94,8 @@ RealSketchResult evaluate_real_sketches(const retrieval::RetrievalIndex& ix, con
     }
     for (auto& [c, sum] : r.precision) sum /= double(r.sketches.at(c));
     r.cache_problems = whole.cache_problems();
-    if (r.sketches.empty()) throw std::runtime_error(dir.string() + ": no sketch (.json, .svg or .png) in a folder named after a class");
+    if (r.sketches.empty())
+        throw std::runtime_error(dir.string() + ": no sketch (.json, .svg or .png) in a folder named after a class");
     return r;
 }
 
@@ -122,7 +129,8 @@ std::string real_sketches_markdown(const RealSketchResult& r, const RealSketchPa
     out << "\n| class group | sketches | precision@" << p.top << " |\n|---|---|---|\n";
     for (const auto& [group, g] : by_group) {
         char buf[96];
-        std::snprintf(buf, sizeof buf, "| %s | %d | %.2f |\n", database::class_group_name(group), g.second, g.first / g.second);
+        std::snprintf(buf, sizeof buf, "| %s | %d | %.2f |\n", database::class_group_name(group), g.second,
+                      g.first / g.second);
         out << buf;
     }
     if (!r.skipped.empty()) {

@@ -29,7 +29,7 @@ struct RealSketchResult {
     // true class -> class of a retrieved model -> how many of the top results
     std::map<database::ObjectClass, std::map<database::ObjectClass, int>> confusion;
     std::map<database::ObjectClass, std::map<int, int>> chosen_views;  // true class -> view index -> sketches
-    std::vector<std::string> skipped;  // sub-folders that name no class of s2d
+    std::vector<std::string> skipped;                                  // sub-folders that name no class of s2d
     std::vector<std::string> cache_problems;  // of the whole-object cache (WholeObjectIndex), to report
 };
 

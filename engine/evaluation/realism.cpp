@@ -29,7 +29,8 @@ double mean_nearest(const std::vector<glm::vec3>& from, const geometry::PointInd
 
 // Chamfer distance between a and b turned by `turns` quarter turns: a's points are turned back
 // instead, so each cloud keeps one index.
-double chamfer_turned(const RealismShape& a, const geometry::PointIndex& ia, const RealismShape& b, const geometry::PointIndex& ib, int turns) {
+double chamfer_turned(const RealismShape& a, const geometry::PointIndex& ia, const RealismShape& b,
+                      const geometry::PointIndex& ib, int turns) {
     return mean_nearest(a.points, ib, (4 - turns) & 3) + mean_nearest(b.points, ia, turns);
 }
 
@@ -66,15 +67,18 @@ RealismResult measure_realism(const std::vector<RealismShape>& real, const std::
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < int(real.size() + candidates.size()); ++i) {
         size_t k = size_t(i);
-        if (k < real.size()) ir[k] = std::make_unique<geometry::PointIndex>(real[k].points);
-        else ic[k - real.size()] = std::make_unique<geometry::PointIndex>(candidates[k - real.size()].points);
+        if (k < real.size())
+            ir[k] = std::make_unique<geometry::PointIndex>(real[k].points);
+        else
+            ic[k - real.size()] = std::make_unique<geometry::PointIndex>(candidates[k - real.size()].points);
     }
     const size_t none = std::numeric_limits<size_t>::max();
     std::vector<RealismMatch> matches(real.size());
     // Candidate j's nearest real model and its distance, for coverage.
     std::vector<size_t> candidate_nearest(candidates.size(), none);
     std::vector<double> candidate_best(candidates.size(), std::numeric_limits<double>::infinity());
-    std::vector<std::vector<double>> cd(real.size(), std::vector<double>(candidates.size(), std::numeric_limits<double>::infinity()));
+    std::vector<std::vector<double>> cd(
+        real.size(), std::vector<double>(candidates.size(), std::numeric_limits<double>::infinity()));
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < int(real.size()); ++i) {
         const RealismShape& r = real[size_t(i)];

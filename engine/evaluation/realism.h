@@ -32,18 +32,18 @@ RealismShape realism_shape(const database::Model& model, size_t samples, uint64_
 double chamfer_distance(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b);
 
 struct RealismMatch {
-    size_t real = 0;                // index into the real shapes
-    size_t nearest_candidate = 0;   // index into the candidates (SIZE_MAX: none of the class)
-    int quarter_turns = 0;          // the candidate turned about +y by this many quarter turns
-    double to_candidate = 0.0;      // Chamfer distance to it
-    size_t nearest_real = 0;        // the nearest other real model (SIZE_MAX: none)
+    size_t real = 0;               // index into the real shapes
+    size_t nearest_candidate = 0;  // index into the candidates (SIZE_MAX: none of the class)
+    int quarter_turns = 0;         // the candidate turned about +y by this many quarter turns
+    double to_candidate = 0.0;     // Chamfer distance to it
+    size_t nearest_real = 0;       // the nearest other real model (SIZE_MAX: none)
     double to_real = 0.0;
 };
 
 struct RealismClass {
     database::ObjectClass object_class = database::ObjectClass::Chair;
     size_t real = 0, candidates = 0;
-    double median_ratio = 0.0;      // median over real models of to_candidate / to_real
+    double median_ratio = 0.0;  // median over real models of to_candidate / to_real
     double mmd_candidates = 0.0, mmd_real = 0.0;
     double cov_candidates = 0.0, cov_real = 0.0;
 };

@@ -22,7 +22,8 @@ std::string style_key(const std::string& label) { return label.ends_with("_tail"
 // A seed for (target, part, trial) that does not depend on the lambdas: the runs are paired.
 uint64_t sketch_seed(uint64_t seed, uint32_t model, uint32_t part, int trial) {
     uint64_t h = seed * 0x9E3779B97F4A7C15ull;
-    for (uint64_t v : {uint64_t(model), uint64_t(part), uint64_t(trial)}) h = (h ^ v) * 0xBF58476D1CE4E5B9ull + 0x94D049BB133111EBull;
+    for (uint64_t v : {uint64_t(model), uint64_t(part), uint64_t(trial)})
+        h = (h ^ v) * 0xBF58476D1CE4E5B9ull + 0x94D049BB133111EBull;
     return h ^ (h >> 31);
 }
 
@@ -39,7 +40,8 @@ bool close_enough(const database::Part& candidate, const database::Part& target,
     if (!database::labels_compatible(target.label, candidate.label)) return false;
     if (candidate.d2.size() != target.d2.size()) return false;
     glm::vec3 d = glm::abs(box_proportions(candidate) - box_proportions(target));
-    if (!(geometry::d2_distance(candidate.d2, target.d2) <= p.d2_tolerance && d.y <= p.shape_tolerance && d.z <= p.shape_tolerance))
+    if (!(geometry::d2_distance(candidate.d2, target.d2) <= p.d2_tolerance && d.y <= p.shape_tolerance &&
+          d.z <= p.shape_tolerance))
         return false;
     // A part of another style is not what the user is after, however close its geometry.
     if (p.match_style && candidate_style && target_style) {
@@ -53,8 +55,8 @@ bool close_enough(const database::Part& candidate, const database::Part& target,
 namespace {
 
 // One rebuild of `target` with the sketches of `trial`.
-DesignRun rebuild_once(const retrieval::RetrievalIndex& ix, const RebuildParams& p, uint32_t target, int trial, Lambdas lambdas,
-                       bool timed, RebuildResult& result) {
+DesignRun rebuild_once(const retrieval::RetrievalIndex& ix, const RebuildParams& p, uint32_t target, int trial,
+                       Lambdas lambdas, bool timed, RebuildResult& result) {
     const database::Database& db = ix.db();
     const database::Model& t = db.models[target];
     const int group = database::class_group(t.object_class);
@@ -87,12 +89,14 @@ DesignRun rebuild_once(const retrieval::RetrievalIndex& ix, const RebuildParams&
             }
             if (taken) {
                 ++run.suggested;
-                s.apply({{"op", "suggestion"}, {"part", {{"model", db.models[taken->model].name}, {"part", taken->part}}}});
+                s.apply(
+                    {{"op", "suggestion"}, {"part", {{"model", db.models[taken->model].name}, {"part", taken->part}}}});
                 continue;
             }
         }
         s.apply({{"op", "label"}, {"label", part.label}});
-        features::Sketch sk = human_sketch(part.mesh, session::canvas_of(s.state()), p.sketch, sketch_seed(p.seed, target, k, trial));
+        features::Sketch sk =
+            human_sketch(part.mesh, session::canvas_of(s.state()), p.sketch, sketch_seed(p.seed, target, k, trial));
         for (const features::Stroke& st : sk.strokes) s.apply(stroke_step(st));
         // Browse the candidates, the target's own parts held out.
         int clicks = 0;
@@ -123,7 +127,9 @@ DesignRun rebuild_once(const retrieval::RetrievalIndex& ix, const RebuildParams&
             s.apply({{"op", "clear_sketch"}});  // nothing at all came back: the user gives up on this part
             continue;
         }
-        s.apply({{"op", "choose"}, {"rank", 0}, {"part", {{"model", db.models[chosen->model].name}, {"part", chosen->part}}}});
+        s.apply({{"op", "choose"},
+                 {"rank", 0},
+                 {"part", {{"model", db.models[chosen->model].name}, {"part", chosen->part}}}});
         if (!timed) continue;
         for (const assembly::PlacedPart& placed : s.state().design.parts)
             if (placed.mirror_of < 0 && placed.source == assembly::SourcePart{chosen->model, chosen->part})
@@ -141,7 +147,8 @@ Acceptance calibrate_acceptance(const database::Database& db, const RebuildParam
     constexpr size_t kMostPairs = 40000;
     std::map<std::string, std::vector<std::pair<uint32_t, uint32_t>>> by_label;
     for (uint32_t m = 0; m < db.models.size(); ++m)
-        for (uint32_t k = 0; k < db.models[m].parts.size(); ++k) by_label[db.models[m].parts[k].label].push_back({m, k});
+        for (uint32_t k = 0; k < db.models[m].parts.size(); ++k)
+            by_label[db.models[m].parts[k].label].push_back({m, k});
     std::vector<std::pair<const database::Part*, const database::Part*>> pairs;
     std::vector<std::pair<const nlohmann::json*, const nlohmann::json*>> styles;
     std::mt19937_64 rng(p.seed);
@@ -152,12 +159,15 @@ Acceptance calibrate_acceptance(const database::Database& db, const RebuildParam
                 if (parts[i].first == parts[j].first) continue;
                 const size_t at = ++seen <= kMostPairs ? pairs.size() : size_t(rng() % seen);
                 if (at >= kMostPairs) continue;
-                std::pair<const database::Part*, const database::Part*> pair{&db.models[parts[i].first].parts[parts[i].second],
-                                                                             &db.models[parts[j].first].parts[parts[j].second]};
-                std::pair<const nlohmann::json*, const nlohmann::json*> style{db.meta.style(db.models[parts[i].first].name),
-                                                                              db.meta.style(db.models[parts[j].first].name)};
-                if (at == pairs.size()) pairs.push_back(pair), styles.push_back(style);
-                else pairs[at] = pair, styles[at] = style;
+                std::pair<const database::Part*, const database::Part*> pair{
+                    &db.models[parts[i].first].parts[parts[i].second],
+                    &db.models[parts[j].first].parts[parts[j].second]};
+                std::pair<const nlohmann::json*, const nlohmann::json*> style{
+                    db.meta.style(db.models[parts[i].first].name), db.meta.style(db.models[parts[j].first].name)};
+                if (at == pairs.size())
+                    pairs.push_back(pair), styles.push_back(style);
+                else
+                    pairs[at] = pair, styles[at] = style;
             }
     Acceptance a;
     a.d2_tolerance = p.d2_tolerance;
@@ -180,7 +190,8 @@ Acceptance calibrate_acceptance(const database::Database& db, const RebuildParam
     RebuildParams with = p;
     with.d2_tolerance = a.d2_tolerance;
     size_t pass = 0;
-    for (size_t i = 0; i < pairs.size(); ++i) pass += close_enough(*pairs[i].first, *pairs[i].second, with, styles[i].first, styles[i].second);
+    for (size_t i = 0; i < pairs.size(); ++i)
+        pass += close_enough(*pairs[i].first, *pairs[i].second, with, styles[i].first, styles[i].second);
     a.pass_fraction = double(pass) / double(pairs.size());
     return a;
 }
@@ -201,7 +212,8 @@ RebuildResult evaluate_rebuilds(const retrieval::RetrievalIndex& ix, const Rebui
             if (db.models[m].object_class == c && db.models[m].parts.size() >= 2) models.push_back(m);
         if (models.empty()) continue;
         std::shuffle(models.begin(), models.end(), rng);
-        if (p.designs_per_class > 0 && int(models.size()) > p.designs_per_class) models.resize(size_t(p.designs_per_class));
+        if (p.designs_per_class > 0 && int(models.size()) > p.designs_per_class)
+            models.resize(size_t(p.designs_per_class));
         for (const Lambdas& lambdas : p.lambdas) {
             std::vector<DesignRun>& runs = result.runs[c][lambdas];
             for (uint32_t target : models)
@@ -212,8 +224,8 @@ RebuildResult evaluate_rebuilds(const retrieval::RetrievalIndex& ix, const Rebui
     return result;
 }
 
-PairedDifference paired_difference(const std::vector<DesignRun>& without, const std::vector<DesignRun>& with, int resamples,
-                                   uint64_t seed) {
+PairedDifference paired_difference(const std::vector<DesignRun>& without, const std::vector<DesignRun>& with,
+                                   int resamples, uint64_t seed) {
     PairedDifference d;
     const size_t n = std::min(without.size(), with.size());
     if (n == 0) return d;
@@ -232,7 +244,8 @@ PairedDifference paired_difference(const std::vector<DesignRun>& without, const 
     return d;
 }
 
-PairedDifference lambda_difference(const std::map<Lambdas, std::vector<DesignRun>>& runs, const RebuildParams& p, size_t i) {
+PairedDifference lambda_difference(const std::map<Lambdas, std::vector<DesignRun>>& runs, const RebuildParams& p,
+                                   size_t i) {
     return paired_difference(runs.at(p.lambdas.front()), runs.at(p.lambdas.at(i)), p.bootstrap_resamples, p.seed + i);
 }
 
@@ -245,7 +258,8 @@ std::string clicks_markdown(const RebuildResult& r, const RebuildParams& p) {
     };
     out << "| class | designs x sketches | parts |";
     for (Lambdas l : p.lambdas) out << " lambda " << name(l) << ": clicks / excess / capped / suggested |";
-    for (size_t i = 1; i < p.lambdas.size(); ++i) out << " excess " << name(p.lambdas[i]) << " - " << name(p.lambdas[0]) << " (95% CI) |";
+    for (size_t i = 1; i < p.lambdas.size(); ++i)
+        out << " excess " << name(p.lambdas[i]) << " - " << name(p.lambdas[0]) << " (95% CI) |";
     out << "\n|---|---|---|";
     for (size_t i = 0; i < 2 * p.lambdas.size() - 1; ++i) out << "---|";
     out << "\n";
@@ -258,14 +272,16 @@ std::string clicks_markdown(const RebuildResult& r, const RebuildParams& p) {
         for (Lambdas l : p.lambdas) {
             double clicks = 0.0, excess = 0.0;
             int capped = 0, suggested = 0;
-            for (const DesignRun& d : by_lambda.at(l)) clicks += d.clicks, excess += d.excess(), capped += d.capped, suggested += d.suggested;
+            for (const DesignRun& d : by_lambda.at(l))
+                clicks += d.clicks, excess += d.excess(), capped += d.capped, suggested += d.suggested;
             const double n = std::max<double>(1.0, double(by_lambda.at(l).size()));
             std::snprintf(buf, sizeof buf, " %.2f / %.2f / %d / %d |", clicks / n, excess / n, capped, suggested);
             out << buf;
         }
         for (size_t i = 1; i < p.lambdas.size(); ++i) {
             PairedDifference d = lambda_difference(by_lambda, p, i);
-            std::snprintf(buf, sizeof buf, " %+.2f (%+.2f, %+.2f), %+.0f%% |", d.mean, d.low, d.high, 100.0 * d.relative);
+            std::snprintf(buf, sizeof buf, " %+.2f (%+.2f, %+.2f), %+.0f%% |", d.mean, d.low, d.high,
+                          100.0 * d.relative);
             out << buf;
         }
         out << "\n";
@@ -280,14 +296,15 @@ std::string timing_markdown(const RebuildResult& r, const database::Database& db
         parts[database::class_group(m.object_class)] += m.parts.size();
     }
     std::ostringstream out;
-    out << "| class group | models / parts in the database | parts timed | retrieval median | retrieval p95 | assembly median | assembly p95 |\n"
+    out << "| class group | models / parts in the database | parts timed | retrieval median | retrieval p95 | assembly "
+           "median | assembly p95 |\n"
            "|---|---|---|---|---|---|---|\n";
     for (const auto& [group, ms] : r.retrieval_ms) {
         char buf[256];
         auto a = r.assembly_ms.count(group) ? r.assembly_ms.at(group) : std::vector<double>{};
-        std::snprintf(buf, sizeof buf, "| %s | %zu / %zu | %d | %.1f ms | %.1f ms | %.2f ms | %.2f ms |\n", database::class_group_name(group),
-                      models[group], parts[group], r.group_parts.at(group), percentile(ms, 0.5), percentile(ms, 0.95), percentile(a, 0.5),
-                      percentile(a, 0.95));
+        std::snprintf(buf, sizeof buf, "| %s | %zu / %zu | %d | %.1f ms | %.1f ms | %.2f ms | %.2f ms |\n",
+                      database::class_group_name(group), models[group], parts[group], r.group_parts.at(group),
+                      percentile(ms, 0.5), percentile(ms, 0.95), percentile(a, 0.5), percentile(a, 0.95));
         out << buf;
     }
     return out.str();

@@ -31,19 +31,19 @@ namespace s2d::evaluation {
 using Lambdas = std::pair<double, double>;
 
 struct RebuildParams {
-    int designs_per_class = 5;   // target models per class (0: every eligible model)
-    int trials = 1;              // sketches of each design (seeds), each run under every lambda
+    int designs_per_class = 5;  // target models per class (0: every eligible model)
+    int trials = 1;             // sketches of each design (seeds), each run under every lambda
     std::vector<Lambdas> lambdas = {{0.0, 0.0}, {0.5, 0.5}};
-    HumanSketchParams sketch;    // level 0: exact traces of the parts' drawings
+    HumanSketchParams sketch;  // level 0: exact traces of the parts' drawings
     size_t browse = 20;
     float d2_tolerance = 0.3f;
     float shape_tolerance = 0.25f;
-    bool match_style = true;     // where the database records the generator's styles
+    bool match_style = true;  // where the database records the generator's styles
     // Without recorded styles (real data) the D2 tolerance is calibrated so that about this
     // share of same-label part pairs of different models pass (0: keep d2_tolerance).
     float calibrated_pass_fraction = 0.2f;
     bool take_suggestions = true;
-    retrieval::ContextScoring scoring;  // the reading of Eq. 1's context terms the sessions use
+    retrieval::ContextScoring scoring;                   // the reading of Eq. 1's context terms the sessions use
     int nearby_views = retrieval::Query{}.nearby_views;  // the sessions' sketch term: best of this many views
     float azimuth = 30.0f, elevation = 20.0f;
     uint64_t seed = 1;
@@ -54,9 +54,9 @@ struct RebuildParams {
 struct DesignRun {
     uint32_t model = 0;
     int trial = 0;
-    int parts = 0;    // parts sketched
+    int parts = 0;  // parts sketched
     int clicks = 0;
-    int capped = 0;   // parts where none of the first `browse` candidates passed
+    int capped = 0;     // parts where none of the first `browse` candidates passed
     int suggested = 0;  // parts taken from the suggestions, unsketched
     int excess() const { return clicks - parts; }
 };
@@ -68,9 +68,9 @@ struct RebuildResult {
     // stroke's sketch encoding and Eq. 1) and assembly (fit, placement, snapping, stitching), ms.
     std::map<int, std::vector<double>> retrieval_ms, assembly_ms;
     std::map<int, int> group_parts;
-    float d2_tolerance = 0.0f;     // the acceptance test used (calibrate_acceptance)
+    float d2_tolerance = 0.0f;  // the acceptance test used (calibrate_acceptance)
     bool calibrated = false;
-    double pass_fraction = 0.0;    // share of same-label pairs of different models it accepts
+    double pass_fraction = 0.0;  // share of same-label pairs of different models it accepts
 };
 
 RebuildResult evaluate_rebuilds(const retrieval::RetrievalIndex& index, const RebuildParams& params);
@@ -92,11 +92,12 @@ struct PairedDifference {
     double mean = 0.0, low = 0.0, high = 0.0;
     double relative = 0.0;  // mean / the mean excess clicks of `without` (0 when that is 0)
 };
-PairedDifference paired_difference(const std::vector<DesignRun>& without, const std::vector<DesignRun>& with, int resamples,
-                                   uint64_t seed);
+PairedDifference paired_difference(const std::vector<DesignRun>& without, const std::vector<DesignRun>& with,
+                                   int resamples, uint64_t seed);
 // Lambdas `i`'s paired difference from the first lambdas in one class's runs, with the
 // bootstrap seed every table and plot uses for that pair, so they all print the same interval.
-PairedDifference lambda_difference(const std::map<Lambdas, std::vector<DesignRun>>& runs, const RebuildParams& p, size_t i);
+PairedDifference lambda_difference(const std::map<Lambdas, std::vector<DesignRun>>& runs, const RebuildParams& p,
+                                   size_t i);
 
 // Markdown tables: clicks per class and lambdas (mean clicks, excess clicks, capped parts, and
 // each lambda's paired difference from the first); response times per class group (median

@@ -11,8 +11,8 @@
 
 namespace s2d::evaluation {
 
-image::Image8 sketch_gallery(const database::Database& db, const HumanSketchParams& params, const std::vector<float>& levels,
-                             float azimuth, float elevation, uint64_t seed) {
+image::Image8 sketch_gallery(const database::Database& db, const HumanSketchParams& params,
+                             const std::vector<float>& levels, float azimuth, float elevation, uint64_t seed) {
     const assembly::CanvasView canvas = assembly::canvas_view(azimuth, elevation, session::kCanvasSize);
     std::vector<features::LineImage> tiles;
     for (database::ObjectClass c : database::kAllClasses) {

@@ -10,7 +10,7 @@
 
 namespace s2d::evaluation {
 
-image::Image8 sketch_gallery(const database::Database& db, const HumanSketchParams& params, const std::vector<float>& levels,
-                             float azimuth, float elevation, uint64_t seed);
+image::Image8 sketch_gallery(const database::Database& db, const HumanSketchParams& params,
+                             const std::vector<float>& levels, float azimuth, float elevation, uint64_t seed);
 
 }  // namespace s2d::evaluation

@@ -41,8 +41,10 @@ void arm_fault(std::string_view spec) {
         return;
     }
     const size_t colon = spec.find(':');
-    if (colon == std::string_view::npos) armed() = Armed{std::string(spec), ""};
-    else armed() = Armed{std::string(spec.substr(0, colon)), std::string(spec.substr(colon + 1))};
+    if (colon == std::string_view::npos)
+        armed() = Armed{std::string(spec), ""};
+    else
+        armed() = Armed{std::string(spec.substr(0, colon)), std::string(spec.substr(colon + 1))};
 }
 
 std::optional<std::string> injected_fault(std::string_view point) {

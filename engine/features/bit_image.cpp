@@ -11,7 +11,8 @@
 namespace s2d::features {
 namespace {
 
-static_assert(std::endian::native == std::endian::little, "unpack_bits writes pixels as the bytes of a little-endian word");
+static_assert(std::endian::native == std::endian::little,
+              "unpack_bits writes pixels as the bytes of a little-endian word");
 
 // The 8 pixels (0 or 255) of each byte of a packed row, low bit first.
 const std::array<uint64_t, 256>& byte_pixels() {

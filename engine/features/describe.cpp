@@ -24,7 +24,10 @@ struct Describer::GpuStages {
 };
 
 Describer::Describer(const DescribeParams& params, const Vocabularies* vocabularies, DescribeBackends backends)
-    : params_(params), galf_(params.normalize.size, params.galf), vocabularies_(vocabularies), backends_(backends),
+    : params_(params),
+      galf_(params.normalize.size, params.galf),
+      vocabularies_(vocabularies),
+      backends_(backends),
       gpu_(std::make_unique<GpuStages>()) {
     if (!backends_.context) backends_.choice = {};
 }
@@ -61,17 +64,23 @@ const index::Vocabulary& Describer::vocabulary(index::Term term) const {
     return (*vocabularies_)[size_t(term)];
 }
 
-std::vector<LineImage> Describer::draw(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& views) const {
-    contours::LineImages li = contours::render_contours_cpu(contours::prepare_contour_mesh(mesh), views, params_.contours);
+std::vector<LineImage> Describer::draw(const geometry::Mesh& mesh,
+                                       const std::vector<contours::ViewFrame>& views) const {
+    contours::LineImages li =
+        contours::render_contours_cpu(contours::prepare_contour_mesh(mesh), views, params_.contours);
     std::vector<LineImage> out;
     out.reserve(views.size());
     for (int v = 0; v < li.views; ++v) out.push_back(normalize_picture(LineImage(li.size, li.size, li.view(v))));
     return out;
 }
 
-LineImage Describer::normalize_picture(const LineImage& picture) const { return normalize_image(picture, params_.normalize); }
+LineImage Describer::normalize_picture(const LineImage& picture) const {
+    return normalize_image(picture, params_.normalize);
+}
 
-LineImage Describer::normalize_sketch(const Sketch& sketch) const { return features::normalize_sketch(sketch, params_.normalize); }
+LineImage Describer::normalize_sketch(const Sketch& sketch) const {
+    return features::normalize_sketch(sketch, params_.normalize);
+}
 
 LineImage Describer::normalize_file(const std::filesystem::path& path) const {
     if (path.extension() == ".json" || path.extension() == ".svg") {
@@ -82,16 +91,20 @@ LineImage Describer::normalize_file(const std::filesystem::path& path) const {
     return normalize_picture(read_line_picture(path));
 }
 
-LineImage Describer::detail_window(const LineImage& normalized) const { return centre_window_image(normalized, params_.normalize); }
+LineImage Describer::detail_window(const LineImage& normalized) const {
+    return centre_window_image(normalized, params_.normalize);
+}
 
-PartDrawings Describer::draw_part(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& sphere, glm::vec3 common_view) const {
+PartDrawings Describer::draw_part(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& sphere,
+                                  glm::vec3 common_view) const {
     // One render of every view: the sphere's, then the common view both ways.
     std::vector<contours::ViewFrame> frames = sphere;
     frames.push_back(contours::view_frame(common_view));
     frames.push_back(contours::view_frame(-common_view));
     std::vector<LineImage> drawn = draw(mesh, frames);
     PartDrawings d;
-    d.sphere.assign(std::make_move_iterator(drawn.begin()), std::make_move_iterator(drawn.begin() + std::ptrdiff_t(sphere.size())));
+    d.sphere.assign(std::make_move_iterator(drawn.begin()),
+                    std::make_move_iterator(drawn.begin() + std::ptrdiff_t(sphere.size())));
     for (size_t o = 0; o < 2; ++o) {
         d.style[o] = std::move(drawn[sphere.size() + o]);
         d.detail[o] = detail_window(d.style[o]);
@@ -151,7 +164,8 @@ std::vector<GalfFeatures> Describer::features(const std::vector<LineImage>& norm
 
 std::vector<Words> Describer::words(index::Term term, const std::vector<LineImage>& normalized) const {
     const FeatureBackendChoice& c = backends_.choice;
-    if (backends_.fuse && backends_.context && c.thin.on_gpu && c.gabor.on_gpu && c.assign.on_gpu && backends_.context->has_float64()) {
+    if (backends_.fuse && backends_.context && c.thin.on_gpu && c.gabor.on_gpu && c.assign.on_gpu &&
+        backends_.context->has_float64()) {
         // Every stage on Vulkan: one fused pass, the drawings' data never back on the host
         // (it sums descriptors in double; without shaderFloat64 the stages run one by one).
         if (normalized.empty()) return {};
@@ -164,7 +178,8 @@ std::vector<Words> Describer::words(index::Term term, const std::vector<LineImag
         const std::shared_ptr<const index::WordSearch> held = word_search(term);
         const index::WordSearch& search = *held;
 #pragma omp parallel for schedule(dynamic)
-        for (long long i = 0; i < (long long)described.size(); ++i) out[size_t(i)] = nearest_words(search, described[size_t(i)].values);
+        for (long long i = 0; i < (long long)described.size(); ++i)
+            out[size_t(i)] = nearest_words(search, described[size_t(i)].values);
         return out;
     }
     // Every drawing's features in one assignment: one submission for the whole batch.

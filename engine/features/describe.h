@@ -38,9 +38,9 @@ class SkeletonGpu;
 
 // Every parameter that decides what a drawing's words are. A database stores it whole.
 struct DescribeParams {
-    contours::ContourParams contours;      // how a part is drawn (render size, lines, culling)
-    NormalizeParams normalize;             // the matching size, margin and centre window
-    GalfParams galf;                       // the Gabor bank and the descriptor layout
+    contours::ContourParams contours;                 // how a part is drawn (render size, lines, culling)
+    NormalizeParams normalize;                        // the matching size, margin and centre window
+    GalfParams galf;                                  // the Gabor bank and the descriptor layout
     int drawing_version = contours::kDrawingVersion;  // the contour rules the drawings follow
 
     bool operator==(const DescribeParams&) const = default;
@@ -80,7 +80,8 @@ struct DescribeBackends {
 
 class Describer {
 public:
-    explicit Describer(const DescribeParams& params, const Vocabularies* vocabularies = nullptr, DescribeBackends backends = {});
+    explicit Describer(const DescribeParams& params, const Vocabularies* vocabularies = nullptr,
+                       DescribeBackends backends = {});
     ~Describer();
     Describer(const Describer&) = delete;
     Describer& operator=(const Describer&) = delete;
@@ -99,8 +100,9 @@ public:
     // line picture (PNG); throws
     // naming the file when it cannot be read or holds no lines.
     LineImage normalize_file(const std::filesystem::path& path) const;
-    LineImage detail_window(const LineImage& normalized) const;   // the centre window s_detail compares
-    PartDrawings draw_part(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& sphere, glm::vec3 common_view) const;
+    LineImage detail_window(const LineImage& normalized) const;  // the centre window s_detail compares
+    PartDrawings draw_part(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& sphere,
+                           glm::vec3 common_view) const;
 
     // Features and words of normalised drawings.
     LineImage thin(const LineImage& normalized) const;
@@ -115,7 +117,8 @@ public:
     std::vector<PartWords> describe_parts(const std::vector<PartDrawings>& drawings) const;
     // Whether any stage runs on the Vulkan device (then one thread at a time).
     bool uses_gpu() const;
-    PartWords describe_part(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& sphere, glm::vec3 common_view) const {
+    PartWords describe_part(const geometry::Mesh& mesh, const std::vector<contours::ViewFrame>& sphere,
+                            glm::vec3 common_view) const {
         return describe_part(draw_part(mesh, sphere, common_view));
     }
 

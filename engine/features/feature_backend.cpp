@@ -40,7 +40,8 @@ std::string FeatureBackendChoice::summary() const {
 }
 
 FeatureBackendChoice choose_feature_backends(gpu::Backend requested, gpu::Context* context,
-                                             const std::vector<LineImage>& sample, const index::Vocabulary& vocabulary) {
+                                             const std::vector<LineImage>& sample,
+                                             const index::Vocabulary& vocabulary) {
     FeatureBackendChoice c;
     if (!context || requested == gpu::Backend::Cpu) return c;
     if (requested == gpu::Backend::Vulkan) {
@@ -51,23 +52,27 @@ FeatureBackendChoice choose_feature_backends(gpu::Backend requested, gpu::Contex
     const int size = sample[0].width;
 
     std::vector<LineImage> skeletons;
-    c.thin.cpu_ms_per_image = ms_per_image([&] {
-        skeletons.clear();
-        for (const LineImage& im : sample) skeletons.push_back(skeletonize(im));
-    }, sample.size());
+    c.thin.cpu_ms_per_image = ms_per_image(
+        [&] {
+            skeletons.clear();
+            for (const LineImage& im : sample) skeletons.push_back(skeletonize(im));
+        },
+        sample.size());
     SkeletonGpu thin_gpu(*context);
     c.thin.gpu_ms_per_image = ms_per_image([&] { thin_gpu.skeletonize(sample); }, sample.size());
     decide(c.thin);
 
     GalfExtractor galf(size);
     std::vector<float> values;
-    c.gabor.cpu_ms_per_image = ms_per_image([&] {
-        values.clear();
-        for (const LineImage& s : skeletons) {
-            GalfFeatures f = galf.extract(s);
-            values.insert(values.end(), f.values.begin(), f.values.end());
-        }
-    }, skeletons.size());
+    c.gabor.cpu_ms_per_image = ms_per_image(
+        [&] {
+            values.clear();
+            for (const LineImage& s : skeletons) {
+                GalfFeatures f = galf.extract(s);
+                values.insert(values.end(), f.values.begin(), f.values.end());
+            }
+        },
+        skeletons.size());
     GalfGpu galf_gpu(*context, size, {}, int(std::min<size_t>(skeletons.size(), 16)));
     c.gabor.gpu_ms_per_image = ms_per_image([&] { galf_gpu.extract(skeletons); }, skeletons.size());
     decide(c.gabor);
@@ -76,8 +81,8 @@ FeatureBackendChoice choose_feature_backends(gpu::Backend requested, gpu::Contex
     return c;
 }
 
-StageChoice choose_assign_backend(gpu::Backend requested, gpu::Context* context, const std::vector<float>& features, size_t images,
-                                  const index::Vocabulary& vocabulary) {
+StageChoice choose_assign_backend(gpu::Backend requested, gpu::Context* context, const std::vector<float>& features,
+                                  size_t images, const index::Vocabulary& vocabulary) {
     StageChoice s;
     if (!context || requested == gpu::Backend::Cpu) return s;
     if (requested == gpu::Backend::Vulkan) {

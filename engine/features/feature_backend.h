@@ -32,7 +32,7 @@ FeatureBackendChoice choose_feature_backends(gpu::Backend requested, gpu::Contex
 
 // The assignment stage alone, on `features` (the descriptors of `images` drawings): for a
 // database build, which trains its vocabularies after the other stages have run.
-StageChoice choose_assign_backend(gpu::Backend requested, gpu::Context* context, const std::vector<float>& features, size_t images,
-                                  const index::Vocabulary& vocabulary);
+StageChoice choose_assign_backend(gpu::Backend requested, gpu::Context* context, const std::vector<float>& features,
+                                  size_t images, const index::Vocabulary& vocabulary);
 
 }  // namespace s2d::features

@@ -44,17 +44,19 @@ std::string milliseconds(const char* name, double ms) {
 }  // namespace
 
 struct FeaturePassGpu::Kernels {
-    gpu::DescriptorSets images_layout;  // set 0 of the GALF pass kernels
-    gpu::DescriptorSets feature_layout; // the assignment's set 1: the packed descriptors
+    gpu::DescriptorSets images_layout;   // set 0 of the GALF pass kernels
+    gpu::DescriptorSets feature_layout;  // the assignment's set 1: the packed descriptors
     VkDescriptorSet images_set, feature_set;
     gpu::Pipeline occupancy, compact, load, integral, describe;
-    gpu::Buffer geometry;               // GalfGeometry's four tables, one after another
-    gpu::Buffer tables;                 // the GALF batch's summed-area tables
+    gpu::Buffer geometry;  // GalfGeometry's four tables, one after another
+    gpu::Buffer tables;    // the GALF batch's summed-area tables
     gpu::UniqueBufferView maps_view, tables_view;
 
     explicit Kernels(gpu::Context& context)
-        : images_layout(context, {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
-                                  VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}, 1),
+        : images_layout(context,
+                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+                         VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
+                        1),
           feature_layout(context, {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}, 1),
           images_set(images_layout.allocate()),
           feature_set(feature_layout.allocate()) {}
@@ -69,10 +71,14 @@ FeaturePassGpu::FeaturePassGpu(gpu::Context& context, SkeletonGpu& thin, GalfGpu
     const gpu::DescriptorLimits limits = gpu::descriptor_limits(context);
     const size_t m = size_t(galf.response_size());
     const size_t maps = size_t(gabor.batch()) * size_t(params.orientations);
-    if (!context.has_float64()) throw std::invalid_argument("the fused feature pass needs shaderFloat64 (its descriptors are summed in double)");
+    if (!context.has_float64())
+        throw std::invalid_argument(
+            "the fused feature pass needs shaderFloat64 (its descriptors are summed in double)");
     if (n % 2 != 0) throw std::invalid_argument("the fused feature pass needs an even image size");
     if (params.dims() % 4 != 0 || maps * (m + 1) * (m + 1) > limits.texel_elements)
-        throw std::invalid_argument("the fused feature pass needs descriptors of a multiple of 4 values and a GALF batch that fits one texel buffer");
+        throw std::invalid_argument(
+            "the fused feature pass needs descriptors of a multiple of 4 values and a GALF batch that fits one texel "
+            "buffer");
     per_run_ = std::min({kMostDrawingsPerRun, thin.images_per_run(n, n),
                          std::max<size_t>(1, limits.texel_elements / (keypoints * size_t(params.dims() / 4)))});
 
@@ -89,13 +95,15 @@ FeaturePassGpu::FeaturePassGpu(gpu::Context& context, SkeletonGpu& thin, GalfGpu
 
     const GalfGeometry& g = galf.geometry();
     std::vector<int> table;
-    for (const std::vector<int>* part : {&g.patch_lo, &g.patch_hi, &g.cell_lo, &g.cell_hi}) table.insert(table.end(), part->begin(), part->end());
+    for (const std::vector<int>* part : {&g.patch_lo, &g.patch_hi, &g.cell_lo, &g.cell_hi})
+        table.insert(table.end(), part->begin(), part->end());
     k.geometry = gpu::Buffer(context, table.size() * sizeof(int), 0, gpu::MemoryKind::Upload);
     std::memcpy(k.geometry.mapped(), table.data(), table.size() * sizeof(int));
 
     // The tables' first row and column are zero and never written: cleared once here.
     const VkDeviceSize table_bytes = VkDeviceSize(maps * (m + 1) * (m + 1) * sizeof(double));
-    k.tables = gpu::Buffer(context, table_bytes, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, gpu::MemoryKind::DeviceLocal);
+    k.tables =
+        gpu::Buffer(context, table_bytes, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, gpu::MemoryKind::DeviceLocal);
     context.submit_and_wait([&](VkCommandBuffer cmd) { vkCmdFillBuffer(cmd, k.tables.handle(), 0, VK_WHOLE_SIZE, 0); });
     const gpu::Buffer& responses = gabor.response_maps();
     k.maps_view = gpu::create_texel_view(context, responses, VK_FORMAT_R32_SFLOAT, 0, responses.size());
@@ -106,18 +114,25 @@ FeaturePassGpu::~FeaturePassGpu() = default;
 
 std::string FeaturePassTimes::summary() const {
     std::string s;
-    for (auto [name, ms] : {std::pair{"thin", thin_ms}, {"select", select_ms}, {"load", load_ms}, {"transform", transform_ms},
-                            {"tables", tables_ms}, {"describe", describe_ms}, {"assign", assign_ms}})
+    for (auto [name, ms] : {std::pair{"thin", thin_ms},
+                            {"select", select_ms},
+                            {"load", load_ms},
+                            {"transform", transform_ms},
+                            {"tables", tables_ms},
+                            {"describe", describe_ms},
+                            {"assign", assign_ms}})
         s += (s.empty() ? "" : ", ") + milliseconds(name, ms);
     return s;
 }
 
-FeaturePassResult FeaturePassGpu::run(const std::vector<LineImage>& drawings, const index::WordAssignerGpu& assign, bool with_features) {
+FeaturePassResult FeaturePassGpu::run(const std::vector<LineImage>& drawings, const index::WordAssignerGpu& assign,
+                                      bool with_features) {
     const int n = gabor_.cpu().image_size();
     for (size_t i = 0; i < drawings.size(); ++i)
         if (drawings[i].width != n || drawings[i].height != n)
-            throw std::invalid_argument("feature pass: drawing " + std::to_string(i) + " is " + std::to_string(drawings[i].width) + "x" +
-                                        std::to_string(drawings[i].height) + ", not " + std::to_string(n) + "x" + std::to_string(n));
+            throw std::invalid_argument("feature pass: drawing " + std::to_string(i) + " is " +
+                                        std::to_string(drawings[i].width) + "x" + std::to_string(drawings[i].height) +
+                                        ", not " + std::to_string(n) + "x" + std::to_string(n));
     if (assign.vocabulary().dims != gabor_.cpu().params().dims())
         throw std::invalid_argument("feature pass: the vocabulary's dimensions are not GALF's");
     FeaturePassResult out;
@@ -127,8 +142,8 @@ FeaturePassResult FeaturePassGpu::run(const std::vector<LineImage>& drawings, co
     return out;
 }
 
-void FeaturePassGpu::run_chunk(const LineImage* drawings, size_t count, const index::WordAssignerGpu& assign, bool with_features,
-                               FeaturePassResult& out) {
+void FeaturePassGpu::run_chunk(const LineImage* drawings, size_t count, const index::WordAssignerGpu& assign,
+                               bool with_features, FeaturePassResult& out) {
     Kernels& k = *kernels_;
     const GalfExtractor& galf = gabor_.cpu();
     const GalfParams& params = galf.params();
@@ -156,7 +171,8 @@ void FeaturePassGpu::run_chunk(const LineImage* drawings, size_t count, const in
     for (uint32_t i = 0; i < images; ++i) pack_bits(drawings[i], up + size_t(i) * words_per_image);
 
     gpu::UniqueBufferView bits_view = gpu::create_texel_view(context_, bits, VK_FORMAT_R32_UINT, 0, bit_bytes);
-    gpu::UniqueBufferView features_view = gpu::create_texel_view(context_, descriptors, VK_FORMAT_R32G32B32A32_SFLOAT, 0, descriptors.size());
+    gpu::UniqueBufferView features_view =
+        gpu::create_texel_view(context_, descriptors, VK_FORMAT_R32G32B32A32_SFLOAT, 0, descriptors.size());
     k.images_layout.write(k.images_set, 0, bits_view.get());
     k.images_layout.write(k.images_set, 1, k.maps_view.get());
     k.images_layout.write(k.images_set, 2, k.tables_view.get());
@@ -169,10 +185,25 @@ void FeaturePassGpu::run_chunk(const LineImage* drawings, size_t count, const in
     });
     times_.thin_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - thin_start).count();
 
-    gpu_layout::GalfPassPush push{occupied.address(), ranks.address(), counts.address(), bases.address(), total.address(),
-                                  gabor_.spectrum().address(), descriptors.address(), dropped.address(), k.geometry.address(),
-                                  k.tables.address(), uint32_t(n), per_row, uint32_t(params.grid), uint32_t(galf.response_size()),
-                                  images, 0, gabor_.batch(), index::WordAssignerGpu::kFeaturesPerGroup, 0,
+    gpu_layout::GalfPassPush push{occupied.address(),
+                                  ranks.address(),
+                                  counts.address(),
+                                  bases.address(),
+                                  total.address(),
+                                  gabor_.spectrum().address(),
+                                  descriptors.address(),
+                                  dropped.address(),
+                                  k.geometry.address(),
+                                  k.tables.address(),
+                                  uint32_t(n),
+                                  per_row,
+                                  uint32_t(params.grid),
+                                  uint32_t(galf.response_size()),
+                                  images,
+                                  0,
+                                  gabor_.batch(),
+                                  index::WordAssignerGpu::kFeaturesPerGroup,
+                                  0,
                                   uint32_t(params.orientations)};
     const uint32_t m = uint32_t(galf.response_size()), maps = gabor_.batch() * uint32_t(params.orientations);
     const uint32_t batch = gabor_.batch();
@@ -187,7 +218,9 @@ void FeaturePassGpu::run_chunk(const LineImage* drawings, size_t count, const in
     const uint32_t batches = (images + batch - 1) / batch;
     const uint32_t stamps = kFirstBatch + batches * kStampsPerBatch + 1;
     gpu::GpuTimer timer(context_, stamps);
-    auto stamp = [&](VkCommandBuffer cmd, uint32_t index) { timer.stamp(cmd, index, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT); };
+    auto stamp = [&](VkCommandBuffer cmd, uint32_t index) {
+        timer.stamp(cmd, index, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT);
+    };
     context_.submit_and_wait([&](VkCommandBuffer cmd) {
         timer.reset(cmd);
         stamp(cmd, kStart);
@@ -217,9 +250,10 @@ void FeaturePassGpu::run_chunk(const LineImage* drawings, size_t count, const in
         gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                             VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                             VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_READ_BIT);
-        assign.record(cmd, {k.feature_set, words.address(), scores.address(), uint32_t(slots), total.address(), total.handle(), 4});
-        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                            VK_ACCESS_2_HOST_READ_BIT);
+        assign.record(cmd, {k.feature_set, words.address(), scores.address(), uint32_t(slots), total.address(),
+                            total.handle(), 4});
+        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
         stamp(cmd, stamps - 1);
     });
     {

@@ -51,7 +51,8 @@ public:
     FeaturePassGpu& operator=(const FeaturePassGpu&) = delete;
 
     // Words of normalised drawings (all of GalfGpu's image size) in `assign`'s vocabulary.
-    FeaturePassResult run(const std::vector<LineImage>& drawings, const index::WordAssignerGpu& assign, bool with_features = false);
+    FeaturePassResult run(const std::vector<LineImage>& drawings, const index::WordAssignerGpu& assign,
+                          bool with_features = false);
 
     // The most drawings one run of the pass takes (the rest go in further runs).
     size_t drawings_per_run() const { return per_run_; }

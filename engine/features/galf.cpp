@@ -94,7 +94,8 @@ GalfExtractor::GalfExtractor(int image_size, const GalfParams& params) : size_(i
     fftwf_free(a);
     fftwf_free(b);
     fftwf_free(c);
-    if (!plans_->forward || !plans_->inverse) throw std::runtime_error("FFTW could not plan a " + std::to_string(n) + "^2 transform");
+    if (!plans_->forward || !plans_->inverse)
+        throw std::runtime_error("FFTW could not plan a " + std::to_string(n) + "^2 transform");
 }
 
 GalfExtractor::~GalfExtractor() = default;
@@ -195,7 +196,8 @@ GalfFeatures GalfExtractor::describe(const LineImage& image, const std::vector<s
         y0 = std::clamp(y0, 0, side);
         y1 = std::clamp(y1, 0, side);
         if (x1 <= x0 || y1 <= y0) return 0.0;
-        return t[size_t(y1) * stride + x1] - t[size_t(y0) * stride + x1] - t[size_t(y1) * stride + x0] + t[size_t(y0) * stride + x0];
+        return t[size_t(y1) * stride + x1] - t[size_t(y0) * stride + x1] - t[size_t(y1) * stride + x0] +
+               t[size_t(y0) * stride + x0];
     };
     const GalfGeometry& g = geometry_;
     const int cells = params_.cells;
@@ -205,7 +207,8 @@ GalfFeatures GalfExtractor::describe(const LineImage& image, const std::vector<s
     std::vector<float> d(size_t(f.dims));
     for (int gy = 0; gy < params_.grid; ++gy)
         for (int gx = 0; gx < params_.grid; ++gx) {
-            if (box_sum(lines, n, g.patch_lo[size_t(gx)], g.patch_lo[size_t(gy)], g.patch_hi[size_t(gx)], g.patch_hi[size_t(gy)]) == 0.0) {
+            if (box_sum(lines, n, g.patch_lo[size_t(gx)], g.patch_lo[size_t(gy)], g.patch_hi[size_t(gx)],
+                        g.patch_hi[size_t(gy)]) == 0.0) {
                 ++f.empty_patches;
                 continue;
             }

@@ -39,9 +39,9 @@ struct GalfParams {
 
 struct GalfFeatures {
     int dims = 64;
-    std::vector<float> values;         // count by dims
-    std::vector<uint32_t> keypoints;   // count: keypoint index, row-major in the grid
-    int empty_patches = 0;             // keypoints dropped for having no line pixel
+    std::vector<float> values;        // count by dims
+    std::vector<uint32_t> keypoints;  // count: keypoint index, row-major in the grid
+    int empty_patches = 0;            // keypoints dropped for having no line pixel
     size_t count() const { return keypoints.size(); }
 };
 

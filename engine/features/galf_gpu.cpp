@@ -52,7 +52,14 @@ struct GalfGpu::State {
     double gpu_ms = 0.0;
 
     State(gpu::Context& c, int b, uint32_t size, uint32_t response, uint32_t o)
-        : context(c), batch(b), n(size), n2(size * size), m(response), m2(response * response), orientations(o), timer(c, 4) {}
+        : context(c),
+          batch(b),
+          n(size),
+          n2(size * size),
+          m(response),
+          m2(response * response),
+          orientations(o),
+          timer(c, 4) {}
     ~State() {
         s2d_fft_destroy(forward);
         s2d_fft_destroy(inverse);
@@ -78,11 +85,12 @@ GalfGpu::GalfGpu(gpu::Context& context, int image_size, const GalfParams& params
     s.spectrum = gpu::Buffer(context, s.spectrum_size, 0, gpu::MemoryKind::DeviceLocal);
     s.filtered = gpu::Buffer(context, s.filtered_size, 0, gpu::MemoryKind::DeviceLocal);
     s.filters = gpu::Buffer(context, VkDeviceSize(s.m2) * 4 * s.orientations, 0, gpu::MemoryKind::Upload);
-    s.responses = gpu::Buffer(context, VkDeviceSize(s.m2) * 4 * s.orientations * uint32_t(batch), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-                              gpu::MemoryKind::DeviceLocal);
+    s.responses = gpu::Buffer(context, VkDeviceSize(s.m2) * 4 * s.orientations * uint32_t(batch),
+                              VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, gpu::MemoryKind::DeviceLocal);
     s.readback = gpu::Buffer(context, s.responses.size(), 0, gpu::MemoryKind::Readback);
     auto* f = static_cast<float*>(s.filters.mapped());
-    for (uint32_t o = 0; o < s.orientations; ++o) std::memcpy(f + size_t(o) * s.m2, cpu_.filter(int(o)).data(), s.m2 * 4);
+    for (uint32_t o = 0; o < s.orientations; ++o)
+        std::memcpy(f + size_t(o) * s.m2, cpu_.filter(int(o)).data(), s.m2 * 4);
     s.filter_pipeline = gpu::create_compute_pipeline(context, "galf_filter.comp", sizeof(gpu_layout::GalfPush));
     s.magnitude_pipeline = gpu::create_compute_pipeline(context, "galf_magnitude.comp", sizeof(gpu_layout::GalfPush));
 
@@ -115,8 +123,18 @@ const gpu::Buffer& GalfGpu::response_maps() const { return state_->responses; }
 
 void GalfGpu::record_transform(VkCommandBuffer cmd) const {
     State& s = *state_;
-    gpu_layout::GalfPush push{s.spectrum.address(), s.filtered.address(), s.filters.address(), s.responses.address(),
-                              s.n, s.m, s.orientations, uint32_t(s.batch), 1.0f / float(s.n2), 0, 0, 0};
+    gpu_layout::GalfPush push{s.spectrum.address(),
+                              s.filtered.address(),
+                              s.filters.address(),
+                              s.responses.address(),
+                              s.n,
+                              s.m,
+                              s.orientations,
+                              uint32_t(s.batch),
+                              1.0f / float(s.n2),
+                              0,
+                              0,
+                              0};
     check_vkfft(s2d_fft_append(s.forward, &cmd, 0), "forward transform");
     gpu::compute_to_compute_barrier(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, s.filter_pipeline.pipeline.get());
@@ -150,7 +168,8 @@ std::vector<std::vector<std::vector<float>>> GalfGpu::responses(const std::vecto
             s.timer.reset(cmd);
             VkBufferCopy region{0, 0, s.spectrum_size};
             vkCmdCopyBuffer(cmd, s.staging.handle(), s.spectrum.handle(), 1, &region);
-            gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+            gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
             s.timer.stamp(cmd, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
             record_transform(cmd);
@@ -159,8 +178,8 @@ std::vector<std::vector<std::vector<float>>> GalfGpu::responses(const std::vecto
             s.timer.stamp(cmd, 1, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
             VkBufferCopy back{0, 0, VkDeviceSize(s.m2) * 4 * s.orientations * count};
             vkCmdCopyBuffer(cmd, s.responses.handle(), s.readback.handle(), 1, &back);
-            gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                                VK_ACCESS_2_HOST_READ_BIT);
+            gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
         });
         s.gpu_ms += s.timer.read_ms(2)[1];
         s.readback.invalidate();

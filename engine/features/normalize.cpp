@@ -14,7 +14,8 @@ struct SourceSpans {
     std::vector<int> first, last;
 };
 
-SourceSpans source_spans(int size, float scale, float centre, float dst_centre, float region_min, float region_max, int extent) {
+SourceSpans source_spans(int size, float scale, float centre, float dst_centre, float region_min, float region_max,
+                         int extent) {
     SourceSpans s{std::vector<int>(size_t(size)), std::vector<int>(size_t(size))};
     const int lo = std::max(0, int(std::floor(region_min))), hi = std::min(extent, int(std::ceil(region_max)));
     for (int i = 0; i < size; ++i) {
@@ -51,7 +52,8 @@ LineImage resample_region(const LineImage& image, const Region& region, const No
     // columns once (through its running count of line pixels), then the pooled rows under
     // each destination row are combined: work in proportion to the pixels, not pixels times
     // the pooling window.
-    const SourceSpans columns = source_spans(size, scale, centre.x, dst_centre, region.min.x, region.max.x, image.width);
+    const SourceSpans columns =
+        source_spans(size, scale, centre.x, dst_centre, region.min.x, region.max.x, image.width);
     const SourceSpans rows = source_spans(size, scale, centre.y, dst_centre, region.min.y, region.max.y, image.height);
     int row_lo = image.height, row_hi = 0;
     for (int y = 0; y < size; ++y)

@@ -11,8 +11,8 @@
 namespace s2d::features {
 
 struct NormalizeParams {
-    int size = 320;             // output is size x size
-    float margin = 0.05f;       // empty border on each side, as a fraction of size
+    int size = 320;                   // output is size x size
+    float margin = 0.05f;             // empty border on each side, as a fraction of size
     float window_area = 2.0f / 3.0f;  // centre window area as a fraction of the bounding box's
     float stroke_width_px = 2.0f;     // line width when strokes are drawn at the output size
 

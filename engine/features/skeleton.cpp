@@ -65,9 +65,10 @@ LineImage skeletonize(const LineImage& image, SkeletonReport* report) {
             const auto& table = tables[size_t(pass)];
             removed.clear();
             for (uint32_t at : line) {
-                const unsigned code = unsigned(p[at - stride]) | unsigned(p[at - stride + 1]) << 1 | unsigned(p[at + 1]) << 2 |
-                                      unsigned(p[at + stride + 1]) << 3 | unsigned(p[at + stride]) << 4 |
-                                      unsigned(p[at + stride - 1]) << 5 | unsigned(p[at - 1]) << 6 | unsigned(p[at - stride - 1]) << 7;
+                const unsigned code = unsigned(p[at - stride]) | unsigned(p[at - stride + 1]) << 1 |
+                                      unsigned(p[at + 1]) << 2 | unsigned(p[at + stride + 1]) << 3 |
+                                      unsigned(p[at + stride]) << 4 | unsigned(p[at + stride - 1]) << 5 |
+                                      unsigned(p[at - 1]) << 6 | unsigned(p[at - stride - 1]) << 7;
                 if (table[code]) removed.push_back(at);
             }
             if (removed.empty()) continue;

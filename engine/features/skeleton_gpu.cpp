@@ -24,7 +24,8 @@ SkeletonGpu::SkeletonGpu(gpu::Context& context)
     : context_(context), source_layout_(context, {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}, 2) {
     gpu::ComputeOptions options;
     options.set_layouts = {source_layout_.layout()};
-    pipeline_ = gpu::create_compute_pipeline(context, "skeleton_zhang_suen.comp", sizeof(gpu_layout::SkeletonPush), options);
+    pipeline_ =
+        gpu::create_compute_pipeline(context, "skeleton_zhang_suen.comp", sizeof(gpu_layout::SkeletonPush), options);
 }
 
 std::vector<LineImage> SkeletonGpu::skeletonize(std::span<const LineImage> images, int* iterations) {
@@ -68,8 +69,8 @@ int SkeletonGpu::thin_chunk(std::span<const LineImage> images, std::vector<LineI
     context_.submit_and_wait([&](VkCommandBuffer cmd) {
         VkBufferCopy region{0, 0, bytes};
         vkCmdCopyBuffer(cmd, a.handle(), readback.handle(), 1, &region);
-        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                            VK_ACCESS_2_HOST_READ_BIT);
+        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     });
     readback.invalidate();
     const auto* result = static_cast<const uint32_t*>(readback.mapped());
@@ -82,7 +83,8 @@ int SkeletonGpu::thin_resident(const gpu::Buffer& a, const gpu::Buffer& b, uint3
     const uint32_t per_row = words_per_row(w);
     const VkDeviceSize bytes = VkDeviceSize(per_row) * uint32_t(h) * n * sizeof(uint32_t);
     if (a.size() < bytes || b.size() < bytes) throw std::invalid_argument("thinning buffers smaller than their images");
-    gpu::Buffer flags(context_, VkDeviceSize(kIterationsPerSubmission) * n * sizeof(uint32_t), 0, gpu::MemoryKind::Readback);
+    gpu::Buffer flags(context_, VkDeviceSize(kIterationsPerSubmission) * n * sizeof(uint32_t), 0,
+                      gpu::MemoryKind::Readback);
     gpu::Buffer active(context_, VkDeviceSize(n) * sizeof(uint32_t), 0, gpu::MemoryKind::Upload);
     auto* is_active = static_cast<uint32_t*>(active.mapped());
     std::fill_n(is_active, n, 1u);
@@ -95,16 +97,19 @@ int SkeletonGpu::thin_resident(const gpu::Buffer& a, const gpu::Buffer& b, uint3
 
     const uint32_t strips = (uint32_t(h) + S2D_SKELETON_STRIP_ROWS - 1) / S2D_SKELETON_STRIP_ROWS;
     const uint32_t invocations = per_row * strips * n;
-    auto pass = [&](VkCommandBuffer cmd, VkDescriptorSet source, const gpu::Buffer& dst, uint32_t which, uint32_t iteration) {
-        gpu_layout::SkeletonPush push{dst.address(), flags.address(), active.address(), per_row, uint32_t(h), n, which, iteration};
+    auto pass = [&](VkCommandBuffer cmd, VkDescriptorSet source, const gpu::Buffer& dst, uint32_t which,
+                    uint32_t iteration) {
+        gpu_layout::SkeletonPush push{dst.address(), flags.address(), active.address(), per_row, uint32_t(h), n,
+                                      which,         iteration};
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 0, 1, &source, 0, nullptr);
         vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
         vkCmdDispatch(cmd, (invocations + 63) / 64, 1, 1);
         // The next pass reads (as texels) what this one wrote, and writes what it read.
-        gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
-                            VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT |
-                                VK_ACCESS_2_HOST_READ_BIT);
+        gpu::memory_barrier(
+            cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
+            VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT |
+                VK_ACCESS_2_HOST_READ_BIT);
     };
 
     // Zhang-Suen needs at most one iteration per pixel of the longer side (each removes a layer).
@@ -118,7 +123,8 @@ int SkeletonGpu::thin_resident(const gpu::Buffer& a, const gpu::Buffer& b, uint3
             if (done == 0 && first) first(cmd);
             vkCmdFillBuffer(cmd, flags.handle(), 0, VK_WHOLE_SIZE, 0);
             gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline.get());
             for (int k = 0; k < batch; ++k) {
                 pass(cmd, read_a, b, 0, uint32_t(k));

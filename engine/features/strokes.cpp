@@ -29,14 +29,16 @@ Stroke parse_stroke(const nlohmann::json& js, float limit) {
         const glm::vec2 p(jp[0].get<double>(), jp[1].get<double>());
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw SketchError(at + ": coordinate is not finite");
         if (std::abs(p.x) > limit || std::abs(p.y) > limit)
-            throw SketchError(at + ": coordinate (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") is absurdly far outside the canvas");
+            throw SketchError(at + ": coordinate (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                              ") is absurdly far outside the canvas");
         stroke.points.push_back(p);
         ++pi;
     }
     if (stroke.points.empty()) throw SketchError("has no points");
     if (js.contains("pressure")) {
         const auto& jpr = js["pressure"];
-        if (!jpr.is_array() || jpr.size() != stroke.points.size()) throw SketchError("\"pressure\" must have one value per point");
+        if (!jpr.is_array() || jpr.size() != stroke.points.size())
+            throw SketchError("\"pressure\" must have one value per point");
         for (const auto& v : jpr) {
             if (!v.is_number()) throw SketchError("pressure values must be numbers");
             stroke.pressure.push_back(std::clamp(v.get<float>(), 0.0f, 1.0f));
@@ -53,7 +55,8 @@ Sketch parse_sketch(const std::string& text, const std::string& origin) try {
         throw SketchError(e.what());
     }
     if (!j.is_object()) fail(origin, "expected a JSON object");
-    if (j.value("format", "") != "s2d-strokes") fail(origin, "not an s2d stroke file (\"format\" must be \"s2d-strokes\")");
+    if (j.value("format", "") != "s2d-strokes")
+        fail(origin, "not an s2d stroke file (\"format\" must be \"s2d-strokes\")");
     if (!j.contains("version") || !j["version"].is_number_integer()) fail(origin, "missing integer \"version\"");
     int version = j["version"].get<int>();
     if (version > kStrokeFormatVersion)
@@ -66,7 +69,8 @@ Sketch parse_sketch(const std::string& text, const std::string& origin) try {
             fail(origin, "\"canvas\" must be [width, height]");
         sketch.canvas_width = c[0].get<int>();
         sketch.canvas_height = c[1].get<int>();
-        if (sketch.canvas_width < 1 || sketch.canvas_height < 1 || sketch.canvas_width > 16384 || sketch.canvas_height > 16384)
+        if (sketch.canvas_width < 1 || sketch.canvas_height < 1 || sketch.canvas_width > 16384 ||
+            sketch.canvas_height > 16384)
             fail(origin, "canvas size must be within 1..16384");
     }
     if (!j.contains("strokes") || !j["strokes"].is_array()) fail(origin, "missing array \"strokes\"");

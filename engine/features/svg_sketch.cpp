@@ -72,7 +72,8 @@ public:
             }
         }
         const double v = std::strtod(s_.substr(start, i_ - start).c_str(), nullptr);
-        if (!std::isfinite(v) || std::abs(v) > 1e7) fail("the number '" + s_.substr(start, i_ - start) + "' is out of range");
+        if (!std::isfinite(v) || std::abs(v) > 1e7)
+            fail("the number '" + s_.substr(start, i_ - start) + "' is out of range");
         return float(v);
     }
 
@@ -114,7 +115,8 @@ Affine parse_transform(const std::string& text, const std::string& where) {
         auto need = [&](std::initializer_list<size_t> counts) {
             for (size_t c : counts)
                 if (v.size() == c) return;
-            throw SketchError(where + ": transform " + name + " takes another number of values than " + std::to_string(v.size()));
+            throw SketchError(where + ": transform " + name + " takes another number of values than " +
+                              std::to_string(v.size()));
         };
         if (name == "translate") {
             need({1, 2});
@@ -143,7 +145,8 @@ Affine parse_transform(const std::string& text, const std::string& where) {
             m[1] = glm::vec3(v[2], v[3], 0.0f);
             m[2] = glm::vec3(v[4], v[5], 1.0f);
         } else {
-            throw SketchError(where + ": transform '" + name + "' is not supported (translate, scale, rotate, matrix are)");
+            throw SketchError(where + ": transform '" + name +
+                              "' is not supported (translate, scale, rotate, matrix are)");
         }
         total = total * m;
         i = close + 1;
@@ -191,7 +194,8 @@ struct Reader {
             if (!r.at_number()) {
                 command = r.take();
                 if (!std::strchr("MmLlHhVvCcQqZz", command))
-                    r.fail(std::string("the path command '") + command + "' is not supported (M L H V C Q Z are, absolute and relative)");
+                    r.fail(std::string("the path command '") + command +
+                           "' is not supported (M L H V C Q Z are, absolute and relative)");
             } else if (command == 0) {
                 r.fail("the path data starts with a number, not a command");
             }
@@ -217,8 +221,10 @@ struct Reader {
                 case 'V': {
                     const float v = r.number();
                     glm::vec2 p = at;
-                    if (std::toupper(static_cast<unsigned char>(command)) == 'H') p.x = (rel ? at.x : 0.0f) + v;
-                    else p.y = (rel ? at.y : 0.0f) + v;
+                    if (std::toupper(static_cast<unsigned char>(command)) == 'H')
+                        p.x = (rel ? at.x : 0.0f) + v;
+                    else
+                        p.y = (rel ? at.y : 0.0f) + v;
                     if (s.points.empty()) add_point(s, at, m);
                     add_point(s, p, m);
                     at = p;
@@ -276,7 +282,8 @@ struct Reader {
         static const std::set<std::string> ignored = {"title", "desc", "metadata", "defs", "style"};
         static const std::set<std::string> refused = {"rect", "circle", "ellipse", "polygon", "text", "image", "use"};
         if (ignored.count(name)) return;
-        if (refused.count(name)) throw SketchError(where + ": <" + name + "> is not a stroke (path, line and polyline are read)");
+        if (refused.count(name))
+            throw SketchError(where + ": <" + name + "> is not a stroke (path, line and polyline are read)");
         if (name == "path") {
             const char* d = e.Attribute("d");
             if (!d) throw SketchError(where + ": a path without 'd'");
@@ -306,7 +313,8 @@ float length_attribute(const tinyxml2::XMLElement& e, const char* name, const st
     if (!v) return 0.0f;
     char* end = nullptr;
     const double x = std::strtod(v, &end);
-    if (end == v || !(std::strcmp(end, "") == 0 || std::strcmp(end, "px") == 0) || !std::isfinite(x) || x <= 0.0 || x > 1e6)
+    if (end == v || !(std::strcmp(end, "") == 0 || std::strcmp(end, "px") == 0) || !std::isfinite(x) || x <= 0.0 ||
+        x > 1e6)
         throw SketchError(origin + ": the svg's " + name + " '" + v + "' is not a positive length in pixels");
     return float(x);
 }
@@ -327,11 +335,13 @@ Sketch parse_svg_sketch(const std::string& text, const std::string& origin) {
         NumberReader r(vb, origin + ": viewBox");
         float v[4];
         for (float& x : v) x = r.number();
-        if (!r.at_end() || !(v[2] > 0.0f) || !(v[3] > 0.0f)) r.fail("expected min-x min-y width height, width and height positive");
+        if (!r.at_end() || !(v[2] > 0.0f) || !(v[3] > 0.0f))
+            r.fail("expected min-x min-y width height, width and height positive");
         reader.view_min = {v[0], v[1]};
         size = {v[2], v[3]};
     }
-    if (!(size.x > 0.0f) || !(size.y > 0.0f)) throw SketchError(origin + ": the svg has neither a viewBox nor a width and height");
+    if (!(size.x > 0.0f) || !(size.y > 0.0f))
+        throw SketchError(origin + ": the svg has neither a viewBox nor a width and height");
     reader.sketch.canvas_width = std::max(1, int(std::lround(size.x)));
     reader.sketch.canvas_height = std::max(1, int(std::lround(size.y)));
     reader.element(*root, Affine(1.0f), origin + ": svg");
@@ -342,7 +352,9 @@ Sketch read_svg_sketch(const std::filesystem::path& path) {
     std::error_code ec;
     const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
     if (ec) throw SketchError(path.string() + ": cannot be read (" + ec.message() + ")");
-    if (bytes > kMostBytes) throw SketchError(path.string() + ": " + std::to_string(bytes) + " bytes, more than an SVG sketch may have (64 MiB)");
+    if (bytes > kMostBytes)
+        throw SketchError(path.string() + ": " + std::to_string(bytes) +
+                          " bytes, more than an SVG sketch may have (64 MiB)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SketchError(path.string() + ": cannot be opened");
     std::ostringstream text;

@@ -13,9 +13,8 @@ struct S2dFft {
 
 void s2d_fft_initialise_compiler(void) { glslang_initialize_process(); }
 
-int s2d_fft_create(S2dFft** out, VkPhysicalDevice* physical, VkDevice* device, VkQueue* queue,
-                   VkCommandPool* pool, VkFence* fence, VkBuffer* buffer, uint64_t* buffer_size,
-                   uint32_t n, uint32_t batches) {
+int s2d_fft_create(S2dFft** out, VkPhysicalDevice* physical, VkDevice* device, VkQueue* queue, VkCommandPool* pool,
+                   VkFence* fence, VkBuffer* buffer, uint64_t* buffer_size, uint32_t n, uint32_t batches) {
     S2dFft* fft = static_cast<S2dFft*>(calloc(1, sizeof(S2dFft)));
     if (!fft) return VKFFT_ERROR_MALLOC_FAILED;
     VkFFTConfiguration c;

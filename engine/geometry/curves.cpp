@@ -30,7 +30,8 @@ float polyline_length(const std::vector<glm::vec3>& points) {
 }
 
 std::vector<glm::vec3> resample_by_length(const std::vector<glm::vec3>& points, int samples) {
-    if (points.size() < 2 || samples < 2) throw std::invalid_argument("resample_by_length: needs two points and two samples");
+    if (points.size() < 2 || samples < 2)
+        throw std::invalid_argument("resample_by_length: needs two points and two samples");
     std::vector<float> at(points.size(), 0.0f);
     for (size_t i = 1; i < points.size(); ++i) at[i] = at[i - 1] + glm::distance(points[i - 1], points[i]);
     std::vector<glm::vec3> out;
@@ -49,7 +50,8 @@ std::vector<glm::vec3> resample_by_length(const std::vector<glm::vec3>& points, 
 }
 
 std::vector<glm::vec3> catmull_rom(const std::vector<glm::vec3>& points, int samples) {
-    if (points.size() < 2 || samples < 2) throw std::invalid_argument("catmull_rom: needs two control points and two samples");
+    if (points.size() < 2 || samples < 2)
+        throw std::invalid_argument("catmull_rom: needs two control points and two samples");
     // Dense sampling of each segment first, then even spacing by length.
     const int per_segment = 32;
     std::vector<glm::vec3> dense;
@@ -57,7 +59,8 @@ std::vector<glm::vec3> catmull_rom(const std::vector<glm::vec3>& points, int sam
         glm::vec3 p1 = points[i], p2 = points[i + 1];
         glm::vec3 p0 = i > 0 ? points[i - 1] : 2.0f * p1 - p2;  // mirrored end tangents
         glm::vec3 p3 = i + 2 < points.size() ? points[i + 2] : 2.0f * p2 - p1;
-        for (int k = 0; k < per_segment; ++k) dense.push_back(centripetal(p0, p1, p2, p3, float(k) / float(per_segment)));
+        for (int k = 0; k < per_segment; ++k)
+            dense.push_back(centripetal(p0, p1, p2, p3, float(k) / float(per_segment)));
     }
     dense.push_back(points.back());
     return resample_by_length(dense, samples);

@@ -72,9 +72,11 @@ glm::mat4 node_matrix(const tinygltf::Node& n) {
         return glm::mat4(m);
     }
     glm::mat4 t(1.0f), r(1.0f), s(1.0f);
-    if (n.translation.size() == 3) t = glm::translate(glm::mat4(1.0f), glm::vec3(n.translation[0], n.translation[1], n.translation[2]));
+    if (n.translation.size() == 3)
+        t = glm::translate(glm::mat4(1.0f), glm::vec3(n.translation[0], n.translation[1], n.translation[2]));
     if (n.rotation.size() == 4)
-        r = glm::mat4_cast(glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2])));
+        r = glm::mat4_cast(
+            glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2])));
     if (n.scale.size() == 3) s = glm::scale(glm::mat4(1.0f), glm::vec3(n.scale[0], n.scale[1], n.scale[2]));
     return t * r * s;
 }
@@ -84,7 +86,8 @@ glm::mat4 node_matrix(const tinygltf::Node& n) {
 template <typename T>
 const T& entry(const std::vector<T>& items, int index, const char* what, const std::string& file) {
     if (index < 0 || size_t(index) >= items.size())
-        throw std::runtime_error(file + ": " + what + " " + std::to_string(index) + " does not exist (the file has " + std::to_string(items.size()) + ")");
+        throw std::runtime_error(file + ": " + what + " " + std::to_string(index) + " does not exist (the file has " +
+                                 std::to_string(items.size()) + ")");
     return items[size_t(index)];
 }
 
@@ -95,14 +98,16 @@ std::vector<T> read_accessor(const tinygltf::Model& model, int index, int width,
     const tinygltf::BufferView& v = entry(model.bufferViews, a.bufferView, "buffer view", file);
     const tinygltf::Buffer& b = entry(model.buffers, v.buffer, "buffer", file);
     size_t component = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType)));
-    if (component == 0 || component > 8) throw std::runtime_error(file + ": accessor " + std::to_string(index) + " has an unknown component type");
+    if (component == 0 || component > 8)
+        throw std::runtime_error(file + ": accessor " + std::to_string(index) + " has an unknown component type");
     size_t stride = v.byteStride ? v.byteStride : component * size_t(width);
     // The last element must lie inside the buffer before anything is allocated for a count the
     // file claims (a hostile one claims billions).
     const size_t element = component * size_t(width);
     const size_t start = v.byteOffset + a.byteOffset;
-    if (a.count > 0 && (start > b.data.size() || (a.count - 1) > (b.data.size() - start) / std::max<size_t>(stride, 1) ||
-                        start + (a.count - 1) * stride + element > b.data.size()))
+    if (a.count > 0 &&
+        (start > b.data.size() || (a.count - 1) > (b.data.size() - start) / std::max<size_t>(stride, 1) ||
+         start + (a.count - 1) * stride + element > b.data.size()))
         throw std::runtime_error(file + ": accessor " + std::to_string(index) + " claims " + std::to_string(a.count) +
                                  " elements, more than its buffer holds");
     // Indices are unsigned integers in glTF; floats read as indices could be anything (-1,
@@ -113,15 +118,33 @@ std::vector<T> read_accessor(const tinygltf::Model& model, int index, int width,
     for (size_t i = 0; i < a.count; ++i)
         for (int c = 0; c < width; ++c) {
             size_t at = v.byteOffset + a.byteOffset + i * stride + size_t(c) * component;
-            if (at + component > b.data.size()) throw std::runtime_error(file + ": accessor " + std::to_string(index) + " runs past its buffer");
+            if (at + component > b.data.size())
+                throw std::runtime_error(file + ": accessor " + std::to_string(index) + " runs past its buffer");
             const unsigned char* p = b.data.data() + at;
             double value = 0.0;
             switch (a.componentType) {
-            case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); value = f; break; }
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t u; std::memcpy(&u, p, 4); value = u; break; }
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t u; std::memcpy(&u, p, 2); value = u; break; }
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: value = *p; break;
-            default: throw std::runtime_error(file + ": unsupported accessor component type " + std::to_string(a.componentType));
+                case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+                    float f;
+                    std::memcpy(&f, p, 4);
+                    value = f;
+                    break;
+                }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+                    uint32_t u;
+                    std::memcpy(&u, p, 4);
+                    value = u;
+                    break;
+                }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                    uint16_t u;
+                    std::memcpy(&u, p, 2);
+                    value = u;
+                    break;
+                }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: value = *p; break;
+                default:
+                    throw std::runtime_error(file + ": unsupported accessor component type " +
+                                             std::to_string(a.componentType));
             }
             out[i * size_t(width) + size_t(c)] = T(value);
         }
@@ -130,7 +153,8 @@ std::vector<T> read_accessor(const tinygltf::Model& model, int index, int width,
 
 }  // namespace
 
-void write_gltf(const std::filesystem::path& path, const std::vector<NamedMesh>& nodes, const nlohmann::json& scene_extras) {
+void write_gltf(const std::filesystem::path& path, const std::vector<NamedMesh>& nodes,
+                const nlohmann::json& scene_extras) {
     tinygltf::Model model;
     model.asset.version = "2.0";
     model.asset.generator = "s2d";
@@ -142,11 +166,13 @@ void write_gltf(const std::filesystem::path& path, const std::vector<NamedMesh>&
     material.pbrMetallicRoughness.baseColorFactor = {0.8, 0.8, 0.8, 1.0};
     model.materials.push_back(material);
     for (const NamedMesh& n : nodes) {
-        if (n.mesh.positions.empty() || n.mesh.faces.empty()) throw std::runtime_error(path.string() + ": node '" + n.name + "' is empty");
+        if (n.mesh.positions.empty() || n.mesh.faces.empty())
+            throw std::runtime_error(path.string() + ": node '" + n.name + "' is empty");
         std::vector<glm::vec3> normals = vertex_normals(n.mesh);
         Bounds b = bounds(n.mesh);
         tinygltf::Accessor pos;
-        pos.bufferView = add_view(model, n.mesh.positions.data(), n.mesh.positions.size() * 12, TINYGLTF_TARGET_ARRAY_BUFFER);
+        pos.bufferView =
+            add_view(model, n.mesh.positions.data(), n.mesh.positions.size() * 12, TINYGLTF_TARGET_ARRAY_BUFFER);
         pos.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
         pos.count = n.mesh.positions.size();
         pos.type = TINYGLTF_TYPE_VEC3;
@@ -159,7 +185,8 @@ void write_gltf(const std::filesystem::path& path, const std::vector<NamedMesh>&
         nrm.maxValues.clear();
         model.accessors.push_back(nrm);
         tinygltf::Accessor idx;
-        idx.bufferView = add_view(model, n.mesh.faces.data(), n.mesh.faces.size() * 12, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+        idx.bufferView =
+            add_view(model, n.mesh.faces.data(), n.mesh.faces.size() * 12, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
         idx.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
         idx.count = n.mesh.faces.size() * 3;
         idx.type = TINYGLTF_TYPE_SCALAR;
@@ -221,7 +248,9 @@ GltfScene read_gltf(const std::filesystem::path& path) {
         auto [index, parent] = stack.back();
         stack.pop_back();
         const tinygltf::Node& node = entry(model.nodes, index, "node", file);
-        if (seen[size_t(index)]) throw std::runtime_error(file + ": node " + std::to_string(index) + " is reached twice (a cycle in the node tree, or a node with two parents)");
+        if (seen[size_t(index)])
+            throw std::runtime_error(file + ": node " + std::to_string(index) +
+                                     " is reached twice (a cycle in the node tree, or a node with two parents)");
         seen[size_t(index)] = true;
         glm::mat4 world = parent * node_matrix(node);
         for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back({*it, world});
@@ -235,7 +264,8 @@ GltfScene read_gltf(const std::filesystem::path& path) {
             if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1)
                 throw std::runtime_error(file + ": node '" + out.name + "' has a primitive that is not triangles");
             auto it = prim.attributes.find("POSITION");
-            if (it == prim.attributes.end()) throw std::runtime_error(file + ": node '" + out.name + "' has no POSITION");
+            if (it == prim.attributes.end())
+                throw std::runtime_error(file + ": node '" + out.name + "' has no POSITION");
             std::vector<float> p = read_accessor<float>(model, it->second, 3, file);
             uint32_t base = uint32_t(out.mesh.positions.size());
             for (size_t i = 0; i + 2 < p.size(); i += 3) {
@@ -243,14 +273,17 @@ GltfScene read_gltf(const std::filesystem::path& path) {
                 // would reach the analysis as distances that are not numbers.
                 const glm::vec3 v = glm::vec3(world * glm::vec4(p[i], p[i + 1], p[i + 2], 1.0f));
                 if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-                    throw std::runtime_error(file + ": node '" + out.name + "' has vertex " + std::to_string(i / 3) +
-                                             " at a position that is not finite (in its buffer or after its transform)");
+                    throw std::runtime_error(
+                        file + ": node '" + out.name + "' has vertex " + std::to_string(i / 3) +
+                        " at a position that is not finite (in its buffer or after its transform)");
                 out.mesh.positions.push_back(v);
             }
             size_t count = p.size() / 3;
             std::vector<uint32_t> idx;
-            if (prim.indices >= 0) idx = read_accessor<uint32_t>(model, prim.indices, 1, file);
-            else for (uint32_t i = 0; i < count; ++i) idx.push_back(i);
+            if (prim.indices >= 0)
+                idx = read_accessor<uint32_t>(model, prim.indices, 1, file);
+            else
+                for (uint32_t i = 0; i < count; ++i) idx.push_back(i);
             for (size_t i = 0; i + 2 < idx.size(); i += 3) {
                 if (idx[i] >= count || idx[i + 1] >= count || idx[i + 2] >= count)
                     throw std::runtime_error(file + ": node '" + out.name + "' has an index out of range");

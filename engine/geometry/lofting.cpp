@@ -69,8 +69,10 @@ Mesh loft(const std::vector<Ring>& input, int cap_rings, bool loop) {
     for (size_t r = 0; r < count; ++r) {
         first[r] = uint32_t(m.positions.size());
         bool point = !loop && (r == 0 || r == count - 1);
-        if (point) m.positions.push_back(centroid(rings[r]));
-        else m.positions.insert(m.positions.end(), rings[r].begin(), rings[r].end());
+        if (point)
+            m.positions.push_back(centroid(rings[r]));
+        else
+            m.positions.insert(m.positions.end(), rings[r].begin(), rings[r].end());
     }
     auto at = [&](size_t r, size_t s) {
         r %= count;
@@ -91,7 +93,8 @@ Mesh loft(const std::vector<Ring>& input, int cap_rings, bool loop) {
     return m;
 }
 
-Mesh sweep(const std::vector<glm::vec3>& path, const Section& section, const SweepShape& shape, glm::vec3 up, int cap_rings) {
+Mesh sweep(const std::vector<glm::vec3>& path, const Section& section, const SweepShape& shape, glm::vec3 up,
+           int cap_rings) {
     if (path.size() < 2) throw std::invalid_argument("sweep: needs two path points");
     const size_t count = path.size();
     std::vector<glm::vec3> tangent(count);
@@ -142,7 +145,9 @@ Mesh sweep(const std::vector<glm::vec3>& path, const Section& section, const Swe
     return loft(rings, cap_rings);
 }
 
-Mesh tube(const std::vector<glm::vec3>& path, float radius, int sides) { return sweep(path, circle_section(radius, sides)); }
+Mesh tube(const std::vector<glm::vec3>& path, float radius, int sides) {
+    return sweep(path, circle_section(radius, sides));
+}
 
 Mesh make_revolution_loop(const std::vector<glm::vec2>& profile, int segments) {
     // One ring per angle; the loop runs round the profile, so loft across angles with the

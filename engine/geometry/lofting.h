@@ -33,8 +33,8 @@ struct SweepShape {
 // binormal, the frames carried by rotation-minimising transport (Wang et al. 2008, double
 // reflection) from a first normal as near `up` as the first tangent allows. Ends are capped;
 // an end the shape scales to zero is a point.
-Mesh sweep(const std::vector<glm::vec3>& path, const Section& section, const SweepShape& shape = {}, glm::vec3 up = {0, 1, 0},
-           int cap_rings = 1);
+Mesh sweep(const std::vector<glm::vec3>& path, const Section& section, const SweepShape& shape = {},
+           glm::vec3 up = {0, 1, 0}, int cap_rings = 1);
 
 // A round tube of `radius` along `path` (a rail, a stretcher, a bent frame): sweep of a circle.
 Mesh tube(const std::vector<glm::vec3>& path, float radius, int sides = 12);

@@ -38,7 +38,8 @@ float median_edge_length(const Mesh& mesh) {
     std::vector<float> lengths;
     lengths.reserve(mesh.faces.size() * 3);
     for (const glm::uvec3& f : mesh.faces)
-        for (int i = 0; i < 3; ++i) lengths.push_back(glm::distance(mesh.positions[f[i]], mesh.positions[f[(i + 1) % 3]]));
+        for (int i = 0; i < 3; ++i)
+            lengths.push_back(glm::distance(mesh.positions[f[i]], mesh.positions[f[(i + 1) % 3]]));
     if (lengths.empty()) return 0.0f;
     auto mid = lengths.begin() + std::ptrdiff_t(lengths.size() / 2);
     std::nth_element(lengths.begin(), mid, lengths.end());

@@ -25,7 +25,8 @@ std::string read_whole(const std::filesystem::path& path) {
     std::error_code ec;
     const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
     if (!ec && bytes > kMostMeshBytes)
-        throw MeshError(path.string(), 0, std::to_string(bytes) + " bytes, more than s2d reads from a mesh file (256 MiB)");
+        throw MeshError(path.string(), 0,
+                        std::to_string(bytes) + " bytes, more than s2d reads from a mesh file (256 MiB)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw MeshError(path.string(), 0, "cannot open file");
     std::ostringstream ss;
@@ -68,10 +69,13 @@ float parse_float(const std::string& file, const Token& t, const char* what) {
     const char* end = begin + t.text.size();
     if (*begin == '+') ++begin;  // from_chars rejects a leading '+'
     auto [ptr, ec] = std::from_chars(begin, end, value);
-    if (ec == std::errc::result_out_of_range) throw MeshError(file, t.line, std::string(what) + " '" + std::string(t.text) + "' is out of range");
+    if (ec == std::errc::result_out_of_range)
+        throw MeshError(file, t.line, std::string(what) + " '" + std::string(t.text) + "' is out of range");
     if (ec != std::errc() || ptr != end)
-        throw MeshError(file, t.line, std::string("expected a number for ") + what + ", found '" + std::string(t.text) + "'");
-    if (!std::isfinite(value)) throw MeshError(file, t.line, std::string(what) + " is not finite ('" + std::string(t.text) + "')");
+        throw MeshError(file, t.line,
+                        std::string("expected a number for ") + what + ", found '" + std::string(t.text) + "'");
+    if (!std::isfinite(value))
+        throw MeshError(file, t.line, std::string(what) + " is not finite ('" + std::string(t.text) + "')");
     return value;
 }
 
@@ -82,7 +86,8 @@ long long parse_int(const std::string& file, const Token& t, const char* what) {
     if (*begin == '+') ++begin;
     auto [ptr, ec] = std::from_chars(begin, end, value);
     if (ec != std::errc() || ptr != end)
-        throw MeshError(file, t.line, std::string("expected an integer for ") + what + ", found '" + std::string(t.text) + "'");
+        throw MeshError(file, t.line,
+                        std::string("expected an integer for ") + what + ", found '" + std::string(t.text) + "'");
     return value;
 }
 
@@ -127,7 +132,8 @@ Mesh read_off(const std::filesystem::path& path, const MeshReadOptions& options,
         return tokens[at++];
     };
     const Token& header = next("the OFF header");
-    if (header.text != "OFF") throw MeshError(file, header.line, "expected 'OFF' header, found '" + std::string(header.text) + "'");
+    if (header.text != "OFF")
+        throw MeshError(file, header.line, "expected 'OFF' header, found '" + std::string(header.text) + "'");
     long long nv = parse_int(file, next("the vertex count"), "the vertex count");
     const Token& nf_token = next("the face count");
     long long nf = parse_int(file, nf_token, "the face count");
@@ -137,8 +143,9 @@ Mesh read_off(const std::filesystem::path& path, const MeshReadOptions& options,
     // Each vertex takes 3 tokens and each face at least 1: counts beyond that cannot be true,
     // and checking first keeps a lying header from making us allocate gigabytes.
     if (size_t(nv) * 3 + size_t(nf) > tokens.size() - at)
-        throw MeshError(file, nf_token.line, "header promises " + std::to_string(nv) + " vertices and " +
-                                                 std::to_string(nf) + " faces, but the file is too short for them");
+        throw MeshError(file, nf_token.line,
+                        "header promises " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                            " faces, but the file is too short for them");
 
     Mesh mesh;
     mesh.positions.resize(size_t(nv));
@@ -151,17 +158,20 @@ Mesh read_off(const std::filesystem::path& path, const MeshReadOptions& options,
     for (long long i = 0; i < nf; ++i) {
         const Token& count_token = next("a face");
         long long n = parse_int(file, count_token, "the face's vertex count");
-        if (n < 3) throw MeshError(file, count_token.line, "a face needs at least 3 vertices, has " + std::to_string(n));
+        if (n < 3)
+            throw MeshError(file, count_token.line, "a face needs at least 3 vertices, has " + std::to_string(n));
         poly.clear();
         for (long long k = 0; k < n; ++k) {
             if (at >= tokens.size() || tokens[at].line != count_token.line)
-                throw MeshError(file, count_token.line, "face has " + std::to_string(k) + " of its " + std::to_string(n) + " vertex indices");
+                throw MeshError(file, count_token.line,
+                                "face has " + std::to_string(k) + " of its " + std::to_string(n) + " vertex indices");
             const Token& t = tokens[at++];
             long long v = parse_int(file, t, "a vertex index");
             if (v < 0) throw MeshError(file, t.line, "negative vertex index " + std::to_string(v));
             if (v >= nv)
-                throw MeshError(file, t.line, "vertex index " + std::to_string(v) + " out of range (mesh has " +
-                                                  std::to_string(nv) + " vertices)");
+                throw MeshError(file, t.line,
+                                "vertex index " + std::to_string(v) + " out of range (mesh has " + std::to_string(nv) +
+                                    " vertices)");
             poly.push_back(uint32_t(v));
         }
         // Optional per-face colour on the same line.
@@ -206,8 +216,9 @@ Mesh read_obj(const std::filesystem::path& path, const MeshReadOptions& options,
                 if (v == 0) throw MeshError(file, line, "vertex index 0 (OBJ indices start at 1)");
                 long long resolved = v > 0 ? v - 1 : count + v;  // negative: relative to the last vertex
                 if (resolved < 0 || resolved >= count)
-                    throw MeshError(file, line, "vertex index " + std::to_string(v) + " out of range (" +
-                                                    std::to_string(count) + " vertices so far)");
+                    throw MeshError(file, line,
+                                    "vertex index " + std::to_string(v) + " out of range (" + std::to_string(count) +
+                                        " vertices so far)");
                 poly.push_back(uint32_t(resolved));
             }
             if (mesh.group_names.empty()) mesh.group_names.push_back("default");

@@ -39,7 +39,8 @@ Mesh read_off(const std::filesystem::path& path, const MeshReadOptions& options 
 // OBJ groups ("g") and objects ("o") become face groups.
 Mesh read_obj(const std::filesystem::path& path, const MeshReadOptions& options = {}, MeshReadReport* report = nullptr);
 // Chooses the reader by extension (.off, .obj; case-insensitive).
-Mesh read_mesh(const std::filesystem::path& path, const MeshReadOptions& options = {}, MeshReadReport* report = nullptr);
+Mesh read_mesh(const std::filesystem::path& path, const MeshReadOptions& options = {},
+               MeshReadReport* report = nullptr);
 
 // Writes an OBJ with one "g" per face group, atomically (io::write_file_atomically; its
 // io::FileError names the file when it cannot).

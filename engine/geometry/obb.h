@@ -8,8 +8,8 @@ namespace s2d::geometry {
 
 struct Obb {
     glm::vec3 center{0.0f};
-    glm::mat3 axes{1.0f};        // columns: unit axes, longest extent first, right-handed
-    glm::vec3 half_extent{0.0f}; // along each axis
+    glm::mat3 axes{1.0f};         // columns: unit axes, longest extent first, right-handed
+    glm::vec3 half_extent{0.0f};  // along each axis
 };
 
 // Eigenvalues (descending) and unit eigenvectors (columns) of a symmetric 3x3 matrix (Jacobi).

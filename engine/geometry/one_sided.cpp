@@ -16,7 +16,9 @@ struct PositionKey {
     bool operator==(const PositionKey&) const = default;
 };
 struct PositionHash {
-    size_t operator()(const PositionKey& k) const { return (size_t(k.x) * 73856093u) ^ (size_t(k.y) * 19349663u) ^ (size_t(k.z) * 83492791u); }
+    size_t operator()(const PositionKey& k) const {
+        return (size_t(k.x) * 73856093u) ^ (size_t(k.y) * 19349663u) ^ (size_t(k.z) * 83492791u);
+    }
 };
 
 // -0.0 and 0.0 are the same position.
@@ -44,7 +46,8 @@ Mesh make_one_sided(const Mesh& mesh, OneSidedReport* report) {
     std::unordered_map<PositionKey, uint32_t, PositionHash> at;
     for (size_t v = 0; v < mesh.positions.size(); ++v) {
         const glm::vec3 p = mesh.positions[v];
-        auto [it, fresh] = at.try_emplace(PositionKey{bits_of(p.x), bits_of(p.y), bits_of(p.z)}, uint32_t(out.positions.size()));
+        auto [it, fresh] =
+            at.try_emplace(PositionKey{bits_of(p.x), bits_of(p.y), bits_of(p.z)}, uint32_t(out.positions.size()));
         if (fresh) out.positions.push_back(p);
         merged[v] = it->second;
     }

@@ -13,7 +13,9 @@ struct PointIndex::Tree {
         size_t kdtree_get_point_count() const { return points.size(); }
         float kdtree_get_pt(size_t i, size_t dim) const { return points[i][int(dim)]; }
         template <class BBox>
-        bool kdtree_get_bbox(BBox&) const { return false; }
+        bool kdtree_get_bbox(BBox&) const {
+            return false;
+        }
     };
     using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Adaptor>, Adaptor, 3>;
     Adaptor data;

@@ -11,11 +11,11 @@ namespace s2d::geometry {
 Mesh make_icosphere(float radius, int subdivisions) {
     const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
     Mesh m;
-    m.positions = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    m.faces = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-               {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-               {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+    m.positions = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+    m.faces = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+               {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+               {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
     for (int s = 0; s < subdivisions; ++s) {
         std::map<std::pair<uint32_t, uint32_t>, uint32_t> midpoint;
         auto mid = [&](uint32_t a, uint32_t b) {
@@ -53,7 +53,8 @@ Mesh make_torus(float major, float minor, int major_segments, int minor_segments
         }
     }
     auto at = [&](int i, int j) {
-        return uint32_t(((i + major_segments) % major_segments) * minor_segments + (j + minor_segments) % minor_segments);
+        return uint32_t(((i + major_segments) % major_segments) * minor_segments +
+                        (j + minor_segments) % minor_segments);
     };
     for (int i = 0; i < major_segments; ++i)
         for (int j = 0; j < minor_segments; ++j) {
@@ -82,10 +83,13 @@ Mesh make_revolution(const std::vector<glm::vec2>& profile, int segments) {
         }
         for (int s = 0; s < segments; ++s) {
             float a = two_pi * float(s) / float(segments);
-            m.positions.push_back({profile[size_t(r)].x * std::cos(a), profile[size_t(r)].y, profile[size_t(r)].x * std::sin(a)});
+            m.positions.push_back(
+                {profile[size_t(r)].x * std::cos(a), profile[size_t(r)].y, profile[size_t(r)].x * std::sin(a)});
         }
     }
-    auto at = [&](int r, int s) { return apex[size_t(r)] ? uint32_t(first[size_t(r)]) : uint32_t(first[size_t(r)] + s % segments); };
+    auto at = [&](int r, int s) {
+        return apex[size_t(r)] ? uint32_t(first[size_t(r)]) : uint32_t(first[size_t(r)] + s % segments);
+    };
     for (int r = 0; r + 1 < rows; ++r)
         for (int s = 0; s < segments; ++s) {
             uint32_t a = at(r, s), b = at(r, s + 1), c = at(r + 1, s + 1), d = at(r + 1, s);
@@ -152,7 +156,8 @@ Mesh make_hexahedron(const glm::vec3 corners[8], int n) {
     // Shared vertices along box edges keep the mesh closed: weld by position.
     std::map<std::tuple<int, int, int>, uint32_t> welded;
     auto vertex = [&](glm::vec3 p) {
-        auto key = std::make_tuple(int(std::lround(p.x * 1e5f)), int(std::lround(p.y * 1e5f)), int(std::lround(p.z * 1e5f)));
+        auto key =
+            std::make_tuple(int(std::lround(p.x * 1e5f)), int(std::lround(p.y * 1e5f)), int(std::lround(p.z * 1e5f)));
         auto it = welded.find(key);
         if (it != welded.end()) return it->second;
         uint32_t index = uint32_t(m.positions.size());
@@ -163,7 +168,9 @@ Mesh make_hexahedron(const glm::vec3 corners[8], int n) {
     for (const Side& s : sides)
         for (int i = 0; i < n; ++i)
             for (int j = 0; j < n; ++j) {
-                auto p = [&](int a, int b) { return vertex(s.origin + s.u * (float(a) / float(n)) + s.v * (float(b) / float(n))); };
+                auto p = [&](int a, int b) {
+                    return vertex(s.origin + s.u * (float(a) / float(n)) + s.v * (float(b) / float(n)));
+                };
                 uint32_t a = p(i, j), b = p(i + 1, j), c = p(i + 1, j + 1), e = p(i, j + 1);
                 m.faces.push_back({a, b, c});
                 m.faces.push_back({a, c, e});
@@ -181,7 +188,8 @@ Mesh make_cylinder_between(glm::vec3 a, glm::vec3 b, float radius, int segments,
     float length = glm::length(axis);
     Mesh m = make_cylinder(radius, length, segments, rings, true);
     glm::vec3 y = axis / length;
-    glm::vec3 x = std::abs(y.x) < 0.9f ? glm::normalize(glm::cross(y, glm::vec3(1, 0, 0))) : glm::normalize(glm::cross(y, glm::vec3(0, 0, 1)));
+    glm::vec3 x = std::abs(y.x) < 0.9f ? glm::normalize(glm::cross(y, glm::vec3(1, 0, 0)))
+                                       : glm::normalize(glm::cross(y, glm::vec3(0, 0, 1)));
     glm::vec3 z = glm::cross(x, y);
     glm::vec3 mid = 0.5f * (a + b);
     for (glm::vec3& p : m.positions) p = mid + p.x * x + p.y * y + p.z * z;

@@ -10,7 +10,8 @@ double unit_uniform(std::mt19937_64& rng) {
     return r >= 1.0 ? std::nextafter(1.0, 0.0) : r;
 }
 
-std::vector<glm::vec3> sample_surface(const Mesh& mesh, size_t count, uint64_t seed, const std::vector<uint32_t>& faces) {
+std::vector<glm::vec3> sample_surface(const Mesh& mesh, size_t count, uint64_t seed,
+                                      const std::vector<uint32_t>& faces) {
     std::vector<uint32_t> all;
     const std::vector<uint32_t>* list = &faces;
     if (faces.empty()) {

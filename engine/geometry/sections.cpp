@@ -25,7 +25,10 @@ Section ellipse_section(float rx, float ry, int points) {
 Section rounded_rect_section(float hx, float hy, float corner, int corner_points) {
     corner = std::clamp(corner, 0.0f, std::min(hx, hy));
     corner_points = std::max(corner_points, 1);
-    const glm::vec2 centres[4] = {{hx - corner, hy - corner}, {-hx + corner, hy - corner}, {-hx + corner, -hy + corner}, {hx - corner, -hy + corner}};
+    const glm::vec2 centres[4] = {{hx - corner, hy - corner},
+                                  {-hx + corner, hy - corner},
+                                  {-hx + corner, -hy + corner},
+                                  {hx - corner, -hy + corner}};
     Section s;
     for (int c = 0; c < 4; ++c) {
         // Each corner's arc sweeps a quarter turn, starting where the previous side ends.
@@ -54,10 +57,12 @@ Section superellipse_section(float hx, float hy, float exponent, int points) {
 }
 
 Section airfoil_section(float chord, float thickness, int points) {
-    if (points < 8 || points % 2) throw std::invalid_argument("airfoil_section: needs an even count of at least eight points");
+    if (points < 8 || points % 2)
+        throw std::invalid_argument("airfoil_section: needs an even count of at least eight points");
     // NACA 00xx half thickness, with the closed-trailing-edge coefficient (-0.1036).
     auto half = [&](float x) {
-        return 5.0f * thickness * (0.2969f * std::sqrt(x) - 0.1260f * x - 0.3516f * x * x + 0.2843f * x * x * x - 0.1036f * x * x * x * x);
+        return 5.0f * thickness *
+               (0.2969f * std::sqrt(x) - 0.1260f * x - 0.3516f * x * x + 0.2843f * x * x * x - 0.1036f * x * x * x * x);
     };
     const int n = points / 2;
     Section s;

@@ -8,7 +8,8 @@ namespace s2d::geometry {
 
 // The faces listed (indices into mesh.faces) as a mesh of their own, vertices renumbered in
 // order of first use; `original_vertex`, when given, receives each new vertex's old index.
-Mesh extract_faces(const Mesh& mesh, const std::vector<uint32_t>& faces, std::vector<uint32_t>* original_vertex = nullptr);
+Mesh extract_faces(const Mesh& mesh, const std::vector<uint32_t>& faces,
+                   std::vector<uint32_t>* original_vertex = nullptr);
 
 // Faces grouped into components connected through shared vertices, each list ascending;
 // components ordered by their first face.

@@ -48,12 +48,13 @@ SymmetryResult detect_global_symmetry(const std::vector<glm::vec3>& points, floa
         best.plane = {normals[3], glm::dot(normals[3], mean)};
         best.error = errors[3];
     } else
-    for (size_t i = 3; i < normals.size(); ++i)
-        if (errors[i] <= 1.15f * best.error && glm::dot(best.plane.normal, normals[i]) * glm::dot(best.plane.normal, normals[i]) > 0.5f) {
-            best.plane = {normals[i], glm::dot(normals[i], mean)};
-            best.error = errors[i];
-            break;
-        }
+        for (size_t i = 3; i < normals.size(); ++i)
+            if (errors[i] <= 1.15f * best.error &&
+                glm::dot(best.plane.normal, normals[i]) * glm::dot(best.plane.normal, normals[i]) > 0.5f) {
+                best.plane = {normals[i], glm::dot(normals[i], mean)};
+                best.error = errors[i];
+                break;
+            }
     best.found = best.error < threshold;
     return best;
 }

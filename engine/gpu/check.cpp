@@ -5,8 +5,7 @@ namespace s2d::gpu {
 std::string result_name(VkResult result) {
     switch (result) {
 #define S2D_RESULT(name) \
-    case name:           \
-        return #name;
+    case name: return #name;
         S2D_RESULT(VK_SUCCESS)
         S2D_RESULT(VK_NOT_READY)
         S2D_RESULT(VK_TIMEOUT)
@@ -37,14 +36,13 @@ std::string result_name(VkResult result) {
         S2D_RESULT(VK_ERROR_OUT_OF_DATE_KHR)
         S2D_RESULT(VK_ERROR_VALIDATION_FAILED_EXT)
 #undef S2D_RESULT
-    default:
-        return "VkResult(" + std::to_string(static_cast<int>(result)) + ")";
+        default: return "VkResult(" + std::to_string(static_cast<int>(result)) + ")";
     }
 }
 
 void throw_vulkan_error(VkResult result, const char* call, const char* file, int line) {
-    throw VulkanError(result, std::string(call) + " failed with " + result_name(result) + " at " + file + ":" +
-                                  std::to_string(line));
+    throw VulkanError(
+        result, std::string(call) + " failed with " + result_name(result) + " at " + file + ":" + std::to_string(line));
 }
 
 }  // namespace s2d::gpu

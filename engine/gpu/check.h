@@ -25,9 +25,8 @@ std::string result_name(VkResult result);
 
 // Evaluates a Vulkan call once; throws unless it returned VK_SUCCESS. Calls that may return
 // other success codes (VK_SUBOPTIMAL_KHR, VK_TIMEOUT) handle them by name at the call site.
-#define S2D_VK_CHECK(call)                                                      \
-    do {                                                                        \
-        VkResult s2d_vk_result_ = (call);                                       \
-        if (s2d_vk_result_ != VK_SUCCESS)                                       \
-            ::s2d::gpu::throw_vulkan_error(s2d_vk_result_, #call, __FILE__, __LINE__); \
+#define S2D_VK_CHECK(call)                                                                                           \
+    do {                                                                                                             \
+        VkResult s2d_vk_result_ = (call);                                                                            \
+        if (s2d_vk_result_ != VK_SUCCESS) ::s2d::gpu::throw_vulkan_error(s2d_vk_result_, #call, __FILE__, __LINE__); \
     } while (0)

@@ -24,21 +24,21 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_validation_message(VkDebugUtilsMessageSeverity
 
 std::string device_type_name(VkPhysicalDeviceType type) {
     switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete";
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated";
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual";
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "cpu";
-    default: return "other";
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete";
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated";
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual";
+        case VK_PHYSICAL_DEVICE_TYPE_CPU: return "cpu";
+        default: return "other";
     }
 }
 
 int device_type_rank(VkPhysicalDeviceType type) {
     switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
-    default: return 0;
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+        case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
+        default: return 0;
     }
 }
 
@@ -191,8 +191,9 @@ void Context::create_instance(const ContextOptions& options) {
         vkEnumerateInstanceLayerProperties(&count, nullptr);
         std::vector<VkLayerProperties> available(count);
         vkEnumerateInstanceLayerProperties(&count, available.data());
-        bool found = std::any_of(available.begin(), available.end(),
-                                 [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
+        bool found = std::any_of(available.begin(), available.end(), [](const VkLayerProperties& l) {
+            return std::strcmp(l.layerName, kValidationLayer) == 0;
+        });
         if (!found)
             throw NoDeviceError("validation was requested but " + std::string(kValidationLayer) +
                                 " is not installed: apt-get install vulkan-validationlayers");
@@ -237,8 +238,9 @@ void Context::create_instance(const ContextOptions& options) {
 void Context::pick_device(const std::string& selector) {
     std::vector<VkPhysicalDevice> devices = enumerate(instance_);
     if (devices.empty())
-        throw NoDeviceError("no Vulkan device found; install a driver, for example Mesa's lavapipe: "
-                            "apt-get install mesa-vulkan-drivers");
+        throw NoDeviceError(
+            "no Vulkan device found; install a driver, for example Mesa's lavapipe: "
+            "apt-get install mesa-vulkan-drivers");
     std::vector<DeviceInfo> infos;
     for (uint32_t i = 0; i < devices.size(); ++i) infos.push_back(describe(devices[i], i));
 
@@ -248,7 +250,8 @@ void Context::pick_device(const std::string& selector) {
         auto [end, ec] = std::from_chars(selector.data(), selector.data() + selector.size(), index);
         if (ec == std::errc() && end == selector.data() + selector.size()) {
             if (index >= devices.size())
-                throw NoDeviceError("Vulkan device index " + selector + " is out of range; devices:" + describe_all(infos));
+                throw NoDeviceError("Vulkan device index " + selector +
+                                    " is out of range; devices:" + describe_all(infos));
             chosen = int(index);
         } else {
             for (const DeviceInfo& d : infos)
@@ -256,7 +259,8 @@ void Context::pick_device(const std::string& selector) {
                     chosen = int(d.index);
                     break;
                 }
-            if (chosen < 0) throw NoDeviceError("no Vulkan device matches '" + selector + "'; devices:" + describe_all(infos));
+            if (chosen < 0)
+                throw NoDeviceError("no Vulkan device matches '" + selector + "'; devices:" + describe_all(infos));
         }
         if (!infos[size_t(chosen)].usable)
             throw NoDeviceError("Vulkan device '" + infos[size_t(chosen)].name + "' lacks " +
@@ -337,7 +341,8 @@ uint32_t Context::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags req
         if ((flags & preferred) == preferred) return i;
         if (fallback < 0) fallback = int(i);
     }
-    if (fallback < 0) throw VulkanError(VK_ERROR_FEATURE_NOT_PRESENT, "no Vulkan memory type has the required properties");
+    if (fallback < 0)
+        throw VulkanError(VK_ERROR_FEATURE_NOT_PRESENT, "no Vulkan memory type has the required properties");
     return uint32_t(fallback);
 }
 
@@ -369,7 +374,8 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
         VkFence fence = submit_fence_.get();
         S2D_VK_CHECK(vkResetFences(device_, 1, &fence));
         // Tests: S2D_INJECT_FAULT=vk-device-lost:N loses the device at the N-th submission.
-        const VkResult submitted = faults::fail_now("vk-device-lost") ? VK_ERROR_DEVICE_LOST : vkQueueSubmit(queue_, 1, &submit, fence);
+        const VkResult submitted =
+            faults::fail_now("vk-device-lost") ? VK_ERROR_DEVICE_LOST : vkQueueSubmit(queue_, 1, &submit, fence);
         if (submitted != VK_SUCCESS) throw_vulkan_error(submitted, "vkQueueSubmit", __FILE__, __LINE__);
         S2D_VK_CHECK(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX));
     } catch (...) {

@@ -17,9 +17,9 @@
 namespace s2d::gpu {
 
 struct ContextOptions {
-    bool validation = false;     // load VK_LAYER_KHRONOS_validation (with synchronization validation)
-    std::string device_selector; // "" picks automatically; "1" or "llvmpipe" chooses
-    bool surface_support = false; // also enable the window-system extensions (studio)
+    bool validation = false;       // load VK_LAYER_KHRONOS_validation (with synchronization validation)
+    std::string device_selector;   // "" picks automatically; "1" or "llvmpipe" chooses
+    bool surface_support = false;  // also enable the window-system extensions (studio)
     // The instance extensions the window system asks for (glfwGetRequiredInstanceExtensions);
     // with surface_support and this empty, the surface extensions of X11 and Wayland.
     std::vector<std::string> surface_extensions;

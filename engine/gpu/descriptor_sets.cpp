@@ -7,7 +7,8 @@
 
 namespace s2d::gpu {
 
-DescriptorSets::DescriptorSets(Context& context, std::vector<VkDescriptorType> types, uint32_t max_sets, VkShaderStageFlags stages)
+DescriptorSets::DescriptorSets(Context& context, std::vector<VkDescriptorType> types, uint32_t max_sets,
+                               VkShaderStageFlags stages)
     : context_(context), types_(std::move(types)) {
     std::vector<VkDescriptorSetLayoutBinding> list(types_.size());
     std::map<VkDescriptorType, uint32_t> per_type;
@@ -51,14 +52,16 @@ void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, const VkDescri
     write(set, binding, &range, nullptr, nullptr);
 }
 
-void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, VkBufferView view) const { write(set, binding, nullptr, &view, nullptr); }
+void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, VkBufferView view) const {
+    write(set, binding, nullptr, &view, nullptr);
+}
 
 void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, const VkDescriptorImageInfo& image) const {
     write(set, binding, nullptr, nullptr, &image);
 }
 
-void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, const VkDescriptorBufferInfo* range, const VkBufferView* view,
-                           const VkDescriptorImageInfo* image) const {
+void DescriptorSets::write(VkDescriptorSet set, uint32_t binding, const VkDescriptorBufferInfo* range,
+                           const VkBufferView* view, const VkDescriptorImageInfo* image) const {
     if (binding >= types_.size()) throw std::invalid_argument("descriptor binding out of range");
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = set;
@@ -87,7 +90,8 @@ DescriptorLimits descriptor_limits(const Context& context) {
     VkPhysicalDeviceProperties properties;
     vkGetPhysicalDeviceProperties(context.physical_device(), &properties);
     const VkPhysicalDeviceLimits& l = properties.limits;
-    return {l.maxUniformBufferRange, l.minUniformBufferOffsetAlignment, l.maxTexelBufferElements, l.minTexelBufferOffsetAlignment};
+    return {l.maxUniformBufferRange, l.minUniformBufferOffsetAlignment, l.maxTexelBufferElements,
+            l.minTexelBufferOffsetAlignment};
 }
 
 }  // namespace s2d::gpu

@@ -52,10 +52,10 @@ UniqueBufferView create_texel_view(Context& context, const Buffer& buffer, VkFor
 
 // Device limits the kernels size their chunks by.
 struct DescriptorLimits {
-    VkDeviceSize uniform_range;       // maxUniformBufferRange
-    VkDeviceSize uniform_alignment;   // minUniformBufferOffsetAlignment
-    uint32_t texel_elements;          // maxTexelBufferElements
-    VkDeviceSize texel_alignment;     // minTexelBufferOffsetAlignment
+    VkDeviceSize uniform_range;      // maxUniformBufferRange
+    VkDeviceSize uniform_alignment;  // minUniformBufferOffsetAlignment
+    uint32_t texel_elements;         // maxTexelBufferElements
+    VkDeviceSize texel_alignment;    // minTexelBufferOffsetAlignment
 };
 DescriptorLimits descriptor_limits(const Context& context);
 

@@ -20,7 +20,8 @@ void free_device_memory(VkDevice device, VkDeviceMemory memory, const VkAllocati
 UniqueMemory allocate_device_memory(VkDevice device, const VkMemoryAllocateInfo& info) {
     VkDeviceMemory memory = VK_NULL_HANDLE;
     // Tests: S2D_INJECT_FAULT=vk-out-of-memory:N fails the N-th allocation as a full device would.
-    const VkResult allocated = faults::fail_now("vk-out-of-memory") ? VK_ERROR_OUT_OF_DEVICE_MEMORY : vkAllocateMemory(device, &info, nullptr, &memory);
+    const VkResult allocated = faults::fail_now("vk-out-of-memory") ? VK_ERROR_OUT_OF_DEVICE_MEMORY
+                                                                    : vkAllocateMemory(device, &info, nullptr, &memory);
     if (allocated != VK_SUCCESS) throw_vulkan_error(allocated, "vkAllocateMemory", __FILE__, __LINE__);
     ++live;
     return UniqueMemory(device, memory);

@@ -37,12 +37,13 @@ Image::Image(Context& context, const ImageDesc& desc) : desc_(desc) {
     memory_ = allocate_device_memory(device, alloc);
     S2D_VK_CHECK(vkBindImageMemory(device, image, memory_.get(), 0));
 
-    view_ = create_image_view(device, image, desc.format, desc.array_view ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D, aspect(),
-                              desc.layers);
+    view_ =
+        create_image_view(device, image, desc.format,
+                          desc.array_view ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D, aspect(), desc.layers);
 }
 
-UniqueImageView create_image_view(VkDevice device, VkImage image, VkFormat format, VkImageViewType type, VkImageAspectFlags aspect,
-                                  uint32_t layers) {
+UniqueImageView create_image_view(VkDevice device, VkImage image, VkFormat format, VkImageViewType type,
+                                  VkImageAspectFlags aspect, uint32_t layers) {
     VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     info.image = image;
     info.viewType = type;
@@ -72,7 +73,8 @@ void memory_barrier(VkCommandBuffer commands, VkPipelineStageFlags2 src_stage, V
 
 void compute_to_compute_barrier(VkCommandBuffer commands) {
     memory_barrier(commands, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                   VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 }
 
 void image_barrier(VkCommandBuffer commands, const Image& image, VkImageLayout old_layout, VkImageLayout new_layout,

@@ -17,8 +17,8 @@ struct ImageDesc {
 };
 
 // A view of `layers` layers of `image` (the engine's images, and the studio's swapchain images).
-UniqueImageView create_image_view(VkDevice device, VkImage image, VkFormat format, VkImageViewType type, VkImageAspectFlags aspect,
-                                  uint32_t layers = 1);
+UniqueImageView create_image_view(VkDevice device, VkImage image, VkFormat format, VkImageViewType type,
+                                  VkImageAspectFlags aspect, uint32_t layers = 1);
 
 class Image {
 public:

@@ -13,7 +13,7 @@ struct OffscreenTarget {
     const Image* color = nullptr;
     const Image* depth = nullptr;
     const Image* resolve = nullptr;  // single-sampled, colour format; nullptr: `color` keeps the picture
-    VkClearColorValue clear{};  // the colour image's clear value
+    VkClearColorValue clear{};       // the colour image's clear value
     uint32_t width = 0, height = 0, layers = 1;
 };
 

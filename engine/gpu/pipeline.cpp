@@ -20,7 +20,8 @@ UniqueShaderModule create_module(Context& context, std::string_view name) {
     return UniqueShaderModule(context.device(), handle);
 }
 
-UniquePipelineLayout create_layout(Context& context, uint32_t push_size, const std::vector<VkDescriptorSetLayout>& sets = {}) {
+UniquePipelineLayout create_layout(Context& context, uint32_t push_size,
+                                   const std::vector<VkDescriptorSetLayout>& sets = {}) {
     VkPushConstantRange range{VK_SHADER_STAGE_ALL, 0, push_size};
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     info.setLayoutCount = uint32_t(sets.size());
@@ -123,7 +124,8 @@ Pipeline create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& 
     rendering.pColorAttachmentFormats = &desc.color_format;
     rendering.depthAttachmentFormat = desc.depth_format;
 
-    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, desc.render_pass ? nullptr : &rendering};
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+                                      desc.render_pass ? nullptr : &rendering};
     info.renderPass = desc.render_pass;
     info.stageCount = uint32_t(stages.size());
     info.pStages = stages.data();

@@ -38,16 +38,17 @@ struct GraphicsPipelineDesc {
     bool depth_test = false;
     bool depth_write = false;
     VkCompareOp depth_compare = VK_COMPARE_OP_LESS;
-    bool blend = false;          // premultiplied-alpha blending of the colour output
-    bool straight_alpha = false; // with blend: the source is not premultiplied
-    bool dynamic_cull = false;   // cull mode set with vkCmdSetCullMode; otherwise none
+    bool blend = false;           // premultiplied-alpha blending of the colour output
+    bool straight_alpha = false;  // with blend: the source is not premultiplied
+    bool dynamic_cull = false;    // cull mode set with vkCmdSetCullMode; otherwise none
     VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the attachments' sample count
     uint32_t push_size = 0;
-    std::vector<VkVertexInputBindingDescription> vertex_bindings;      // none: vertices from buffers by address
+    std::vector<VkVertexInputBindingDescription> vertex_bindings;  // none: vertices from buffers by address
     std::vector<VkVertexInputAttributeDescription> vertex_attributes;
     std::vector<VkDescriptorSetLayout> set_layouts;
-    VkRenderPass render_pass = VK_NULL_HANDLE;  // set: draws in this render pass's subpass 0 instead of dynamic rendering
+    VkRenderPass render_pass =
+        VK_NULL_HANDLE;  // set: draws in this render pass's subpass 0 instead of dynamic rendering
 };
 
 // A pipeline for dynamic rendering (or desc.render_pass); viewport and scissor are dynamic state.

@@ -22,10 +22,10 @@ void GpuTimer::stamp(VkCommandBuffer commands, uint32_t index, VkPipelineStageFl
 std::vector<double> GpuTimer::read_ms(uint32_t count) const {
     std::vector<uint64_t> ticks(count);
     S2D_VK_CHECK(vkGetQueryPoolResults(context_->device(), pool_.get(), 0, count, count * sizeof(uint64_t),
-                                       ticks.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+                                       ticks.data(), sizeof(uint64_t),
+                                       VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
     std::vector<double> ms(count, 0.0);
-    for (uint32_t i = 1; i < count; ++i)
-        ms[i] = double(ticks[i] - ticks[0]) * context_->timestamp_period_ns() * 1e-6;
+    for (uint32_t i = 1; i < count; ++i) ms[i] = double(ticks[i] - ticks[0]) * context_->timestamp_period_ns() * 1e-6;
     return ms;
 }
 

@@ -15,7 +15,9 @@ size_t validation_messages_in_process() { return process_total.load(); }
 void ValidationSink::add(ValidationMessage message) {
     ++process_total;
     std::lock_guard lock(mutex_);
-    if (echo_) std::fprintf(stderr, "vulkan validation %s: %s\n", message.is_error ? "error" : "warning", message.text.c_str());
+    if (echo_)
+        std::fprintf(stderr, "vulkan validation %s: %s\n", message.is_error ? "error" : "warning",
+                     message.text.c_str());
     messages_.push_back(std::move(message));
 }
 

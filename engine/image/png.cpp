@@ -13,14 +13,16 @@
 namespace s2d::image {
 
 void write_png(const std::filesystem::path& path, const Image8& image) {
-    if (image.width <= 0 || image.height <= 0) throw std::runtime_error(path.string() + ": cannot write an empty image");
+    if (image.width <= 0 || image.height <= 0)
+        throw std::runtime_error(path.string() + ": cannot write an empty image");
     // Encoded in memory, then written atomically: a picture is whole or not there.
     std::vector<uint8_t> bytes;
     auto append = [](void* context, void* data, int size) {
         auto* out = static_cast<std::vector<uint8_t>*>(context);
         out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
     };
-    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, image.channels, image.pixels.data(), image.width * image.channels))
+    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, image.channels, image.pixels.data(),
+                                image.width * image.channels))
         throw std::runtime_error(path.string() + ": cannot encode PNG");
     io::write_file_atomically(path, bytes);
 }
@@ -35,11 +37,13 @@ void check_png_chunks(std::span<const uint8_t> bytes, const std::string& name) {
     if (bytes.size() < 8 || !std::equal(signature, signature + 8, bytes.begin())) return;
     size_t at = 8;
     while (at + 8 <= bytes.size()) {
-        const uint64_t length = uint64_t(bytes[at]) << 24 | uint64_t(bytes[at + 1]) << 16 | uint64_t(bytes[at + 2]) << 8 | bytes[at + 3];
+        const uint64_t length =
+            uint64_t(bytes[at]) << 24 | uint64_t(bytes[at + 1]) << 16 | uint64_t(bytes[at + 2]) << 8 | bytes[at + 3];
         const std::string type(reinterpret_cast<const char*>(bytes.data() + at + 4), 4);
         if (length + 12 > bytes.size() - at)
-            throw std::runtime_error(name + ": damaged PNG: chunk '" + type + "' at byte " + std::to_string(at) + " claims " +
-                                     std::to_string(length) + " bytes, the file has " + std::to_string(bytes.size() - at - 12) + " left");
+            throw std::runtime_error(name + ": damaged PNG: chunk '" + type + "' at byte " + std::to_string(at) +
+                                     " claims " + std::to_string(length) + " bytes, the file has " +
+                                     std::to_string(bytes.size() - at - 12) + " left");
         at += size_t(length) + 12;
         if (type == "IEND") return;
     }
@@ -56,7 +60,8 @@ Image8 read_image(const std::filesystem::path& path, int channels) {
     int w = 0, h = 0, c = 0;
     // The size from the header first: a picture that claims more pixels is refused before
     // anything is allocated for it.
-    if (stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &c) && int64_t(w) * int64_t(h) > kMostImagePixels)
+    if (stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &c) &&
+        int64_t(w) * int64_t(h) > kMostImagePixels)
         throw std::runtime_error(name + ": " + std::to_string(w) + " x " + std::to_string(h) +
                                  " pixels: too large (s2d reads pictures of at most 8192 x 8192)");
     unsigned char* data = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &c, channels);

@@ -28,7 +28,8 @@ uint32_t chunk_count(const Vocabulary& vocabulary, uint32_t chunk_words) {
 
 void check_vocabulary(const Vocabulary& vocabulary) {
     if (vocabulary.dims % 4 != 0 || vocabulary.dims <= 0 || vocabulary.dims > S2D_ASSIGN_MAX_DIMS)
-        throw std::invalid_argument("GPU word assignment needs dims divisible by 4 and at most " + std::to_string(S2D_ASSIGN_MAX_DIMS));
+        throw std::invalid_argument("GPU word assignment needs dims divisible by 4 and at most " +
+                                    std::to_string(S2D_ASSIGN_MAX_DIMS));
     if (vocabulary.size() == 0) throw std::invalid_argument("empty vocabulary");
 }
 
@@ -66,7 +67,8 @@ WordAssignerGpu::WordAssignerGpu(gpu::Context& context, const Vocabulary& vocabu
     gpu::Buffer upload(context, centroid_bytes + norm_bytes, 0, gpu::MemoryKind::Upload);
     auto* bytes = static_cast<uint8_t*>(upload.mapped());
     std::memset(bytes, 0, size_t(centroid_bytes));
-    std::fill_n(reinterpret_cast<float*>(bytes + centroid_bytes), size_t(norm_bytes / 4), std::numeric_limits<float>::infinity());
+    std::fill_n(reinterpret_cast<float*>(bytes + centroid_bytes), size_t(norm_bytes / 4),
+                std::numeric_limits<float>::infinity());
     const size_t dims = size_t(vocabulary.dims);
     for (size_t c = 0; c < size_t(vocabulary.size()); ++c) {
         const size_t chunk = c / chunk_words_, within = c % chunk_words_;
@@ -95,22 +97,24 @@ std::vector<uint32_t> WordAssignerGpu::assign(std::span<const float> features) {
     const uint32_t dims = uint32_t(vocabulary_.dims), quads = dims / 4;
     const uint32_t count = uint32_t(features.size() / dims);
     if (count == 0) return {};
-    gpu::Buffer input(context_, VkDeviceSize(count) * dims * 4, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, gpu::MemoryKind::Upload);
+    gpu::Buffer input(context_, VkDeviceSize(count) * dims * 4, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                      gpu::MemoryKind::Upload);
     std::memcpy(input.mapped(), features.data(), size_t(count) * dims * 4);
     gpu::Buffer words(context_, VkDeviceSize(count) * 4, 0, gpu::MemoryKind::Readback);
     gpu::Buffer scores(context_, VkDeviceSize(count) * 4, 0, gpu::MemoryKind::DeviceLocal);
 
     // The features go in ranges that one texel-buffer view and one dispatch (the grid's x
     // limit) can hold, each range with its own view and set.
-    const uint32_t per_range = std::min<uint32_t>(65535u * 64u * kPerLane, gpu::descriptor_limits(context_).texel_elements / quads);
+    const uint32_t per_range =
+        std::min<uint32_t>(65535u * 64u * kPerLane, gpu::descriptor_limits(context_).texel_elements / quads);
     const uint32_t ranges = (count + per_range - 1) / per_range;
     gpu::DescriptorSets feature_sets(context_, {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}, ranges);
     std::vector<gpu::UniqueBufferView> views;
     std::vector<VkDescriptorSet> range_sets;
     for (uint32_t r = 0; r < ranges; ++r) {
         const uint32_t n = std::min(per_range, count - r * per_range);
-        views.push_back(gpu::create_texel_view(context_, input, VK_FORMAT_R32G32B32A32_SFLOAT, VkDeviceSize(r) * per_range * dims * 4,
-                                               VkDeviceSize(n) * dims * 4));
+        views.push_back(gpu::create_texel_view(context_, input, VK_FORMAT_R32G32B32A32_SFLOAT,
+                                               VkDeviceSize(r) * per_range * dims * 4, VkDeviceSize(n) * dims * 4));
         range_sets.push_back(feature_sets.allocate());
         feature_sets.write(range_sets.back(), 0, views.back().get());
     }
@@ -123,7 +127,8 @@ std::vector<uint32_t> WordAssignerGpu::assign(std::span<const float> features) {
         for (uint32_t r = 0; r < ranges; ++r) {
             const uint32_t base = r * per_range, n = std::min(per_range, count - base);
             if (r > 0) gpu::compute_to_compute_barrier(cmd);
-            record(cmd, {range_sets[r], words.address() + VkDeviceSize(base) * 4, scores.address() + VkDeviceSize(base) * 4, n});
+            record(cmd, {range_sets[r], words.address() + VkDeviceSize(base) * 4,
+                         scores.address() + VkDeviceSize(base) * 4, n});
         }
         timer.stamp(cmd, 1, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
     });
@@ -136,15 +141,18 @@ std::vector<uint32_t> WordAssignerGpu::assign(std::span<const float> features) {
 void WordAssignerGpu::record(VkCommandBuffer cmd, const AssignTarget& target) const {
     const uint32_t vocabulary_size = uint32_t(vocabulary_.size());
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline.get());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 1, 1, &target.features, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 1, 1, &target.features, 0,
+                            nullptr);
     for (uint32_t k = 0; k < chunk_sets_.size(); ++k) {
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 0, 1, &chunk_sets_[k], 0, nullptr);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 0, 1, &chunk_sets_[k], 0,
+                                nullptr);
         for (uint32_t group = 0; group < chunk_words_; group += kGroupWords) {
             const uint32_t first_word = k * chunk_words_ + group;
             if (first_word >= vocabulary_size) break;
             // Each group reads the best words the one before it wrote.
             if (first_word > 0) gpu::compute_to_compute_barrier(cmd);
-            gpu_layout::AssignPush push{target.words, target.scores, target.count_ref, target.count, first_word, group, 0};
+            gpu_layout::AssignPush push{
+                target.words, target.scores, target.count_ref, target.count, first_word, group, 0};
             vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_ALL, 0, sizeof(push), &push);
             if (target.indirect != VK_NULL_HANDLE)
                 vkCmdDispatchIndirect(cmd, target.indirect, target.indirect_offset);
@@ -153,7 +161,8 @@ void WordAssignerGpu::record(VkCommandBuffer cmd, const AssignTarget& target) co
         }
     }
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
+                        VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
+                        VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
 }
 
 }  // namespace s2d::index

@@ -51,7 +51,7 @@ private:
     gpu::DescriptorSets feature_layout_;       // set 1: the features (only its layout is used)
     std::vector<VkDescriptorSet> chunk_sets_;  // one per chunk of chunk_words_ words
     gpu::Pipeline pipeline_;
-    gpu::Buffer centroids_;                    // chunk by chunk, each padded to the full range
+    gpu::Buffer centroids_;  // chunk by chunk, each padded to the full range
     gpu::Buffer norms_;
     double gpu_ms_ = 0.0;
 };

@@ -6,7 +6,9 @@
 namespace s2d::index {
 
 void rank(std::vector<Match>& matches, size_t top) {
-    auto better = [](const Match& a, const Match& b) { return a.score != b.score ? a.score > b.score : a.image < b.image; };
+    auto better = [](const Match& a, const Match& b) {
+        return a.score != b.score ? a.score > b.score : a.image < b.image;
+    };
     if (matches.size() > top) {
         std::partial_sort(matches.begin(), matches.begin() + std::ptrdiff_t(top), matches.end(), better);
         matches.resize(top);
@@ -16,7 +18,8 @@ void rank(std::vector<Match>& matches, size_t top) {
 }
 
 void InvertedIndex::add(uint32_t id, const SparseHistogram& histogram) {
-    if (id < slot_of_.size() && slot_of_[id] != UINT32_MAX) throw std::invalid_argument("image id " + std::to_string(id) + " added twice");
+    if (id < slot_of_.size() && slot_of_[id] != UINT32_MAX)
+        throw std::invalid_argument("image id " + std::to_string(id) + " added twice");
     uint32_t slot = uint32_t(histograms_.size());
     if (id >= slot_of_.size()) slot_of_.resize(size_t(id) + 1, UINT32_MAX);
     slot_of_[id] = slot;
@@ -93,7 +96,8 @@ std::vector<Match> InvertedIndex::brute_force(const SparseHistogram& q, size_t t
 }
 
 double InvertedIndex::score(const SparseHistogram& q, uint32_t id) const {
-    if (id >= slot_of_.size() || slot_of_[id] == UINT32_MAX) throw std::out_of_range("image id " + std::to_string(id) + " is not indexed");
+    if (id >= slot_of_.size() || slot_of_[id] == UINT32_MAX)
+        throw std::out_of_range("image id " + std::to_string(id) + " is not indexed");
     return cosine_similarity(q, histograms_[slot_of_[id]]);
 }
 

@@ -28,7 +28,8 @@ HistogramScorerGpu::HistogramScorerGpu(gpu::Context& context, std::span<const Sp
     : context_(context),
       images_(uint32_t(images.size())),
       sets_(context, std::vector<VkDescriptorType>(4, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER), 1) {
-    if (!context.has_float64()) throw std::invalid_argument("GPU histogram scoring needs 64-bit floats in shaders (shaderFloat64)");
+    if (!context.has_float64())
+        throw std::invalid_argument("GPU histogram scoring needs 64-bit floats in shaders (shaderFloat64)");
     std::vector<uint32_t> first{0}, words;
     std::vector<float> weights;
     for (const SparseHistogram& h : images) {
@@ -40,7 +41,8 @@ HistogramScorerGpu::HistogramScorerGpu(gpu::Context& context, std::span<const Sp
     }
     const size_t limit = gpu::descriptor_limits(context).texel_elements;
     if (words.size() > limit || first.size() > limit)
-        throw std::invalid_argument("GPU histogram scoring: " + std::to_string(words.size()) + " entries exceed the device's texel buffers");
+        throw std::invalid_argument("GPU histogram scoring: " + std::to_string(words.size()) +
+                                    " entries exceed the device's texel buffers");
     gpu::ComputeOptions options;
     options.set_layouts = {sets_.layout()};
     pipeline_ = gpu::create_compute_pipeline(context, "score_histograms.comp", sizeof(gpu_layout::ScorePush), options);

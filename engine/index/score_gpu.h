@@ -28,7 +28,7 @@ public:
 private:
     gpu::Context& context_;
     uint32_t images_ = 0;
-    uint32_t words_ = 0;            // one past the largest word of any image
+    uint32_t words_ = 0;  // one past the largest word of any image
     std::vector<double> norms_;
     gpu::DescriptorSets sets_;
     gpu::Pipeline pipeline_;

@@ -107,8 +107,10 @@ double cosine_similarity(const SparseHistogram& a, const SparseHistogram& b) {
     double dot = 0.0;
     size_t i = 0, j = 0;
     while (i < a.words.size() && j < b.words.size()) {
-        if (a.words[i] < b.words[j]) ++i;
-        else if (a.words[i] > b.words[j]) ++j;
+        if (a.words[i] < b.words[j])
+            ++i;
+        else if (a.words[i] > b.words[j])
+            ++j;
         else {
             dot += double(a.weights[i]) * double(b.weights[j]);
             ++i;

@@ -33,7 +33,8 @@ __attribute__((always_inline)) inline void lower_distances_impl(const float* x, 
         d2[i] = std::min(d2[i], s);
     }
 }
-__attribute__((target("avx2,fma"))) void lower_distances_avx2(const float* x, size_t b, size_t e, int dims, const float* c, float* d2) {
+__attribute__((target("avx2,fma"))) void lower_distances_avx2(const float* x, size_t b, size_t e, int dims,
+                                                              const float* c, float* d2) {
     lower_distances_impl(x, b, e, dims, c, d2);
 }
 void lower_distances_baseline(const float* x, size_t b, size_t e, int dims, const float* c, float* d2) {
@@ -59,7 +60,8 @@ using LowerDistances = void (*)(const float*, size_t, size_t, int, const float*,
 // kernel, so D(x)^2, and every draw, are the plain algorithm's bit for bit. The running total
 // is summed in the plain order (the draw depends on its rounding); the draw's scan starts from
 // the prefix sum recorded at the start of the chunk the draw falls in.
-std::vector<float> seed_centres(std::span<const float> features, int dims, int k, std::mt19937_64& rng, const std::stop_token& stop) {
+std::vector<float> seed_centres(std::span<const float> features, int dims, int k, std::mt19937_64& rng,
+                                const std::stop_token& stop) {
     const size_t n = features.size() / size_t(dims);
     const LowerDistances kernel = cpu_has_avx2_fma() ? lower_distances_avx2 : lower_distances_baseline;
     auto feature = [&](size_t i) { return features.data() + i * size_t(dims); };
@@ -69,10 +71,11 @@ std::vector<float> seed_centres(std::span<const float> features, int dims, int k
     centroids.insert(centroids.end(), feature(first), feature(first) + dims);
     std::vector<float> d2(n);
 #pragma omp parallel for schedule(static)
-    for (long long i = 0; i < (long long)n; ++i) d2[size_t(i)] = squared_distance(feature(size_t(i)), centroids.data(), dims);
+    for (long long i = 0; i < (long long)n; ++i)
+        d2[size_t(i)] = squared_distance(feature(size_t(i)), centroids.data(), dims);
 
     std::vector<std::vector<uint32_t>> members(static_cast<size_t>(k));  // the features each centre holds
-    std::vector<float> farthest(size_t(k), 0.0f);          // the largest D(x)^2 among them
+    std::vector<float> farthest(size_t(k), 0.0f);                        // the largest D(x)^2 among them
     members[0].resize(n);
     for (size_t i = 0; i < n; ++i) members[0][i] = uint32_t(i);
     farthest[0] = n ? *std::max_element(d2.begin(), d2.end()) : 0.0f;
@@ -164,15 +167,18 @@ uint32_t nearest(const float* x, const std::vector<float>& centroids, int dims, 
 }  // namespace
 
 void assign_words(const Vocabulary& vocabulary, std::span<const float> features, std::span<uint32_t> words) {
-    if (words.size() < features.size() / size_t(vocabulary.dims)) throw std::invalid_argument("assign_words: output too small");
+    if (words.size() < features.size() / size_t(vocabulary.dims))
+        throw std::invalid_argument("assign_words: output too small");
     if (vocabulary.size() == 0) throw std::invalid_argument("assign_words: empty vocabulary");
     // Both searches give the same words; the pruned one pays for grouping the words first
     // (~15 ms for 2,500), which only a few thousand features repay.
     const size_t count = features.size() / size_t(vocabulary.dims);
     const bool prune = count * size_t(vocabulary.size()) > size_t(8) << 20;
     WordSearch search(vocabulary, prune);
-    if (prune) search.nearest(features, words);
-    else search.nearest_exhaustive(features, words);
+    if (prune)
+        search.nearest(features, words);
+    else
+        search.nearest_exhaustive(features, words);
 }
 
 uint32_t nearest_word_reference(const Vocabulary& vocabulary, std::span<const float> feature, float* distance) {
@@ -187,7 +193,8 @@ std::vector<uint32_t> assign_words(const Vocabulary& vocabulary, std::span<const
     return words;
 }
 
-Vocabulary train_vocabulary(std::span<const float> features, int dims, const KMeansParams& params, KMeansReport* report) {
+Vocabulary train_vocabulary(std::span<const float> features, int dims, const KMeansParams& params,
+                            KMeansReport* report) {
     const size_t n = features.size() / size_t(dims);
     const int k = params.words;
     if (k < 1) throw std::invalid_argument("a vocabulary needs at least one word");
@@ -215,7 +222,8 @@ Vocabulary train_vocabulary(std::span<const float> features, int dims, const KMe
         double inertia = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : inertia)
         for (long long i = 0; i < (long long)n; ++i) {
-            distance[size_t(i)] = squared_distance(feature(size_t(i)), v.centroids.data() + size_t(assignment[size_t(i)]) * dims, dims);
+            distance[size_t(i)] =
+                squared_distance(feature(size_t(i)), v.centroids.data() + size_t(assignment[size_t(i)]) * dims, dims);
             inertia += distance[size_t(i)];
         }
         r.inertia.push_back(inertia);
@@ -236,7 +244,8 @@ Vocabulary train_vocabulary(std::span<const float> features, int dims, const KMe
                 // An empty cluster takes the feature farthest from its centre, which can only
                 // lower the inertia; the feature then no longer counts as farthest.
                 size_t worst = size_t(std::max_element(distance.begin(), distance.end()) - distance.begin());
-                std::copy(feature(worst), feature(worst) + dims, v.centroids.begin() + std::ptrdiff_t(size_t(c) * dims));
+                std::copy(feature(worst), feature(worst) + dims,
+                          v.centroids.begin() + std::ptrdiff_t(size_t(c) * dims));
                 distance[worst] = 0.0f;
                 ++r.reseeded;
                 continue;

@@ -48,6 +48,7 @@ std::vector<uint32_t> assign_words(const Vocabulary& vocabulary, std::span<const
 bool assign_words_uses_fma();
 
 // One feature's nearest word by direct differences, and its squared distance.
-uint32_t nearest_word_reference(const Vocabulary& vocabulary, std::span<const float> feature, float* distance = nullptr);
+uint32_t nearest_word_reference(const Vocabulary& vocabulary, std::span<const float> feature,
+                                float* distance = nullptr);
 
 }  // namespace s2d::index

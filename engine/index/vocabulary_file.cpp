@@ -30,7 +30,8 @@ void write_vocabulary(const std::filesystem::path& path, const Vocabulary& v) {
 Vocabulary read_vocabulary(const std::filesystem::path& path) {
     std::string data = io::read_file(path);
     const std::string name = path.string();
-    if (data.size() < 24 || std::memcmp(data.data(), kMagic, 4) != 0) throw io::FileError(name + ": not an s2d vocabulary file");
+    if (data.size() < 24 || std::memcmp(data.data(), kMagic, 4) != 0)
+        throw io::FileError(name + ": not an s2d vocabulary file");
     uint32_t version, dims, words;
     std::memcpy(&version, data.data() + 4, 4);
     std::memcpy(&dims, data.data() + 8, 4);

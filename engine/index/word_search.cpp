@@ -21,7 +21,8 @@ typedef float v8 __attribute__((vector_size(32)));
 // and chosen by what the CPU supports.
 
 // Four features against one block: scores[r][lane].
-__attribute__((always_inline)) inline void rows_by_block_impl(const Blocks& b, int blk, const float* x, float scores[kRows][kLanes]) {
+__attribute__((always_inline)) inline void rows_by_block_impl(const Blocks& b, int blk, const float* x,
+                                                              float scores[kRows][kLanes]) {
     const int dims = b.dims;
     v8 a00 = {}, a01 = {}, a10 = {}, a11 = {}, a20 = {}, a21 = {}, a30 = {}, a31 = {};
     const float* base = b.values.data() + size_t(blk) * size_t(dims) * kLanes;
@@ -54,7 +55,8 @@ __attribute__((always_inline)) inline void rows_by_block_impl(const Blocks& b, i
 }
 
 // One feature against four blocks: scores[k][lane] for block blk[k].
-__attribute__((always_inline)) inline void row_by_blocks_impl(const Blocks& b, const int blk[4], const float* x, float scores[4][kLanes]) {
+__attribute__((always_inline)) inline void row_by_blocks_impl(const Blocks& b, const int blk[4], const float* x,
+                                                              float scores[4][kLanes]) {
     const int dims = b.dims;
     v8 a00 = {}, a01 = {}, a10 = {}, a11 = {}, a20 = {}, a21 = {}, a30 = {}, a31 = {};
     const size_t stride = size_t(dims) * kLanes;
@@ -91,14 +93,20 @@ __attribute__((always_inline)) inline void row_by_blocks_impl(const Blocks& b, c
     }
 }
 
-__attribute__((target("avx2,fma"))) void rows_by_block_avx2(const Blocks& b, int blk, const float* x, float s[kRows][kLanes]) {
+__attribute__((target("avx2,fma"))) void rows_by_block_avx2(const Blocks& b, int blk, const float* x,
+                                                            float s[kRows][kLanes]) {
     rows_by_block_impl(b, blk, x, s);
 }
-void rows_by_block_baseline(const Blocks& b, int blk, const float* x, float s[kRows][kLanes]) { rows_by_block_impl(b, blk, x, s); }
-__attribute__((target("avx2,fma"))) void row_by_blocks_avx2(const Blocks& b, const int blk[4], const float* x, float s[4][kLanes]) {
+void rows_by_block_baseline(const Blocks& b, int blk, const float* x, float s[kRows][kLanes]) {
+    rows_by_block_impl(b, blk, x, s);
+}
+__attribute__((target("avx2,fma"))) void row_by_blocks_avx2(const Blocks& b, const int blk[4], const float* x,
+                                                            float s[4][kLanes]) {
     row_by_blocks_impl(b, blk, x, s);
 }
-void row_by_blocks_baseline(const Blocks& b, const int blk[4], const float* x, float s[4][kLanes]) { row_by_blocks_impl(b, blk, x, s); }
+void row_by_blocks_baseline(const Blocks& b, const int blk[4], const float* x, float s[4][kLanes]) {
+    row_by_blocks_impl(b, blk, x, s);
+}
 
 struct Kernels {
     void (*rows_by_block)(const Blocks&, int, const float*, float[kRows][kLanes]);
@@ -109,7 +117,8 @@ const Kernels& kernels() {
     static const Kernels k = [] {
         __builtin_cpu_init();
         bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-        return avx2 ? Kernels{rows_by_block_avx2, row_by_blocks_avx2} : Kernels{rows_by_block_baseline, row_by_blocks_baseline};
+        return avx2 ? Kernels{rows_by_block_avx2, row_by_blocks_avx2}
+                    : Kernels{rows_by_block_baseline, row_by_blocks_baseline};
     }();
     return k;
 }
@@ -204,8 +213,9 @@ float squared_length(const float* x, int dims) {
 
 // The pruned search of four features (the tail's missing rows are zeros), compiled for AVX2
 // and for baseline x86-64 like the kernels it calls. Returns the number of blocks measured.
-__attribute__((always_inline)) inline size_t search_rows_impl(const Blocks& words_by_block_, const Blocks& centres_, const std::vector<float>& radius_,
-                                                              float largest_norm2_, int dims_, const float* x, int rows, uint32_t* out) {
+__attribute__((always_inline)) inline size_t search_rows_impl(const Blocks& words_by_block_, const Blocks& centres_,
+                                                              const std::vector<float>& radius_, float largest_norm2_,
+                                                              int dims_, const float* x, int rows, uint32_t* out) {
     const int blocks = words_by_block_.blocks;
     // Each block centre's score against the four features (per-thread scratch: this runs once
     // per four features).
@@ -222,7 +232,8 @@ __attribute__((always_inline)) inline size_t search_rows_impl(const Blocks& word
     for (int cb = 0; cb < centres_.blocks; ++cb) {
         rows_by_block_impl(centres_, cb, x, s);
         for (int r = 0; r < kRows; ++r)
-            for (int j = 0; j < kLanes && cb * kLanes + j < blocks; ++j) centre_score[size_t(r) * blocks + size_t(cb * kLanes + j)] = s[r][j];
+            for (int j = 0; j < kLanes && cb * kLanes + j < blocks; ++j)
+                centre_score[size_t(r) * blocks + size_t(cb * kLanes + j)] = s[r][j];
     }
     size_t measured = 0;
     for (int r = 0; r < rows; ++r) {
@@ -294,12 +305,13 @@ __attribute__((always_inline)) inline size_t search_rows_impl(const Blocks& word
     return measured;
 }
 
-__attribute__((target("avx2,fma"))) size_t search_rows_avx2(const Blocks& w, const Blocks& c, const std::vector<float>& r, float n2, int dims,
+__attribute__((target("avx2,fma"))) size_t search_rows_avx2(const Blocks& w, const Blocks& c,
+                                                            const std::vector<float>& r, float n2, int dims,
                                                             const float* x, int rows, uint32_t* out) {
     return search_rows_impl(w, c, r, n2, dims, x, rows, out);
 }
-size_t search_rows_baseline(const Blocks& w, const Blocks& c, const std::vector<float>& r, float n2, int dims, const float* x, int rows,
-                            uint32_t* out) {
+size_t search_rows_baseline(const Blocks& w, const Blocks& c, const std::vector<float>& r, float n2, int dims,
+                            const float* x, int rows, uint32_t* out) {
     return search_rows_impl(w, c, r, n2, dims, x, rows, out);
 }
 
@@ -307,10 +319,12 @@ size_t search_rows_baseline(const Blocks& w, const Blocks& c, const std::vector<
 
 size_t WordSearch::search_rows(const float* x, int rows, uint32_t* out) const {
     static const bool avx2 = kernels().rows_by_block == rows_by_block_avx2;
-    return (avx2 ? search_rows_avx2 : search_rows_baseline)(words_by_block_, centres_, radius_, largest_norm2_, dims_, x, rows, out);
+    return (avx2 ? search_rows_avx2 : search_rows_baseline)(words_by_block_, centres_, radius_, largest_norm2_, dims_,
+                                                            x, rows, out);
 }
 
-WordSearch::WordSearch(const Vocabulary& vocabulary, bool prune) : dims_(vocabulary.dims), words_(vocabulary.size()), prune_(prune) {
+WordSearch::WordSearch(const Vocabulary& vocabulary, bool prune)
+    : dims_(vocabulary.dims), words_(vocabulary.size()), prune_(prune) {
     if (words_ == 0 || dims_ <= 0) throw std::invalid_argument("WordSearch: empty vocabulary");
     const float* c = vocabulary.centroids.data();
     std::vector<uint32_t> order(static_cast<size_t>(words_));
@@ -327,7 +341,8 @@ WordSearch::WordSearch(const Vocabulary& vocabulary, bool prune) : dims_(vocabul
         std::vector<double> mean(size_t(dims_), 0.0);
         for (size_t s = first; s < last; ++s)
             for (int d = 0; d < dims_; ++d) mean[size_t(d)] += c[size_t(order[s]) * dims_ + d];
-        for (int d = 0; d < dims_; ++d) centres[size_t(blk) * dims_ + d] = float(mean[size_t(d)] / double(last - first));
+        for (int d = 0; d < dims_; ++d)
+            centres[size_t(blk) * dims_ + d] = float(mean[size_t(d)] / double(last - first));
         double r2 = 0.0;
         for (size_t s = first; s < last; ++s) {
             double e = 0.0;
@@ -338,13 +353,13 @@ WordSearch::WordSearch(const Vocabulary& vocabulary, bool prune) : dims_(vocabul
             r2 = std::max(r2, e);
         }
         radius_[size_t(blk)] = float(std::sqrt(r2) * (1.0 + 1e-6));
-        for (size_t s = first; s < last; ++s) largest_norm2_ = std::max(largest_norm2_, squared_length(c + size_t(order[s]) * dims_, dims_));
+        for (size_t s = first; s < last; ++s)
+            largest_norm2_ = std::max(largest_norm2_, squared_length(c + size_t(order[s]) * dims_, dims_));
     }
     std::vector<uint32_t> centre_order(static_cast<size_t>(blocks));
     std::iota(centre_order.begin(), centre_order.end(), 0u);
     centres_ = make_blocks(centres.data(), dims_, centre_order);
 }
-
 
 void WordSearch::nearest(std::span<const float> features, std::span<uint32_t> words) const {
     if (!prune_) return nearest_exhaustive(features, words);

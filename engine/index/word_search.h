@@ -52,10 +52,10 @@ public:
 private:
     int dims_ = 0, words_ = 0;
     bool prune_ = true;
-    Blocks words_by_block_;        // the words, grouped into tight blocks
-    Blocks centres_;               // one "word" per block: its centre
-    std::vector<float> radius_;    // per block: farthest word from the centre, rounded up
-    float largest_norm2_ = 0.0f;   // the largest |c|^2, for the rounding margin
+    Blocks words_by_block_;       // the words, grouped into tight blocks
+    Blocks centres_;              // one "word" per block: its centre
+    std::vector<float> radius_;   // per block: farthest word from the centre, rounded up
+    float largest_norm2_ = 0.0f;  // the largest |c|^2, for the rounding margin
 
     size_t search_rows(const float* x, int rows, uint32_t* out) const;  // returns blocks measured
 };

@@ -98,8 +98,8 @@ std::string read_file(const std::filesystem::path& path, std::uintmax_t most_byt
     std::error_code ec;
     const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
     if (!ec && bytes > most_bytes)
-        throw FileError(path.string() + ": " + std::to_string(bytes) + " bytes, more than s2d reads from such a file (" +
-                        std::to_string(most_bytes >> 20) + " MiB)");
+        throw FileError(path.string() + ": " + std::to_string(bytes) +
+                        " bytes, more than s2d reads from such a file (" + std::to_string(most_bytes >> 20) + " MiB)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw FileError(path.string() + ": cannot open file");
     std::ostringstream ss;

@@ -72,7 +72,8 @@ public:
     template <typename T>
     std::vector<T> array(const char* field) {
         uint64_t n = u64(field);
-        if (n > (bytes_.size() - at_) / sizeof(T)) fail(field, "claims " + std::to_string(n) + " elements, more than remain");
+        if (n > (bytes_.size() - at_) / sizeof(T))
+            fail(field, "claims " + std::to_string(n) + " elements, more than remain");
         std::vector<T> v(static_cast<size_t>(n));
         // An empty vector's data() may be null, and memcpy from or to null is undefined even
         // for no bytes (UBSan, found by fuzzing).
@@ -88,7 +89,9 @@ public:
 
 private:
     void need(size_t n, const char* field) const {
-        if (n > bytes_.size() - at_) fail(field, "truncated (needs " + std::to_string(n) + " bytes, " + std::to_string(bytes_.size() - at_) + " remain)");
+        if (n > bytes_.size() - at_)
+            fail(field, "truncated (needs " + std::to_string(n) + " bytes, " + std::to_string(bytes_.size() - at_) +
+                            " remain)");
     }
     std::span<const uint8_t> bytes_;
     std::string what_;

@@ -18,7 +18,8 @@ nlohmann::json parse_json(std::string_view text, const std::string& origin) {
     try {
         return nlohmann::json::parse(text, limit);
     } catch (const TooDeep&) {
-        throw FileError(origin + ": nested more than " + std::to_string(kMostJsonDepth) + " deep, deeper than any s2d file");
+        throw FileError(origin + ": nested more than " + std::to_string(kMostJsonDepth) +
+                        " deep, deeper than any s2d file");
     } catch (const nlohmann::json::parse_error& e) {
         throw FileError(origin + ": not valid JSON (" + e.what() + ")");
     } catch (const nlohmann::json::out_of_range& e) {
@@ -27,6 +28,8 @@ nlohmann::json parse_json(std::string_view text, const std::string& origin) {
     }
 }
 
-nlohmann::json read_json_file(const std::filesystem::path& path) { return parse_json(read_text_file(path), path.string()); }
+nlohmann::json read_json_file(const std::filesystem::path& path) {
+    return parse_json(read_text_file(path), path.string());
+}
 
 }  // namespace s2d::io

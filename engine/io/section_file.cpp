@@ -30,7 +30,8 @@ ZSTD_DCtx* decompression_context() {
 
 const std::vector<uint8_t>& SectionFile::get(const std::string& name) const {
     auto it = sections_.find(name);
-    if (it == sections_.end()) throw FileError((origin_.empty() ? std::string("database") : origin_) + ": has no section '" + name + "'");
+    if (it == sections_.end())
+        throw FileError((origin_.empty() ? std::string("database") : origin_) + ": has no section '" + name + "'");
     return it->second;
 }
 
@@ -41,7 +42,8 @@ void SectionFile::write(const std::filesystem::path& path, const char magic[4], 
         ZSTD_CCtx* context = compression_context();
         if (context == nullptr) throw FileError(path.string() + ": no memory to compress section " + name);
         size_t n = ZSTD_compressCCtx(context, out.data(), out.size(), raw.data(), raw.size(), 3);
-        if (ZSTD_isError(n)) throw FileError(path.string() + ": compressing section " + name + " failed: " + ZSTD_getErrorName(n));
+        if (ZSTD_isError(n))
+            throw FileError(path.string() + ": compressing section " + name + " failed: " + ZSTD_getErrorName(n));
         out.resize(n);
         stored.push_back(std::move(out));
     }
@@ -87,17 +89,21 @@ std::vector<uint8_t> inflate(std::span<const uint8_t> stored, uint64_t claimed, 
     for (;;) {
         if (produced == out.size()) {
             // One byte past the claim, so a section holding more than it claims is caught.
-            const uint64_t next = std::min<uint64_t>(claimed + 1, std::max<uint64_t>(2 * out.size(), uint64_t(1) << 20));
-            if (next <= out.size()) throw FileError(what + ": holds more than the " + std::to_string(claimed) + " bytes it claims");
+            const uint64_t next =
+                std::min<uint64_t>(claimed + 1, std::max<uint64_t>(2 * out.size(), uint64_t(1) << 20));
+            if (next <= out.size())
+                throw FileError(what + ": holds more than the " + std::to_string(claimed) + " bytes it claims");
             out.resize(size_t(next));
         }
         ZSTD_outBuffer o{out.data(), out.size(), produced};
         const size_t left = ZSTD_decompressStream(context, &o, &in);
         if (ZSTD_isError(left)) throw FileError(what + " does not decompress (" + ZSTD_getErrorName(left) + ")");
         produced = o.pos;
-        if (produced > claimed) throw FileError(what + ": holds more than the " + std::to_string(claimed) + " bytes it claims");
-        if (left == 0) break;                                     // the frame is complete
-        if (in.pos == in.size && o.pos < o.size) throw FileError(what + " is cut short (it claims " + std::to_string(claimed) + " bytes)");
+        if (produced > claimed)
+            throw FileError(what + ": holds more than the " + std::to_string(claimed) + " bytes it claims");
+        if (left == 0) break;  // the frame is complete
+        if (in.pos == in.size && o.pos < o.size)
+            throw FileError(what + " is cut short (it claims " + std::to_string(claimed) + " bytes)");
     }
     if (produced != claimed)
         throw FileError(what + " claims " + std::to_string(claimed) + " bytes but holds " + std::to_string(produced));
@@ -107,7 +113,8 @@ std::vector<uint8_t> inflate(std::span<const uint8_t> stored, uint64_t claimed, 
 
 }  // namespace
 
-SectionFile SectionFile::read(const std::filesystem::path& path, const char magic[4], uint32_t newest_version, uint32_t* version_out) {
+SectionFile SectionFile::read(const std::filesystem::path& path, const char magic[4], uint32_t newest_version,
+                              uint32_t* version_out) {
     const std::string name = path.string();
     std::string data = read_file(path);
     std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(data.data()), data.size());
@@ -136,15 +143,17 @@ SectionFile SectionFile::read(const std::filesystem::path& path, const char magi
     }
     size_t header_end = 4 + r.position();
     uint64_t header_sum = r.u64("header checksum");
-    if (checksums_refuse() && checksum(bytes.subspan(0, header_end)) != header_sum) throw FileError(name + ": header checksum mismatch, the file is damaged");
+    if (checksums_refuse() && checksum(bytes.subspan(0, header_end)) != header_sum)
+        throw FileError(name + ": header checksum mismatch, the file is damaged");
     SectionFile file;
     file.origin_ = name;
     for (const Entry& e : entries) {
         if (e.offset > bytes.size() || e.stored > bytes.size() - e.offset)
-            throw FileError(name + ": truncated: section " + e.name + " needs bytes up to " + std::to_string(e.offset + e.stored) +
-                            ", the file has " + std::to_string(bytes.size()));
+            throw FileError(name + ": truncated: section " + e.name + " needs bytes up to " +
+                            std::to_string(e.offset + e.stored) + ", the file has " + std::to_string(bytes.size()));
         std::span<const uint8_t> stored = bytes.subspan(size_t(e.offset), size_t(e.stored));
-        if (checksums_refuse() && checksum(stored) != e.sum) throw FileError(name + ": section " + e.name + " is damaged (checksum mismatch)");
+        if (checksums_refuse() && checksum(stored) != e.sum)
+            throw FileError(name + ": section " + e.name + " is damaged (checksum mismatch)");
         std::vector<uint8_t> raw = inflate(stored, e.raw, name + ": section " + e.name);
         file.sections_[e.name] = std::move(raw);
     }

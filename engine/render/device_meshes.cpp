@@ -77,7 +77,8 @@ std::vector<DeviceMesh> DeviceMeshes::acquire(const std::vector<const geometry::
     }
     // The ones drawn now are the most recent.
     for (uint64_t k : keys)
-        if (auto it = entries_.find(k); it != entries_.end()) recent_.splice(recent_.begin(), recent_, it->second.recent);
+        if (auto it = entries_.find(k); it != entries_.end())
+            recent_.splice(recent_.begin(), recent_, it->second.recent);
     if (!pending.empty()) {
         evict_beyond_budget(incoming, keys);
 
@@ -101,12 +102,14 @@ std::vector<DeviceMesh> DeviceMeshes::acquire(const std::vector<const geometry::
         context_.submit_and_wait([&](VkCommandBuffer cmd) {
             for (size_t i = 0; i < pending.size(); ++i) {
                 const Entry& e = entries_.at(pending[i].key);
-                VkBufferCopy copy{offsets[i], 0, std::max<VkDeviceSize>(VkDeviceSize(e.corners) * kFloatsPerCorner * sizeof(float), 4)};
+                VkBufferCopy copy{
+                    offsets[i], 0,
+                    std::max<VkDeviceSize>(VkDeviceSize(e.corners) * kFloatsPerCorner * sizeof(float), 4)};
                 copy.size = std::min(copy.size, e.buffer.size());
                 vkCmdCopyBuffer(cmd, staging.handle(), e.buffer.handle(), 1, &copy);
             }
-            gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
-                                VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
+            gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
         });
         uploads_ += pending.size();
     }

@@ -8,16 +8,20 @@
 namespace s2d::render {
 
 glm::vec3 label_color(const std::string& label) {
-    static const glm::vec3 palette[] = {{0.90f, 0.45f, 0.35f}, {0.35f, 0.60f, 0.90f}, {0.45f, 0.75f, 0.40f}, {0.95f, 0.75f, 0.30f},
-                                        {0.65f, 0.45f, 0.85f}, {0.30f, 0.75f, 0.75f}, {0.85f, 0.50f, 0.70f}, {0.60f, 0.60f, 0.60f}};
+    static const glm::vec3 palette[] = {{0.90f, 0.45f, 0.35f}, {0.35f, 0.60f, 0.90f}, {0.45f, 0.75f, 0.40f},
+                                        {0.95f, 0.75f, 0.30f}, {0.65f, 0.45f, 0.85f}, {0.30f, 0.75f, 0.75f},
+                                        {0.85f, 0.50f, 0.70f}, {0.60f, 0.60f, 0.60f}};
     // The project's labels, chosen so that no two labels of one class share a colour; any
     // other name falls back to a hash.
     static const std::pair<const char*, int> known[] = {
-        {"seat", 0}, {"back", 1}, {"legs", 2}, {"armrest", 3}, {"top", 4},                                  // chair, table
-        {"fuselage", 7}, {"wings", 6}, {"horizontal_tail", 5}, {"vertical_tail", 0}, {"engines", 1},      // airplane
-        {"body", 5}, {"head", 3}, {"tail", 4},                                                             // bird (+ wings, legs)
-        {"neck", 6}, {"handle", 3}, {"base", 0}, {"spout", 1},                                             // vase (+ body)
-        {"shade", 3}, {"pole", 7}};                                                                        // lamp (+ base)
+        {"seat", 0},          {"back", 1},    {"legs", 2},
+        {"armrest", 3},       {"top", 4},  // chair, table
+        {"fuselage", 7},      {"wings", 6},   {"horizontal_tail", 5},
+        {"vertical_tail", 0}, {"engines", 1},               // airplane
+        {"body", 5},          {"head", 3},    {"tail", 4},  // bird (+ wings, legs)
+        {"neck", 6},          {"handle", 3},  {"base", 0},
+        {"spout", 1},                        // vase (+ body)
+        {"shade", 3},         {"pole", 7}};  // lamp (+ base)
     for (const auto& [name, index] : known)
         if (label == name) return palette[index];
     uint32_t h = 2166136261u;
@@ -41,7 +45,8 @@ void draw_outlines(image::Image8& out, const std::vector<float>& depth, float st
             if (c == kNone) continue;
             for (auto [dx, dy] : {std::pair{reach, 0}, {-reach, 0}, {0, reach}, {0, -reach}}) {
                 const int nx = x + dx, ny = y + dy;
-                const float n = nx < 0 || ny < 0 || nx >= w || ny >= h ? kNone : depth[size_t(ny) * size_t(w) + size_t(nx)];
+                const float n =
+                    nx < 0 || ny < 0 || nx >= w || ny >= h ? kNone : depth[size_t(ny) * size_t(w) + size_t(nx)];
                 if (n == kNone || std::abs(n - c) > step) edge[size_t(y) * size_t(w) + size_t(x)] = 1;
             }
         }
@@ -51,16 +56,16 @@ void draw_outlines(image::Image8& out, const std::vector<float>& depth, float st
 }
 
 // render_shaded_framed with outlines `outline_reach` pixels wide (0: none).
-image::Image8 render_with_outlines(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size, glm::vec3 centre,
-                                   float radius, int outline_reach) {
+image::Image8 render_with_outlines(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
+                                   glm::vec3 centre, float radius, int outline_reach) {
     image::Image8 out(size, size, 3, 255);
     std::vector<float> depth(size_t(size) * size, std::numeric_limits<float>::max());
     const glm::vec3 light = glm::normalize(view.toward_camera + 0.5f * view.up - 0.4f * view.right);
     auto screen = [&](glm::vec3 p) {
         glm::vec3 q = p - centre;
         float half = 0.5f * float(size);
-        return glm::vec3((glm::dot(q, view.right) / radius + 1.0f) * half, (-glm::dot(q, view.up) / radius + 1.0f) * half,
-                         -glm::dot(q, view.toward_camera));
+        return glm::vec3((glm::dot(q, view.right) / radius + 1.0f) * half,
+                         (-glm::dot(q, view.up) / radius + 1.0f) * half, -glm::dot(q, view.toward_camera));
     };
     for (const ColoredMesh& cm : meshes) {
         const geometry::Mesh& m = *cm.mesh;
@@ -76,8 +81,10 @@ image::Image8 render_with_outlines(const std::vector<ColoredMesh>& meshes, const
             glm::vec3 a = screen(pa), b = screen(pb), c = screen(pc);
             float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
             if (area == 0.0f) continue;
-            int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x})))), x1 = std::min(size - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
-            int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y})))), y1 = std::min(size - 1, int(std::ceil(std::max({a.y, b.y, c.y}))));
+            int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x})))),
+                x1 = std::min(size - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
+            int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y})))),
+                y1 = std::min(size - 1, int(std::ceil(std::max({a.y, b.y, c.y}))));
             for (int y = y0; y <= y1; ++y)
                 for (int x = x0; x <= x1; ++x) {
                     float px = float(x) + 0.5f, py = float(y) + 0.5f;
@@ -120,15 +127,16 @@ image::Image8 render_shaded_framed(const std::vector<ColoredMesh>& meshes, const
 
 namespace s2d::render {
 
-image::Image8 render_shaded_framed_antialiased(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
-                                               glm::vec3 centre, float radius, bool outlines) {
+image::Image8 render_shaded_framed_antialiased(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view,
+                                               int size, glm::vec3 centre, float radius, bool outlines) {
     // The outlines two pixels wide at twice the size: one pixel, anti-aliased, at the size asked for.
     const image::Image8 big = render_with_outlines(meshes, view, 2 * size, centre, radius, outlines ? 2 : 0);
     image::Image8 out(size, size, 3);
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x)
             for (int c = 0; c < 3; ++c) {
-                const int sum = big.at(2 * x, 2 * y)[c] + big.at(2 * x + 1, 2 * y)[c] + big.at(2 * x, 2 * y + 1)[c] + big.at(2 * x + 1, 2 * y + 1)[c];
+                const int sum = big.at(2 * x, 2 * y)[c] + big.at(2 * x + 1, 2 * y)[c] + big.at(2 * x, 2 * y + 1)[c] +
+                                big.at(2 * x + 1, 2 * y + 1)[c];
                 out.at(x, y)[c] = uint8_t((sum + 2) / 4);
             }
     return out;

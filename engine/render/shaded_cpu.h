@@ -32,8 +32,8 @@ constexpr float kOutlineDepthStep = 0.08f;
 inline const glm::vec3 kOutlineColor{0.16f, 0.16f, 0.19f};
 // Anti-aliased: drawn at twice the size and each 2 x 2 block averaged (four samples a pixel, as
 // the Vulkan renderer's multisampled pictures).
-image::Image8 render_shaded_framed_antialiased(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
-                                               glm::vec3 centre, float radius, bool outlines = false);
+image::Image8 render_shaded_framed_antialiased(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view,
+                                               int size, glm::vec3 centre, float radius, bool outlines = false);
 
 // A distinct, stable colour for a label (hashing its name into a pleasant palette).
 glm::vec3 label_color(const std::string& label);

@@ -67,16 +67,19 @@ public:
     // Records the pictures into `commands`, picture i in tile i (row by row) of `target`, the
     // rest of the target white. Meshes not on the device yet are uploaded first, in a
     // submission of their own that has finished when this returns.
-    void record(VkCommandBuffer commands, ShadedTarget& target, const std::vector<ShadedPicture>& pictures, ShadedUse use);
+    void record(VkCommandBuffer commands, ShadedTarget& target, const std::vector<ShadedPicture>& pictures,
+                ShadedUse use);
 
     // render_shaded_framed's picture: size x size RGB on white.
-    image::Image8 render_framed(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size, glm::vec3 centre,
-                                float radius);
+    image::Image8 render_framed(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size,
+                                glm::vec3 centre, float radius);
     // render_shaded's: framing the meshes' joint bounding sphere.
     image::Image8 render(const std::vector<ColoredMesh>& meshes, const contours::ViewFrame& view, int size);
     // Several size x size pictures drawn in one pass and read back together.
     std::vector<image::Image8> render_many(const std::vector<ShadedPicture>& pictures, int size);
-    std::vector<image::Image8> paint(const std::vector<ShadedPicture>& pictures, int size) override { return render_many(pictures, size); }
+    std::vector<image::Image8> paint(const std::vector<ShadedPicture>& pictures, int size) override {
+        return render_many(pictures, size);
+    }
 
     const DeviceMeshes& meshes() const { return meshes_; }
 

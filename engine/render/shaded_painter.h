@@ -25,7 +25,9 @@ public:
     virtual ~ShadedPainter() = default;
     // Each picture as size x size RGB on white, in order.
     virtual std::vector<image::Image8> paint(const std::vector<ShadedPicture>& pictures, int size) = 0;
-    image::Image8 paint_one(const ShadedPicture& picture, int size) { return std::move(paint({picture}, size).front()); }
+    image::Image8 paint_one(const ShadedPicture& picture, int size) {
+        return std::move(paint({picture}, size).front());
+    }
 };
 
 // The reference, optionally anti-aliased (render_shaded_framed_antialiased). Thread-safe.

@@ -30,9 +30,12 @@ int part_labelled(const database::Model& m, const std::string& label) {
 void check(const RetrievalIndex& ix, const Query& q) {
     const auto& labels = database::class_labels(q.object_class);
     bool known = std::find(labels.begin(), labels.end(), q.label) != labels.end();
-    if (!known) throw std::invalid_argument("'" + q.label + "' is no " + std::string(database::class_name(q.object_class)) + " label");
+    if (!known)
+        throw std::invalid_argument("'" + q.label + "' is no " + std::string(database::class_name(q.object_class)) +
+                                    " label");
     if (q.view < 0 || q.view >= ix.views())
-        throw std::invalid_argument("view " + std::to_string(q.view) + " is outside the database's " + std::to_string(ix.views()) + " views");
+        throw std::invalid_argument("view " + std::to_string(q.view) + " is outside the database's " +
+                                    std::to_string(ix.views()) + " views");
     if (q.nearby_views < 1 || q.nearby_views > RetrievalIndex::kMaxNearbyViews)
         throw std::invalid_argument("nearby views " + std::to_string(q.nearby_views) + ": between 1 and " +
                                     std::to_string(RetrievalIndex::kMaxNearbyViews));
@@ -40,7 +43,8 @@ void check(const RetrievalIndex& ix, const Query& q) {
         const std::string name = "placed part " + std::to_string(p.model) + ":" + std::to_string(p.part);
         if (p.model >= ix.db().models.size() || p.part >= ix.db().models[p.model].parts.size())
             throw std::invalid_argument(name + " does not exist");
-        if (!ix.described(ix.id_of(p))) throw std::invalid_argument(name + " has no words yet (its class is still building)");
+        if (!ix.described(ix.id_of(p)))
+            throw std::invalid_argument(name + " has no words yet (its class is still building)");
     }
 }
 
@@ -55,7 +59,8 @@ std::span<const int> searched_views(const RetrievalIndex& ix, const Query& q) {
 // nearby views.
 double sketch_term(const RetrievalIndex& ix, const Query& q, uint32_t id) {
     double best = 0.0;
-    for (int view : searched_views(ix, q)) best = std::max(best, index::cosine_similarity(q.sketch, ix.sketch(id, view)));
+    for (int view : searched_views(ix, q))
+        best = std::max(best, index::cosine_similarity(q.sketch, ix.sketch(id, view)));
     return best;
 }
 
@@ -102,7 +107,8 @@ RetrievalIndex::RetrievalIndex(const database::Database& db) : db_(&db) {
     auto number = [&](const std::string& label) {
         auto [it, added] = numbers.try_emplace(label, uint16_t(label_names_.size()));
         if (added) {
-            if (label_names_.size() == UINT16_MAX) throw std::invalid_argument("the database has over 65,535 different part labels");
+            if (label_names_.size() == UINT16_MAX)
+                throw std::invalid_argument("the database has over 65,535 different part labels");
             label_names_.push_back(label);
         }
         return it->second;
@@ -148,7 +154,8 @@ RetrievalIndex::RetrievalIndex(const database::Database& db) : db_(&db) {
             size_t id = size_t(i);
             if (!described_[id]) continue;  // empty histograms: in no index, matching nothing
             const database::PartWords& w = v.words[parts_[id].model][parts_[id].part];
-            for (int view = 0; view < views_; ++view) sketch_[id * size_t(views_) + size_t(view)] = sketch(w.sketch[size_t(view)]);
+            for (int view = 0; view < views_; ++view)
+                sketch_[id * size_t(views_) + size_t(view)] = sketch(w.sketch[size_t(view)]);
             for (int o = 0; o < 2; ++o) {
                 detail_[id * 2 + size_t(o)] = detail(w.detail[size_t(o)]);
                 style_[id * 2 + size_t(o)] = style(w.style[size_t(o)]);
@@ -163,7 +170,8 @@ RetrievalIndex::RetrievalIndex(const database::Database& db) : db_(&db) {
         li.sketch.resize(size_t(views_));
         for (uint32_t at = 0; at < li.parts.size(); ++at) {
             const size_t id = li.parts[at];
-            for (int view = 0; view < views_; ++view) li.sketch[size_t(view)].add(at, sketch_[id * size_t(views_) + size_t(view)]);
+            for (int view = 0; view < views_; ++view)
+                li.sketch[size_t(view)].add(at, sketch_[id * size_t(views_) + size_t(view)]);
             for (int o = 0; o < 2; ++o) {
                 li.detail[size_t(o)].add(at, detail_[id * 2 + size_t(o)]);
                 li.style[size_t(o)].add(at, style_[id * 2 + size_t(o)]);
@@ -179,7 +187,8 @@ index::SparseHistogram RetrievalIndex::histogram(index::Term term, const std::ve
 namespace {
 
 // One label's similarities, by its own image ids, then written at its parts' ids.
-void scatter(const index::InvertedIndex& ix, const index::SparseHistogram& h, const std::vector<uint32_t>& parts, std::vector<double>& out) {
+void scatter(const index::InvertedIndex& ix, const index::SparseHistogram& h, const std::vector<uint32_t>& parts,
+             std::vector<double>& out) {
     thread_local std::vector<double> by_place;
     ix.similarities(h, by_place);
     for (size_t at = 0; at < by_place.size(); ++at) out[parts[at]] = by_place[at];
@@ -197,8 +206,10 @@ void RetrievalIndex::common_view_similarities(index::Term term, uint32_t part, s
     for (uint16_t l : labels)
         for (int o = 0; o < 2; ++o) {
             const LabelIndex& li = by_label_[l];
-            if (term == index::Term::Detail) scatter(li.detail[size_t(o)], detail(part, o), li.parts, out[size_t(o)]);
-            else scatter(li.style[size_t(o)], style(part, o), li.parts, out[size_t(o)]);
+            if (term == index::Term::Detail)
+                scatter(li.detail[size_t(o)], detail(part, o), li.parts, out[size_t(o)]);
+            else
+                scatter(li.style[size_t(o)], style(part, o), li.parts, out[size_t(o)]);
         }
 }
 
@@ -228,7 +239,8 @@ Candidate score_candidate(const RetrievalIndex& ix, const Query& q, uint32_t id)
             detail += common_view_similarity(&ix.detail(pid, 0), &ix.detail(id, 0));
         else if (theta >= 0)
             detail += common_view_similarity(&ix.detail(pid, 0), &ix.detail(ix.id_of({r.model, uint32_t(theta)}), 0));
-        if (theta >= 0) style += common_view_similarity(&ix.style(pid, 0), &ix.style(ix.id_of({r.model, uint32_t(theta)}), 0));
+        if (theta >= 0)
+            style += common_view_similarity(&ix.style(pid, 0), &ix.style(ix.id_of({r.model, uint32_t(theta)}), 0));
     }
     if (c.context_size > 0) {
         c.detail_term = detail / c.context_size;
@@ -263,7 +275,8 @@ void neutralise_empty_context(std::vector<Candidate>& out, const Query& q) {
 // large vocabularies can share no word at all, and a context that empties the list would
 // leave the user with nothing to pick. Then A1 ∩ (A2 ∪ A3), then A1: the sketch decides who
 // is in, the context only reorders.
-std::vector<uint32_t> choose_space(const std::vector<uint32_t>& ids, const std::vector<std::array<bool, 3>>& in, size_t top) {
+std::vector<uint32_t> choose_space(const std::vector<uint32_t>& ids, const std::vector<std::array<bool, 3>>& in,
+                                   size_t top) {
     std::vector<uint32_t> all, some, sketch;
     for (size_t i = 0; i < ids.size(); ++i) {
         if (!in[i][0]) continue;
@@ -307,8 +320,10 @@ Candidate score_from_terms(const RetrievalIndex& ix, const Query& q, uint32_t id
         if (std::find(adjacent.begin(), adjacent.end(), t.label) == adjacent.end()) continue;
         ++c.context_size;
         const int theta = ix.first_part_labelled(r.model, t.label);
-        if (q.scoring.detail == DetailTerm::AsWritten) detail += t.detail_with(id);
-        else if (theta >= 0) detail += t.detail_with(first + uint32_t(theta));
+        if (q.scoring.detail == DetailTerm::AsWritten)
+            detail += t.detail_with(id);
+        else if (theta >= 0)
+            detail += t.detail_with(first + uint32_t(theta));
         if (theta >= 0) style += t.style_with(first + uint32_t(theta));
     }
     if (c.context_size > 0) {
@@ -400,11 +415,13 @@ std::vector<Candidate> retrieve_brute_force(const RetrievalIndex& ix, const Quer
         const database::Model& m = ix.db().models[r.model];
         for (const PartRef& placed : q.placed) {
             uint32_t pid = ix.id_of(placed);
-            for (int o = 0; o < 2; ++o) in_a2 = in_a2 || index::cosine_similarity(ix.detail(pid, o), ix.detail(id, o)) > 0.0;
+            for (int o = 0; o < 2; ++o)
+                in_a2 = in_a2 || index::cosine_similarity(ix.detail(pid, o), ix.detail(id, o)) > 0.0;
             int theta = part_labelled(m, ix.db().models[placed.model].parts[placed.part].label);
             if (theta >= 0)
                 for (int o = 0; o < 2; ++o)
-                    in_a3 = in_a3 || index::cosine_similarity(ix.style(pid, o), ix.style(ix.id_of({r.model, uint32_t(theta)}), o)) > 0.0;
+                    in_a3 = in_a3 || index::cosine_similarity(ix.style(pid, o),
+                                                              ix.style(ix.id_of({r.model, uint32_t(theta)}), o)) > 0.0;
         }
         if (!in_a1) continue;
         ids.push_back(id);
@@ -417,8 +434,9 @@ std::vector<Candidate> retrieve_brute_force(const RetrievalIndex& ix, const Quer
     return out;
 }
 
-Query canvas_query(const RetrievalIndex& index, database::ObjectClass object_class, std::string label, index::SparseHistogram sketch,
-                   glm::vec3 toward_camera, std::vector<PartRef> placed, const QuerySettings& settings) {
+Query canvas_query(const RetrievalIndex& index, database::ObjectClass object_class, std::string label,
+                   index::SparseHistogram sketch, glm::vec3 toward_camera, std::vector<PartRef> placed,
+                   const QuerySettings& settings) {
     Query q;
     static_cast<QuerySettings&>(q) = settings;
     q.object_class = object_class;

@@ -59,7 +59,9 @@ public:
 
     // Histogram of a drawing's words in a term's vocabulary and statistics.
     index::SparseHistogram histogram(index::Term term, const std::vector<uint16_t>& words) const;
-    const index::SparseHistogram& sketch(uint32_t part, int view) const { return sketch_[size_t(part) * views_ + view]; }
+    const index::SparseHistogram& sketch(uint32_t part, int view) const {
+        return sketch_[size_t(part) * views_ + view];
+    }
     const index::SparseHistogram& detail(uint32_t part, int o) const { return detail_[size_t(part) * 2 + o]; }
     const index::SparseHistogram& style(uint32_t part, int o) const { return style_[size_t(part) * 2 + o]; }
 
@@ -68,7 +70,8 @@ public:
     // other labels are left as they are): of `h` with each part's drawing in view `view`; of
     // `part`'s common-view drawings of a term (detail or style) with each part's, one array
     // per orientation, each orientation against the same one.
-    void sketch_similarities(const index::SparseHistogram& h, int view, std::span<const uint16_t> labels, std::vector<double>& out) const;
+    void sketch_similarities(const index::SparseHistogram& h, int view, std::span<const uint16_t> labels,
+                             std::vector<double>& out) const;
     void common_view_similarities(index::Term term, uint32_t part, std::span<const uint16_t> labels,
                                   std::array<std::vector<double>, 2>& out) const;
 
@@ -138,24 +141,25 @@ struct QuerySettings {
 
 struct Query : QuerySettings {
     database::ObjectClass object_class = database::ObjectClass::Chair;
-    std::string label;                   // the part being sketched
-    index::SparseHistogram sketch;       // the user's sketch in the sketch vocabulary
-    int view = 0;                        // the precomputed view nearest the user's
-    std::vector<PartRef> placed;         // parts already in the design
+    std::string label;              // the part being sketched
+    index::SparseHistogram sketch;  // the user's sketch in the sketch vocabulary
+    int view = 0;                   // the precomputed view nearest the user's
+    std::vector<PartRef> placed;    // parts already in the design
 };
 
 // The query for a sketch of a `label` part on a canvas that looks along `toward_camera` (the
 // direction from the object to the viewer): matched from the precomputed view nearest it.
-Query canvas_query(const RetrievalIndex& index, database::ObjectClass object_class, std::string label, index::SparseHistogram sketch,
-                   glm::vec3 toward_camera, std::vector<PartRef> placed, const QuerySettings& settings);
+Query canvas_query(const RetrievalIndex& index, database::ObjectClass object_class, std::string label,
+                   index::SparseHistogram sketch, glm::vec3 toward_camera, std::vector<PartRef> placed,
+                   const QuerySettings& settings);
 
 struct Candidate {
     PartRef part;
     double score = 0.0;
-    double sketch_term = 0.0;   // s(c_user, c(p))
-    double detail_term = 0.0;   // 1/|Omega| sum s_detail, before lambda1
-    double style_term = 0.0;    // 1/|Omega| sum s(c(p'), c(theta_M(p'))), before lambda2
-    int context_size = 0;       // |Omega|
+    double sketch_term = 0.0;  // s(c_user, c(p))
+    double detail_term = 0.0;  // 1/|Omega| sum s_detail, before lambda1
+    double style_term = 0.0;   // 1/|Omega| sum s(c(p'), c(theta_M(p'))), before lambda2
+    int context_size = 0;      // |Omega|
 };
 
 // The ranked candidates (best first; ties by part id) over the reduced search space.

@@ -5,7 +5,8 @@
 namespace s2d::retrieval {
 
 SketchEncoder::SketchEncoder(const RetrievalIndex& index) : index_(&index) {
-    if (!index.db().views) throw std::invalid_argument("the database has no views to match sketches against (build it with --views N)");
+    if (!index.db().views)
+        throw std::invalid_argument("the database has no views to match sketches against (build it with --views N)");
     const database::ViewData& views = *index.db().views;
     describer_ = std::make_unique<features::Describer>(views.params.describe, &views.vocabularies);
 }

@@ -9,7 +9,8 @@
 namespace s2d::retrieval {
 
 std::vector<PartRef> suggest_adjacent_parts(const RetrievalIndex& index, const std::vector<Candidate>& results,
-                                            const std::vector<std::string>& exclude_labels, const SuggestionParams& params) {
+                                            const std::vector<std::string>& exclude_labels,
+                                            const SuggestionParams& params) {
     const database::Database& db = index.db();
     std::set<std::string> excluded(exclude_labels.begin(), exclude_labels.end());
     std::vector<PartRef> pool;
@@ -26,9 +27,11 @@ std::vector<PartRef> suggest_adjacent_parts(const RetrievalIndex& index, const s
     // Nothing the design has already, nor what stands in for it (a seat once a table top
     // serves as the seat).
     auto in_design = [&](const std::string& label) {
-        return std::any_of(excluded.begin(), excluded.end(), [&](const std::string& e) { return database::labels_compatible(e, label); });
+        return std::any_of(excluded.begin(), excluded.end(),
+                           [&](const std::string& e) { return database::labels_compatible(e, label); });
     };
-    pool.erase(std::remove_if(pool.begin(), pool.end(), [&](const PartRef& p) { return in_design(db.models[p.model].parts[p.part].label); }),
+    pool.erase(std::remove_if(pool.begin(), pool.end(),
+                              [&](const PartRef& p) { return in_design(db.models[p.model].parts[p.part].label); }),
                pool.end());
     if (pool.size() <= size_t(params.count)) return pool;
 
@@ -40,7 +43,8 @@ std::vector<PartRef> suggest_adjacent_parts(const RetrievalIndex& index, const s
         if (int(d2.size()) != dims) throw std::runtime_error("parts differ in their D2 length");
         x.insert(x.end(), d2.begin(), d2.end());
     }
-    index::Vocabulary centres = index::train_vocabulary(x, dims, {.words = params.count, .max_iterations = 20, .seed = params.seed});
+    index::Vocabulary centres =
+        index::train_vocabulary(x, dims, {.words = params.count, .max_iterations = 20, .seed = params.seed});
     std::vector<PartRef> out;
     std::set<uint32_t> chosen;
     for (int c = 0; c < centres.size(); ++c) {
@@ -49,14 +53,16 @@ std::vector<PartRef> suggest_adjacent_parts(const RetrievalIndex& index, const s
         for (size_t i = 0; i < pool.size(); ++i) {
             if (chosen.count(uint32_t(i))) continue;
             float d = 0.0f;
-            for (int k = 0; k < dims; ++k) d += (x[i * size_t(dims) + size_t(k)] - centres.centroids[size_t(c) * size_t(dims) + size_t(k)]) *
-                                                (x[i * size_t(dims) + size_t(k)] - centres.centroids[size_t(c) * size_t(dims) + size_t(k)]);
+            for (int k = 0; k < dims; ++k)
+                d += (x[i * size_t(dims) + size_t(k)] - centres.centroids[size_t(c) * size_t(dims) + size_t(k)]) *
+                     (x[i * size_t(dims) + size_t(k)] - centres.centroids[size_t(c) * size_t(dims) + size_t(k)]);
             if (d < best) {
                 best = d;
                 best_i = i;
             }
         }
-        if (best < std::numeric_limits<float>::infinity() && chosen.insert(uint32_t(best_i)).second) out.push_back(pool[best_i]);
+        if (best < std::numeric_limits<float>::infinity() && chosen.insert(uint32_t(best_i)).second)
+            out.push_back(pool[best_i]);
     }
     return out;
 }

@@ -10,8 +10,8 @@
 namespace s2d::retrieval {
 
 struct SuggestionParams {
-    size_t top_k = 10;   // results of the placed part's retrieval whose neighbours are gathered
-    int count = 5;       // suggestions wanted (clusters)
+    size_t top_k = 10;  // results of the placed part's retrieval whose neighbours are gathered
+    int count = 5;      // suggestions wanted (clusters)
     uint64_t seed = 1;
 };
 
@@ -20,6 +20,7 @@ struct SuggestionParams {
 // the top K results; `exclude_labels` (labels already in the design) are skipped too, with
 // the labels compatible with them (no seat once a table top serves as the seat).
 std::vector<PartRef> suggest_adjacent_parts(const RetrievalIndex& index, const std::vector<Candidate>& results,
-                                            const std::vector<std::string>& exclude_labels, const SuggestionParams& params = {});
+                                            const std::vector<std::string>& exclude_labels,
+                                            const SuggestionParams& params = {});
 
 }  // namespace s2d::retrieval

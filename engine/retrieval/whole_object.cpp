@@ -75,7 +75,8 @@ const std::vector<double>& WholeObjectIndex::hubness(int view) const {
         const uint32_t m = uint32_t(i);
         std::vector<double> cosines;
         for (uint32_t o = 0; o < db.models.size(); ++o)
-            if (o != m && database::class_group(db.models[o].object_class) == database::class_group(db.models[m].object_class))
+            if (o != m &&
+                database::class_group(db.models[o].object_class) == database::class_group(db.models[m].object_class))
                 cosines.push_back(index::cosine_similarity(h[m], h[o]));
         const size_t k = std::min(cosines.size(), size_t(kHubNeighbours));
         std::partial_sort(cosines.begin(), cosines.begin() + std::ptrdiff_t(k), cosines.end(), std::greater<>());
@@ -86,9 +87,11 @@ const std::vector<double>& WholeObjectIndex::hubness(int view) const {
     return hubness_.emplace(view, std::move(out)).first->second;
 }
 
-std::vector<ModelMatch> WholeObjectIndex::rank(database::ObjectClass c, const index::SparseHistogram& sketch, int view, size_t top) const {
+std::vector<ModelMatch> WholeObjectIndex::rank(database::ObjectClass c, const index::SparseHistogram& sketch, int view,
+                                               size_t top) const {
     if (view < 0 || view >= index_->views())
-        throw std::invalid_argument("view " + std::to_string(view) + " is outside the database's " + std::to_string(index_->views()) + " views");
+        throw std::invalid_argument("view " + std::to_string(view) + " is outside the database's " +
+                                    std::to_string(index_->views()) + " views");
     const std::vector<index::SparseHistogram>& h = view_histograms(view);
     const std::vector<double>* hubs = hub_weight != 0.0 ? &hubness(view) : nullptr;
     const database::Database& db = index_->db();
@@ -96,7 +99,9 @@ std::vector<ModelMatch> WholeObjectIndex::rank(database::ObjectClass c, const in
     for (uint32_t m = 0; m < db.models.size(); ++m)
         if (database::class_group(db.models[m].object_class) == database::class_group(c))
             out.push_back({m, index::cosine_similarity(sketch, h[m]) - (hubs ? hub_weight * (*hubs)[m] : 0.0)});
-    std::sort(out.begin(), out.end(), [](const ModelMatch& a, const ModelMatch& b) { return a.score != b.score ? a.score > b.score : a.model < b.model; });
+    std::sort(out.begin(), out.end(), [](const ModelMatch& a, const ModelMatch& b) {
+        return a.score != b.score ? a.score > b.score : a.model < b.model;
+    });
     if (out.size() > top) out.resize(top);
     return out;
 }

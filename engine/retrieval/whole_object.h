@@ -27,7 +27,8 @@ public:
     // `cache_dir` empty: nothing on disk.
     explicit WholeObjectIndex(const RetrievalIndex& index, std::filesystem::path cache_dir = {});
     // Models of `c`'s class group, best first (ties by model index), at most `top`.
-    std::vector<ModelMatch> rank(database::ObjectClass c, const index::SparseHistogram& sketch, int view, size_t top) const;
+    std::vector<ModelMatch> rank(database::ObjectClass c, const index::SparseHistogram& sketch, int view,
+                                 size_t top) const;
     // The whole-model histograms of one view (built on first use).
     const std::vector<index::SparseHistogram>& view_histograms(int view) const;
     // How much of a hub each model's drawing is in one view: the mean of its kHubNeighbours best

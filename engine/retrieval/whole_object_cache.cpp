@@ -16,7 +16,8 @@ uint64_t whole_object_identity(const RetrievalIndex& index) {
     const index::Vocabulary& vocabulary = db.views->vocabularies[size_t(index::Term::Sketch)];
     io::ByteWriter w;
     w.u64(database::drawing_fingerprint(db.models, db.views->params));
-    w.u64(io::checksum({reinterpret_cast<const uint8_t*>(vocabulary.centroids.data()), vocabulary.centroids.size() * sizeof(float)}));
+    w.u64(io::checksum(
+        {reinterpret_cast<const uint8_t*>(vocabulary.centroids.data()), vocabulary.centroids.size() * sizeof(float)}));
     return io::checksum(w.bytes());
 }
 
@@ -47,7 +48,8 @@ CachedWords read_whole_object_words(const std::filesystem::path& file, uint64_t 
     return out;
 }
 
-void write_whole_object_words(const std::filesystem::path& file, uint64_t identity, int view, const std::vector<features::Words>& words) {
+void write_whole_object_words(const std::filesystem::path& file, uint64_t identity, int view,
+                              const std::vector<features::Words>& words) {
     io::ByteWriter w;
     w.u64(identity);
     w.u32(uint32_t(view));
@@ -55,7 +57,8 @@ void write_whole_object_words(const std::filesystem::path& file, uint64_t identi
     for (const features::Words& m : words) w.array(m);
     std::error_code ec;
     std::filesystem::create_directories(file.parent_path(), ec);
-    if (ec) throw io::FileError(file.parent_path().string() + ": cannot create the cache folder (" + ec.message() + ")");
+    if (ec)
+        throw io::FileError(file.parent_path().string() + ": cannot create the cache folder (" + ec.message() + ")");
     io::SectionFile f;
     f.set("words", w.bytes());
     f.write(file, kMagic, kWholeObjectCacheVersion);

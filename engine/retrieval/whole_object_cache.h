@@ -33,6 +33,7 @@ struct CachedWords {
 };
 CachedWords read_whole_object_words(const std::filesystem::path& file, uint64_t identity, int view, size_t models);
 // Atomic; throws io::FileError when the folder or file cannot be written.
-void write_whole_object_words(const std::filesystem::path& file, uint64_t identity, int view, const std::vector<features::Words>& words);
+void write_whole_object_words(const std::filesystem::path& file, uint64_t identity, int view,
+                              const std::vector<features::Words>& words);
 
 }  // namespace s2d::retrieval

@@ -39,7 +39,8 @@ std::optional<size_t> nearest_stroke(const features::Sketch& sketch, glm::vec2 p
     for (size_t i = 0; i < sketch.strokes.size(); ++i) {
         const std::vector<glm::vec2>& pts = sketch.strokes[i].points;
         for (size_t k = 0; k < pts.size(); ++k)
-            if (const float d = distance_to_segment(pts[k], pts[k + 1 < pts.size() ? k + 1 : k]); d < best_d) best_d = d, best = i;
+            if (const float d = distance_to_segment(pts[k], pts[k + 1 < pts.size() ? k + 1 : k]); d < best_d)
+                best_d = d, best = i;
     }
     return best;
 }

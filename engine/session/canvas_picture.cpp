@@ -17,7 +17,8 @@ features::LineImage design_lines(const SessionState& state) {
     return canvas_line_drawing(placed, canvas_of(state));
 }
 
-void paint_canvas_layers(uint8_t* pixels, int channels, const features::LineImage& shadow, const features::LineImage& design) {
+void paint_canvas_layers(uint8_t* pixels, int channels, const features::LineImage& shadow,
+                         const features::LineImage& design) {
     for (int y = 0; y < kCanvasSize; ++y)
         for (int x = 0; x < kCanvasSize; ++x) {
             uint8_t* p = pixels + (size_t(y) * size_t(kCanvasSize) + size_t(x)) * size_t(channels);
@@ -33,7 +34,8 @@ void paint_stroke_segment(uint8_t* pixels, int channels, glm::vec2 a, glm::vec2 
 
 void paint_stroke(uint8_t* pixels, int channels, const features::Stroke& stroke) {
     if (stroke.points.size() == 1) paint_stroke_segment(pixels, channels, stroke.points[0], stroke.points[0]);
-    for (size_t i = 1; i < stroke.points.size(); ++i) paint_stroke_segment(pixels, channels, stroke.points[i - 1], stroke.points[i]);
+    for (size_t i = 1; i < stroke.points.size(); ++i)
+        paint_stroke_segment(pixels, channels, stroke.points[i - 1], stroke.points[i]);
 }
 
 }  // namespace s2d::session

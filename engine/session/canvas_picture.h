@@ -23,7 +23,8 @@ features::LineImage design_lines(const SessionState& state);
 
 // Paints paper, shadow and design lines into a kCanvasSize square picture of `channels`
 // bytes a pixel (3 or 4; a fourth channel is set opaque).
-void paint_canvas_layers(uint8_t* pixels, int channels, const features::LineImage& shadow, const features::LineImage& design);
+void paint_canvas_layers(uint8_t* pixels, int channels, const features::LineImage& shadow,
+                         const features::LineImage& design);
 // Inks one stroke, or one new segment of a stroke being drawn, over such a picture.
 void paint_stroke(uint8_t* pixels, int channels, const features::Stroke& stroke);
 void paint_stroke_segment(uint8_t* pixels, int channels, glm::vec2 a, glm::vec2 b);

@@ -44,13 +44,16 @@ void export_design(const std::filesystem::path& path, const database::Database& 
     }
 }
 
-render::ShadedPicture design_picture(const assembly::Design& design, const assembly::CanvasView& canvas, glm::vec3 centre) {
+render::ShadedPicture design_picture(const assembly::Design& design, const assembly::CanvasView& canvas,
+                                     glm::vec3 centre) {
     render::ShadedPicture picture{{}, canvas.frame, centre, canvas.half_extent};
-    for (const assembly::PlacedPart& p : design.parts) picture.meshes.push_back({&p.mesh, render::label_color(p.label)});
+    for (const assembly::PlacedPart& p : design.parts)
+        picture.meshes.push_back({&p.mesh, render::label_color(p.label)});
     return picture;
 }
 
-image::Image8 render_design_shaded(const assembly::Design& design, const assembly::CanvasView& canvas, render::ShadedPainter& painter) {
+image::Image8 render_design_shaded(const assembly::Design& design, const assembly::CanvasView& canvas,
+                                   render::ShadedPainter& painter) {
     return painter.paint_one(design_picture(design, canvas), canvas.size);
 }
 

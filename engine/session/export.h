@@ -22,7 +22,8 @@ void export_design(const std::filesystem::path& path, const database::Database& 
 
 // The design from `canvas`'s view with the canvas's framing, so pictures of successive steps line up.
 // `centre`: the point shown in the middle (the studio pans by moving it).
-render::ShadedPicture design_picture(const assembly::Design& design, const assembly::CanvasView& canvas, glm::vec3 centre = glm::vec3(0.0f));
+render::ShadedPicture design_picture(const assembly::Design& design, const assembly::CanvasView& canvas,
+                                     glm::vec3 centre = glm::vec3(0.0f));
 image::Image8 render_design_shaded(const assembly::Design& design, const assembly::CanvasView& canvas,
                                    render::ShadedPainter& painter = render::cpu_painter());
 image::Image8 render_design_lines(const assembly::Design& design, const assembly::CanvasView& canvas);

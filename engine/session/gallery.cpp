@@ -21,8 +21,10 @@ Gallery gallery_of(const database::Database& db, const SessionState& state, size
 std::string gallery_caption(const Gallery& gallery, size_t i) {
     const GalleryEntry& e = gallery.entries[i];
     char text[96];
-    if (e.score) std::snprintf(text, sizeof text, "%zu  %.3f", i + 1, *e.score);
-    else std::snprintf(text, sizeof text, "%zu  %s", i + 1, e.part->label.c_str());
+    if (e.score)
+        std::snprintf(text, sizeof text, "%zu  %.3f", i + 1, *e.score);
+    else
+        std::snprintf(text, sizeof text, "%zu  %s", i + 1, e.part->label.c_str());
     return text;
 }
 

@@ -29,12 +29,15 @@ features::Sketch trace_strokes(const features::LineImage& drawing, const TracePa
     features::LineImage thin = features::skeletonize(drawing);
     const int w = thin.width, h = thin.height;
     std::vector<uint8_t> seen(size_t(w) * size_t(h), 0);
-    auto on = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && thin.at(x, y) && !seen[size_t(y) * w + x]; };
+    auto on = [&](int x, int y) {
+        return x >= 0 && y >= 0 && x < w && y < h && thin.at(x, y) && !seen[size_t(y) * w + x];
+    };
     auto degree = [&](int x, int y) {
         int n = 0;
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
-                if ((dx || dy) && x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h && thin.at(x + dx, y + dy)) ++n;
+                if ((dx || dy) && x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h && thin.at(x + dx, y + dy))
+                    ++n;
         return n;
     };
     std::mt19937_64 rng(params.seed);
@@ -52,7 +55,8 @@ features::Sketch trace_strokes(const features::LineImage& drawing, const TracePa
                     chain.push_back({float(cx) + 0.5f, float(cy) + 0.5f});
                     bool moved = false;
                     // 4-neighbours before diagonals keeps the walk on the line.
-                    static const int order[8][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+                    static const int order[8][2] = {{1, 0}, {0, 1},  {-1, 0},  {0, -1},
+                                                    {1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
                     for (const auto& d : order)
                         if (on(cx + d[0], cy + d[1])) {
                             cx += d[0], cy += d[1], moved = true;

@@ -16,10 +16,10 @@ namespace s2d::session {
 features::LineImage canvas_line_drawing(const geometry::Mesh& mesh, const assembly::CanvasView& canvas);
 
 struct TraceParams {
-    float sample_px = 4.0f;       // spacing of stroke points
-    float wobble_px = 1.2f;       // hand tremor, a smooth random offset
-    size_t min_chain_px = 10;     // shorter line pieces are not drawn
-    float drop_fraction = 0.1f;   // share of the shorter pieces a person leaves out
+    float sample_px = 4.0f;      // spacing of stroke points
+    float wobble_px = 1.2f;      // hand tremor, a smooth random offset
+    size_t min_chain_px = 10;    // shorter line pieces are not drawn
+    float drop_fraction = 0.1f;  // share of the shorter pieces a person leaves out
     uint64_t seed = 1;
 };
 

@@ -15,6 +15,7 @@ struct RecoveredSession {
 // `autosave`: the autosave a new run is about to write; `saved`: the file a run saves when it
 // ends. Moves `autosave` to SAVED-STEM.recovered.json (-2, -3, ... when taken) in the same
 // folder unless it is absent, empty of steps, or the same as `saved`; returns where it went.
-std::optional<RecoveredSession> keep_unsaved_autosave(const std::filesystem::path& autosave, const std::filesystem::path& saved);
+std::optional<RecoveredSession> keep_unsaved_autosave(const std::filesystem::path& autosave,
+                                                      const std::filesystem::path& saved);
 
 }  // namespace s2d::session

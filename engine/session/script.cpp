@@ -18,9 +18,11 @@ using nlohmann::json;
 std::string describe_state(const Session& s) {
     const SessionState& st = s.state();
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%zu strokes, %zu candidates (retrieval %.1f ms), design %zu parts, %zu suggestions; session at step %zu of %zu",
-                  st.sketch.strokes.size(), st.candidates.size(), st.last_retrieval_ms, st.design.parts.size(), st.suggestions.size(),
-                  s.cursor(), s.steps().size());
+    std::snprintf(buf, sizeof buf,
+                  "%zu strokes, %zu candidates (retrieval %.1f ms), design %zu parts, %zu suggestions; session at step "
+                  "%zu of %zu",
+                  st.sketch.strokes.size(), st.candidates.size(), st.last_retrieval_ms, st.design.parts.size(),
+                  st.suggestions.size(), s.cursor(), s.steps().size());
     return buf;
 }
 
@@ -35,13 +37,15 @@ std::string describe_assembly(const Session& s) {
     const size_t index = size_t(&p - st.design.parts.data());
     char touch[96] = "";
     if (st.design.parts.size() > 1)
-        std::snprintf(touch, sizeof touch, "; nearest other part %.2f%% of the design's diagonal away", 100.0 * assembly::gap_to_design(st.design, index));
+        std::snprintf(touch, sizeof touch, "; nearest other part %.2f%% of the design's diagonal away",
+                      100.0 * assembly::gap_to_design(st.design, index));
     char buf[400];
-    std::snprintf(buf, sizeof buf,
-                  "placed %s from %s: assembly %.2f ms (fit %.2f, placement %.2f, snapping %.2f, stitching %.2f); %d contacts, "
-                  "max gap %.4f, rigidity error %.4f%s",
-                  p.label.c_str(), s.db().models[p.source.model].name.c_str(), r.total_ms(), r.fit_ms, r.placement_ms, r.snapping_ms,
-                  r.stitching_ms, r.contacts_snapped, r.max_contact_distance, r.rigidity_error, touch);
+    std::snprintf(
+        buf, sizeof buf,
+        "placed %s from %s: assembly %.2f ms (fit %.2f, placement %.2f, snapping %.2f, stitching %.2f); %d contacts, "
+        "max gap %.4f, rigidity error %.4f%s",
+        p.label.c_str(), s.db().models[p.source.model].name.c_str(), r.total_ms(), r.fit_ms, r.placement_ms,
+        r.snapping_ms, r.stitching_ms, r.contacts_snapped, r.max_contact_distance, r.rigidity_error, touch);
     return buf;
 }
 
@@ -51,7 +55,9 @@ features::Sketch traced(const Session& s, const geometry::Mesh& mesh, const json
     geometry::Mesh placed = mesh;
     float scale = step.value("scale", 1.0f);
     if (!(scale > 0.05f && scale < 20.0f)) throw SessionError("'scale' must be within 0.05..20");
-    if (scale != 1.0f) placed = assembly::transformed(mesh, assembly::scaling_about(assembly::box_of(mesh).centre(), glm::vec3(scale)));
+    if (scale != 1.0f)
+        placed =
+            assembly::transformed(mesh, assembly::scaling_about(assembly::box_of(mesh).centre(), glm::vec3(scale)));
     TraceParams tp;
     if (step.contains("seed")) {
         // Read as what it is: a number past 2^64 (1e47) converted to an integer is undefined.
@@ -62,7 +68,8 @@ features::Sketch traced(const Session& s, const geometry::Mesh& mesh, const json
     glm::vec2 offset(0.0f);
     if (step.contains("offset")) {
         const json& o = step["offset"];
-        if (!o.is_array() || o.size() != 2 || !o[0].is_number() || !o[1].is_number()) throw SessionError("'offset' must be [dx, dy]");
+        if (!o.is_array() || o.size() != 2 || !o[0].is_number() || !o[1].is_number())
+            throw SessionError("'offset' must be [dx, dy]");
         offset = {o[0].get<float>(), o[1].get<float>()};
     }
     for (features::Stroke& st : sketch.strokes)
@@ -92,13 +99,16 @@ std::vector<json> expand(const Session& s, const json& step, const std::filesyst
         uint32_t model = st.reference_model;
         if (step.contains("model")) {
             std::string name = step["model"].get<std::string>();
-            auto it = std::find_if(s.db().models.begin(), s.db().models.end(), [&](const database::Model& m) { return m.name == name; });
+            auto it = std::find_if(s.db().models.begin(), s.db().models.end(),
+                                   [&](const database::Model& m) { return m.name == name; });
             if (it == s.db().models.end()) throw SessionError("no model named " + name);
             model = uint32_t(it - s.db().models.begin());
         }
         geometry::Mesh mesh;
-        for (int p : s.db().models[model].parts_labelled(label)) geometry::append(mesh, s.db().models[model].parts[size_t(p)].mesh);
-        if (mesh.faces.empty()) throw SessionError("model " + s.db().models[model].name + " has no part labelled '" + label + "'");
+        for (int p : s.db().models[model].parts_labelled(label))
+            geometry::append(mesh, s.db().models[model].parts[size_t(p)].mesh);
+        if (mesh.faces.empty())
+            throw SessionError("model " + s.db().models[model].name + " has no part labelled '" + label + "'");
         sketch = traced(s, mesh, step);
         if (sketch.strokes.empty()) throw SessionError("tracing '" + label + "' gave no strokes from this view");
     }
@@ -134,9 +144,12 @@ json read_script(const std::filesystem::path& path) try {
     if (format != "s2d-design-script")
         throw SessionError(path.string() + ": not a design script (\"format\": \"s2d-design-script\") or session file");
     if (j.contains("version")) {
-        if (!j["version"].is_number_integer()) throw SessionError(path.string() + ": its \"version\" is not a whole number");
+        if (!j["version"].is_number_integer())
+            throw SessionError(path.string() + ": its \"version\" is not a whole number");
         const long long version = j["version"].get<long long>();
-        if (version > 1) throw SessionError(path.string() + ": written for a newer s2d (script version " + std::to_string(version) + ")");
+        if (version > 1)
+            throw SessionError(path.string() + ": written for a newer s2d (script version " + std::to_string(version) +
+                               ")");
     }
     if (!j.contains("steps") || !j["steps"].is_array()) throw SessionError(path.string() + ": has no \"steps\" array");
     return j["steps"];
@@ -146,12 +159,13 @@ json read_script(const std::filesystem::path& path) try {
     throw SessionError(path.string() + ": " + e.what());
 }
 
-void export_all(const Session& session, const std::filesystem::path& dir, const std::string& name, render::ShadedPainter& painter) {
+void export_all(const Session& session, const std::filesystem::path& dir, const std::string& name,
+                render::ShadedPainter& painter) {
     export_all(session.db(), session.state(), dir, name, painter);
 }
 
-void export_all(const database::Database& db, const SessionState& s, const std::filesystem::path& dir, const std::string& name,
-                render::ShadedPainter& painter) {
+void export_all(const database::Database& db, const SessionState& s, const std::filesystem::path& dir,
+                const std::string& name, render::ShadedPainter& painter) {
     for (const char* ext : {".glb", ".gltf", ".obj"}) export_design(dir / (name + ext), db, s.design);
     // Shaded from the current view and three others, painted together; the line drawing from the current view.
     std::vector<render::ShadedPicture> views{design_picture(s.design, canvas_of(s))};
@@ -161,7 +175,8 @@ void export_all(const database::Database& db, const SessionState& s, const std::
     image::write_png(dir / (name + "-lines.png"), render_design_lines(s.design, canvas_of(s)));
 }
 
-void run_script(Session& session, const json& steps, const std::filesystem::path& base_dir, const ScriptOptions& options) {
+void run_script(Session& session, const json& steps, const std::filesystem::path& base_dir,
+                const ScriptOptions& options) {
     render::ShadedPainter& painter = options.painter ? *options.painter : render::cpu_painter();
     if (options.step_pictures) std::filesystem::create_directories(options.out_dir / "steps");
     size_t picture = 0;
@@ -173,7 +188,8 @@ void run_script(Session& session, const json& steps, const std::filesystem::path
     };
     for (size_t i = 0; i < steps.size(); ++i) {
         const json& step = steps[i];
-        std::string op = step.is_object() && step.contains("op") && step["op"].is_string() ? step["op"].get<std::string>() : "";
+        std::string op =
+            step.is_object() && step.contains("op") && step["op"].is_string() ? step["op"].get<std::string>() : "";
         std::string where = "script step " + std::to_string(i + 1) + " (" + op + ")";
         try {
             if (op == "undo" || op == "redo") {
@@ -181,7 +197,8 @@ void run_script(Session& session, const json& steps, const std::filesystem::path
                 if (!ok) throw SessionError(std::string("nothing to ") + op);
             } else if (op == "export") {
                 std::string name = step.value("name", "design");
-                if (name.empty() || name.find('/') != std::string::npos) throw SessionError("'name' must be a plain file name");
+                if (name.empty() || name.find('/') != std::string::npos)
+                    throw SessionError("'name' must be a plain file name");
                 export_all(session, options.out_dir, name, painter);
                 options.log(where + ": wrote " + (options.out_dir / name).string() + ".{glb,gltf,obj} and pictures");
                 continue;
@@ -199,7 +216,10 @@ void run_script(Session& session, const json& steps, const std::filesystem::path
         std::string line = where + ": " + describe_state(session);
         if ((op == "choose" || op == "suggestion")) line += "\n  " + describe_assembly(session);
         options.log(line);
-        picture_of(op, std::to_string(i + 1) + ". " + op + (session.state().has_class ? std::string("  (") + database::class_name(session.state().object_class) + ")" : ""));
+        picture_of(op, std::to_string(i + 1) + ". " + op +
+                           (session.state().has_class
+                                ? std::string("  (") + database::class_name(session.state().object_class) + ")"
+                                : ""));
     }
 }
 

@@ -26,20 +26,21 @@ namespace s2d::session {
 nlohmann::json read_script(const std::filesystem::path& path);
 
 struct ScriptOptions {
-    std::filesystem::path out_dir;   // pictures and exports go here
-    bool step_pictures = true;       // OUT/steps/NNN-OP.png after every step
+    std::filesystem::path out_dir;             // pictures and exports go here
+    bool step_pictures = true;                 // OUT/steps/NNN-OP.png after every step
     render::ShadedPainter* painter = nullptr;  // who draws the shaded pictures (nullptr: render::cpu_painter())
     std::function<void(const std::string&)> log = [](const std::string&) {};
 };
 
 // Runs every step in order; throws SessionError naming the step that failed.
-void run_script(Session& session, const nlohmann::json& steps, const std::filesystem::path& base_dir, const ScriptOptions& options);
+void run_script(Session& session, const nlohmann::json& steps, const std::filesystem::path& base_dir,
+                const ScriptOptions& options);
 
 // Writes NAME.glb, NAME.gltf, NAME.obj, NAME-shaded.png (four views) and NAME-lines.png.
 void export_all(const Session& session, const std::filesystem::path& dir, const std::string& name,
                 render::ShadedPainter& painter = render::cpu_painter());
 // The same from a copy of a state (the studio exports on a worker while the session goes on).
-void export_all(const database::Database& db, const SessionState& state, const std::filesystem::path& dir, const std::string& name,
-                render::ShadedPainter& painter = render::cpu_painter());
+void export_all(const database::Database& db, const SessionState& state, const std::filesystem::path& dir,
+                const std::string& name, render::ShadedPainter& painter = render::cpu_painter());
 
 }  // namespace s2d::session

@@ -18,7 +18,9 @@ using nlohmann::json;
 
 }  // namespace
 
-assembly::CanvasView canvas_of(const SessionState& s) { return assembly::canvas_view(s.azimuth, s.elevation, kCanvasSize); }
+assembly::CanvasView canvas_of(const SessionState& s) {
+    return assembly::canvas_view(s.azimuth, s.elevation, kCanvasSize);
+}
 
 std::vector<retrieval::PartRef> placed_parts(const SessionState& s) {
     std::vector<retrieval::PartRef> out;
@@ -120,9 +122,11 @@ void Session::autosave() const {
     if (!options_.autosave.empty()) save(options_.autosave);
 }
 
-Session Session::load(const std::filesystem::path& path, const retrieval::RetrievalIndex& index, SessionOptions options) {
+Session Session::load(const std::filesystem::path& path, const retrieval::RetrievalIndex& index,
+                      SessionOptions options) {
     const SessionFile file = read_session_file(path);
-    if (file.fingerprint != database_fingerprint(index.db())) throw session_file_refused(path, "made with another database (fingerprints differ)");
+    if (file.fingerprint != database_fingerprint(index.db()))
+        throw session_file_refused(path, "made with another database (fingerprints differ)");
     Session s(index, options);
     s.options_.autosave.clear();  // replaying must not overwrite the autosave it may be offered
     for (size_t i = 0; i < file.steps.size(); ++i) {
@@ -137,7 +141,8 @@ Session Session::load(const std::filesystem::path& path, const retrieval::Retrie
     return s;
 }
 
-Session Session::replay(const retrieval::RetrievalIndex& index, const std::vector<json>& steps, size_t cursor, SessionOptions options) {
+Session Session::replay(const retrieval::RetrievalIndex& index, const std::vector<json>& steps, size_t cursor,
+                        SessionOptions options) {
     if (cursor > steps.size()) throw SessionError("the cursor is past the last step");
     const SessionOptions wanted = options;
     options.autosave.clear();  // nothing is written while replaying
@@ -155,14 +160,15 @@ Session Session::replay(const retrieval::RetrievalIndex& index, const std::vecto
     return s;
 }
 
-
 size_t Session::history_bytes() const {
     size_t bytes = 0;
     for (const SessionState& s : states_) {
         for (const assembly::PlacedPart& p : s.design.parts)
-            bytes += p.mesh.positions.capacity() * sizeof(glm::vec3) + p.mesh.faces.capacity() * sizeof(glm::uvec3) + sizeof p;
+            bytes += p.mesh.positions.capacity() * sizeof(glm::vec3) + p.mesh.faces.capacity() * sizeof(glm::uvec3) +
+                     sizeof p;
         for (const features::Stroke& st : s.sketch.strokes) bytes += st.points.capacity() * sizeof(st.points[0]);
-        bytes += s.candidates.capacity() * sizeof(retrieval::Candidate) + s.suggestions.capacity() * sizeof(retrieval::PartRef) + sizeof s;
+        bytes += s.candidates.capacity() * sizeof(retrieval::Candidate) +
+                 s.suggestions.capacity() * sizeof(retrieval::PartRef) + sizeof s;
     }
     return bytes;
 }

@@ -26,13 +26,12 @@
 
 namespace s2d::session {
 
-
 struct SessionOptions {
     assembly::AssemblyParams assembly;
     int suggestions = 5;
-    retrieval::ContextScoring scoring;  // how Eq. 1's context terms are read (retrieval.h)
+    retrieval::ContextScoring scoring;                   // how Eq. 1's context terms are read (retrieval.h)
     int nearby_views = retrieval::Query{}.nearby_views;  // views the sketch term takes the best of
-    std::filesystem::path autosave;  // written after every change when not empty
+    std::filesystem::path autosave;                      // written after every change when not empty
     // Leave the candidates to the caller (the studio retrieves off its UI thread): steps mark
     // the state retrieval_pending instead, and offer_candidates() fills it in.
     bool defer_retrieval = false;
@@ -70,13 +69,14 @@ public:
     std::string to_json_text() const;
     void save(const std::filesystem::path& path) const;
     // Replays a session file against this database. Throws SessionError.
-    static Session load(const std::filesystem::path& path, const retrieval::RetrievalIndex& index, SessionOptions options = {});
+    static Session load(const std::filesystem::path& path, const retrieval::RetrievalIndex& index,
+                        SessionOptions options = {});
     // Recorded steps replayed on an index of the same models (a database that grew while it
     // was building: more parts with words, other TF-IDF weights), retrieving at every step as
     // when they were recorded, whatever options.defer_retrieval says; the cursor is kept.
     // Throws SessionError naming the step that no longer applies.
-    static Session replay(const retrieval::RetrievalIndex& index, const std::vector<nlohmann::json>& steps, size_t cursor,
-                          SessionOptions options = {});
+    static Session replay(const retrieval::RetrievalIndex& index, const std::vector<nlohmann::json>& steps,
+                          size_t cursor, SessionOptions options = {});
 
 private:
     SessionState execute(const SessionState& before, nlohmann::json& step) const;

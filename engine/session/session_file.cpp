@@ -71,19 +71,22 @@ SessionFile read_session_file(const std::filesystem::path& path) try {
     if (!file.is_object() || file.value("format", "") != "s2d-session") throw refuse("not an s2d session file");
     if (!file.contains("version") || !file["version"].is_number_integer()) throw refuse("has no format version");
     if (file["version"].get<int>() > kSessionFormatVersion)
-        throw refuse("written by a newer s2d (session format " + std::to_string(file["version"].get<int>()) + ", this one reads " +
-                     std::to_string(kSessionFormatVersion) + ")");
+        throw refuse("written by a newer s2d (session format " + std::to_string(file["version"].get<int>()) +
+                     ", this one reads " + std::to_string(kSessionFormatVersion) + ")");
     const std::string stored = file.value("checksum", "");
     json body = file;
     body.erase("checksum");
-    if (io::checksums_refuse() && stored != hex64(text_checksum(body.dump()))) throw refuse("damaged (checksum mismatch)");
+    if (io::checksums_refuse() && stored != hex64(text_checksum(body.dump())))
+        throw refuse("damaged (checksum mismatch)");
     if (!file.contains("steps") || !file["steps"].is_array()) throw refuse("has no steps");
     SessionFile out;
     out.steps = file["steps"].get<std::vector<json>>();
-    if (file.contains("cursor") && !file["cursor"].is_number_unsigned()) throw refuse("its cursor is not a step number");
+    if (file.contains("cursor") && !file["cursor"].is_number_unsigned())
+        throw refuse("its cursor is not a step number");
     out.cursor = file.contains("cursor") ? size_t(file["cursor"].get<uint64_t>()) : out.steps.size();
     if (out.cursor > out.steps.size()) throw refuse("its cursor is past its last step");
-    if (file.contains("database") && file["database"].is_object()) out.fingerprint = file["database"].value("fingerprint", "");
+    if (file.contains("database") && file["database"].is_object())
+        out.fingerprint = file["database"].value("fingerprint", "");
     return out;
 } catch (const nlohmann::json::exception& e) {
     // A value of the wrong type where the checks above do not look (nlohmann's value() and

@@ -22,8 +22,8 @@ inline constexpr int kSessionFormatVersion = 1;
 
 struct SessionFile {
     std::vector<nlohmann::json> steps;
-    size_t cursor = 0;          // steps from here on are undone (redo brings them back)
-    std::string fingerprint;    // of the database the session was made with
+    size_t cursor = 0;        // steps from here on are undone (redo brings them back)
+    std::string fingerprint;  // of the database the session was made with
 };
 
 // The file's text (canonical: the same steps and cursor always give the same bytes).

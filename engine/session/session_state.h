@@ -19,8 +19,8 @@ struct SessionState {
     database::ObjectClass object_class = database::ObjectClass::Chair;
     uint32_t reference_model = 0;  // the class's representative, drawn under the canvas
     float azimuth = 20.0f, elevation = 15.0f;
-    std::string label;             // the part being drawn
-    features::Sketch sketch;       // its strokes, on the kCanvasSize canvas
+    std::string label;        // the part being drawn
+    features::Sketch sketch;  // its strokes, on the kCanvasSize canvas
     double lambda1 = 0.5, lambda2 = 0.5;
     size_t top = 10;
     assembly::Design design;

@@ -60,11 +60,12 @@ image::Image8 render_step_picture(const Session& session, const std::string& cap
     const size_t shown = thumbs.size();
     std::vector<image::Image8> pictures = painter.paint(thumbs, kThumb);
     for (size_t i = 0; i < shown; ++i)
-        blit(out, thumbnail(std::move(pictures[i]), gallery_caption(gallery, i)), 2 * kCanvasSize + 4 + int(i % 4) * kThumb,
-             bar + int(i / 4) * kThumb);
+        blit(out, thumbnail(std::move(pictures[i]), gallery_caption(gallery, i)),
+             2 * kCanvasSize + 4 + int(i % 4) * kThumb, bar + int(i / 4) * kThumb);
     char footer[256];
-    std::snprintf(footer, sizeof footer, "canvas (view %.0f, %.0f; drawing: %s)     design: %zu parts     %s: %zu", s.azimuth, s.elevation,
-                  s.label.empty() ? "-" : s.label.c_str(), s.design.parts.size(), gallery.candidates ? "candidates" : "suggestions", shown);
+    std::snprintf(footer, sizeof footer, "canvas (view %.0f, %.0f; drawing: %s)     design: %zu parts     %s: %zu",
+                  s.azimuth, s.elevation, s.label.empty() ? "-" : s.label.c_str(), s.design.parts.size(),
+                  gallery.candidates ? "candidates" : "suggestions", shown);
     draw_text(out, 6, kCanvasSize + bar + 6, footer, 1, kInk);
     return out;
 }

@@ -11,7 +11,8 @@
 
 namespace s2d::session {
 
-image::Image8 render_step_picture(const Session& session, const std::string& caption, render::ShadedPainter& painter = render::cpu_painter());
+image::Image8 render_step_picture(const Session& session, const std::string& caption,
+                                  render::ShadedPainter& painter = render::cpu_painter());
 
 // The canvas alone: shadow and strokes.
 image::Image8 render_canvas(const Session& session);

@@ -43,7 +43,8 @@ retrieval::PartRef part_from_json(const database::Database& db, const json& j) {
     size_t part = count(j, "part");
     for (uint32_t m = 0; m < db.models.size(); ++m)
         if (db.models[m].name == name) {
-            if (part >= db.models[m].parts.size()) throw SessionError("model " + name + " has no part " + std::to_string(part));
+            if (part >= db.models[m].parts.size())
+                throw SessionError("model " + name + " has no part " + std::to_string(part));
             return {m, uint32_t(part)};
         }
     throw SessionError("no model named " + name + " in the database");
@@ -164,8 +165,8 @@ void remove_step(StepContext& c) {
 
 // A part placed (chosen, accepted or in place of another) and what to add next: the
 // neighbours of the parts the choice was made among (`context`).
-void place(StepContext& c, retrieval::PartRef part, std::vector<retrieval::Candidate> context, std::optional<assembly::Rect> rect,
-           std::optional<size_t> replaced) {
+void place(StepContext& c, retrieval::PartRef part, std::vector<retrieval::Candidate> context,
+           std::optional<assembly::Rect> rect, std::optional<size_t> replaced) {
     const database::Database& d = c.db();
     SessionState& s = c.state;
     if (database::class_group(d.models[part.model].object_class) != database::class_group(s.object_class))
@@ -201,8 +202,8 @@ void choose_or_replace(StepContext& c, std::optional<size_t> replaced) {
     } else {
         const size_t rank = count(c.step, "rank");
         if (rank >= s.candidates.size())
-            throw SessionError("there is no candidate " + std::to_string(rank) + " (" + std::to_string(s.candidates.size()) +
-                               " shown; sketch a part and name its label first)");
+            throw SessionError("there is no candidate " + std::to_string(rank) + " (" +
+                               std::to_string(s.candidates.size()) + " shown; sketch a part and name its label first)");
         part = s.candidates[rank].part;
     }
     c.canonical["rank"] = c.step.value("rank", 0);
@@ -218,7 +219,8 @@ void replace_step(StepContext& c) {
     need_class(c);
     size_t i = count(c.step, "index");
     if (i >= c.state.design.parts.size()) throw SessionError("the design has no part " + std::to_string(i));
-    if (c.state.design.parts[i].mirror_of >= 0) i = size_t(c.state.design.parts[i].mirror_of);  // a mirror goes with its part
+    if (c.state.design.parts[i].mirror_of >= 0)
+        i = size_t(c.state.design.parts[i].mirror_of);  // a mirror goes with its part
     c.canonical["index"] = i;
     choose_or_replace(c, i);
 }
@@ -239,10 +241,18 @@ void suggestion_step(StepContext& c) {
 
 const std::map<std::string, void (*)(StepContext&)>& step_table() {
     static const std::map<std::string, void (*)(StepContext&)> table = {
-        {"class", class_step},   {"view", view_step},           {"label", label_step},   {"stroke", stroke_step},
-        {"erase_stroke", erase_stroke_step}, {"clear_sketch", clear_sketch_step}, {"lambda", lambda_step},
-        {"top", top_step},       {"choose", choose_step},       {"suggestion", suggestion_step},
-        {"replace", replace_step}, {"remove", remove_step},
+        {"class", class_step},
+        {"view", view_step},
+        {"label", label_step},
+        {"stroke", stroke_step},
+        {"erase_stroke", erase_stroke_step},
+        {"clear_sketch", clear_sketch_step},
+        {"lambda", lambda_step},
+        {"top", top_step},
+        {"choose", choose_step},
+        {"suggestion", suggestion_step},
+        {"replace", replace_step},
+        {"remove", remove_step},
     };
     return table;
 }

@@ -6,9 +6,9 @@
 //
 // Building it takes 6 s in the instrumented tree (with the tests' 128 px views: 20 s on a quiet
 // machine with two threads, about 75 s in CI's run),
-// as long as a target's short run in CI, so scripts/fuzz.sh names a file in S2D_FUZZ_DATABASE: the first target that finds no
-// readable database there builds it and writes it, the next one reads it. fuzz.sh removes the
-// file before its targets run, so a database from older code is never read.
+// as long as a target's short run in CI, so scripts/fuzz.sh names a file in S2D_FUZZ_DATABASE: the first target that
+// finds no readable database there builds it and writes it, the next one reads it. fuzz.sh removes the file before its
+// targets run, so a database from older code is never read.
 #include "engine/retrieval/retrieval.h"
 
 namespace s2d::fuzz {

@@ -6,7 +6,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto file = s2d::fuzz::write_input(data, size, ".glb");
     s2d::fuzz::expect_read_or_refusal(file, [&] {
-        s2d::database::import_gltf_model(file, std::nullopt, s2d::fuzz::fuzz_import_options(), nullptr, s2d::database::ObjectClass::Chair);
+        s2d::database::import_gltf_model(file, std::nullopt, s2d::fuzz::fuzz_import_options(), nullptr,
+                                         s2d::database::ObjectClass::Chair);
     });
     return 0;
 }

@@ -20,11 +20,15 @@ const bool g_checksums_accepted = (io::accept_wrong_checksums_for_fuzzing(), tru
 const std::filesystem::path& scratch_folder() {
     static const std::filesystem::path folder = [] {
         std::error_code ec;
-        std::filesystem::path base = std::filesystem::is_directory("/dev/shm", ec) ? "/dev/shm" : std::filesystem::temp_directory_path();
+        std::filesystem::path base =
+            std::filesystem::is_directory("/dev/shm", ec) ? "/dev/shm" : std::filesystem::temp_directory_path();
         std::filesystem::path f = base / ("s2d-fuzz-" + std::to_string(::getpid()));
         std::filesystem::create_directories(f);
         // libFuzzer ends the process with exit(), so the folder goes with it.
-        std::atexit([] { std::error_code e; std::filesystem::remove_all(scratch_folder(), e); });
+        std::atexit([] {
+            std::error_code e;
+            std::filesystem::remove_all(scratch_folder(), e);
+        });
         return f;
     }();
     return folder;

@@ -8,8 +8,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::vector<std::string> parts = s2d::fuzz::split_parts(data, size);
     if (parts.size() != 2) return -1;  // not an input of this target: libFuzzer does not keep it
-    const auto mesh = s2d::fuzz::write_input(reinterpret_cast<const uint8_t*>(parts[0].data()), parts[0].size(), ".off");
-    const auto labels = s2d::fuzz::write_input(reinterpret_cast<const uint8_t*>(parts[1].data()), parts[1].size(), ".lab");
+    const auto mesh =
+        s2d::fuzz::write_input(reinterpret_cast<const uint8_t*>(parts[0].data()), parts[0].size(), ".off");
+    const auto labels =
+        s2d::fuzz::write_input(reinterpret_cast<const uint8_t*>(parts[1].data()), parts[1].size(), ".lab");
     size_t faces = 0;
     bool read = false;
     s2d::fuzz::expect_read_or_refusal(mesh, [&] {
@@ -25,7 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     });
     if (!read) return 0;
     s2d::fuzz::expect_read_or_refusal(mesh, [&] {
-        s2d::database::import_labeled_mesh(mesh, face_labels, s2d::database::ObjectClass::Chair, "Chair/1", s2d::fuzz::fuzz_import_options());
+        s2d::database::import_labeled_mesh(mesh, face_labels, s2d::database::ObjectClass::Chair, "Chair/1",
+                                           s2d::fuzz::fuzz_import_options());
     });
     return 0;
 }

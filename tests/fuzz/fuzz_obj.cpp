@@ -6,6 +6,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto file = s2d::fuzz::write_input(data, size, ".obj");
-    s2d::fuzz::expect_read_or_refusal(file, [&] { s2d::database::import_obj_model(file, s2d::database::ObjectClass::Chair, s2d::fuzz::fuzz_import_options()); });
+    s2d::fuzz::expect_read_or_refusal(file, [&] {
+        s2d::database::import_obj_model(file, s2d::database::ObjectClass::Chair, s2d::fuzz::fuzz_import_options());
+    });
     return 0;
 }

@@ -25,7 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::filesystem::create_directories(shape / "objs");
     write(shape / "meta.json", parts[0]);
     write(shape / "result.json", parts[1]);
-    for (size_t i = 2; i < parts.size(); ++i) write(shape / "objs" / ("original-" + std::to_string(i - 1) + ".obj"), parts[i]);
+    for (size_t i = 2; i < parts.size(); ++i)
+        write(shape / "objs" / ("original-" + std::to_string(i - 1) + ".obj"), parts[i]);
     s2d::fuzz::expect_read_or_refusal(shape, [&] {
         const s2d::database::PartNetShape read = s2d::database::read_partnet_shape(shape);
         s2d::database::ImportOptions options = s2d::fuzz::fuzz_import_options();

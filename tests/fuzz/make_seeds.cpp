@@ -55,7 +55,9 @@ geometry::Mesh first_faces(const geometry::Mesh& mesh, size_t count) {
 geometry::Mesh whole_mesh(const database::Model& m) {
     std::vector<const database::Part*> parts;
     for (const database::Part& p : m.parts) parts.push_back(&p);
-    std::sort(parts.begin(), parts.end(), [](const database::Part* a, const database::Part* b) { return a->mesh.faces.size() < b->mesh.faces.size(); });
+    std::sort(parts.begin(), parts.end(), [](const database::Part* a, const database::Part* b) {
+        return a->mesh.faces.size() < b->mesh.faces.size();
+    });
     parts.resize(std::min<size_t>(parts.size(), 2));
     geometry::Mesh all;
     for (const database::Part* p : parts) {
@@ -98,8 +100,10 @@ std::string partnet_shape_text(const geometry::Mesh& mesh, database::ObjectClass
     for (uint32_t g = 0; g < mesh.group_names.size(); ++g) {
         const std::string obj = "original-" + std::to_string(g + 1);
         const std::string& label = mesh.group_names[g];
-        const std::map<std::string, std::string> chair_names = {{"seat", "chair_seat"}, {"back", "chair_back"}, {"legs", "chair_base"}, {"armrest", "chair_arm"}};
-        const std::string name = c == database::ObjectClass::Chair && chair_names.count(label) ? chair_names.at(label) : label;
+        const std::map<std::string, std::string> chair_names = {
+            {"seat", "chair_seat"}, {"back", "chair_back"}, {"legs", "chair_base"}, {"armrest", "chair_arm"}};
+        const std::string name =
+            c == database::ObjectClass::Chair && chair_names.count(label) ? chair_names.at(label) : label;
         children.push_back({{"text", name}, {"name", name}, {"id", g + 1}, {"objs", {obj}}});
         std::string text;
         std::vector<uint32_t> remap(mesh.positions.size(), UINT32_MAX);
@@ -128,8 +132,10 @@ std::string partnet_shape_text(const geometry::Mesh& mesh, database::ObjectClass
 
 std::string off_text(const geometry::Mesh& mesh) {
     std::string s = "OFF\n" + std::to_string(mesh.positions.size()) + " " + std::to_string(mesh.faces.size()) + " 0\n";
-    for (const auto& p : mesh.positions) s += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
-    for (const auto& f : mesh.faces) s += "3 " + std::to_string(f.x) + " " + std::to_string(f.y) + " " + std::to_string(f.z) + "\n";
+    for (const auto& p : mesh.positions)
+        s += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+    for (const auto& f : mesh.faces)
+        s += "3 " + std::to_string(f.x) + " " + std::to_string(f.y) + " " + std::to_string(f.z) + "\n";
     return s;
 }
 
@@ -174,7 +180,8 @@ int main(int argc, char** argv) {
             glm::uvec3 face;
             for (int k = 0; k < 3; ++k) {
                 uint32_t& r = remap[mesh.faces[f][k]];
-                if (r == UINT32_MAX) r = uint32_t(n.mesh.positions.size()), n.mesh.positions.push_back(mesh.positions[mesh.faces[f][k]]);
+                if (r == UINT32_MAX)
+                    r = uint32_t(n.mesh.positions.size()), n.mesh.positions.push_back(mesh.positions[mesh.faces[f][k]]);
                 face[k] = r;
             }
             n.mesh.faces.push_back(face);
@@ -183,8 +190,10 @@ int main(int argc, char** argv) {
     }
     fs::create_directories(out / "fuzz_gltf");
     fs::create_directories(out / "fuzz_glb");
-    geometry::write_gltf(out / "fuzz_gltf/model.gltf", nodes, {{"s2d_class", database::class_name(smallest->object_class)}});
-    geometry::write_gltf(out / "fuzz_glb/model.glb", nodes, {{"s2d_class", database::class_name(smallest->object_class)}});
+    geometry::write_gltf(out / "fuzz_gltf/model.gltf", nodes,
+                         {{"s2d_class", database::class_name(smallest->object_class)}});
+    geometry::write_gltf(out / "fuzz_glb/model.glb", nodes,
+                         {{"s2d_class", database::class_name(smallest->object_class)}});
     write_text(out / "fuzz_labeled_off/model.off+lab", off_text(mesh) + sep + psb_labels_text(mesh));
     write_text(out / "fuzz_partnet/shape.partnet", partnet_shape_text(mesh, smallest->object_class, sep));
 
@@ -207,11 +216,14 @@ int main(int argc, char** argv) {
     write_text(out / "fuzz_s2db_sections/with-views", raw("meta") + sep + raw("models") + sep + raw("views"));
     // A shard's sections: the same, with its models' light fields.
     database::Database shard = two;
-    shard.meta.shard = database::ShardRecord{.index = 0, .count = 2, .vocabularies = "0", .collection = "0", .listed = {4}, .places = {{0, 0}, {0, 2}}};
-    for (size_t m = 0; m < shard.models.size(); ++m) shard.light_fields.push_back(std::vector<float>(450, 0.5f + float(m)));
+    shard.meta.shard = database::ShardRecord{
+        .index = 0, .count = 2, .vocabularies = "0", .collection = "0", .listed = {4}, .places = {{0, 0}, {0, 2}}};
+    for (size_t m = 0; m < shard.models.size(); ++m)
+        shard.light_fields.push_back(std::vector<float>(450, 0.5f + float(m)));
     database::write_database(scratch, shard);
     sections = io::SectionFile::read(scratch, "S2DB", database::kDatabaseFormatVersion);
-    write_text(out / "fuzz_s2db_sections/shard", raw("meta") + sep + raw("models") + sep + raw("views") + sep + raw("light_fields"));
+    write_text(out / "fuzz_s2db_sections/shard",
+               raw("meta") + sep + raw("models") + sep + raw("views") + sep + raw("light_fields"));
     fs::create_directories(out / "fuzz_s2dv");
     index::write_vocabulary(out / "fuzz_s2dv/sketch.s2dv", db.views->vocabularies[0]);
     // A vocabulary set (s2d vocabularies): the small views' parameters, common views and vocabularies.
@@ -226,7 +238,8 @@ int main(int argc, char** argv) {
     // A line picture: a square and its diagonal, dark on white, as the PNG a scanner gives.
     const int size = 64;
     std::vector<uint8_t> mask(size * size, 0);
-    for (int i = 8; i < 56; ++i) mask[8 * size + i] = mask[55 * size + i] = mask[i * size + 8] = mask[i * size + 55] = mask[i * size + i] = 255;
+    for (int i = 8; i < 56; ++i)
+        mask[8 * size + i] = mask[55 * size + i] = mask[i * size + 8] = mask[i * size + 55] = mask[i * size + i] = 255;
     fs::create_directories(out / "fuzz_line_picture");
     image::write_png(out / "fuzz_line_picture/square.png", image::mask_to_drawing(mask, size));
 
@@ -260,7 +273,8 @@ int main(int argc, char** argv) {
             nlohmann::json kept = nlohmann::json::array();
             const size_t stride = std::max<size_t>(1, (points.size() + 7) / 8);
             for (size_t i = 0; i < points.size(); i += stride)
-                kept.push_back({std::round(points[i][0].get<double>() * 10) / 10, std::round(points[i][1].get<double>() * 10) / 10});
+                kept.push_back({std::round(points[i][0].get<double>() * 10) / 10,
+                                std::round(points[i][1].get<double>() * 10) / 10});
             step["points"] = kept;
         }
         steps.push_back(step);

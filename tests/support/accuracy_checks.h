@@ -23,7 +23,8 @@ inline void expect_accuracy_counts_scenarios(const retrieval::RetrievalIndex& in
         const int scenarios = all.scenarios.at(group);
         ASSERT_GT(scenarios, 0) << database::class_group_name(group);
         for (const auto& [l, rate] : rates) {
-            SCOPED_TRACE(std::string(database::class_group_name(group)) + " lambda " + std::to_string(l.first) + "," + std::to_string(l.second));
+            SCOPED_TRACE(std::string(database::class_group_name(group)) + " lambda " + std::to_string(l.first) + "," +
+                         std::to_string(l.second));
             EXPECT_EQ(rate, 1.0);
             EXPECT_EQ(by_needed[p.top + 1].rate.at(group).at(l), 0.0);
             double earlier = 1.0;

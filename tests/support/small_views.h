@@ -5,7 +5,8 @@
 
 namespace s2d::testing {
 
-inline database::ViewBuildParams small_view_params(int views, int image_size, int words, size_t samples, int iterations) {
+inline database::ViewBuildParams small_view_params(int views, int image_size, int words, size_t samples,
+                                                   int iterations) {
     database::ViewBuildParams p;
     p.views = views;
     p.describe.normalize.size = image_size;
@@ -24,7 +25,8 @@ namespace s2d::testing {
 
 // A generated database of `count` models with small views (by default 6 directions, 128 px,
 // 40 words): what the retrieval and session tests run on.
-inline database::Database small_generated_database(int count, const database::ViewBuildParams& views = small_view_params(6, 128, 40, 20000, 5)) {
+inline database::Database small_generated_database(
+    int count, const database::ViewBuildParams& views = small_view_params(6, 128, 40, 20000, 5)) {
     database::GeneratorParams g;
     g.count = count;
     database::Database out = database::build_default_database(g);

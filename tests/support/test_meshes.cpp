@@ -20,7 +20,8 @@ std::optional<geometry::Mesh> labeled_psb(const std::string& category, int id) {
 }
 
 NamedTestMesh real_chair() {
-    if (std::optional<geometry::Mesh> psb = labeled_psb("Chair", 101)) return {std::move(*psb), "Labeled PSB chair 101"};
+    if (std::optional<geometry::Mesh> psb = labeled_psb("Chair", 101))
+        return {std::move(*psb), "Labeled PSB chair 101"};
     const database::GeneratedModel g = database::generate_model(database::ObjectClass::Chair, 0, {});
     NamedTestMesh out{{}, g.name + " (the Labeled PSB is not present)"};
     for (const geometry::NamedMesh& piece : g.pieces) geometry::append(out.mesh, piece.mesh);
@@ -29,8 +30,7 @@ NamedTestMesh real_chair() {
 
 std::filesystem::path scratch_dir() {
     static std::filesystem::path dir = [] {
-        std::filesystem::path d =
-            std::filesystem::temp_directory_path() / ("s2d-tests-" + std::to_string(::getpid()));
+        std::filesystem::path d = std::filesystem::temp_directory_path() / ("s2d-tests-" + std::to_string(::getpid()));
         std::filesystem::remove_all(d);
         std::filesystem::create_directories(d);
         return d;

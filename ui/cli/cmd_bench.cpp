@@ -14,7 +14,8 @@
 namespace s2d::cli {
 
 void add_bench_command(CLI::App& app, const GlobalOptions& global, Action& action) {
-    CLI::App* cmd = app.add_subcommand("bench", "Throughput of every stage on the CPU and on the Vulkan device, side by side");
+    CLI::App* cmd =
+        app.add_subcommand("bench", "Throughput of every stage on the CPU and on the Vulkan device, side by side");
     auto options = std::make_shared<bench::BenchOptions>();
     auto json_path = std::make_shared<std::string>();
     auto plot_path = std::make_shared<std::string>();
@@ -28,7 +29,8 @@ void add_bench_command(CLI::App& app, const GlobalOptions& global, Action& actio
                 if (path->empty()) continue;
                 std::filesystem::path folder = std::filesystem::absolute(*path).parent_path();
                 if (!std::filesystem::is_directory(folder))
-                    throw std::runtime_error(*path + ": cannot write the results: folder " + folder.string() + " does not exist");
+                    throw std::runtime_error(*path + ": cannot write the results: folder " + folder.string() +
+                                             " does not exist");
             }
             gpu::Context context(context_options_from_environment(global.device));
             bench::BenchReport report = bench::run_bench(context, *options, [](const std::string& stage) {

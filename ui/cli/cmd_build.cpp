@@ -39,8 +39,9 @@ int run_build(const BuildOptions& o, const GlobalOptions& global) {
         // take the set's; options set to anything else must be the set's.
         if (!(request.views == vocabularies->trained.params)) {
             if (!(request.views == database::ViewBuildParams{}))
-                throw std::invalid_argument("the drawing options (--views, --size, --vocab, ...) differ from those " + o.vocabularies +
-                                            " was trained with (--views " + std::to_string(vocabularies->trained.params.views) +
+                throw std::invalid_argument("the drawing options (--views, --size, --vocab, ...) differ from those " +
+                                            o.vocabularies + " was trained with (--views " +
+                                            std::to_string(vocabularies->trained.params.views) +
                                             "); leave them out to use the set's");
             request.views = vocabularies->trained.params;
         }
@@ -54,12 +55,14 @@ int run_build(const BuildOptions& o, const GlobalOptions& global) {
     database::Database db = database::build(request, std::ref(progress), &report);
     progress.finish();
     for (const std::string& w : report.warnings) std::fprintf(stderr, "s2d: warning: %s\n", w.c_str());
-    for (const database::SourceRecord& s : report.sources) std::printf("%s: %zu models (%s)\n", s.path.c_str(), s.models, s.kind.c_str());
+    for (const database::SourceRecord& s : report.sources)
+        std::printf("%s: %zu models (%s)\n", s.path.c_str(), s.models, s.kind.c_str());
     if (!report.resumed_from.empty())
-        std::printf("resumed: %zu parts and %d vocabularies from %s\n", report.views.parts_reused, index::kTermCount - report.views.vocabularies_trained,
-                    report.resumed_from.string().c_str());
+        std::printf("resumed: %zu parts and %d vocabularies from %s\n", report.views.parts_reused,
+                    index::kTermCount - report.views.vocabularies_trained, report.resumed_from.string().c_str());
     if (!report.views.backends.empty()) std::printf("feature stages: %s\n", report.views.backends.c_str());
-    if (db.meta.shard) std::printf("shard %u of %u: %zu models\n", db.meta.shard->index, db.meta.shard->count, db.models.size());
+    if (db.meta.shard)
+        std::printf("shard %u of %u: %zu models\n", db.meta.shard->index, db.meta.shard->count, db.models.size());
     const auto& stages = db.meta.stage_seconds;
     if (stages.count("views")) std::printf("views, features and vocabularies %.1f s\n", stages.at("views"));
     std::printf("import and analysis %.1f s; wrote %s\n", stages.at("import_and_analysis"), o.out.c_str());
@@ -74,9 +77,11 @@ void add_build_commands(CLI::App& app, const GlobalOptions& global, Action& acti
     add_source_options(build, o->sources);
     build->add_option("--out", o->out, "database file to write (atomically)")->required();
     add_view_options(build, o->views);
-    build->add_option("--vocabularies", o->vocabularies,
-                      "describe with this vocabulary set (s2d vocabularies) instead of training; its drawing parameters are used");
-    build->add_option("--shard", o->shard, "build shard K of N (every N-th model of every source from the K-th; s2d merge joins them)");
+    build->add_option(
+        "--vocabularies", o->vocabularies,
+        "describe with this vocabulary set (s2d vocabularies) instead of training; its drawing parameters are used");
+    build->add_option("--shard", o->shard,
+                      "build shard K of N (every N-th model of every source from the K-th; s2d merge joins them)");
     build->callback([o, &global, &action] { action = [o, &global] { return run_build(*o, global); }; });
 
     auto path = std::make_shared<std::string>();

@@ -30,7 +30,9 @@ struct ContoursOptions {
 
 int run(const ContoursOptions& o, const GlobalOptions& global) {
     if (o.views < 1 || o.views > 2048) throw std::invalid_argument("--views must be within 1..2048");
-    if (o.view >= o.views) throw std::invalid_argument("--view " + std::to_string(o.view) + " is not below --views " + std::to_string(o.views));
+    if (o.view >= o.views)
+        throw std::invalid_argument("--view " + std::to_string(o.view) + " is not below --views " +
+                                    std::to_string(o.views));
     std::filesystem::path out_dir(o.out);
     prepare_output_dir(out_dir);
 
@@ -55,7 +57,8 @@ int run(const ContoursOptions& o, const GlobalOptions& global) {
     contours::LineImages images;
     std::string device = "the CPU (OpenMP)";
     const gpu::Backend requested = gpu::parse_backend(o.backend);
-    std::unique_ptr<gpu::Context> context = gpu::open_device_for(requested, context_options_from_environment(global.device), "the contours");
+    std::unique_ptr<gpu::Context> context =
+        gpu::open_device_for(requested, context_options_from_environment(global.device), "the contours");
     const gpu::Backend backend = gpu::resolve_unmeasured(requested, context.get());
     auto t_start = std::chrono::steady_clock::now();
     if (backend == gpu::Backend::Cpu) {
@@ -80,12 +83,14 @@ int run(const ContoursOptions& o, const GlobalOptions& global) {
 
     auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     std::printf("%s: %zu vertices, %zu faces%s; %d views of %dx%d on %s\n", o.mesh.c_str(), mesh.positions.size(),
-                mesh.faces.size(), prepared.closed ? "" : " (open)", images.views, images.size, images.size, device.c_str());
-    std::printf("feature size %.4g (rtsc's; the bounding radius is %.4g), suggestive contours where D_w kr > %.4g\n", prepared.feature_size,
-                prepared.radius, contours::contour_setup(prepared, o.params).sc_threshold);
-    std::printf("curvature %.1f ms, contours %.1f ms (%.0f views/s, pipeline set-up included); wrote %d PNGs and "
-                "contact_sheet.png to %s\n",
-                ms(t0, t1), ms(t_start, t2), 1000.0 * images.views / ms(t_start, t2), images.views, out_dir.string().c_str());
+                mesh.faces.size(), prepared.closed ? "" : " (open)", images.views, images.size, images.size,
+                device.c_str());
+    std::printf("feature size %.4g (rtsc's; the bounding radius is %.4g), suggestive contours where D_w kr > %.4g\n",
+                prepared.feature_size, prepared.radius, contours::contour_setup(prepared, o.params).sc_threshold);
+    std::printf(
+        "curvature %.1f ms, contours %.1f ms (%.0f views/s, pipeline set-up included); wrote %d PNGs and "
+        "contact_sheet.png to %s\n",
+        ms(t0, t1), ms(t_start, t2), 1000.0 * images.views / ms(t_start, t2), images.views, out_dir.string().c_str());
     return 0;
 }
 
@@ -93,15 +98,19 @@ int run(const ContoursOptions& o, const GlobalOptions& global) {
 
 void add_contours_command(CLI::App& app, const GlobalOptions& global, Action& action) {
     auto o = std::make_shared<ContoursOptions>();
-    CLI::App* cmd = app.add_subcommand("contours", "Draw the silhouettes and suggestive contours of a mesh from the view sphere");
+    CLI::App* cmd =
+        app.add_subcommand("contours", "Draw the silhouettes and suggestive contours of a mesh from the view sphere");
     cmd->add_option("mesh", o->mesh, "OFF or OBJ file, or builtin:sphere|torus|vase")->required();
     cmd->add_option("--out", o->out, "output folder (created if missing)")->required();
     cmd->add_option("--views", o->views, "number of view-sphere directions")->capture_default_str();
     cmd->add_option("--view", o->view, "draw only this view index");
     cmd->add_option("--size", o->params.image_size, "image size in pixels")->capture_default_str();
     cmd->add_option("--line-width", o->params.line_width_px, "line width in pixels")->capture_default_str();
-    cmd->add_option("--sc-threshold", o->params.sc_threshold, "suggestive contour D_w kr threshold (x rtsc feature size^-2)")->capture_default_str();
-    cmd->add_option("--sc-fade", o->params.sc_fade, "drop weak suggestive contours as rtsc's fading does (rtsc: 0.03)")->capture_default_str();
+    cmd->add_option("--sc-threshold", o->params.sc_threshold,
+                    "suggestive contour D_w kr threshold (x rtsc feature size^-2)")
+        ->capture_default_str();
+    cmd->add_option("--sc-fade", o->params.sc_fade, "drop weak suggestive contours as rtsc's fading does (rtsc: 0.03)")
+        ->capture_default_str();
     cmd->add_flag("!--no-suggestive", o->params.suggestive, "draw silhouettes and borders only");
     cmd->add_flag("!--no-boundaries", o->params.boundaries, "do not draw open mesh borders");
     cmd->add_option("--sheet-tile", o->sheet_tile, "contact sheet tile size in pixels")->capture_default_str();

@@ -29,7 +29,9 @@ std::optional<database::Database> cached_default_database(const database::ViewBu
         // Every parameter of the drawings is stored, so any difference is seen (drawing
         // rules, view count, vocabularies, Gabor bank, ...).
         if (views.views == 0 || (db.views && db.views->params == views)) return db;
-        std::fprintf(stderr, "s2d: the cached default database was drawn with other view parameters or drawing rules; rebuilding it\n");
+        std::fprintf(
+            stderr,
+            "s2d: the cached default database was drawn with other view parameters or drawing rules; rebuilding it\n");
     } catch (const std::exception& e) {
         std::fprintf(stderr, "s2d: the cached default database is unusable (%s); rebuilding it\n", e.what());
     }
@@ -40,7 +42,9 @@ database::BuildRequest default_database_request(const database::ViewBuildParams&
     std::filesystem::path path = default_database_path();
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
-    if (ec) throw std::runtime_error(path.parent_path().string() + ": cannot create the cache folder (" + ec.message() + ")");
+    if (ec)
+        throw std::runtime_error(path.parent_path().string() + ": cannot create the cache folder (" + ec.message() +
+                                 ")");
     database::BuildRequest request;
     request.sources.push_back({.generator = database::GeneratorParams{}});
     request.views = views;
@@ -59,15 +63,16 @@ database::Database load_or_build_default_database(bool rebuild, const database::
     database::Database db = database::build(default_database_request(views), std::ref(progress), &report);
     progress.finish();
     if (!report.resumed_from.empty())
-        std::printf("resumed: %zu parts and %d vocabularies from %s\n", report.views.parts_reused, index::kTermCount - report.views.vocabularies_trained,
-                    report.resumed_from.string().c_str());
+        std::printf("resumed: %zu parts and %d vocabularies from %s\n", report.views.parts_reused,
+                    index::kTermCount - report.views.vocabularies_trained, report.resumed_from.string().c_str());
     return db;
 }
 
-std::unique_ptr<database::GrowingDatabase> open_default_database(database::ObjectClass first,
-                                                                 std::function<void(const std::string&, size_t, size_t)> progress) {
+std::unique_ptr<database::GrowingDatabase> open_default_database(
+    database::ObjectClass first, std::function<void(const std::string&, size_t, size_t)> progress) {
     const database::ViewBuildParams views;
-    if (std::optional<database::Database> db = cached_default_database(views)) return database::finished_database(std::move(*db));
+    if (std::optional<database::Database> db = cached_default_database(views))
+        return database::finished_database(std::move(*db));
     return std::make_unique<database::ProgressiveBuild>(default_database_request(views), first, std::move(progress));
 }
 
@@ -77,14 +82,16 @@ std::string unfinished_build_summary(const database::GrowingDatabase& db) {
     std::string usable;
     for (database::ObjectClass c : database::kAllClasses)
         if (db.ready_for(c)) usable += std::string(usable.empty() ? "" : ", ") + database::class_name(c);
-    return "default database: " + (usable.empty() ? std::string("no class") : usable) + " usable so far; the build stops here and the next run goes on where it stopped (" +
+    return "default database: " + (usable.empty() ? std::string("no class") : usable) +
+           " usable so far; the build stops here and the next run goes on where it stopped (" +
            database::resume_folder(default_database_path()).string() + ")";
 }
 
 void add_default_database_command(CLI::App& app, Action& action) {
     auto rebuild = std::make_shared<bool>(false);
     auto views = std::make_shared<database::ViewBuildParams>();
-    CLI::App* cmd = app.add_subcommand("default-database", "Build (on first use) and describe the embedded default database");
+    CLI::App* cmd =
+        app.add_subcommand("default-database", "Build (on first use) and describe the embedded default database");
     cmd->add_flag("--rebuild", *rebuild, "build it again even when cached");
     cmd->add_option("--views", views->views, "view-sphere directions per part (0: models only)")->capture_default_str();
     cmd->add_option("--vocab", views->vocabulary_words, "words per vocabulary")->capture_default_str();

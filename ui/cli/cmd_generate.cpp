@@ -27,22 +27,28 @@ struct GenerateOptions {
 
 int run_generate(const GenerateOptions& o) {
     if (o.params.count < 6) throw std::invalid_argument("--count must be at least 6 (one model per class)");
-    if (o.params.coherence < 0.0 || o.params.coherence > 1.0) throw std::invalid_argument("--coherence must be within 0..1");
+    if (o.params.coherence < 0.0 || o.params.coherence > 1.0)
+        throw std::invalid_argument("--coherence must be within 0..1");
     std::filesystem::path dir(o.out);
     prepare_output_dir(dir);
     auto t0 = std::chrono::steady_clock::now();
     std::vector<database::GeneratedModel> models = database::generate_collection(o.params);
-    nlohmann::json manifest = {{"format", "s2d-collection"}, {"version", 1}, {"seed", o.params.seed},
-                               {"coherence", o.params.coherence}, {"models", nlohmann::json::array()}};
+    nlohmann::json manifest = {{"format", "s2d-collection"},
+                               {"version", 1},
+                               {"seed", o.params.seed},
+                               {"coherence", o.params.coherence},
+                               {"models", nlohmann::json::array()}};
     // Three-quarter view from the front right, a little above: every class reads from it.
     contours::ViewFrame view = contours::view_frame(contours::direction_from_angles(35.0f, 20.0f));
     std::vector<image::Image8> tiles;
     std::map<database::ObjectClass, std::vector<image::Image8>> class_tiles;
     for (const database::GeneratedModel& g : models) {
         std::string file = g.name.substr(g.name.find('/') + 1) + ".glb";
-        nlohmann::json extras = {{"s2d_class", database::class_name(g.object_class)}, {"s2d_frame", "y-up z-front"}, {"style", g.style}};
+        nlohmann::json extras = {
+            {"s2d_class", database::class_name(g.object_class)}, {"s2d_frame", "y-up z-front"}, {"style", g.style}};
         geometry::write_gltf(dir / file, g.pieces, extras);
-        manifest["models"].push_back({{"file", file}, {"name", g.name}, {"class", database::class_name(g.object_class)}, {"style", g.style}});
+        manifest["models"].push_back(
+            {{"file", file}, {"name", g.name}, {"class", database::class_name(g.object_class)}, {"style", g.style}});
         if (!o.sheet) continue;
         std::vector<render::ColoredMesh> parts;
         for (const auto& p : g.pieces) parts.push_back({&p.mesh, render::label_color(database::label_of_node(p.name))});
@@ -58,7 +64,8 @@ int run_generate(const GenerateOptions& o) {
         int columns = int(std::ceil(std::sqrt(double(tiles.size()) * 1.5)));
         image::write_png(dir / "contact_sheet.png", image::tile_row_major(tiles, columns, 2));
         for (auto& [c, pictures] : class_tiles)
-            image::write_png(dir / (std::string("sheet-") + database::class_name(c) + ".png"), image::tile_row_major(pictures, std::min<int>(10, int(pictures.size())), 2));
+            image::write_png(dir / (std::string("sheet-") + database::class_name(c) + ".png"),
+                             image::tile_row_major(pictures, std::min<int>(10, int(pictures.size())), 2));
     }
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("generated %zu models (", models.size());
@@ -75,7 +82,8 @@ void add_generate_command(CLI::App& app, Action& action) {
     cmd->add_option("--out", o->out, "output folder")->required();
     cmd->add_option("--seed", o->params.seed, "random seed")->capture_default_str();
     cmd->add_option("--count", o->params.count, "number of models in all")->capture_default_str();
-    cmd->add_option("--coherence", o->params.coherence, "probability a part follows its model's style")->capture_default_str();
+    cmd->add_option("--coherence", o->params.coherence, "probability a part follows its model's style")
+        ->capture_default_str();
     cmd->add_flag("!--no-sheet", o->sheet, "skip the contact sheet");
     cmd->callback([o, &action] { action = [o] { return run_generate(*o); }; });
 }

@@ -35,11 +35,12 @@ int run_vocabularies(const VocabularyOptions& o, const GlobalOptions& global) {
     database::write_vocabulary_set(o.out, set);
     for (const std::string& w : report.warnings) std::fprintf(stderr, "s2d: warning: %s\n", w.c_str());
     for (const auto& s : set.collection["sources"])
-        std::printf("%s: %zu of %zu models sampled (%s)\n", s["path"].get<std::string>().c_str(), s["sampled"].get<size_t>(),
-                    s["listed"].get<size_t>(), s["kind"].get<std::string>().c_str());
+        std::printf("%s: %zu of %zu models sampled (%s)\n", s["path"].get<std::string>().c_str(),
+                    s["sampled"].get<size_t>(), s["listed"].get<size_t>(), s["kind"].get<std::string>().c_str());
     if (!report.views.backends.empty()) std::printf("feature stages: %s\n", report.views.backends.c_str());
-    std::printf("collection %s; vocabularies %s (%d words each); wrote %s\n", set.collection["id"].get<std::string>().c_str(),
-                database::vocabulary_set_id(set).c_str(), set.trained.params.vocabulary_words, o.out.c_str());
+    std::printf("collection %s; vocabularies %s (%d words each); wrote %s\n",
+                set.collection["id"].get<std::string>().c_str(), database::vocabulary_set_id(set).c_str(),
+                set.trained.params.vocabulary_words, o.out.c_str());
     return 0;
 }
 
@@ -47,11 +48,13 @@ int run_vocabularies(const VocabularyOptions& o, const GlobalOptions& global) {
 
 void add_shard_commands(CLI::App& app, const GlobalOptions& global, Action& action) {
     auto v = std::make_shared<VocabularyOptions>();
-    CLI::App* vocab = app.add_subcommand("vocabularies", "Train the vocabulary set of a sharded build on a seeded sample of the collection");
+    CLI::App* vocab = app.add_subcommand(
+        "vocabularies", "Train the vocabulary set of a sharded build on a seeded sample of the collection");
     add_source_options(vocab, v->sources);
     vocab->add_option("--out", v->out, "vocabulary set to write (atomically), e.g. V.s2dv")->required();
     add_view_options(vocab, v->views);
-    vocab->add_option("--sample", v->sample, "models of each source to train on, picked at random")->capture_default_str();
+    vocab->add_option("--sample", v->sample, "models of each source to train on, picked at random")
+        ->capture_default_str();
     vocab->add_option("--seed", v->seed, "seed of the sample")->capture_default_str();
     vocab->callback([v, &global, &action] { action = [v, &global] { return run_vocabularies(*v, global); }; });
 
@@ -66,7 +69,8 @@ void add_shard_commands(CLI::App& app, const GlobalOptions& global, Action& acti
             database::MergeReport report;
             database::Database db = database::merge_shards(paths, std::string("s2d ") + S2D_VERSION, &report);
             database::write_database(*out, db);
-            std::printf("merged %zu shards: %zu models in %.1f s; wrote %s\n", paths.size(), report.models, report.seconds, out->c_str());
+            std::printf("merged %zu shards: %zu models in %.1f s; wrote %s\n", paths.size(), report.models,
+                        report.seconds, out->c_str());
             return 0;
         };
     });

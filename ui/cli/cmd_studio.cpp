@@ -42,7 +42,8 @@ int run(const StudioCliOptions& o, const GlobalOptions& global) {
         db = open_default_database(database::ObjectClass::Chair);
     } else {
         database::Database file = database::read_database(o.database);
-        if (!file.views) throw std::runtime_error(o.database + ": has no views to match sketches against (build it with --views N)");
+        if (!file.views)
+            throw std::runtime_error(o.database + ": has no views to match sketches against (build it with --views N)");
         db = database::finished_database(std::move(file));
     }
     so.db = db.get();
@@ -58,13 +59,17 @@ void add_studio_command(CLI::App& app, const GlobalOptions& global, Action& acti
     CLI::App* cmd = app.add_subcommand("studio", "The interactive studio: sketch, browse, assemble (needs a display)");
     cmd->add_option("database", o->database, ".s2db built with views, or \"default\"")->capture_default_str();
     cmd->add_option("--out", o->out, "folder for exports, saved sessions and screenshots (default: the cache folder)");
-    cmd->add_option("--input", o->input, "play a scripted input (s2d-studio-input) into the window")->check(CLI::ExistingFile);
+    cmd->add_option("--input", o->input, "play a scripted input (s2d-studio-input) into the window")
+        ->check(CLI::ExistingFile);
     cmd->add_option("--session", o->session, "open a saved session (studio or s2d design)")->check(CLI::ExistingFile);
     cmd->add_option("--frame-stats", o->frame_stats, "write frame-time statistics (JSON) here at exit");
     cmd->add_option("--size", o->size, "window size")->capture_default_str();
-    cmd->add_option("--bench-strokes", o->bench_strokes, "start with this many strokes and a design of the reference's parts");
+    cmd->add_option("--bench-strokes", o->bench_strokes,
+                    "start with this many strokes and a design of the reference's parts");
     cmd->add_option("--bench-frames", o->bench_frames, "quit after this many frames");
-    cmd->add_option("--slow-frames", o->slow_frames, "make every frame at least this many milliseconds (input under load)")->check(CLI::Range(0, 1000));
+    cmd->add_option("--slow-frames", o->slow_frames,
+                    "make every frame at least this many milliseconds (input under load)")
+        ->check(CLI::Range(0, 1000));
     cmd->callback([o, &global, &action] { action = [o, &global] { return run(*o, global); }; });
 }
 

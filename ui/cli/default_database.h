@@ -17,7 +17,8 @@ database::Database load_or_build_default_database(bool rebuild, const database::
 // when there is one, else a build on its own thread (database/progressive_build.h), `first`'s
 // class group first, resuming what an earlier run left. `progress` gets the build's stages.
 std::unique_ptr<database::GrowingDatabase> open_default_database(
-    database::ObjectClass first, std::function<void(const std::string& stage, size_t done, size_t total)> progress = {});
+    database::ObjectClass first,
+    std::function<void(const std::string& stage, size_t done, size_t total)> progress = {});
 
 // What a caller prints as it stops a build it started: the classes usable so far and that the
 // next run goes on from there (empty when the database was complete).

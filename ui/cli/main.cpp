@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("s2d ") + S2D_VERSION);
     app.require_subcommand(1);
     s2d::cli::GlobalOptions global;
-    app.add_option("--device", global.device, "Vulkan device: index or name substring (default: best GPU, else lavapipe)");
+    app.add_option("--device", global.device,
+                   "Vulkan device: index or name substring (default: best GPU, else lavapipe)");
 
     s2d::cli::Action action;
     s2d::cli::add_contours_command(app, global, action);
@@ -42,10 +43,13 @@ int main(int argc, char** argv) {
     } catch (const s2d::gpu::VulkanError& e) {
         // The device failed under the command: say what it means and what to do.
         const VkResult r = e.result();
-        const char* hint = r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY
-                               ? "the device ran out of memory: a smaller job (fewer views, smaller drawings) or --backend cpu avoids it"
-                           : r == VK_ERROR_DEVICE_LOST ? "the device was lost (a driver reset or a GPU fault): run the command again, or with --backend cpu"
-                                                       : "the Vulkan device failed";
+        const char* hint =
+            r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY
+                ? "the device ran out of memory: a smaller job (fewer views, smaller drawings) or --backend cpu avoids "
+                  "it"
+            : r == VK_ERROR_DEVICE_LOST
+                ? "the device was lost (a driver reset or a GPU fault): run the command again, or with --backend cpu"
+                : "the Vulkan device failed";
         std::fprintf(stderr, "s2d: error: %s\ns2d: %s\n", e.what(), hint);
         code = 1;
     } catch (const std::exception& e) {

@@ -5,7 +5,10 @@
 namespace s2d::cli {
 
 ProgressReporter::ProgressReporter(std::string what)
-    : what_(std::move(what)), terminal_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : what_(std::move(what)),
+      terminal_(::isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 void ProgressReporter::update(size_t done, size_t total) {
     auto now = std::chrono::steady_clock::now();
@@ -18,10 +21,12 @@ void ProgressReporter::update(size_t done, size_t total) {
         last_ = now;
         const int width = 30;
         int filled = total ? int(width * done / total) : width;
-        std::fprintf(stderr, "\r%s [%s%s] %zu/%zu %.1f/s ETA %.0fs ", what_.c_str(), std::string(size_t(filled), '#').c_str(),
-                     std::string(size_t(width - filled), '.').c_str(), done, total, rate, eta);
+        std::fprintf(stderr, "\r%s [%s%s] %zu/%zu %.1f/s ETA %.0fs ", what_.c_str(),
+                     std::string(size_t(filled), '#').c_str(), std::string(size_t(width - filled), '.').c_str(), done,
+                     total, rate, eta);
     } else if (percent / 10 != last_percent_ / 10 || done == total) {
-        std::fprintf(stderr, "%s: %zu/%zu (%d%%), %.1f/s, ETA %.0f s\n", what_.c_str(), done, total, percent, rate, eta);
+        std::fprintf(stderr, "%s: %zu/%zu (%d%%), %.1f/s, ETA %.0f s\n", what_.c_str(), done, total, percent, rate,
+                     eta);
     }
     last_percent_ = percent;
 }

@@ -8,8 +8,8 @@ DatabaseUpdates::~DatabaseUpdates() {
     if (work_.valid()) work_.wait();
 }
 
-void DatabaseUpdates::check(const database::Database* current, database::ObjectClass wanted, const session::Session* session,
-                            const session::SessionOptions& options) {
+void DatabaseUpdates::check(const database::Database* current, database::ObjectClass wanted,
+                            const session::Session* session, const session::SessionOptions& options) {
     if (work_.valid()) return;
     std::shared_ptr<const database::Database> newest = source_.ready_for(wanted);
     for (database::ObjectClass c : database::kAllClasses)
@@ -23,7 +23,9 @@ void DatabaseUpdates::check(const database::Database* current, database::ObjectC
         IndexedDatabase out;
         out.db = newest;
         out.index = std::make_unique<retrieval::RetrievalIndex>(*newest);
-        if (replay) out.session = std::make_unique<session::Session>(session::Session::replay(*out.index, steps, cursor, options));
+        if (replay)
+            out.session =
+                std::make_unique<session::Session>(session::Session::replay(*out.index, steps, cursor, options));
         out.steps = steps;
         out.cursor = cursor;
         return out;

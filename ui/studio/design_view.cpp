@@ -13,16 +13,19 @@ namespace s2d::studio {
 DesignView::DesignView(TextureSet& textures, render::ShadedRendererGpu& renderer)
     : panel_(textures, renderer, session::kCanvasSize, 1, 1) {}
 
-std::optional<glm::vec2> DesignView::handle_mouse(const ImGuiIO& io, bool hovered, float side, const session::SessionState& state) {
+std::optional<glm::vec2> DesignView::handle_mouse(const ImGuiIO& io, bool hovered, float side,
+                                                  const session::SessionState& state) {
     const bool moved = io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f;
-    if (hovered && io.MouseWheel != 0.0f) zoom_ = std::clamp(zoom_ * std::pow(1.1f, io.MouseWheel), 0.5f, 4.0f), dirty_ = true;
+    if (hovered && io.MouseWheel != 0.0f)
+        zoom_ = std::clamp(zoom_ * std::pow(1.1f, io.MouseWheel), 0.5f, 4.0f), dirty_ = true;
     if (hovered && ImGui::IsMouseClicked(0)) orbiting_ = true;
     if (hovered && (io.MouseDown[1] || io.MouseDown[2]) && moved) {
         const float units_per_pixel = 2.0f * assembly::CanvasView{}.half_extent / zoom_ / side;
         pan_ += glm::vec2(-io.MouseDelta.x, io.MouseDelta.y) * units_per_pixel;
         dirty_ = true;
     }
-    if (orbiting_ && io.MouseDown[0] && moved) orbit_ += glm::vec2(io.MouseDelta.x, io.MouseDelta.y) * 0.4f, dirty_ = true;
+    if (orbiting_ && io.MouseDown[0] && moved)
+        orbit_ += glm::vec2(io.MouseDelta.x, io.MouseDelta.y) * 0.4f, dirty_ = true;
     if (!orbiting_ || io.MouseDown[0]) return std::nullopt;
     orbiting_ = false;
     if (orbit_ == glm::vec2(0.0f)) return std::nullopt;
@@ -44,7 +47,8 @@ void DesignView::hover(const database::Database& db, const session::SessionState
     if (!entry || *entry >= gallery.entries.size()) return;
     const assembly::CanvasView canvas = session::canvas_of(state);
     preview_ = state.design;
-    std::optional<assembly::Rect> rect = gallery.candidates ? assembly::sketch_rect(state.sketch, canvas) : std::nullopt;
+    std::optional<assembly::Rect> rect =
+        gallery.candidates ? assembly::sketch_rect(state.sketch, canvas) : std::nullopt;
     if (replace_target && gallery.candidates) {  // as the replace step will do it
         if (!rect) rect = assembly::projected_rect(state.design.parts[*replace_target].mesh, canvas);
         assembly::remove_part(*preview_, *replace_target);
@@ -57,8 +61,8 @@ void DesignView::hover(const database::Database& db, const session::SessionState
 void DesignView::prepare(const session::SessionState& state, bool outlines) {
     if (!dirty_) return;
     dirty_ = false;
-    assembly::CanvasView view = assembly::canvas_view(state.azimuth + orbit_.x, std::clamp(state.elevation + orbit_.y, -89.0f, 89.0f),
-                                                      session::kCanvasSize);
+    assembly::CanvasView view = assembly::canvas_view(
+        state.azimuth + orbit_.x, std::clamp(state.elevation + orbit_.y, -89.0f, 89.0f), session::kCanvasSize);
     view.half_extent /= zoom_;
     const assembly::Design& d = preview_ ? *preview_ : state.design;
     const glm::vec3 centre = pan_.x * view.frame.right + pan_.y * view.frame.up;

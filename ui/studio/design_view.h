@@ -24,7 +24,8 @@ public:
     ShownImage image() const { return panel_.tile(0); }
     // The mouse over the panel's image this frame (`hovered`), `side` pixels square. Returns
     // the session's new view (azimuth, elevation) when an orbit ends.
-    std::optional<glm::vec2> handle_mouse(const ImGuiIO& io, bool hovered, float side, const session::SessionState& state);
+    std::optional<glm::vec2> handle_mouse(const ImGuiIO& io, bool hovered, float side,
+                                          const session::SessionState& state);
     bool orbiting() const { return orbiting_; }
 
     // The gallery entry under the mouse (none: no preview), placed as choosing it would place

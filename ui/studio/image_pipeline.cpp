@@ -33,7 +33,8 @@ void ImagePipeline::bind(const ImDrawList*, const ImDrawCmd* cmd) {
     ImagePipeline& self = *request->pipeline;
     VkDescriptorSet set = request->set;
     vkCmdBindPipeline(self.commands_, VK_PIPELINE_BIND_POINT_GRAPHICS, self.pipeline_.get());
-    vkCmdBindDescriptorSets(self.commands_, VK_PIPELINE_BIND_POINT_GRAPHICS, self.layout_.get(), 0, 1, &set, 0, nullptr);
+    vkCmdBindDescriptorSets(self.commands_, VK_PIPELINE_BIND_POINT_GRAPHICS, self.layout_.get(), 0, 1, &set, 0,
+                            nullptr);
     // ImGui's transform: display rectangle to clip space.
     const ImDrawData* dd = ImGui::GetDrawData();
     float t[4] = {2.0f / dd->DisplaySize.x, 2.0f / dd->DisplaySize.y, 0.0f, 0.0f};
@@ -47,7 +48,8 @@ void ImagePipeline::add(ImDrawList* list, const ShownImage& picture, ImVec2 lo, 
     std::unique_ptr<BindRequest>& request = requests_[picture.set];
     if (!request) request = std::make_unique<BindRequest>(BindRequest{this, picture.set});
     list->AddCallback(&ImagePipeline::bind, request.get());
-    list->AddImage(reinterpret_cast<ImTextureID>(picture.set), lo, hi, {picture.u0, picture.v0}, {picture.u1, picture.v1});
+    list->AddImage(reinterpret_cast<ImTextureID>(picture.set), lo, hi, {picture.u0, picture.v0},
+                   {picture.u1, picture.v1});
     list->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
 }
 

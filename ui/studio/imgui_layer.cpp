@@ -21,7 +21,8 @@ void check_vk(VkResult r) {
 
 }  // namespace
 
-ImGuiLayer::ImGuiLayer(gpu::Context& context, GLFWwindow* window, VulkanWindow& vulkan_window) : window_(vulkan_window) {
+ImGuiLayer::ImGuiLayer(gpu::Context& context, GLFWwindow* window, VulkanWindow& vulkan_window)
+    : window_(vulkan_window) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;

@@ -9,7 +9,8 @@
 
 namespace s2d::studio {
 
-InputPlayer::InputPlayer(std::vector<InputEvent> events, std::filesystem::path source, std::filesystem::path out_dir, PointerQueue& pointer)
+InputPlayer::InputPlayer(std::vector<InputEvent> events, std::filesystem::path source, std::filesystem::path out_dir,
+                         PointerQueue& pointer)
     : events_(std::move(events)), source_(std::move(source)), out_dir_(std::move(out_dir)), pointer_(pointer) {}
 
 InputPlayer::~InputPlayer() = default;  // the injector thread is asked to stop and joined
@@ -110,7 +111,8 @@ bool InputPlayer::expand(const InputEvent& e, const ScriptedStudio& studio) {
             case Kind::Key: studio.press_key(e.name); return true;
             case Kind::Wait: {
                 const bool ready = studio.gallery_ready();
-                if (!ready && ++wait_frames_ > 3000) throw std::runtime_error("the gallery did not fill in 3000 frames");
+                if (!ready && ++wait_frames_ > 3000)
+                    throw std::runtime_error("the gallery did not fill in 3000 frames");
                 if (ready) wait_frames_ = 0;
                 return ready;
             }

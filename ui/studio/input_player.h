@@ -21,11 +21,11 @@ namespace s2d::studio {
 
 // What the script sees of the studio in a frame and how it acts on it.
 struct ScriptedStudio {
-    const WidgetMap& widgets;        // as laid out in the last frame
-    glm::vec2 canvas_origin{0.0f};   // window pixels
-    bool session_open = false;       // false on the waiting screen (the database still building)
-    std::function<bool()> gallery_ready;                 // candidates shown, no retrieval running
-    std::function<void(const std::string&)> press_key;   // a shortcut by name (shortcuts.h)
+    const WidgetMap& widgets;                           // as laid out in the last frame
+    glm::vec2 canvas_origin{0.0f};                      // window pixels
+    bool session_open = false;                          // false on the waiting screen (the database still building)
+    std::function<bool()> gallery_ready;                // candidates shown, no retrieval running
+    std::function<void(const std::string&)> press_key;  // a shortcut by name (shortcuts.h)
     std::function<void(const std::filesystem::path&)> screenshot;  // take the next frame
     std::function<void()> quit;
     GLFWwindow* window = nullptr;
@@ -34,7 +34,8 @@ struct ScriptedStudio {
 class InputPlayer {
 public:
     // `source` names the script in errors; screenshots go to `out_dir`.
-    InputPlayer(std::vector<InputEvent> events, std::filesystem::path source, std::filesystem::path out_dir, PointerQueue& pointer);
+    InputPlayer(std::vector<InputEvent> events, std::filesystem::path source, std::filesystem::path out_dir,
+                PointerQueue& pointer);
     ~InputPlayer();
 
     // This frame's share of the script; call between the platform's new frame and ImGui's.

@@ -31,14 +31,28 @@
 namespace s2d::studio {
 
 struct InputEvent {
-    enum class Kind { Click, Hover, Draw, TimedStrokes, DragDesign, Key, Wait, WaitFrames, Screenshot, Resize, Minimize, Restore, Quit } kind;
-    std::string name;                // widget, key, wait condition, screenshot name
-    std::vector<glm::vec2> points;   // draw
+    enum class Kind {
+        Click,
+        Hover,
+        Draw,
+        TimedStrokes,
+        DragDesign,
+        Key,
+        Wait,
+        WaitFrames,
+        Screenshot,
+        Resize,
+        Minimize,
+        Restore,
+        Quit
+    } kind;
+    std::string name;                             // widget, key, wait condition, screenshot name
+    std::vector<glm::vec2> points;                // draw
     std::vector<std::vector<glm::vec2>> strokes;  // timed_strokes
-    int point_ms = 0, gap_ms = 0;                  // timed_strokes
-    glm::vec2 delta{0.0f};           // drag_design
-    glm::ivec2 size{0};              // resize
-    int frames = 0;                  // wait_frames
+    int point_ms = 0, gap_ms = 0;                 // timed_strokes
+    glm::vec2 delta{0.0f};                        // drag_design
+    glm::ivec2 size{0};                           // resize
+    int frames = 0;                               // wait_frames
 };
 
 // Throws std::runtime_error naming the file and the event at fault.

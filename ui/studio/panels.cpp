@@ -12,7 +12,8 @@ namespace {
 
 constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
-const ImVec4 kCurrentClass(0.2f, 0.5f, 0.9f, 1.0f), kCurrentLabel(0.2f, 0.6f, 0.3f, 1.0f), kPickedPart(0.95f, 0.75f, 0.25f, 1.0f);
+const ImVec4 kCurrentClass(0.2f, 0.5f, 0.9f, 1.0f), kCurrentLabel(0.2f, 0.6f, 0.3f, 1.0f),
+    kPickedPart(0.95f, 0.75f, 0.25f, 1.0f);
 
 // A button drawn in `colour` when `current`.
 bool highlighted_button(const char* text, bool current, const ImVec4& colour, bool small = false) {
@@ -26,9 +27,16 @@ void append_note(std::string& note, const std::string& more) { note += (note.emp
 
 }  // namespace
 
-Panels::Panels(ImagePipeline& images, CanvasLayer& canvas, DesignView& design, GalleryView& gallery, UiState& ui, WidgetMap& widgets,
-               DeferredActions& later, StudioActions& actions)
-    : images_(images), canvas_(canvas), design_(design), gallery_(gallery), ui_(ui), widgets_(widgets), later_(later), actions_(actions) {}
+Panels::Panels(ImagePipeline& images, CanvasLayer& canvas, DesignView& design, GalleryView& gallery, UiState& ui,
+               WidgetMap& widgets, DeferredActions& later, StudioActions& actions)
+    : images_(images),
+      canvas_(canvas),
+      design_(design),
+      gallery_(gallery),
+      ui_(ui),
+      widgets_(widgets),
+      later_(later),
+      actions_(actions) {}
 
 void Panels::record(const std::string& widget) {
     const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
@@ -47,24 +55,31 @@ void Panels::build_waiting_screen(const database::BuildStatus& st, database::Obj
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos({io.DisplaySize.x * 0.5f - 260, io.DisplaySize.y * 0.5f - 150});
     ImGui::SetNextWindowSize({520, 300});
-    ImGui::Begin("preparing the default database", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
-    ImGui::TextWrapped("First run: s2d draws every part of its 300 models from 169 views. Sketching opens as soon as the class "
-                       "you start with is drawn (its group: chairs and tables, airplanes and birds, vases, lamps); the rest "
-                       "goes on while you work, and a later run opens at once.");
+    ImGui::Begin("preparing the default database", nullptr,
+                 ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextWrapped(
+        "First run: s2d draws every part of its 300 models from 169 views. Sketching opens as soon as the class "
+        "you start with is drawn (its group: chairs and tables, airplanes and birds, vases, lamps); the rest "
+        "goes on while you work, and a later run opens at once.");
     ImGui::Separator();
     ImGui::Text("now: %s", st.stage.c_str());
-    if (st.total > 0) ImGui::ProgressBar(float(st.done) / float(st.total), {-1, 0}, (std::to_string(st.done) + " / " + std::to_string(st.total)).c_str());
+    if (st.total > 0)
+        ImGui::ProgressBar(float(st.done) / float(st.total), {-1, 0},
+                           (std::to_string(st.done) + " / " + std::to_string(st.total)).c_str());
     if (!st.error.empty()) ImGui::TextColored({0.8f, 0.1f, 0.1f, 1.0f}, "the build failed: %s", st.error.c_str());
     ImGui::TextUnformatted("start with:");
     for (database::ObjectClass c : database::kAllClasses) {
         const std::string name = database::class_name(c);
         ImGui::SameLine();
-        if (highlighted_button((name + "##start").c_str(), c == wanted, kCurrentClass)) later_.push_back([this, c] { actions_.pick_class(c); });
+        if (highlighted_button((name + "##start").c_str(), c == wanted, kCurrentClass))
+            later_.push_back([this, c] { actions_.pick_class(c); });
         record("class:" + name);
     }
     for (database::ObjectClass c : database::kAllClasses) {
         const auto it = st.classes.find(c);
-        const float f = it == st.classes.end() || it->second.parts == 0 ? 0.0f : float(it->second.described) / float(it->second.parts);
+        const float f = it == st.classes.end() || it->second.parts == 0
+                            ? 0.0f
+                            : float(it->second.described) / float(it->second.parts);
         ImGui::ProgressBar(f, {-1, 0}, database::class_progress_text(st, c, false).c_str());
     }
     ImGui::End();
@@ -91,7 +106,8 @@ void Panels::toolbar(const session::Session& session, const PanelFrame& frame) {
         const std::string name = database::class_name(c);
         // A class still building shows how far it is ("airplane 40%"); its id stays its name.
         const std::string text = database::class_progress_text(frame.building, c, covers(session, c)) + "##" + name;
-        if (highlighted_button(text.c_str(), s.has_class && s.object_class == c, kCurrentClass)) later_.push_back([this, c] { actions_.pick_class(c); });
+        if (highlighted_button(text.c_str(), s.has_class && s.object_class == c, kCurrentClass))
+            later_.push_back([this, c] { actions_.pick_class(c); });
         record("class:" + name);
         ImGui::SameLine();
     }
@@ -127,14 +143,17 @@ void Panels::toolbar(const session::Session& session, const PanelFrame& frame) {
     const bool released2 = ImGui::IsItemDeactivatedAfterEdit();
     if (changed) ui_.pending_lambdas = glm::vec2(l1, l2);
     if ((released1 || released2) && ui_.pending_lambdas) {
-        later_.push_back([this, l = *ui_.pending_lambdas] { actions_.apply({{"op", "lambda"}, {"lambda1", l.x}, {"lambda2", l.y}}); });
+        later_.push_back([this, l = *ui_.pending_lambdas] {
+            actions_.apply({{"op", "lambda"}, {"lambda1", l.x}, {"lambda2", l.y}});
+        });
         ui_.pending_lambdas.reset();
     }
     ImGui::SameLine();
     ImGui::SetNextItemWidth(90);
     int top = int(s.top);
     ImGui::SliderInt("top", &top, 4, 12);
-    if (ImGui::IsItemDeactivatedAfterEdit() && size_t(top) != s.top) later_.push_back([this, top] { actions_.apply({{"op", "top"}, {"top", top}}); });
+    if (ImGui::IsItemDeactivatedAfterEdit() && size_t(top) != s.top)
+        later_.push_back([this, top] { actions_.apply({{"op", "top"}, {"top", top}}); });
     ImGui::SameLine();
     button("save session", "save", [this] { actions_.save_session(); });
     button("export", "export", [this] { actions_.export_design(); });
@@ -192,10 +211,11 @@ void Panels::gallery_window(const session::Session& session, const PanelFrame& f
         ImGui::EndGroup();
         ImGui::PopID();
         if (i % 2 == 0) ImGui::SameLine();
-        if (clicked) later_.push_back([this, i] {
-            design_.forget_hover();
-            actions_.choose_entry(i);
-        });
+        if (clicked)
+            later_.push_back([this, i] {
+                design_.forget_hover();
+                actions_.choose_entry(i);
+            });
     }
     ImGui::End();
     if (!frame.drawing && !design_.orbiting()) later_.push_back([this, hover] { actions_.hover_entry(hover); });
@@ -236,16 +256,20 @@ void Panels::status_line(const session::Session& session, const PanelFrame& fram
     std::string note = frame.status.empty() ? (ui_.eraser ? "eraser on" : "") : frame.status;
     if (!frame.busy.empty()) append_note(note, frame.busy + "...");
     if (ui_.replace_target && *ui_.replace_target < s.design.parts.size())
-        append_note(note, "replacing the " + s.design.parts[*ui_.replace_target].label + ": sketch it anew (or not) and click a candidate");
+        append_note(note, "replacing the " + s.design.parts[*ui_.replace_target].label +
+                              ": sketch it anew (or not) and click a candidate");
     if (!frame.building.complete) {
         std::string building = "building: " + frame.building.stage;
-        if (frame.building.total) building += " " + std::to_string(frame.building.done) + "/" + std::to_string(frame.building.total);
+        if (frame.building.total)
+            building += " " + std::to_string(frame.building.done) + "/" + std::to_string(frame.building.total);
         append_note(note, building);
         if (s.has_class && !covers(session, s.object_class))
-            append_note(note, std::string(database::class_group_name(database::class_group(s.object_class))) + ": candidates once drawn");
+            append_note(note, std::string(database::class_group_name(database::class_group(s.object_class))) +
+                                  ": candidates once drawn");
     }
-    ImGui::Text("frame %.1f ms | retrieval %.1f ms | assembly %.1f ms | %zu strokes | step %zu of %zu | %s", frame.frame_ms,
-                frame.retrieval_ms, frame.assembly_ms, s.sketch.strokes.size(), session.cursor(), session.steps().size(), note.c_str());
+    ImGui::Text("frame %.1f ms | retrieval %.1f ms | assembly %.1f ms | %zu strokes | step %zu of %zu | %s",
+                frame.frame_ms, frame.retrieval_ms, frame.assembly_ms, s.sketch.strokes.size(), session.cursor(),
+                session.steps().size(), note.c_str());
     ImGui::End();
 }
 

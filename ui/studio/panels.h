@@ -44,7 +44,7 @@ struct UiState {
     bool eraser = false;
     bool outlines = false;  // the design, the thumbnails and exports drawn with outlines
     bool help = false;
-    std::optional<size_t> replace_target;  // the design part a candidate click replaces
+    std::optional<size_t> replace_target;      // the design part a candidate click replaces
     std::optional<glm::vec2> pending_lambdas;  // slider values until the slider is let go
 };
 
@@ -53,16 +53,16 @@ struct PanelFrame {
     const database::BuildStatus& building;
     bool retrieving = false;
     bool drawing = false;  // a stroke under way (no hover preview then, nor during an orbit)
-    std::string status;       // the last message, or empty
-    std::string busy;         // the background job running, or empty
+    std::string status;    // the last message, or empty
+    std::string busy;      // the background job running, or empty
     double frame_ms = 0.0, retrieval_ms = 0.0, assembly_ms = 0.0;
     std::optional<size_t> recovered_steps;  // an earlier run's unsaved session is offered
 };
 
 class Panels {
 public:
-    Panels(ImagePipeline& images, CanvasLayer& canvas, DesignView& design, GalleryView& gallery, UiState& ui, WidgetMap& widgets,
-           DeferredActions& later, StudioActions& actions);
+    Panels(ImagePipeline& images, CanvasLayer& canvas, DesignView& design, GalleryView& gallery, UiState& ui,
+           WidgetMap& widgets, DeferredActions& later, StudioActions& actions);
 
     void build(const session::Session& session, const PanelFrame& frame);
     void build_waiting_screen(const database::BuildStatus& building, database::ObjectClass wanted);

@@ -31,8 +31,9 @@ NamedKey key_named(const std::string& name) {
         out.key = GLFW_KEY_1 + (k[0] - '1');
         return out;
     }
-    static const std::map<std::string, int> keys = {{"z", GLFW_KEY_Z}, {"y", GLFW_KEY_Y}, {"s", GLFW_KEY_S},   {"e", GLFW_KEY_E},
-                                                   {"c", GLFW_KEY_C}, {"o", GLFW_KEY_O}, {"f1", GLFW_KEY_F1}, {"escape", GLFW_KEY_ESCAPE}};
+    static const std::map<std::string, int> keys = {{"z", GLFW_KEY_Z},   {"y", GLFW_KEY_Y},          {"s", GLFW_KEY_S},
+                                                    {"e", GLFW_KEY_E},   {"c", GLFW_KEY_C},          {"o", GLFW_KEY_O},
+                                                    {"f1", GLFW_KEY_F1}, {"escape", GLFW_KEY_ESCAPE}};
     const auto it = keys.find(k);
     if (it == keys.end()) throw std::runtime_error("unknown key '" + name + "'");
     out.key = it->second;

@@ -6,7 +6,18 @@
 
 namespace s2d::studio {
 
-enum class Command { Undo, Redo, SaveSession, OpenSession, Export, ToggleEraser, ClearSketch, ToggleHelp, Quit, ChooseEntry };
+enum class Command {
+    Undo,
+    Redo,
+    SaveSession,
+    OpenSession,
+    Export,
+    ToggleEraser,
+    ClearSketch,
+    ToggleHelp,
+    Quit,
+    ChooseEntry
+};
 
 struct Shortcut {
     Command command;

@@ -23,7 +23,8 @@ void StrokeInput::add_point(glm::vec2 p, std::vector<StrokeAction>& out) {
     stroke_.push_back(p);
 }
 
-std::vector<StrokeAction> StrokeInput::feed(const std::vector<PointerEvent>& events, const CanvasArea& canvas, bool eraser) {
+std::vector<StrokeAction> StrokeInput::feed(const std::vector<PointerEvent>& events, const CanvasArea& canvas,
+                                            bool eraser) {
     std::vector<StrokeAction> out;
     for (const PointerEvent& e : events) {
         const glm::vec2 local = e.pos - canvas.origin;

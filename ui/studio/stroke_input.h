@@ -28,16 +28,16 @@ private:
 };
 
 struct CanvasArea {
-    glm::vec2 origin{0.0f};  // window pixels of the canvas's top-left corner
-    float size = 0.0f;       // its side in pixels (canvas pixels are window pixels)
+    glm::vec2 origin{0.0f};     // window pixels of the canvas's top-left corner
+    float size = 0.0f;          // its side in pixels (canvas pixels are window pixels)
     bool accepts_press = true;  // false while a window lies over it (help)
 };
 
 // What the canvas makes of the events, in order.
 struct StrokeAction {
     enum class Kind { Segment, Finished, Erase } kind;
-    glm::vec2 a{0.0f}, b{0.0f};      // Segment: a new piece of the current stroke (canvas pixels); Erase: at a
-    std::vector<glm::vec2> points;   // Finished: the whole stroke
+    glm::vec2 a{0.0f}, b{0.0f};     // Segment: a new piece of the current stroke (canvas pixels); Erase: at a
+    std::vector<glm::vec2> points;  // Finished: the whole stroke
 };
 
 class StrokeInput {

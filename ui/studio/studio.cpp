@@ -44,7 +44,8 @@ class Studio final : public StudioActions {
 public:
     Studio(const StudioOptions& o, GLFWwindow* window, gpu::Context& context)
         : o_(o), window_(window), context_(context), vk_(context, window), shaded_(context, VK_SAMPLE_COUNT_4_BIT) {
-        if (!o.input.empty()) player_.emplace(read_input_script(o.input), o.input, o.out_dir, pointer_);  // before anything on the device
+        if (!o.input.empty())
+            player_.emplace(read_input_script(o.input), o.input, o.out_dir, pointer_);  // before anything on the device
         textures_ = std::make_unique<TextureSet>(context, 4);
         canvas_ = std::make_unique<CanvasLayer>(*textures_);
         design_ = std::make_unique<DesignView>(*textures_, shaded_);
@@ -66,8 +67,10 @@ public:
         try {
             while (!glfwWindowShouldClose(window_) && !quit_) {
                 // The waiting screen changes a few times a second: leave the cores to the build.
-                if (host_->open()) glfwPollEvents();
-                else glfwWaitEventsTimeout(0.1);
+                if (host_->open())
+                    glfwPollEvents();
+                else
+                    glfwWaitEventsTimeout(0.1);
                 frame();
                 if (o_.bench_frames > 0 && stats_.frames() >= o_.bench_frames) break;
             }
@@ -78,9 +81,10 @@ public:
         vk_.wait_idle();
         write_frame_stats();
         const bool open = host_->open();
-        std::printf("studio: %d frames, median %.1f ms, %d swapchain rebuilds; session at step %zu of %zu (autosave %s)\n", stats_.frames(),
-                    stats_.median_ms(), vk_.swapchain_rebuilds(), open ? host_->session().cursor() : 0,
-                    open ? host_->session().steps().size() : 0, host_->autosave_path().string().c_str());
+        std::printf(
+            "studio: %d frames, median %.1f ms, %d swapchain rebuilds; session at step %zu of %zu (autosave %s)\n",
+            stats_.frames(), stats_.median_ms(), vk_.swapchain_rebuilds(), open ? host_->session().cursor() : 0,
+            open ? host_->session().steps().size() : 0, host_->autosave_path().string().c_str());
         return player_ && !player_->error().empty() ? 1 : 0;
     }
 
@@ -94,9 +98,12 @@ public:
                 host_->session().save(host_->autosave_path());
                 // Not "--session PATH": the next start moves an unsaved autosave aside (recovery.h)
                 // before it opens anything, and offers it with its restore button.
-                std::fprintf(stderr, "s2d studio: the session (%zu steps) is saved in %s; the next studio started on %s offers it "
-                             "(restore button)\n",
-                             host_->session().steps().size(), host_->autosave_path().string().c_str(), o_.out_dir.string().c_str());
+                std::fprintf(
+                    stderr,
+                    "s2d studio: the session (%zu steps) is saved in %s; the next studio started on %s offers it "
+                    "(restore button)\n",
+                    host_->session().steps().size(), host_->autosave_path().string().c_str(),
+                    o_.out_dir.string().c_str());
             } catch (const std::exception& save_error) {
                 std::fprintf(stderr, "s2d studio: and the session could not be saved: %s\n", save_error.what());
             }
@@ -115,19 +122,23 @@ public:
     void export_design() override { host_->export_design(ui_.outlines); }
     void open_saved_session() override { host_->open_saved(); }
     void restore_recovered() override { host_->restore_recovered(); }
-    void hover_entry(std::optional<size_t> i) override { design_->hover(host_->db(), host_->session().state(), i, ui_.replace_target); }
+    void hover_entry(std::optional<size_t> i) override {
+        design_->hover(host_->db(), host_->session().state(), i, ui_.replace_target);
+    }
 
 private:
     void install_callbacks() {
         glfwSetWindowUserPointer(window_, this);
         glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int sc, int action, int mods) {
             ImGui_ImplGlfw_KeyCallback(w, key, sc, action, mods);
-            if (action == GLFW_PRESS && !ImGui::GetIO().WantTextInput) static_cast<Studio*>(glfwGetWindowUserPointer(w))->key(key, mods);
+            if (action == GLFW_PRESS && !ImGui::GetIO().WantTextInput)
+                static_cast<Studio*>(glfwGetWindowUserPointer(w))->key(key, mods);
         });
         // Every cursor position and button change as it comes, for the canvas (stroke_input.h);
         // Dear ImGui still gets the buttons (its backend here reads the cursor once a frame).
         glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
-            static_cast<Studio*>(glfwGetWindowUserPointer(w))->pointer_.push({PointerEvent::Kind::Move, {float(x), float(y)}});
+            static_cast<Studio*>(glfwGetWindowUserPointer(w))
+                ->pointer_.push({PointerEvent::Kind::Move, {float(x), float(y)}});
         });
         glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
             ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods);
@@ -135,14 +146,16 @@ private:
             double x = 0, y = 0;
             glfwGetCursorPos(w, &x, &y);
             static_cast<Studio*>(glfwGetWindowUserPointer(w))
-                ->pointer_.push({action == GLFW_PRESS ? PointerEvent::Kind::Press : PointerEvent::Kind::Release, {float(x), float(y)}});
+                ->pointer_.push({action == GLFW_PRESS ? PointerEvent::Kind::Press : PointerEvent::Kind::Release,
+                                 {float(x), float(y)}});
         });
     }
 
     // After every change of the session's state: what shows it is drawn again.
     void state_changed() {
         const session::SessionState& s = host_->session().state();
-        if (ui_.replace_target && (*ui_.replace_target >= s.design.parts.size() || s.design.parts[*ui_.replace_target].mirror_of >= 0))
+        if (ui_.replace_target &&
+            (*ui_.replace_target >= s.design.parts.size() || s.design.parts[*ui_.replace_target].mirror_of >= 0))
             ui_.replace_target.reset();
         canvas_dirty_ = true;
         design_->session_changed();
@@ -214,8 +227,10 @@ private:
         imgui_->new_frame();
         if (player_) player_->play(scripted_view());
         ImGui::NewFrame();
-        if (host_->open()) panels_->build(host_->session(), panel_frame());
-        else panels_->build_waiting_screen(host_->source().status(), host_->wanted_class());
+        if (host_->open())
+            panels_->build(host_->session(), panel_frame());
+        else
+            panels_->build_waiting_screen(host_->source().status(), host_->wanted_class());
         ImGui::Render();
         DeferredActions actions = std::move(deferred_);
         deferred_.clear();
@@ -265,7 +280,9 @@ private:
         ScriptedStudio v{widgets_};
         v.canvas_origin = panels_->canvas_area().origin;
         v.session_open = host_->open();
-        v.gallery_ready = [this] { return !host_->retrieving() && !host_->session().state().candidates.empty() && !gallery_->dirty(); };
+        v.gallery_ready = [this] {
+            return !host_->retrieving() && !host_->session().state().candidates.empty() && !gallery_->dirty();
+        };
         v.press_key = [this](const std::string& name) {
             const NamedKey k = key_named(name);
             key(k.key, k.mods);
@@ -279,9 +296,12 @@ private:
     void write_frame_stats() {
         if (o_.frame_stats.empty() || !host_->open()) return;
         const session::Session& session = host_->session();
-        const json state = {{"strokes", session.state().sketch.strokes.size()}, {"design_parts", session.state().design.parts.size()},
-                            {"width", vk_.extent().width},                     {"height", vk_.extent().height},
-                            {"device", context_.device_info().name},           {"swapchain_rebuilds", vk_.swapchain_rebuilds()}};
+        const json state = {{"strokes", session.state().sketch.strokes.size()},
+                            {"design_parts", session.state().design.parts.size()},
+                            {"width", vk_.extent().width},
+                            {"height", vk_.extent().height},
+                            {"device", context_.device_info().name},
+                            {"swapchain_rebuilds", vk_.swapchain_rebuilds()}};
         const json memory = {{"session_history_mb", double(session.history_bytes()) / 1048576.0},
                              {"meshes_on_device_mb", double(shaded_.meshes().resident_bytes()) / 1048576.0},
                              {"meshes_on_device", shaded_.meshes().resident_meshes()},
@@ -322,9 +342,12 @@ int run_studio(const StudioOptions& o) {
     const char* display = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     if ((!display || !*display) && (!wayland || !*wayland))
-        throw std::runtime_error("no display (neither DISPLAY nor WAYLAND_DISPLAY is set): the studio needs a window. Without one, "
-                                 "design headlessly: s2d design default --script ui/demos/demo-chair.json --out DIR");
-    if (!glfwInit()) throw std::runtime_error("cannot open the display " + std::string(display ? display : wayland) + " (glfwInit failed)");
+        throw std::runtime_error(
+            "no display (neither DISPLAY nor WAYLAND_DISPLAY is set): the studio needs a window. Without one, "
+            "design headlessly: s2d design default --script ui/demos/demo-chair.json --out DIR");
+    if (!glfwInit())
+        throw std::runtime_error("cannot open the display " + std::string(display ? display : wayland) +
+                                 " (glfwInit failed)");
     struct Terminate {
         ~Terminate() { glfwTerminate(); }
     } terminate;
@@ -346,8 +369,11 @@ int run_studio(const StudioOptions& o) {
     }
     // Everything the studio allocated on the device is freed with it.
     const long left = gpu::live_device_allocations() - blocks_before;
-    if (left == 0) std::printf("studio: device memory back to its %ld blocks at exit\n", blocks_before);
-    else std::fprintf(stderr, "s2d studio: %ld device memory blocks still allocated at exit (a leak)\n", left), code = code ? code : 1;
+    if (left == 0)
+        std::printf("studio: device memory back to its %ld blocks at exit\n", blocks_before);
+    else
+        std::fprintf(stderr, "s2d studio: %ld device memory blocks still allocated at exit (a leak)\n", left),
+            code = code ? code : 1;
     glfwDestroyWindow(window);
     return code;
 }

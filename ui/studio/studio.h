@@ -18,15 +18,15 @@ struct StudioOptions {
     // Built with views, or still building (the first run's default database): the studio
     // opens at once and shows each class's progress; retrieval for a class waits for its group.
     database::GrowingDatabase* db = nullptr;
-    gpu::ContextOptions context;       // device choice and validation (surface support is added)
-    std::filesystem::path out_dir;     // exports, saved sessions, screenshots
-    std::filesystem::path input;       // scripted input (input_script.h); empty: interactive
-    std::filesystem::path session;     // open this saved session at start
-    std::filesystem::path frame_stats; // write frame-time statistics (JSON) here at exit
+    gpu::ContextOptions context;        // device choice and validation (surface support is added)
+    std::filesystem::path out_dir;      // exports, saved sessions, screenshots
+    std::filesystem::path input;        // scripted input (input_script.h); empty: interactive
+    std::filesystem::path session;      // open this saved session at start
+    std::filesystem::path frame_stats;  // write frame-time statistics (JSON) here at exit
     int width = 1280, height = 800;
-    int bench_strokes = 0;             // start with this many strokes on the canvas (frame-rate measurement)
-    int bench_frames = 0;              // with bench_strokes: quit after this many frames
-    int slow_frame_ms = 0;             // make every frame at least this long (tests: input under load)
+    int bench_strokes = 0;  // start with this many strokes on the canvas (frame-rate measurement)
+    int bench_frames = 0;   // with bench_strokes: quit after this many frames
+    int slow_frame_ms = 0;  // make every frame at least this long (tests: input under load)
 };
 
 // Returns the process exit code. Throws std::runtime_error for a missing display and other

@@ -21,8 +21,8 @@ void StudioSession::start() {
     // is about to overwrite: it is kept under a name of its own and offered (restore button).
     recovered_ = session::keep_unsaved_autosave(autosave_path(), options_.out_dir / "studio-session.json");
     if (recovered_)
-        std::printf("studio: the last session ended unsaved; its %zu steps are kept in %s (restore button)\n", recovered_->steps,
-                    recovered_->path.string().c_str());
+        std::printf("studio: the last session ended unsaved; its %zu steps are kept in %s (restore button)\n",
+                    recovered_->steps, recovered_->path.string().c_str());
     // A finished database opens at once; one still building opens when the chair's group is
     // drawn (or the class picked on the waiting screen), and the window shows progress.
     options_.db->prefer(wanted_class_);
@@ -57,7 +57,8 @@ void StudioSession::adopt(IndexedDatabase next) {
         session_ = std::make_unique<session::Session>(*index_, session_options());
         worker_ = std::make_unique<RetrievalWorker>(*session_);
         if (!options_.session.empty()) open_session(options_.session, true);
-        if (options_.session.empty() || session_->steps().empty()) apply({{"op", "class"}, {"class", database::class_name(wanted_class_)}});
+        if (options_.session.empty() || session_->steps().empty())
+            apply({{"op", "class"}, {"class", database::class_name(wanted_class_)}});
         if (options_.bench_strokes > 0) {
             try {
                 add_bench_scene(*session_, options_.bench_strokes);
@@ -133,9 +134,12 @@ void StudioSession::choose_entry(size_t i, std::optional<size_t> replacing) {
     const retrieval::PartRef p = gallery.entries[i].ref;
     const json part = {{"model", db_->models[p.model].name}, {"part", p.part}};
     const auto t0 = std::chrono::steady_clock::now();
-    if (!gallery.candidates) apply({{"op", "suggestion"}, {"index", i}, {"part", part}});
-    else if (replacing) apply({{"op", "replace"}, {"rank", i}, {"part", part}, {"index", *replacing}});
-    else apply({{"op", "choose"}, {"rank", i}, {"part", part}});
+    if (!gallery.candidates)
+        apply({{"op", "suggestion"}, {"index", i}, {"part", part}});
+    else if (replacing)
+        apply({{"op", "replace"}, {"rank", i}, {"part", part}, {"index", *replacing}});
+    else
+        apply({{"op", "choose"}, {"rank", i}, {"part", part}});
     last_assembly_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -147,11 +151,14 @@ void StudioSession::export_design(bool outlines) {
         return;
     }
     // On the worker the CPU paints (the Vulkan renderer belongs to the UI thread).
-    background_.start("exporting", [this, db = db_, state = session_->state(), dir = options_.out_dir, outlines]() -> BackgroundTask::Completion {
-        render::OutlinedPainter outlined(render::cpu_painter());
-        session::export_all(*db, state, dir, "studio-design", outlines ? static_cast<render::ShadedPainter&>(outlined) : render::cpu_painter());
-        return [this, dir] { status_ = "exported " + (dir / "studio-design").string() + ".{glb,gltf,obj,png}"; };
-    });
+    background_.start(
+        "exporting",
+        [this, db = db_, state = session_->state(), dir = options_.out_dir, outlines]() -> BackgroundTask::Completion {
+            render::OutlinedPainter outlined(render::cpu_painter());
+            session::export_all(*db, state, dir, "studio-design",
+                                outlines ? static_cast<render::ShadedPainter&>(outlined) : render::cpu_painter());
+            return [this, dir] { status_ = "exported " + (dir / "studio-design").string() + ".{glb,gltf,obj,png}"; };
+        });
 }
 
 void StudioSession::save() {
@@ -193,7 +200,8 @@ void StudioSession::open_session(const std::filesystem::path& path, bool now) {
     background_.start("opening " + path.filename().string(),
                       [this, path, index = index_.get(), options = session_options()]() -> BackgroundTask::Completion {
                           try {
-                              auto loaded = std::make_shared<session::Session>(session::Session::load(path, *index, options));
+                              auto loaded =
+                                  std::make_shared<session::Session>(session::Session::load(path, *index, options));
                               return [this, loaded, path] { replace_session(std::move(*loaded), path); };
                           } catch (const std::exception& e) {
                               return [this, message = std::string(e.what())] { status_ = message; };

@@ -20,7 +20,8 @@ namespace s2d::studio {
 VulkanWindow::VulkanWindow(gpu::Context& context, GLFWwindow* window) : context_(context), window_(window) {
     S2D_VK_CHECK(glfwCreateWindowSurface(context.instance(), window, nullptr, &surface_));
     VkBool32 supported = VK_FALSE;
-    S2D_VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(context.physical_device(), context.queue_family(), surface_, &supported));
+    S2D_VK_CHECK(
+        vkGetPhysicalDeviceSurfaceSupportKHR(context.physical_device(), context.queue_family(), surface_, &supported));
     if (!supported) throw std::runtime_error("the Vulkan device cannot present to this window");
     VkDevice d = context.device();
     VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
@@ -66,7 +67,8 @@ void VulkanWindow::create_swapchain() {
     S2D_VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface_, &n, formats.data()));
     format_ = formats[0];
     for (const VkSurfaceFormatKHR& f : formats)
-        if ((f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) {
+        if ((f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) &&
+            f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) {
             format_ = f;
             break;
         }
@@ -75,7 +77,8 @@ void VulkanWindow::create_swapchain() {
     S2D_VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(pd, surface_, &n, modes.data()));
     // Mailbox where there is one (no tearing, no waiting); FIFO, which always exists, otherwise.
     VkPresentModeKHR mode = VK_PRESENT_MODE_FIFO_KHR;
-    if (std::find(modes.begin(), modes.end(), VK_PRESENT_MODE_MAILBOX_KHR) != modes.end()) mode = VK_PRESENT_MODE_MAILBOX_KHR;
+    if (std::find(modes.begin(), modes.end(), VK_PRESENT_MODE_MAILBOX_KHR) != modes.end())
+        mode = VK_PRESENT_MODE_MAILBOX_KHR;
 
     VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
     info.surface = surface_;
@@ -85,7 +88,8 @@ void VulkanWindow::create_swapchain() {
     info.imageColorSpace = format_.colorSpace;
     info.imageExtent = extent_;
     info.imageArrayLayers = 1;
-    info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    info.imageUsage =
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
     can_capture_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
     info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.preTransform = caps.currentTransform;
@@ -94,7 +98,8 @@ void VulkanWindow::create_swapchain() {
     info.clipped = VK_TRUE;
     // Tests: S2D_INJECT_FAULT=swapchain:N fails the N-th creation (the first is the window's own).
     swapchain_ = VK_NULL_HANDLE;
-    const VkResult created = faults::fail_now("swapchain") ? VK_ERROR_SURFACE_LOST_KHR : vkCreateSwapchainKHR(d, &info, nullptr, &swapchain_);
+    const VkResult created = faults::fail_now("swapchain") ? VK_ERROR_SURFACE_LOST_KHR
+                                                           : vkCreateSwapchainKHR(d, &info, nullptr, &swapchain_);
     if (created != VK_SUCCESS) gpu::throw_vulkan_error(created, "vkCreateSwapchainKHR", __FILE__, __LINE__);
     S2D_VK_CHECK(vkGetSwapchainImagesKHR(d, swapchain_, &n, nullptr));
     images_.resize(n);
@@ -141,7 +146,8 @@ void VulkanWindow::create_swapchain() {
         render_pass_ = UniqueRenderPass(d, pass);
     }
     for (VkImage image : images_) {
-        views_.push_back(gpu::create_image_view(d, image, format_.format, VK_IMAGE_VIEW_TYPE_2D, VK_IMAGE_ASPECT_COLOR_BIT));
+        views_.push_back(
+            gpu::create_image_view(d, image, format_.format, VK_IMAGE_VIEW_TYPE_2D, VK_IMAGE_ASPECT_COLOR_BIT));
         VkImageView view = views_.back().get();
         VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
         fb.renderPass = render_pass_.get();
@@ -182,8 +188,10 @@ bool VulkanWindow::recreate_if_resized() {
         } catch (const gpu::VulkanError& e) {
             destroy_swapchain();
             if (attempt == kAttempts)
-                throw gpu::VulkanError(e.result(), "the window's swapchain could not be rebuilt (" + std::to_string(kAttempts) + " tries): " + e.what());
-            std::fprintf(stderr, "s2d studio: rebuilding the swapchain failed (try %d of %d), trying again: %s\n", attempt, kAttempts, e.what());
+                throw gpu::VulkanError(e.result(), "the window's swapchain could not be rebuilt (" +
+                                                       std::to_string(kAttempts) + " tries): " + e.what());
+            std::fprintf(stderr, "s2d studio: rebuilding the swapchain failed (try %d of %d), trying again: %s\n",
+                         attempt, kAttempts, e.what());
             std::this_thread::sleep_for(std::chrono::milliseconds(50 * attempt));
         }
     }
@@ -192,8 +200,8 @@ bool VulkanWindow::recreate_if_resized() {
     return swapchain_ != VK_NULL_HANDLE;
 }
 
-bool VulkanWindow::draw(const std::function<void(VkCommandBuffer)>& before_pass, const std::function<void(VkCommandBuffer)>& in_pass,
-                        const std::filesystem::path& screenshot) {
+bool VulkanWindow::draw(const std::function<void(VkCommandBuffer)>& before_pass,
+                        const std::function<void(VkCommandBuffer)>& in_pass, const std::filesystem::path& screenshot) {
     VkDevice d = context_.device();
     VkFence fence = frame_done_.get();
     S2D_VK_CHECK(vkWaitForFences(d, 1, &fence, VK_TRUE, UINT64_MAX));
@@ -204,8 +212,10 @@ bool VulkanWindow::draw(const std::function<void(VkCommandBuffer)>& before_pass,
         needs_rebuild_ = true;
         return false;
     }
-    if (r == VK_SUBOPTIMAL_KHR) needs_rebuild_ = true;  // draw this one, rebuild before the next
-    else S2D_VK_CHECK(r);
+    if (r == VK_SUBOPTIMAL_KHR)
+        needs_rebuild_ = true;  // draw this one, rebuild before the next
+    else
+        S2D_VK_CHECK(r);
     S2D_VK_CHECK(vkResetFences(d, 1, &fence));
 
     S2D_VK_CHECK(vkResetCommandBuffer(commands_, 0));
@@ -228,7 +238,8 @@ bool VulkanWindow::draw(const std::function<void(VkCommandBuffer)>& before_pass,
     bool capture = !screenshot.empty() && can_capture_;
     if (capture) {
         VkDeviceSize size = VkDeviceSize(extent_.width) * extent_.height * 4;
-        if (size > readback_.size()) readback_ = gpu::Buffer(context_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryKind::Readback);
+        if (size > readback_.size())
+            readback_ = gpu::Buffer(context_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryKind::Readback);
         VkImageMemoryBarrier to_copy{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
         to_copy.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
         to_copy.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
@@ -237,18 +248,20 @@ bool VulkanWindow::draw(const std::function<void(VkCommandBuffer)>& before_pass,
         to_copy.srcQueueFamilyIndex = to_copy.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         to_copy.image = images_[index];
         to_copy.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vkCmdPipelineBarrier(commands_, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
-                             nullptr, 1, &to_copy);
+        vkCmdPipelineBarrier(commands_, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                             0, 0, nullptr, 0, nullptr, 1, &to_copy);
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {extent_.width, extent_.height, 1};
-        vkCmdCopyImageToBuffer(commands_, images_[index], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
+        vkCmdCopyImageToBuffer(commands_, images_[index], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1,
+                               &region);
         VkImageMemoryBarrier back = to_copy;
         back.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
         back.dstAccessMask = 0;
         back.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
         back.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-        vkCmdPipelineBarrier(commands_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0, nullptr, 0, nullptr, 1, &back);
+        vkCmdPipelineBarrier(commands_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0,
+                             nullptr, 0, nullptr, 1, &back);
     }
     S2D_VK_CHECK(vkEndCommandBuffer(commands_));
 
@@ -263,7 +276,8 @@ bool VulkanWindow::draw(const std::function<void(VkCommandBuffer)>& before_pass,
     submit.signalSemaphoreCount = 1;
     submit.pSignalSemaphores = &rendered;
     // Tests: S2D_INJECT_FAULT=vk-device-lost:N (counted with the engine's submissions).
-    const VkResult submitted = faults::fail_now("vk-device-lost") ? VK_ERROR_DEVICE_LOST : vkQueueSubmit(context_.queue(), 1, &submit, fence);
+    const VkResult submitted =
+        faults::fail_now("vk-device-lost") ? VK_ERROR_DEVICE_LOST : vkQueueSubmit(context_.queue(), 1, &submit, fence);
     if (submitted != VK_SUCCESS) gpu::throw_vulkan_error(submitted, "vkQueueSubmit", __FILE__, __LINE__);
 
     VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
@@ -273,8 +287,10 @@ bool VulkanWindow::draw(const std::function<void(VkCommandBuffer)>& before_pass,
     present.pSwapchains = &swapchain_;
     present.pImageIndices = &index;
     r = vkQueuePresentKHR(context_.queue(), &present);
-    if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) needs_rebuild_ = true;
-    else S2D_VK_CHECK(r);
+    if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR)
+        needs_rebuild_ = true;
+    else
+        S2D_VK_CHECK(r);
     if (capture) save_screenshot(screenshot);
     return true;
 }

@@ -40,8 +40,8 @@ public:
     // Draws one frame: `record` gets a command buffer already inside the render pass.
     // `screenshot`, when not empty, receives the finished frame as a PNG. Returns false when
     // nothing was drawn (minimised).
-    bool draw(const std::function<void(VkCommandBuffer)>& before_pass, const std::function<void(VkCommandBuffer)>& in_pass,
-              const std::filesystem::path& screenshot = {});
+    bool draw(const std::function<void(VkCommandBuffer)>& before_pass,
+              const std::function<void(VkCommandBuffer)>& in_pass, const std::filesystem::path& screenshot = {});
     // Waits for the device to finish every frame.
     void wait_idle();
 

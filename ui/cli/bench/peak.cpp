@@ -12,9 +12,10 @@ namespace {
 // cores; the result is returned so nothing is optimised away.
 __attribute__((target("avx2,fma"))) float fma_chains_avx2(long iterations) {
     // Named registers, not an array: GCC keeps an array of __m256 in memory.
-    __m256 a0 = _mm256_set1_ps(0.0f), a1 = _mm256_set1_ps(0.001f), a2 = _mm256_set1_ps(0.002f), a3 = _mm256_set1_ps(0.003f),
-           a4 = _mm256_set1_ps(0.004f), a5 = _mm256_set1_ps(0.005f), a6 = _mm256_set1_ps(0.006f), a7 = _mm256_set1_ps(0.007f),
-           a8 = _mm256_set1_ps(0.008f), a9 = _mm256_set1_ps(0.009f);
+    __m256 a0 = _mm256_set1_ps(0.0f), a1 = _mm256_set1_ps(0.001f), a2 = _mm256_set1_ps(0.002f),
+           a3 = _mm256_set1_ps(0.003f), a4 = _mm256_set1_ps(0.004f), a5 = _mm256_set1_ps(0.005f),
+           a6 = _mm256_set1_ps(0.006f), a7 = _mm256_set1_ps(0.007f), a8 = _mm256_set1_ps(0.008f),
+           a9 = _mm256_set1_ps(0.009f);
     const __m256 m = _mm256_set1_ps(0.9999f), c = _mm256_set1_ps(0.0001f);
     for (long k = 0; k < iterations; ++k) {
         a0 = _mm256_fmadd_ps(a0, m, c);
@@ -28,8 +29,9 @@ __attribute__((target("avx2,fma"))) float fma_chains_avx2(long iterations) {
         a8 = _mm256_fmadd_ps(a8, m, c);
         a9 = _mm256_fmadd_ps(a9, m, c);
     }
-    __m256 s = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(a0, a1), _mm256_add_ps(a2, a3)),
-                             _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(a4, a5), _mm256_add_ps(a6, a7)), _mm256_add_ps(a8, a9)));
+    __m256 s = _mm256_add_ps(
+        _mm256_add_ps(_mm256_add_ps(a0, a1), _mm256_add_ps(a2, a3)),
+        _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(a4, a5), _mm256_add_ps(a6, a7)), _mm256_add_ps(a8, a9)));
     float out[8];
     _mm256_storeu_ps(out, s);
     return out[0] + out[7];

@@ -23,7 +23,8 @@ void write_ratio_plot(const std::filesystem::path& path, const BenchReport& r) {
     const double lo = -2.0, hi = 1.0;
     const int rows = std::max<int>(1, int(r.stages.size()));
     image::Image8 im(left + plot_w + right, top + rows * row + 44, 3, 255);
-    const uint8_t ink[3] = {40, 40, 40}, grid[3] = {215, 215, 215}, faster[3] = {60, 150, 80}, slower[3] = {200, 80, 60};
+    const uint8_t ink[3] = {40, 40, 40}, grid[3] = {215, 215, 215}, faster[3] = {60, 150, 80},
+                  slower[3] = {200, 80, 60};
     auto x_of = [&](double ratio) {
         double l = std::clamp(std::log10(std::max(ratio, 1e-9)), lo, hi);
         return left + int((l - lo) / (hi - lo) * plot_w);

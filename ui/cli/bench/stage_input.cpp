@@ -23,12 +23,14 @@ StageInput make_stage_input(size_t max_parts, int views) {
     size_t triangles = 0;
     for (const contours::ContourMesh& m : in.meshes) triangles += m.indices.size() / 3;
     const features::NormalizeParams normalize;
-    in.description = std::to_string(pieces) + " parts of a generated chair (" + std::to_string(triangles) + " triangles), " +
-                     std::to_string(in.views.size()) + " views each, " + std::to_string(normalize.size) + " x " + std::to_string(normalize.size);
+    in.description = std::to_string(pieces) + " parts of a generated chair (" + std::to_string(triangles) +
+                     " triangles), " + std::to_string(in.views.size()) + " views each, " +
+                     std::to_string(normalize.size) + " x " + std::to_string(normalize.size);
     for (const contours::ContourMesh& m : in.meshes) {
         const contours::LineImages li = contours::render_contours_cpu(m, in.views, {});
         for (int v = 0; v < li.views; ++v)
-            in.normalized.push_back(features::normalize_image(features::LineImage(li.size, li.size, li.view(v)), normalize));
+            in.normalized.push_back(
+                features::normalize_image(features::LineImage(li.size, li.size, li.view(v)), normalize));
     }
     for (const features::LineImage& im : in.normalized) in.thinned.push_back(features::skeletonize(im));
     const features::GalfExtractor galf(normalize.size);

@@ -20,10 +20,10 @@ struct StageInput {
     std::vector<contours::ViewFrame> views;
     std::vector<features::LineImage> normalized;  // every view of every part
     std::vector<features::LineImage> thinned;
-    std::vector<float> features;          // every drawing's descriptors, in order
-    std::vector<size_t> feature_counts;   // how many each drawing has
+    std::vector<float> features;         // every drawing's descriptors, in order
+    std::vector<size_t> feature_counts;  // how many each drawing has
     int feature_dims = 0;
-    std::string description;              // "N parts of a generated chair (T triangles), V views each, 320 x 320"
+    std::string description;  // "N parts of a generated chair (T triangles), V views each, 320 x 320"
 };
 
 // At most `max_parts` parts (0: all), each from `views` view-sphere directions.

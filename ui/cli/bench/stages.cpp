@@ -103,13 +103,17 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         StageResult s{"contours", "views", in.meshes.size() * in.views.size()};
         s.note = "suggestive contours, silhouettes and borders with hidden lines removed; CPU: views in parallel";
         contours::ContourParams params;
-        s.cpu_per_s = double(s.items) / seconds_per_call([&] {
-            for (const contours::ContourMesh& m : in.meshes) contours::render_contours_cpu(m, in.views, params);
-        }, min_seconds);
+        s.cpu_per_s = double(s.items) / seconds_per_call(
+                                            [&] {
+                                                for (const contours::ContourMesh& m : in.meshes)
+                                                    contours::render_contours_cpu(m, in.views, params);
+                                            },
+                                            min_seconds);
         contours::ContourRenderer renderer(context, params);
         std::vector<const contours::ContourMesh*> meshes;
         for (const contours::ContourMesh& m : in.meshes) meshes.push_back(&m);
-        s.vulkan_per_s = double(s.items) / seconds_per_call([&] { renderer.render_all(meshes, in.views); }, min_seconds);
+        s.vulkan_per_s =
+            double(s.items) / seconds_per_call([&] { renderer.render_all(meshes, in.views); }, min_seconds);
         s.note += "; Vulkan: graphics pipeline, a layer per view";
         report.stages.push_back(s);
         // The same drawings with the depth and the lines rasterised in compute.
@@ -119,28 +123,40 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         contours::ContourParams compute_params = params;
         compute_params.batching = contours::ViewBatching::Compute;
         contours::ContourRenderer compute_renderer(context, compute_params);
-        c.vulkan_per_s = double(c.items) / seconds_per_call([&] { compute_renderer.render_all(meshes, in.views); }, min_seconds);
+        c.vulkan_per_s =
+            double(c.items) / seconds_per_call([&] { compute_renderer.render_all(meshes, in.views); }, min_seconds);
         report.stages.push_back(c);
     }
     {
         say("shaded pictures");
         // The studio's design picture (its design panel, 480 x 480) of the chair from every view.
         std::vector<render::ColoredMesh> coloured;
-        for (size_t p = 0; p < in.parts.size(); ++p) coloured.push_back({&in.parts[p], render::label_color(in.labels[p])});
+        for (size_t p = 0; p < in.parts.size(); ++p)
+            coloured.push_back({&in.parts[p], render::label_color(in.labels[p])});
         StageResult s{"shaded", "pictures", in.views.size()};
-        s.note = "the design panel's picture, 480 x 480, the chair's parts by label, single-sampled; CPU: shaded_cpu, views in parallel; "
-                 "Vulkan: 8 pictures a pass as tiles, one submission and read-back a pass, the meshes kept on the device";
-        s.cpu_per_s = double(s.items) / seconds_per_call([&] {
+        s.note =
+            "the design panel's picture, 480 x 480, the chair's parts by label, single-sampled; CPU: shaded_cpu, views "
+            "in parallel; "
+            "Vulkan: 8 pictures a pass as tiles, one submission and read-back a pass, the meshes kept on the device";
+        s.cpu_per_s = double(s.items) / seconds_per_call(
+                                            [&] {
 #pragma omp parallel for schedule(dynamic)
-            for (long long v = 0; v < (long long)in.views.size(); ++v) render::render_shaded(coloured, in.views[size_t(v)], 480);
-        }, min_seconds);
+                                                for (long long v = 0; v < (long long)in.views.size(); ++v)
+                                                    render::render_shaded(coloured, in.views[size_t(v)], 480);
+                                            },
+                                            min_seconds);
         render::ShadedRendererGpu gpu(context);
         std::vector<render::ShadedPicture> pictures;
         for (const contours::ViewFrame& v : in.views) pictures.push_back(render::shaded_framing(coloured, v));
-        s.vulkan_per_s = double(s.items) / seconds_per_call([&] {
-            for (size_t first = 0; first < pictures.size(); first += 8)
-                gpu.render_many({pictures.begin() + long(first), pictures.begin() + long(std::min(first + 8, pictures.size()))}, 480);
-        }, min_seconds);
+        s.vulkan_per_s = double(s.items) /
+                         seconds_per_call(
+                             [&] {
+                                 for (size_t first = 0; first < pictures.size(); first += 8)
+                                     gpu.render_many({pictures.begin() + long(first),
+                                                      pictures.begin() + long(std::min(first + 8, pictures.size()))},
+                                                     480);
+                             },
+                             min_seconds);
         report.stages.push_back(s);
     }
     {
@@ -150,27 +166,40 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         std::vector<geometry::Mesh> parts;
         for (int i = 0; i < 6; ++i) {
             parts.push_back(geometry::make_icosphere(0.3f, 5));
-            for (glm::vec3& p : parts.back().positions) p += glm::vec3(0.5f * float(i % 3) - 0.5f, 0.6f * float(i / 3) - 0.3f, 0.0f);
+            for (glm::vec3& p : parts.back().positions)
+                p += glm::vec3(0.5f * float(i % 3) - 0.5f, 0.6f * float(i / 3) - 0.3f, 0.0f);
         }
         std::vector<render::ColoredMesh> coloured;
-        for (size_t p = 0; p < parts.size(); ++p) coloured.push_back({&parts[p], render::label_color("part" + std::to_string(p))});
+        for (size_t p = 0; p < parts.size(); ++p)
+            coloured.push_back({&parts[p], render::label_color("part" + std::to_string(p))});
         for (const VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_4_BIT, VK_SAMPLE_COUNT_1_BIT}) {
             const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
             StageResult s{msaa ? "orbit" : "orbit-1x", "frames", in.views.size()};
-            s.note = std::string("the design panel's picture of a 122,880-triangle design, 480 x 480, one at a time as frames come; CPU: shaded_cpu ") +
+            s.note = std::string(
+                         "the design panel's picture of a 122,880-triangle design, 480 x 480, one at a time as frames "
+                         "come; CPU: shaded_cpu ") +
                      "single-sampled; Vulkan: " + (msaa ? "4x multisampled" : "single-sampled") +
                      ", recorded and waited for, sampled where drawn (no read-back), as in the studio";
-            s.cpu_per_s = double(s.items) / seconds_per_call([&] {
-                for (const contours::ViewFrame& v : in.views) render::render_shaded(coloured, v, 480);
-            }, min_seconds);
+            s.cpu_per_s = double(s.items) / seconds_per_call(
+                                                [&] {
+                                                    for (const contours::ViewFrame& v : in.views)
+                                                        render::render_shaded(coloured, v, 480);
+                                                },
+                                                min_seconds);
             render::ShadedRendererGpu gpu(context, samples);
             render::ShadedTarget target(context, 480, 1, 1, samples);
-            s.vulkan_per_s = double(s.items) / seconds_per_call([&] {
-                for (const contours::ViewFrame& v : in.views) {
-                    const std::vector<render::ShadedPicture> frame{render::shaded_framing(coloured, v)};
-                    context.submit_and_wait([&](VkCommandBuffer cmd) { gpu.record(cmd, target, frame, render::ShadedUse::Sampled); });
-                }
-            }, min_seconds);
+            s.vulkan_per_s =
+                double(s.items) /
+                seconds_per_call(
+                    [&] {
+                        for (const contours::ViewFrame& v : in.views) {
+                            const std::vector<render::ShadedPicture> frame{render::shaded_framing(coloured, v)};
+                            context.submit_and_wait([&](VkCommandBuffer cmd) {
+                                gpu.record(cmd, target, frame, render::ShadedUse::Sampled);
+                            });
+                        }
+                    },
+                    min_seconds);
             report.stages.push_back(s);
         }
     }
@@ -178,11 +207,14 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         say("thinning");
         StageResult s{"thinning", "images", images};
         s.note = "Zhang-Suen to convergence; CPU: images in parallel; Vulkan: the batch in one submission";
-        s.cpu_per_s = double(images) / seconds_per_call([&] {
-            std::vector<features::LineImage> out(images);
+        s.cpu_per_s = double(images) / seconds_per_call(
+                                           [&] {
+                                               std::vector<features::LineImage> out(images);
 #pragma omp parallel for schedule(dynamic)
-            for (long long i = 0; i < (long long)images; ++i) out[size_t(i)] = features::skeletonize(in.normalized[size_t(i)]);
-        }, min_seconds);
+                                               for (long long i = 0; i < (long long)images; ++i)
+                                                   out[size_t(i)] = features::skeletonize(in.normalized[size_t(i)]);
+                                           },
+                                           min_seconds);
         features::SkeletonGpu gpu(context);
         s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.skeletonize(in.normalized); }, min_seconds);
         report.stages.push_back(s);
@@ -190,13 +222,18 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
     {
         say("Gabor filtering and descriptors");
         StageResult s{"gabor", "images", images};
-        s.note = "4 orientations and 1024 64-d GALF descriptors an image; CPU: FFTW, images in parallel; Vulkan: VkFFT, 16 images a batch";
+        s.note =
+            "4 orientations and 1024 64-d GALF descriptors an image; CPU: FFTW, images in parallel; Vulkan: VkFFT, 16 "
+            "images a batch";
         features::GalfExtractor galf(320);
-        s.cpu_per_s = double(images) / seconds_per_call([&] {
-            std::vector<features::GalfFeatures> out(images);
+        s.cpu_per_s = double(images) / seconds_per_call(
+                                           [&] {
+                                               std::vector<features::GalfFeatures> out(images);
 #pragma omp parallel for schedule(dynamic)
-            for (long long i = 0; i < (long long)images; ++i) out[size_t(i)] = galf.extract(in.thinned[size_t(i)]);
-        }, min_seconds);
+                                               for (long long i = 0; i < (long long)images; ++i)
+                                                   out[size_t(i)] = galf.extract(in.thinned[size_t(i)]);
+                                           },
+                                           min_seconds);
         features::GalfGpu gpu(context, 320, {}, 16);
         s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.extract(in.thinned); }, min_seconds);
         report.stages.push_back(s);
@@ -213,12 +250,17 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         const index::WordSearch search(in.vocabulary);
         std::vector<uint32_t> words(in.features.size() / size_t(dims));
         s.cpu_per_s = double(images) / seconds_per_call([&] { search.nearest(in.features, words); }, min_seconds);
-        const double exhaustive_per_s = double(images) / seconds_per_call([&] { search.nearest_exhaustive(in.features, words); }, min_seconds);
+        const double exhaustive_per_s =
+            double(images) / seconds_per_call([&] { search.nearest_exhaustive(in.features, words); }, min_seconds);
         char note[200];
-        std::snprintf(note, sizeof note, "%d words, %d features an image; CPU: exact pruned search on every thread (%.0f%% of the words measured; exhaustive %.0f images/s)",
-                      kWords, int(features_per_image + 0.5), 100.0 * search.measured_block_fraction(in.features), exhaustive_per_s);
+        std::snprintf(note, sizeof note,
+                      "%d words, %d features an image; CPU: exact pruned search on every thread (%.0f%% of the words "
+                      "measured; exhaustive %.0f images/s)",
+                      kWords, int(features_per_image + 0.5), 100.0 * search.measured_block_fraction(in.features),
+                      exhaustive_per_s);
         s.note = note;
-        s.cpu_work_share = search.measured_block_fraction(in.features) + double(search.centre_blocks()) / double(search.blocks());
+        s.cpu_work_share =
+            search.measured_block_fraction(in.features) + double(search.centre_blocks()) / double(search.blocks());
         index::WordAssignerGpu gpu(context, in.vocabulary);
         s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.assign(in.features); }, min_seconds);
         report.stages.push_back(s);
@@ -253,33 +295,47 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         const size_t queries = 8;
         StageResult s{"score", "images", histograms.size() * queries};
         s.note = "TF-IDF cosine of a sketch against " + std::to_string(histograms.size()) +
-                 " drawings, top 10, 8 queries; CPU: the inverted index, one thread; Vulkan: every drawing's dot product, identical ranking";
-        s.cpu_per_s = double(s.items) / seconds_per_call([&] {
-            for (size_t k = 0; k < queries; ++k) inverted.query(histograms[k * 13], 10);
-        }, min_seconds);
+                 " drawings, top 10, 8 queries; CPU: the inverted index, one thread; Vulkan: every drawing's dot "
+                 "product, identical ranking";
+        s.cpu_per_s = double(s.items) / seconds_per_call(
+                                            [&] {
+                                                for (size_t k = 0; k < queries; ++k)
+                                                    inverted.query(histograms[k * 13], 10);
+                                            },
+                                            min_seconds);
         index::HistogramScorerGpu gpu(context, histograms);
-        s.vulkan_per_s = double(s.items) / seconds_per_call([&] {
-            for (size_t k = 0; k < queries; ++k) gpu.query(histograms[k * 13], 10);
-        }, min_seconds);
+        s.vulkan_per_s = double(s.items) / seconds_per_call(
+                                               [&] {
+                                                   for (size_t k = 0; k < queries; ++k)
+                                                       gpu.query(histograms[k * 13], 10);
+                                               },
+                                               min_seconds);
         report.stages.push_back(s);
     }
     {
         say("thinning, Gabor and assignment together");
         StageResult s{"describe", "images", images};
-        s.note = "a drawing to its words (thin, GALF, assign); CPU: images in parallel; Vulkan: the fused pass, one submission "
-                 "from the thinned images to the words (the host reads only thinning's convergence flags and the words)";
+        s.note =
+            "a drawing to its words (thin, GALF, assign); CPU: images in parallel; Vulkan: the fused pass, one "
+            "submission "
+            "from the thinned images to the words (the host reads only thinning's convergence flags and the words)";
         features::Vocabularies vocabularies;
         vocabularies.fill(in.vocabulary);
         features::Describer cpu({}, &vocabularies);
-        s.cpu_per_s = double(images) / seconds_per_call([&] {
-            std::vector<features::Words> out(images);
+        s.cpu_per_s = double(images) / seconds_per_call(
+                                           [&] {
+                                               std::vector<features::Words> out(images);
 #pragma omp parallel for schedule(dynamic)
-            for (long long i = 0; i < (long long)images; ++i) out[size_t(i)] = cpu.words(index::Term::Sketch, in.normalized[size_t(i)]);
-        }, min_seconds);
+                                               for (long long i = 0; i < (long long)images; ++i)
+                                                   out[size_t(i)] =
+                                                       cpu.words(index::Term::Sketch, in.normalized[size_t(i)]);
+                                           },
+                                           min_seconds);
         features::FeatureBackendChoice all_vulkan;
         all_vulkan.thin.on_gpu = all_vulkan.gabor.on_gpu = all_vulkan.assign.on_gpu = true;
         features::Describer gpu({}, &vocabularies, {&context, all_vulkan});
-        s.vulkan_per_s = double(images) / seconds_per_call([&] { gpu.words(index::Term::Sketch, in.normalized); }, min_seconds);
+        s.vulkan_per_s =
+            double(images) / seconds_per_call([&] { gpu.words(index::Term::Sketch, in.normalized); }, min_seconds);
         // Where the fused pass's time goes, from one more run with its timestamps.
         if (!context.has_float64()) {
             s.note += "; this device lacks shaderFloat64, so its Vulkan stages ran one by one, not fused";
@@ -297,10 +353,14 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         // The same stages on Vulkan one after another, each reading its input from the host and
         // writing its output back: what the fused pass saves.
         StageResult staged{"describe-staged", "images", images};
-        staged.note = "as describe, the Vulkan stages run separately, every intermediate back on the host (descriptors assembled there)";
+        staged.note =
+            "as describe, the Vulkan stages run separately, every intermediate back on the host (descriptors assembled "
+            "there)";
         staged.cpu_per_s = s.cpu_per_s;
         features::Describer staged_gpu({}, &vocabularies, {&context, all_vulkan, /*fuse=*/false});
-        staged.vulkan_per_s = double(images) / seconds_per_call([&] { staged_gpu.words(index::Term::Sketch, in.normalized); }, min_seconds);
+        staged.vulkan_per_s =
+            double(images) /
+            seconds_per_call([&] { staged_gpu.words(index::Term::Sketch, in.normalized); }, min_seconds);
         report.stages.push_back(staged);
     }
     {

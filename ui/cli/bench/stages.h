@@ -17,14 +17,14 @@ struct BenchOptions {
 };
 
 struct StageResult {
-    std::string name;           // e.g. "thinning"
-    std::string unit;           // what an item is: "views", "images"
-    size_t items = 0;           // items per run
-    double cpu_per_s = 0.0;     // items per second; 0 when the path was not run
+    std::string name;        // e.g. "thinning"
+    std::string unit;        // what an item is: "views", "images"
+    size_t items = 0;        // items per run
+    double cpu_per_s = 0.0;  // items per second; 0 when the path was not run
     double vulkan_per_s = 0.0;
     double flops_per_item = 0.0;  // floating-point operations an item costs, where counted
     double cpu_work_share = 1.0;  // the share of them the CPU path performs (a pruned search: less)
-    std::string note;           // how the two paths were run
+    std::string note;             // how the two paths were run
 
     double ratio() const { return cpu_per_s > 0.0 ? vulkan_per_s / cpu_per_s : 0.0; }
 };
@@ -34,7 +34,7 @@ struct BenchReport {
     std::string device_type;  // "cpu", "discrete", ...
     CpuPeak cpu_peak;
     bool quick = false;
-    std::string input;        // what was drawn
+    std::string input;  // what was drawn
     std::vector<StageResult> stages;
 };
 
