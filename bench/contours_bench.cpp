@@ -53,9 +53,7 @@ const std::vector<contours::ViewFrame>& views() {
 
 void gpu_views(benchmark::State& state, size_t mesh_index, contours::ViewBatching batching) {
     const NamedMesh& m = meshes()[mesh_index];
-    contours::ContourParams params;
-    params.batching = batching;
-    contours::ContourRenderer renderer(context(), params);
+    contours::ContourRenderer renderer(context(), contours::ContourParams{}, batching);
     renderer.render(m.mesh, views());  // warm-up: the JIT compiles each pipeline on first use
     double gpu_ms = 0.0;
     for (auto _ : state) {

@@ -138,9 +138,8 @@ TEST_F(ContourGpu, SphereImageIsACircle) {
 void expect_gpu_matches_cpu(gpu::Context& context, const geometry::Mesh& mesh, const std::vector<ViewFrame>& views,
                             const char* name, contours::ViewBatching batching = contours::ViewBatching::Layers) {
     ContourParams params;
-    params.batching = batching;
     ContourMesh prepared = contours::prepare_contour_mesh(mesh);
-    contours::ContourRenderer renderer(context, params);
+    contours::ContourRenderer renderer(context, params, batching);
     contours::LineImages gpu_images = renderer.render(prepared, views);
     contours::LineImages cpu_images = contours::render_contours_cpu(prepared, views, params);
     ASSERT_EQ(gpu_images.pixels.size(), cpu_images.pixels.size());

@@ -15,6 +15,11 @@ enum class CullMode {
     None,
 };
 
+// How the Vulkan renderer lays out the views of one submission: a scheduling choice, not a
+// drawing parameter (every mode draws the same lines), so it is the renderer's, not ContourParams'.
+// On lavapipe the two graphics modes run at the same speed (its single-threaded vertex stage is
+// the bottleneck, bench/contours_bench) and the compute rasteriser uses every core; layers have
+// no image-size limit and suit GPUs.
 enum class ViewBatching {
     Atlas,    // views tiled in a grid in one 2D image
     Layers,   // one layer of a 2D array image per view (gl_Layer)
@@ -45,10 +50,6 @@ struct ContourParams {
     bool suggestive = true;
     bool boundaries = true;  // open borders of meshes (parts cut out of a model)
     CullMode cull = CullMode::Automatic;
-    // How the views share one submission. On lavapipe the two graphics modes run at the same
-    // speed (its single-threaded vertex stage is the bottleneck, bench/contours_bench) and the
-    // compute rasteriser uses every core; layers have no image-size limit and suit GPUs.
-    ViewBatching batching = ViewBatching::Layers;
 
     bool operator==(const ContourParams&) const = default;
 };

@@ -30,8 +30,8 @@ void dispatch(VkCommandBuffer cmd, const gpu::Pipeline& p, const Push& push, uin
 
 }  // namespace
 
-ContourRenderer::ContourRenderer(gpu::Context& context, const ContourParams& params)
-    : context_(context), params_(params), timer_(context, 8) {
+ContourRenderer::ContourRenderer(gpu::Context& context, const ContourParams& params, ViewBatching batching)
+    : context_(context), params_(params), batching_(batching), timer_(context, 8) {
     if (params.image_size < 8 || params.image_size > 4096)
         throw std::invalid_argument("contour image size must be within 8..4096, is " +
                                     std::to_string(params.image_size));
@@ -67,7 +67,7 @@ ContourRenderer::ContourRenderer(gpu::Context& context, const ContourParams& par
     lines.push_size = kPushSize;
     lines_ = gpu::create_graphics_pipeline(context, lines);
 
-    if (params.batching == ViewBatching::Compute) {
+    if (batching == ViewBatching::Compute) {
         raster_depth_ = gpu::create_compute_pipeline(context, "contour_raster_depth.comp",
                                                      sizeof(gpu_layout::ContourRasterPush), texel_options);
         raster_lines_ =
@@ -79,7 +79,7 @@ ContourRenderer::ContourRenderer(gpu::Context& context, const ContourParams& par
 }
 
 uint32_t ContourRenderer::atlas_columns(int views) const {
-    if (params_.batching != ViewBatching::Atlas) return 0;
+    if (batching_ != ViewBatching::Atlas) return 0;
     return uint32_t(std::ceil(std::sqrt(double(views))));
 }
 
@@ -96,7 +96,7 @@ void ContourRenderer::ensure_targets(int views) {
     target_width_ = width;
     target_height_ = height;
     target_layers_ = layers;
-    if (params_.batching == ViewBatching::Compute) {  // buffers instead of attachments
+    if (batching_ == ViewBatching::Compute) {  // buffers instead of attachments
         raster_depth_buffer_ =
             gpu::Buffer(context_, VkDeviceSize(width) * height * layers * 4, 0, gpu::MemoryKind::DeviceLocal);
         raster_pixels_ = gpu::Buffer(context_, VkDeviceSize(width) * height * layers, 0, gpu::MemoryKind::DeviceLocal);
@@ -233,7 +233,7 @@ bool ContourRenderer::try_render(const ContourMesh& mesh, int n_views, uint32_t 
                                 VK_ACCESS_2_TRANSFER_READ_BIT);
         timer_.stamp(cmd, 1, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
 
-        if (params_.batching == ViewBatching::Compute) {
+        if (batching_ == ViewBatching::Compute) {
             raster_in_compute(cmd, mesh, setup, views, capacity);
         } else {
             gpu::begin_offscreen_rendering(cmd, {&color_, &depth_image_, nullptr, {}, width, height, layers});

@@ -35,7 +35,7 @@ struct ContourTimings {
 
 class ContourRenderer {
 public:
-    ContourRenderer(gpu::Context& context, const ContourParams& params);
+    ContourRenderer(gpu::Context& context, const ContourParams& params, ViewBatching batching = ViewBatching::Layers);
 
     // Draws `views` of `mesh`; the result has one layer per view.
     LineImages render(const ContourMesh& mesh, const std::vector<ViewFrame>& views);
@@ -56,6 +56,7 @@ private:
 
     gpu::Context& context_;
     ContourParams params_;
+    ViewBatching batching_;
     gpu::Pipeline perview_;
     gpu::Pipeline segments_;
     gpu::Pipeline finish_;

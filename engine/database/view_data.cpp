@@ -21,7 +21,9 @@ void write_view_params(io::ByteWriter& w, const ViewBuildParams& p) {
     w.f32(c.margin);
     w.u32(uint32_t(c.silhouettes) | uint32_t(c.suggestive) << 1 | uint32_t(c.boundaries) << 2);
     w.u32(uint32_t(c.cull));
-    w.u32(uint32_t(c.batching));
+    // A retired field: the renderer's view batching, once stored as if it were a drawing
+    // parameter. Written as every file has it (1), so earlier files' bytes and fingerprints stay.
+    w.u32(1);
     const features::NormalizeParams& n = d.normalize;
     w.u32(uint32_t(n.size));
     w.f32(n.margin);
@@ -65,10 +67,7 @@ ViewBuildParams read_view_params(io::ByteReader& r) {
     uint32_t cull = r.u32("contour culling");
     if (cull > uint32_t(contours::CullMode::None)) r.fail("contour culling", "unknown mode " + std::to_string(cull));
     c.cull = contours::CullMode(cull);
-    uint32_t batching = r.u32("contour view batching");
-    if (batching > uint32_t(contours::ViewBatching::Compute))
-        r.fail("contour view batching", "unknown mode " + std::to_string(batching));
-    c.batching = contours::ViewBatching(batching);
+    r.u32("retired field (contour view batching)");  // read past: it never changed a drawing
     features::NormalizeParams& n = d.normalize;
     n.size = positive(r.u32("image size"), "image size");
     n.margin = r.f32("normalisation margin");

@@ -120,9 +120,7 @@ BenchReport run_bench(gpu::Context& context, const BenchOptions& options, const 
         StageResult c = s;
         c.name = "contours-compute";
         c.note = "the same drawings; Vulkan: depth and lines rasterised by compute shaders (no graphics pipeline)";
-        contours::ContourParams compute_params = params;
-        compute_params.batching = contours::ViewBatching::Compute;
-        contours::ContourRenderer compute_renderer(context, compute_params);
+        contours::ContourRenderer compute_renderer(context, params, contours::ViewBatching::Compute);
         c.vulkan_per_s =
             double(c.items) / seconds_per_call([&] { compute_renderer.render_all(meshes, in.views); }, min_seconds);
         report.stages.push_back(c);
