@@ -47,7 +47,7 @@ Database build_database(const BuildRequest& request, const std::filesystem::path
     const bool sharded = request.selection.shards > 1;
     if (sharded && !request.vocabularies)
         throw std::invalid_argument(
-            "a shard needs the vocabularies every shard describes with (--vocabularies V.s2dv, made by s2d "
+            "a shard needs the vocabularies every shard describes with (--vocabularies V.s2dvs, made by s2d "
             "vocabularies)");
     if (request.vocabularies && request.views.views == 0)
         throw std::invalid_argument("vocabularies given for a build without views (--views 0)");

@@ -1,12 +1,12 @@
 #pragma once
-// The vocabulary set of a sharded build (`s2d vocabularies ... --out V.s2dv`): the drawing
+// The vocabulary set of a sharded build (`s2d vocabularies ... --out V.s2dvs`): the drawing
 // parameters, every label's common view and the three vocabularies, trained on a seeded sample
 // of a collection, and which collection that was. Every shard describes its parts with it, so
 // their words are the words one machine would give with the same set.
 //
-// A sectioned file (engine/io/section_file.h, magic "S2VS", written atomically, a checksum per
-// section): "meta" (JSON: what made it, the collection's sources, the sample) and "views" (a
-// database's views section without words).
+// A sectioned file, `.s2dvs` (engine/io/section_file.h, magic "S2VS", written atomically, a
+// checksum per section; a single vocabulary is the other format, `.s2dv`, engine/index/vocabulary_file): "meta" (JSON:
+// what made it, the collection's sources, the sample) and "views" (a database's views section without words).
 #include <filesystem>
 #include <string>
 

@@ -46,7 +46,7 @@ Sharded build_shards(const std::string& name, int count, uint32_t n, size_t samp
     s.dir = testing::fresh_scratch_dir(name);
     database::BuildRequest request = request_for(count);
     s.set = database::build_vocabulary_set(request, sample);
-    database::write_vocabulary_set(s.dir / "V.s2dv", s.set);
+    database::write_vocabulary_set(s.dir / "V.s2dvs", s.set);
     for (uint32_t k = 0; k < n; ++k) {
         database::BuildRequest shard = request;
         shard.selection = {.shard = k, .shards = n};
@@ -73,7 +73,7 @@ TEST(Shards, TheMergeEqualsTheOneMachineBuildWithTheSameVocabularies) {
     merged = database::read_database(s.dir / "merged.s2db");
 
     database::BuildRequest one = request_for(14);
-    const database::VocabularySet set = database::read_vocabulary_set(s.dir / "V.s2dv");
+    const database::VocabularySet set = database::read_vocabulary_set(s.dir / "V.s2dvs");
     one.vocabularies = &set;
     const database::Database whole = database::build_database(one);
 
@@ -194,23 +194,23 @@ TEST(Shards, AShardNeedsItsVocabulariesAndASampleMustCoverEveryLabel) {
 
 TEST(Shards, AVocabularySetFileIsCheckedAndASingleVocabularyToldApart) {
     const Sharded& s = three_shards();
-    const database::VocabularySet back = database::read_vocabulary_set(s.dir / "V.s2dv");
+    const database::VocabularySet back = database::read_vocabulary_set(s.dir / "V.s2dvs");
     EXPECT_EQ(database::vocabulary_set_id(back), database::vocabulary_set_id(s.set));
     EXPECT_EQ(back.collection, s.set.collection);
-    std::string bytes = io::read_file(s.dir / "V.s2dv");
+    std::string bytes = io::read_file(s.dir / "V.s2dvs");
     bytes[bytes.size() - 5] ^= 0x20;
-    io::write_file_atomically(s.dir / "damaged.s2dv", bytes);
-    std::string e = error_of([&] { database::read_vocabulary_set(s.dir / "damaged.s2dv"); });
-    EXPECT_NE(e.find("damaged.s2dv"), std::string::npos) << e;
+    io::write_file_atomically(s.dir / "damaged.s2dvs", bytes);
+    std::string e = error_of([&] { database::read_vocabulary_set(s.dir / "damaged.s2dvs"); });
+    EXPECT_NE(e.find("damaged.s2dvs"), std::string::npos) << e;
     // The reason, not the file's name again: a section's checksum (the flipped byte is near the end).
     EXPECT_NE(e.find("is damaged (checksum mismatch)"), std::string::npos) << e;
     // A meta section whose "format" is a number: refused naming the file, not nlohmann's error.
-    io::SectionFile odd = io::SectionFile::read(s.dir / "V.s2dv", "S2VS", database::kVocabularySetFormatVersion);
+    io::SectionFile odd = io::SectionFile::read(s.dir / "V.s2dvs", "S2VS", database::kVocabularySetFormatVersion);
     const std::string meta = R"({"format": 3})";
     odd.set("meta", std::vector<uint8_t>(meta.begin(), meta.end()));
-    odd.write(s.dir / "odd-meta.s2dv", "S2VS", database::kVocabularySetFormatVersion);
-    e = error_of([&] { database::read_vocabulary_set(s.dir / "odd-meta.s2dv"); });
-    EXPECT_NE(e.find("odd-meta.s2dv: section meta is not a vocabulary set's"), std::string::npos) << e;
+    odd.write(s.dir / "odd-meta.s2dvs", "S2VS", database::kVocabularySetFormatVersion);
+    e = error_of([&] { database::read_vocabulary_set(s.dir / "odd-meta.s2dvs"); });
+    EXPECT_NE(e.find("odd-meta.s2dvs: section meta is not a vocabulary set's"), std::string::npos) << e;
     index::write_vocabulary(s.dir / "single.s2dv", s.set.trained.vocabularies[0]);
     e = error_of([&] { database::read_vocabulary_set(s.dir / "single.s2dv"); });
     EXPECT_NE(e.find("single.s2dv: a single vocabulary"), std::string::npos) << e;

@@ -25,9 +25,9 @@ if [[ "$what" == build || "$what" == all ]]; then
     mkdir -p "$work"
     "$s2d" generate --count "$n" --out "$work/collection" > /dev/null
     start=$(date +%s.%N)
-    "$s2d" vocabularies "$work/collection" $views --sample 300 --backend cpu --out "$work/V.s2dv" 2>/dev/null | tail -n 1
+    "$s2d" vocabularies "$work/collection" $views --sample 300 --backend cpu --out "$work/V.s2dvs" 2>/dev/null | tail -n 1
     for k in 0 1; do
-      "$s2d" build "$work/collection" --vocabularies "$work/V.s2dv" --shard "$k/2" --backend cpu --out "$work/shard-$k.s2db" 2>/dev/null | tail -n 2
+      "$s2d" build "$work/collection" --vocabularies "$work/V.s2dvs" --shard "$k/2" --backend cpu --out "$work/shard-$k.s2db" 2>/dev/null | tail -n 2
     done
     "$s2d" merge "$work/shard-0.s2db" "$work/shard-1.s2db" --out "$db" | tee "$work/merge.txt"
     end=$(date +%s.%N)

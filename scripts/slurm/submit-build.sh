@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Submits a sharded s2d build to Slurm as three dependent jobs (database/shards.h):
-#   1. s2d vocabularies SOURCES... --out WORK/V.s2dv                 one job
-#   2. s2d build SOURCES... --vocabularies WORK/V.s2dv --shard K/N   a job array, K = 0..N-1
+#   1. s2d vocabularies SOURCES... --out WORK/V.s2dvs                 one job
+#   2. s2d build SOURCES... --vocabularies WORK/V.s2dvs --shard K/N   a job array, K = 0..N-1
 #      --out WORK/shard-K.s2db                                       (after 1 succeeded)
 #   3. s2d merge WORK/shard-0.s2db ... --out OUT                     (after every shard succeeded)
 # A job that fails cancels the jobs waiting on it. A shard job run again (scontrol requeue, or a
@@ -49,9 +49,9 @@ quoted() {
   printf '%s' "${line% }"
 }
 vocabularies=$(sbatch --parsable "${sbatch_args[@]}" --job-name=s2d-vocabularies --output="$work/vocabularies.log" \
-  --wrap="$(quoted "$s2d" vocabularies "${sources[@]}" "${vocab_args[@]}" --sample "$sample" --out "$work/V.s2dv")")
+  --wrap="$(quoted "$s2d" vocabularies "${sources[@]}" "${vocab_args[@]}" --sample "$sample" --out "$work/V.s2dvs")")
 # The array's command reads its task id when it runs: escaped here, expanded there.
-shard_command="$(quoted "$s2d" build "${sources[@]}" --vocabularies "$work/V.s2dv") --shard \${SLURM_ARRAY_TASK_ID}/$shards --out $(quoted "$work")/shard-\${SLURM_ARRAY_TASK_ID}.s2db"
+shard_command="$(quoted "$s2d" build "${sources[@]}" --vocabularies "$work/V.s2dvs") --shard \${SLURM_ARRAY_TASK_ID}/$shards --out $(quoted "$work")/shard-\${SLURM_ARRAY_TASK_ID}.s2db"
 array=$(sbatch --parsable "${sbatch_args[@]}" --job-name=s2d-shard --array="0-$((shards - 1))" --dependency="afterok:$vocabularies" \
   --kill-on-invalid-dep=yes --output="$work/shard-%a.log" --wrap="$shard_command")
 shard_files=()

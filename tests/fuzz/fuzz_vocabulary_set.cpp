@@ -4,7 +4,7 @@
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    const auto file = s2d::fuzz::write_input(data, size, ".s2dv");
+    const auto file = s2d::fuzz::write_input(data, size, ".s2dvs");
     s2d::fuzz::expect_read_or_refusal(file, [&] { s2d::database::read_vocabulary_set(file); });
     return 0;
 }

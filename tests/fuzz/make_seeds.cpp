@@ -233,7 +233,7 @@ int main(int argc, char** argv) {
     set.created_by = "make_seeds";
     set.collection = {{"id", "0"}, {"sample", 2}};
     fs::create_directories(out / "fuzz_vocabulary_set");
-    database::write_vocabulary_set(out / "fuzz_vocabulary_set/small.s2dv", set);
+    database::write_vocabulary_set(out / "fuzz_vocabulary_set/small.s2dvs", set);
 
     // A line picture: a square and its diagonal, dark on white, as the PNG a scanner gives.
     const int size = 64;

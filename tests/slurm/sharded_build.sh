@@ -42,7 +42,7 @@ for k in 0 1 2; do
 done
 grep -q "merged 3 shards: 12 models" "$out/work/merge.log" || { echo "slurm test: the merge's log:"; cat "$out/work/merge.log"; exit 1; }
 
-"$s2d" build "$out/collection" --vocabularies "$out/work/V.s2dv" --backend cpu --out "$out/one-machine.s2db" > /dev/null
+"$s2d" build "$out/collection" --vocabularies "$out/work/V.s2dvs" --backend cpu --out "$out/one-machine.s2db" > /dev/null
 summary() { "$s2d" info "$1" | grep -E '^  (models: XXH3|matching data: XXH3|representatives)'; }
 merged=$(summary "$out/merged.s2db")
 one=$(summary "$out/one-machine.s2db")

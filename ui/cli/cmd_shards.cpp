@@ -1,7 +1,7 @@
 // The stages of a sharded build that are not `s2d build` itself (database/shards.h):
-//   s2d vocabularies SOURCES... --out V.s2dv   the vocabulary set, trained on a seeded sample
+//   s2d vocabularies SOURCES... --out V.s2dvs   the vocabulary set, trained on a seeded sample
 //   s2d merge SHARD.s2db... --out X.s2db       the shards as one database
-// Between them, `s2d build SOURCES... --vocabularies V.s2dv --shard K/N --out shard-K.s2db`.
+// Between them, `s2d build SOURCES... --vocabularies V.s2dvs --shard K/N --out shard-K.s2db`.
 #include <cstdio>
 #include <memory>
 
@@ -51,7 +51,7 @@ void add_shard_commands(CLI::App& app, const GlobalOptions& global, Action& acti
     CLI::App* vocab = app.add_subcommand(
         "vocabularies", "Train the vocabulary set of a sharded build on a seeded sample of the collection");
     add_source_options(vocab, v->sources);
-    vocab->add_option("--out", v->out, "vocabulary set to write (atomically), e.g. V.s2dv")->required();
+    vocab->add_option("--out", v->out, "vocabulary set to write (atomically), e.g. V.s2dvs")->required();
     add_view_options(vocab, v->views);
     vocab->add_option("--sample", v->sample, "models of each source to train on, picked at random")
         ->capture_default_str();
