@@ -1,4 +1,5 @@
 // Visual vocabularies, TF-IDF and the inverted index, on features of real contour images.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -392,6 +393,49 @@ TEST(TermIndex, HistogramUsesTheTermsOwnVocabularyAndStatistics) {
     index::SparseHistogram h = term.histogram(f.values);
     EXPECT_NEAR(index::cosine_similarity(h, t.histograms[123]), 1.0, 1e-9);
     EXPECT_TRUE(term.histogram({}).empty());
+}
+
+// A query that is not an indexed image: three quarters of an image's features (a drawing with
+// lines missing). The inverted index ranks exactly as a scan of every image's cosine does
+// (scores within 1e-12, ties by id), and the image the features came from is in the top 5 for
+// most queries.
+TEST(InvertedIndex, APartialDrawingRanksAsAScanAndFindsItsImage) {
+    const Trained& t = trained();
+    index::TermIndex term;
+    term.vocabulary = t.vocabulary;
+    term.statistics = t.stats;
+    index::InvertedIndex ix;
+    for (size_t i = 0; i < t.histograms.size(); ++i) ix.add(uint32_t(i), t.histograms[i]);
+    const int dims = int(t.vocabulary.dims);
+    int found = 0, checked = 0;
+    for (size_t i = 0; i < corpus().features.size(); i += 23) {
+        const std::vector<float>& all = corpus().features[i].values;
+        std::vector<float> partial;
+        for (size_t k = 0; k * size_t(dims) < all.size(); ++k)
+            if (k % 4 != 3)
+                partial.insert(partial.end(), all.begin() + long(k * dims), all.begin() + long((k + 1) * dims));
+        const index::SparseHistogram h = term.histogram(partial);
+        if (h.empty() || (h.words == t.histograms[i].words && h.weights == t.histograms[i].weights))
+            continue;  // too few features to leave any out
+        ++checked;
+        std::vector<std::pair<double, uint32_t>> scan;
+        for (size_t j = 0; j < t.histograms.size(); ++j)
+            scan.push_back({-index::cosine_similarity(h, t.histograms[j]), uint32_t(j)});
+        std::sort(scan.begin(), scan.end());
+        const std::vector<index::Match> m = ix.query(h, 5);
+        ASSERT_EQ(m.size(), 5u);
+        for (size_t r = 0; r < m.size(); ++r) {
+            EXPECT_NEAR(m[r].score, -scan[r].first, 1e-12) << "query " << i << ", rank " << r;
+            // Where no tie with the next one leaves the order to the ids, the same image.
+            if (r + 1 < m.size() && std::abs(scan[r].first - scan[r + 1].first) > 1e-12) {
+                EXPECT_EQ(m[r].image, scan[r].second) << "query " << i << ", rank " << r;
+            }
+        }
+        found += std::any_of(m.begin(), m.end(), [&](const index::Match& x) { return x.image == i; });
+    }
+    EXPECT_GT(checked, 60);
+    EXPECT_GT(found, checked * 7 / 10) << found << " of " << checked
+                                       << " partial drawings found their image in the top 5";
 }
 
 }  // namespace

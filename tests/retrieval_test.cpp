@@ -490,6 +490,43 @@ TEST(WholeObject, AModelsOwnDrawingFindsItFirstWithinItsGroup) {
     EXPECT_THROW(whole.rank(database::ObjectClass::Chair, whole.view_histograms(0)[0], 99, 5), std::invalid_argument);
 }
 
+// A query that is not a stored drawing: a model drawn from the view next to the ranked one (in
+// this small database's few views, tens of degrees away). The ranking is a scan's: the five
+// scores are the plain cosines with each model's drawing, best first, and nothing of the class
+// group left out scores above the fifth. (How often the model itself comes first from there is
+// part recall's question, on a full database: docs/evaluation-results.md.)
+TEST(WholeObject, ADrawingFromANeighbouringViewIsRankedAsAScanRanksIt) {
+    retrieval::WholeObjectIndex whole(ix());
+    whole.hub_weight = 0.0;
+    const int view = 2, next = ix().nearby_views(view)[1];  // the view nearest view 2
+    ASSERT_NE(next, view);
+    int checked = 0;
+    for (uint32_t m = 0; m < db().models.size(); ++m) {
+        const index::SparseHistogram& h = whole.view_histograms(next)[m];
+        if (h.empty() || h.words == whole.view_histograms(view)[m].words) continue;
+        ++checked;
+        const database::ObjectClass c = db().models[m].object_class;
+        const std::vector<retrieval::ModelMatch> r = whole.rank(c, h, view, 5);
+        ASSERT_FALSE(r.empty());
+        std::set<uint32_t> ranked;
+        for (size_t k = 0; k < r.size(); ++k) {
+            EXPECT_NEAR(r[k].score, index::cosine_similarity(h, whole.view_histograms(view)[r[k].model]), 1e-9);
+            if (k) {
+                EXPECT_LE(r[k].score, r[k - 1].score);
+            }
+            ranked.insert(r[k].model);
+        }
+        for (uint32_t other = 0; other < db().models.size(); ++other) {
+            if (ranked.count(other) ||
+                database::class_group(db().models[other].object_class) != database::class_group(c))
+                continue;
+            EXPECT_LE(index::cosine_similarity(h, whole.view_histograms(view)[other]), r.back().score + 1e-9)
+                << db().models[other].name << " was left out above the last ranked";
+        }
+    }
+    EXPECT_GT(checked, int(db().models.size()) / 2);
+}
+
 // Hubness: a model's mean of its kHubNeighbours best cosines with its group's other models,
 // taken off its score by hub_weight; the scores are ranked as before.
 TEST(WholeObject, HubnessIsTheMeanOfTheBestCosinesAndComesOffTheScore) {
