@@ -11,6 +11,7 @@
 #include "engine/features/skeleton.h"
 #include "engine/geometry/primitives.h"
 #include "engine/geometry/mesh_io.h"
+#include "tests/support/test_meshes.h"
 #include "engine/index/assign_gpu.h"
 #include "engine/index/score_gpu.h"
 #include "tests/support/gpu_test.h"
@@ -112,13 +113,13 @@ TEST_F(IndexGpu, AssignmentRefusesFeatureSizesItCannotHold) {
 }
 
 // Histogram scoring on the GPU ranks as the CPU inverted index does, scores bit for bit, on
-// the words of real contour drawings (Labeled PSB chair 101 when the data sets are present)
+// the words of a real chair's contour drawings (testing::real_chair)
 // and many random subsets of them (as a view of a large database has).
 TEST_F(IndexGpu, HistogramScoringRanksAsTheInvertedIndex) {
     if (!context().has_float64()) GTEST_SKIP() << "the device has no 64-bit floats in shaders";
-    std::filesystem::path chair = std::filesystem::path(S2D_DATASETS_DIR) / "labeled-psb" / "Chair" / "101.off";
-    geometry::Mesh mesh =
-        std::filesystem::exists(chair) ? geometry::read_off(chair) : geometry::make_torus(1.0f, 0.35f, 64, 32);
+    const testing::NamedTestMesh chair = testing::real_chair();
+    std::printf("drawn: %s\n", chair.name.c_str());
+    const geometry::Mesh& mesh = chair.mesh;
     contours::ViewSphere sphere(42);
     contours::LineImages li =
         contours::render_contours_cpu(contours::prepare_contour_mesh(mesh), sphere.frames(), contours::ContourParams{});
