@@ -50,7 +50,7 @@ struct UiState {
 
 // What the panels show this frame besides the session.
 struct PanelFrame {
-    const database::BuildStatus& building;
+    database::BuildStatus building;  // a copy: the source gives its status by value
     bool retrieving = false;
     bool drawing = false;  // a stroke under way (no hover preview then, nor during an orbit)
     std::string status;    // the last message, or empty

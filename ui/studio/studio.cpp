@@ -264,7 +264,8 @@ private:
     }
 
     PanelFrame panel_frame() {
-        PanelFrame f{host_->source().status()};
+        PanelFrame f;
+        f.building = host_->source().status();
         f.retrieving = host_->retrieving();
         f.drawing = stroke_input_.drawing();
         f.status = host_->status();
