@@ -133,10 +133,10 @@ json read_script(const std::filesystem::path& path) try {
         throw SessionError(e.what());
     }
     const std::string format = j.is_object() ? j.value("format", "") : "";
-    // A session file is checked as Session::load checks it; the steps it left undone behind
+    // A session file is checked as Session::load checks it (the file is read once); the steps it left undone behind
     // its cursor are replayed, then stepped back.
     if (format == "s2d-session") {
-        const SessionFile file = read_session_file(path);
+        const SessionFile file = session_file_from_json(j, path);
         json steps = file.steps;
         for (size_t i = file.cursor; i < file.steps.size(); ++i) steps.push_back({{"op", "undo"}});
         return steps;

@@ -58,16 +58,20 @@ SessionError session_file_refused(const std::filesystem::path& path, const std::
     return SessionError(msg);
 }
 
-SessionFile read_session_file(const std::filesystem::path& path) try {
-    auto refuse = [&](const std::string& why) { return session_file_refused(path, why); };
+SessionFile read_session_file(const std::filesystem::path& path) {
     json file;
     try {
         file = io::parse_json(io::read_text_file(path), path.string());
     } catch (const io::FileError& e) {
         // Unreadable or too large: said as it is; not JSON: damaged, and the autosave is offered.
         if (std::string(e.what()).find("not valid JSON") == std::string::npos) throw SessionError(e.what());
-        throw refuse("damaged or truncated (not complete JSON)");
+        throw session_file_refused(path, "damaged or truncated (not complete JSON)");
     }
+    return session_file_from_json(file, path);
+}
+
+SessionFile session_file_from_json(const json& file, const std::filesystem::path& path) try {
+    auto refuse = [&](const std::string& why) { return session_file_refused(path, why); };
     if (!file.is_object() || file.value("format", "") != "s2d-session") throw refuse("not an s2d session file");
     if (!file.contains("version") || !file["version"].is_number_integer()) throw refuse("has no format version");
     if (file["version"].get<int>() > kSessionFormatVersion)
@@ -80,7 +84,7 @@ SessionFile read_session_file(const std::filesystem::path& path) try {
         throw refuse("damaged (checksum mismatch)");
     if (!file.contains("steps") || !file["steps"].is_array()) throw refuse("has no steps");
     SessionFile out;
-    out.steps = file["steps"].get<std::vector<json>>();
+    out.steps = file.at("steps").get<std::vector<json>>();
     if (file.contains("cursor") && !file["cursor"].is_number_unsigned())
         throw refuse("its cursor is not a step number");
     out.cursor = file.contains("cursor") ? size_t(file["cursor"].get<uint64_t>()) : out.steps.size();

@@ -32,6 +32,9 @@ std::string session_file_text(const database::Database& db, const std::vector<nl
 // Reads and checks a session file: format, version, checksum, steps, a cursor within them.
 // Throws SessionError (session_file_refused's message).
 SessionFile read_session_file(const std::filesystem::path& path);
+// The same checks on a file already parsed (a design script that turned out to be a session
+// file); `path` names it in errors.
+SessionFile session_file_from_json(const nlohmann::json& file, const std::filesystem::path& path);
 
 // "PATH: WHY", offering PATH.autosave when there is one (and saying when it is damaged too).
 SessionError session_file_refused(const std::filesystem::path& path, const std::string& why);
