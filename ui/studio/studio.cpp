@@ -117,7 +117,12 @@ public:
     void apply(const json& step) override { host_->apply(step); }
     void undo() override { host_->undo(); }
     void redo() override { host_->redo(); }
-    void choose_entry(size_t i) override { host_->choose_entry(i, std::exchange(ui_.replace_target, std::nullopt)); }
+    // A candidate takes the picked part's place (and the pick is used up); a suggestion is added
+    // and leaves the pick for the candidates to come.
+    void choose_entry(size_t i) override {
+        const bool candidates = !host_->session().state().candidates.empty();
+        host_->choose_entry(i, candidates ? std::exchange(ui_.replace_target, std::nullopt) : std::nullopt);
+    }
     void save_session() override { host_->save(); }
     void export_design() override { host_->export_design(ui_.outlines); }
     void open_saved_session() override { host_->open_saved(); }
