@@ -493,8 +493,9 @@ TEST(WholeObject, AModelsOwnDrawingFindsItFirstWithinItsGroup) {
 // A query that is not a stored drawing: a model drawn from the view next to the ranked one (in
 // this small database's few views, tens of degrees away). The ranking is a scan's: the five
 // scores are the plain cosines with each model's drawing, best first, and nothing of the class
-// group left out scores above the fifth. (How often the model itself comes first from there is
-// part recall's question, on a full database: docs/evaluation-results.md.)
+// group left out scores above the fifth. (How well whole-object sketches find their models is
+// measured on a full database with real sketches, s2d eval --sketches: docs/evaluation-results.md.
+// On this 20-model database a neighbouring view's drawing comes first no more often than chance.)
 TEST(WholeObject, ADrawingFromANeighbouringViewIsRankedAsAScanRanksIt) {
     retrieval::WholeObjectIndex whole(ix());
     whole.hub_weight = 0.0;
